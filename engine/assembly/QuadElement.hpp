@@ -1,0 +1,40 @@
+// Bilinear quadrilateral (Q1) element of the growing body, 2x2 Gauss quadrature, plane strain.
+// For one cell with reference nodes X_a (a = 0..3, counter-clockwise) and displacements u_a:
+//   F = I + sum_a u_a (x) grad_X N_a,   F_e = F F_g^-1,
+//   W_cell = sum_q w_q j_q J_g psi(F_e)                      (energy of the cell)
+//   r_ai   = sum_q w_q j_q P_iJ dN_a/dX_J,  P = J_g P_e(F_e) F_g^-T   (internal force, = dW/du_ai)
+//   K_aibk = dr_ai/du_bk                                     (consistent tangent)
+// where j_q is the Jacobian determinant of the reference map at Gauss point q.
+// DOF order inside a cell: 2*a + i (node a, component i: 0 = x, 1 = y).
+// Knows nothing of Trilinos; the global assembler scatters these into Tpetra objects.
+#pragma once
+
+#include <array>
+
+#include "engine/material/GrowthTensor.hpp"
+#include "engine/material/NeoHookean.hpp"
+
+namespace gyrify {
+
+using CellCoords = std::array<double, 8>;   // X_0x, X_0y, X_1x, ... (reference positions)
+using CellVector = std::array<double, 8>;   // u or r, DOF order 2*a + i
+using CellMatrix = std::array<double, 64>;  // K, row-major, (2*a+i)*8 + (2*b+k)
+
+struct QuadElementResult {
+  double energy = 0.0;
+  CellVector residual{};
+  CellMatrix tangent{};
+  double min_J = 0.0;   // smallest det F over the Gauss points
+  bool valid = true;    // false if det F <= 0 at any Gauss point (energy = +inf, residual/tangent unset)
+};
+
+enum QuadElementRequest : unsigned { kEnergy = 1u, kResidual = 2u, kTangent = 4u };
+
+// Evaluates what `request` asks for (a bitwise OR of QuadElementRequest).
+void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law,
+                   const GrowthTensor& growth, unsigned request, QuadElementResult& out);
+
+// Reference area of the cell (2x2 Gauss sum of j_q), used to lump body forces on nodes.
+double quad_area(const CellCoords& X);
+
+}  // namespace gyrify

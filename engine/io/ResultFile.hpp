@@ -1,0 +1,91 @@
+// The result file of one run (HDF5). This is the one place that defines its layout; the reader
+// below reads it back with the same names (tests, reducer, tools). No Trilinos, no MPI here:
+// the caller gathers global data to one rank and only that rank writes.
+//
+// Layout (global mesh order, independent of the number of ranks):
+//   /scene                  string   resolved scene (YAML text)
+//   /status                 string   "converged" | "failed at theta = ..." | "interrupted"
+//   attributes on /         git_hash, ranks, seed, date, build_type, ... (strings), and the
+//                           numeric attributes given with set_attribute
+//   /mesh/nodes             double   [n_nodes][2]  reference coordinates
+//   /mesh/cells             int64    [n_cells][4]  node ids, counter-clockwise
+//   /mesh/region            int32    [n_cells]     0 = white matter, 1 = gray matter
+//   /steps/<name>           double   [n_steps]     one value per accepted growth step
+//                           (theta, newton_iterations, linear_iterations, wall_seconds,
+//                            residual_norm, energy, and observables added by later code)
+//   /fields/theta           double   [n_stored]
+//   /fields/displacement    double   [n_stored][n_nodes][2]
+//   /timings/<phase>        double   seconds per phase (attributes would do, datasets are simpler
+//                           to read)
+// The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
+// leaves only the .partial file.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gyrify {
+
+struct MeshArrays {
+  std::vector<double> nodes;         // 2 per node
+  std::vector<std::int64_t> cells;   // 4 per cell
+  std::vector<std::int32_t> region;  // 1 per cell
+};
+
+class ResultFile {
+ public:
+  // Creates "<path>.partial" (truncating any earlier one).
+  explicit ResultFile(const std::string& path);
+  ~ResultFile();  // closes; if finish() was not called, the .partial file stays as it is
+  ResultFile(const ResultFile&) = delete;
+  ResultFile& operator=(const ResultFile&) = delete;
+
+  void write_scene(const std::string& yaml_text);
+  void write_provenance(const std::map<std::string, std::string>& attributes);
+  void set_attribute(const std::string& name, double value);
+  void write_mesh(const MeshArrays& mesh);
+  // Appends one value per named series under /steps/ (all series must be appended together,
+  // with the same set of names at every step); the file is flushed after each call.
+  void append_step(const std::map<std::string, double>& values);
+  // Appends a displacement field (2 values per node, global order) under /fields/.
+  void append_field(double theta, const std::vector<double>& displacement);
+  void write_timings(const std::map<std::string, double>& seconds);
+  void set_status(const std::string& status);
+  // Flushes, closes and renames "<path>.partial" to <path>.
+  void finish();
+
+  const std::string& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Reads a finished (or .partial) result file back.
+class ResultReader {
+ public:
+  explicit ResultReader(const std::string& path);
+  ~ResultReader();
+  ResultReader(const ResultReader&) = delete;
+  ResultReader& operator=(const ResultReader&) = delete;
+
+  std::string scene() const;
+  std::string status() const;
+  std::string string_attribute(const std::string& name) const;
+  double numeric_attribute(const std::string& name) const;
+  bool has(const std::string& dataset_path) const;
+  MeshArrays mesh() const;
+  std::vector<double> step_series(const std::string& name) const;
+  std::vector<double> field_thetas() const;
+  std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
+  std::map<std::string, double> timings() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gyrify

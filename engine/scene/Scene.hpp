@@ -1,0 +1,112 @@
+// The typed scene: every setting of one simulation, as plain data with its defaults.
+// Loaded and validated from YAML by SceneLoader (engine/scene/SceneLoader.hpp); the meaning,
+// range and default of every key are documented in configs/README.md.
+// Units: lengths in cm, moduli relative (only ratios matter), growth theta dimensionless.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace gyrify {
+
+// T(x) = base + amplitude * sin(2 pi x / period)   (SPEC.md section 1)
+struct ThicknessSpec {
+  double base = 0.45;       // T0 [cm]
+  double amplitude = 0.0;   // A [cm], 0 <= A < T0
+  double period = 10.0;     // L_t [cm]; must divide the width
+};
+
+struct GeometrySpec {
+  double width = 10.0;      // L_b [cm], periodic in x
+  double height = 10.0;     // H [cm]
+  ThicknessSpec thickness;
+};
+
+// Either `level` (about 2^level cells in all) or `cells_x` (cells along x) sets the resolution;
+// the vertical distribution follows from gray_cells, grading and max_aspect.
+struct MeshSpec {
+  int level = 12;           // used when cells_x == 0
+  int cells_x = 0;          // explicit cells along x (0 = derive from level)
+  int gray_cells = 4;       // minimum cells across the cortex (every column has the same count)
+  double grading = 1.2;     // ratio of successive WM cell heights, going down
+  double max_aspect = 8.0;  // bound on WM cell height / width
+};
+
+struct LayerMaterial {
+  double E = 1.0;
+  double nu = 0.35;
+};
+
+struct MaterialsSpec {
+  LayerMaterial gray{3.0, 0.35};
+  LayerMaterial white{1.0, 0.35};
+};
+
+struct GrowthSpec {
+  double start = 1.0;
+  double stop = 2.5;
+  double step = 0.01;
+  double min_step = 1.0e-4;
+};
+
+struct NoiseSpec {
+  bool enabled = true;
+  double amplitude = 0.07;  // a: xi uniform in [-a, a)
+  std::uint64_t seed = 1;
+  bool redraw_each_step = false;
+};
+
+struct EffectsSpec {
+  NoiseSpec noise;
+};
+
+struct NewtonSpec {
+  double abs_tolerance = 1.0e-8;  // ||R||_2 (unscaled) at convergence, relative to E_GM * L_b
+  double rel_tolerance = 1.0e-9;  // ||R|| / ||R_0|| of the step
+  int max_iterations = 25;
+  std::string line_search = "backtrack";  // backtrack | polynomial | full_step
+  // Pseudo-transient fallback (energy-descending) when line-search Newton fails.
+  bool pseudo_transient = true;
+  int pseudo_transient_max_iterations = 200;
+};
+
+struct LinearSpec {
+  std::string method = "gmres";  // gmres | cg
+  double tolerance = 1.0e-6;     // relative Krylov tolerance (NOX forcing term)
+  int max_iterations = 300;
+  int restart = 100;             // GMRES Krylov subspace size
+};
+
+struct MultigridSpec {
+  std::string smoother = "chebyshev";  // chebyshev | sgs | jacobi
+  int smoother_sweeps = 2;             // Chebyshev degree or relaxation sweeps
+  double drop_tolerance = 0.02;        // aggregation drop tolerance (distance Laplacian)
+  std::string drop_scheme = "distance laplacian";  // distance laplacian | classical
+  int coarse_max_size = 500;
+  int max_levels = 10;
+};
+
+struct SolverSpec {
+  NewtonSpec newton;
+  LinearSpec linear;
+  MultigridSpec multigrid;
+};
+
+struct OutputSpec {
+  int fields_every = 10;  // store displacement every N accepted growth steps (0 = last only)
+};
+
+struct Scene {
+  GeometrySpec geometry;
+  MeshSpec mesh;
+  MaterialsSpec materials;
+  GrowthSpec growth;
+  EffectsSpec effects;
+  SolverSpec solver;
+  OutputSpec output;
+
+  std::string source_path;  // file the scene came from ("" if built in code)
+  std::string source_text;  // the YAML as read (before overrides)
+};
+
+}  // namespace gyrify
