@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.20)
+project(gyrify LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)            # C++20 breaks a Trilinos 13.2 header (docs/install.md)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Trilinos 13.2 REQUIRED COMPONENTS
+  Teuchos Tpetra Belos Ifpack2 Amesos2 MueLu Thyra ThyraTpetraAdapters Stratimikos NOX)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+
+# Trilinos 13.2 targets carry no include directories: add them once, as SYSTEM (no warnings).
+add_library(trilinos_iface INTERFACE)
+target_include_directories(trilinos_iface SYSTEM INTERFACE
+  ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CXX)
+
+# --- Trilinos-free libraries (compile fast) ---------------------------------------------------
+add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp)
+target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
+
+add_library(gyrify_material STATIC engine/material/NeoHookean.cpp engine/assembly/QuadElement.cpp)
+target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(gyrify_geometry STATIC engine/mesh/SlabMesh.cpp)
+target_include_directories(gyrify_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(gyrify_io STATIC engine/io/ResultFile.cpp)
+target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
+
+# --- Tpetra: distributed mesh, DOFs and assembly -----------------------------------------------
+add_library(gyrify_engine STATIC
+  engine/mesh/DofMap.cpp engine/mesh/RootGather.cpp
+  engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
+  engine/assembly/PerturbationTerm.cpp)
+target_include_directories(gyrify_engine PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
+target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trilinos_iface
+  ${METIS_LIBRARY})
+
+# --- NOX, Thyra, Stratimikos, Belos, MueLu: only here --------------------------------------------
+add_library(gyrify_solvers STATIC
+  solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
+  solvers/StepSolver.cpp solvers/GrowthContinuation.cpp)
+target_link_libraries(gyrify_solvers PUBLIC gyrify_engine)
+
+# --- the program ---------------------------------------------------------------------------------
+set(GYRIFY_VERSION_CPP ${PROJECT_BINARY_DIR}/generated/Version.cpp)
+add_custom_target(gyrify_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${GYRIFY_VERSION_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${GYRIFY_VERSION_CPP}
+  COMMENT "Recording the git hash")
+add_executable(gyrify
+  apps/main.cpp apps/RunCommand.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
+  apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp ${GYRIFY_VERSION_CPP})
+add_dependencies(gyrify gyrify_version)
+target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

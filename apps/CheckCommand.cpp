@@ -1,0 +1,42 @@
+// gyrify check SCENE.yaml: validate, print the resolved scene and the mesh it gives; no solve.
+#include <cstdio>
+
+#include <Tpetra_Core.hpp>
+
+#include "apps/Commands.hpp"
+#include "apps/SceneArgument.hpp"
+#include "engine/mesh/SlabMesh.hpp"
+#include "engine/mesh/ThicknessField.hpp"
+#include "engine/scene/SceneLoader.hpp"
+
+namespace gyrify {
+
+int check_command(const std::vector<std::string>& args) {
+  const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  RunArguments a;
+  try {
+    a = parse_run_arguments(args);
+  } catch (const UsageError& e) {
+    if (root) std::fprintf(stderr, "gyrify check: %s\n", e.what());
+    return kExitUsage;
+  }
+  const auto scene = load_scene_argument(a, root);
+  if (!scene) return kExitUsage;
+  if (!root) return 0;
+  const SlabMesh mesh(*scene);
+  const ThicknessField T(scene->geometry.thickness);
+  std::printf("# scene %s (valid), with every default filled in:\n%s\n", a.scene_path.c_str(),
+              resolved_yaml(*scene).c_str());
+  std::printf("# mesh\n");
+  std::printf("cells: %lld  (%d along x, %d gray + %d white rows)\n", (long long)mesh.num_cells(),
+              mesh.nx(), mesh.n_gray(), mesh.n_white());
+  std::printf("nodes: %lld\n", (long long)mesh.num_nodes());
+  std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.nx()));
+  std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(),
+              T.min(), T.max());
+  std::printf("cell width: %.4g cm, largest cell aspect ratio: %.3g\n", mesh.width() / mesh.nx(),
+              mesh.max_aspect_ratio());
+  return 0;
+}
+
+}  // namespace gyrify

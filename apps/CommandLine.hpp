@@ -1,0 +1,24 @@
+// Arguments of `gyrify run` and `gyrify check`:
+//   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--quiet]
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gyrify {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunArguments {
+  std::string scene_path;
+  std::string output_path;  // default: the scene's file name with .h5, in the current folder
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+RunArguments parse_run_arguments(const std::vector<std::string>& args);
+
+}  // namespace gyrify

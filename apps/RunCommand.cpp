@@ -1,0 +1,156 @@
+// gyrify run SCENE.yaml: one simulation through the whole growth schedule, one result file.
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "apps/Commands.hpp"
+#include "apps/ProgressLine.hpp"
+#include "apps/Provenance.hpp"
+#include "apps/SceneArgument.hpp"
+#include "engine/assembly/Assembler.hpp"
+#include "engine/io/ResultFile.hpp"
+#include "engine/mesh/RootGather.hpp"
+#include "engine/scene/SceneLoader.hpp"
+#include "solvers/GrowthContinuation.hpp"
+
+namespace gyrify {
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+MeshArrays mesh_arrays(const SlabMesh& mesh) {
+  MeshArrays m;
+  m.nodes.reserve(std::size_t(2 * mesh.num_nodes()));
+  for (std::int64_t n = 0; n < mesh.num_nodes(); ++n) {
+    const auto p = mesh.node_position(n);
+    m.nodes.insert(m.nodes.end(), {p[0], p[1]});
+  }
+  for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+    const auto nodes = mesh.cell_nodes(c);
+    m.cells.insert(m.cells.end(), nodes.begin(), nodes.end());
+    m.region.push_back(std::int32_t(mesh.cell_region(c)));
+  }
+  return m;
+}
+
+std::map<std::string, double> step_values(const StepRecord& r) {
+  return {{"theta", r.theta},
+          {"increment", r.increment},
+          {"newton_iterations", r.outcome.newton_iterations},
+          {"linear_iterations", r.outcome.linear_iterations},
+          {"pseudo_transient_iterations", r.outcome.pseudo_transient_iterations},
+          {"cuts", r.cuts},
+          {"wall_seconds", r.wall_seconds},
+          {"residual_norm", r.outcome.residual_norm},
+          {"energy", r.energy},
+          {"min_det_F", r.min_det_F}};
+}
+
+std::map<std::string, double> timer_totals() {
+  std::map<std::string, double> t;
+  for (const char* phase : {"total", "setup", "energy", "assemble residual", "assemble jacobian"}) {
+    const auto timer = Teuchos::TimeMonitor::lookupCounter(std::string("gyrify: ") + phase);
+    std::string key = phase;
+    for (char& ch : key) ch = ch == ' ' ? '_' : ch;
+    t[key] = timer.is_null() ? 0.0 : timer->totalElapsedTime();
+  }
+  return t;
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& args) {
+  const RCP<const Comm> comm = Tpetra::getDefaultComm();
+  const bool root = comm->getRank() == 0;
+  RunArguments a;
+  try {
+    a = parse_run_arguments(args);
+  } catch (const UsageError& e) {
+    if (root) std::fprintf(stderr, "gyrify run: %s\n", e.what());
+    return kExitUsage;
+  }
+  const auto loaded = load_scene_argument(a, root);
+  if (!loaded) return kExitUsage;
+  const Scene& scene = *loaded;
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_signal);
+
+  auto total_timer = Teuchos::TimeMonitor::getNewCounter("gyrify: total");
+  std::optional<Teuchos::TimeMonitor> total_tm(std::in_place, *total_timer);
+  std::optional<Teuchos::TimeMonitor> setup_tm(std::in_place, *Teuchos::TimeMonitor::getNewCounter("gyrify: setup"));
+  const SlabMesh mesh(scene);
+  const DofMap dofs(mesh, comm);
+  Assembler assembler(dofs, scene);
+  StepSolver solver(assembler, scene);
+  const RootGather gather(dofs);
+  std::unique_ptr<ResultFile> file;
+  if (root) {
+    file = std::make_unique<ResultFile>(a.output_path);
+    file->write_scene(resolved_yaml(scene));
+    auto prov = provenance(comm->getSize());
+    prov["scene_path"] = scene.source_path;
+    prov["scene_source"] = scene.source_text;
+    prov["seed"] = std::to_string(scene.effects.noise.seed);
+    std::string terms;
+    for (const auto& t : assembler.term_names()) terms += (terms.empty() ? "" : ",") + t;
+    prov["terms"] = terms;
+    file->write_provenance(prov);
+    file->write_mesh(mesh_arrays(mesh));
+    file->set_status("running");
+  }
+  setup_tm.reset();
+
+  ProgressLine progress(root && !a.quiet, scene.growth.start, scene.growth.stop);
+  int last_stored = -1;
+  auto store_field = [&](const StepRecord& rec, const Vector& u) {
+    const std::vector<double> field = gather.displacement(u);  // collective
+    if (root) file->append_field(rec.theta, field);
+    last_stored = rec.index;
+  };
+  StepRecord last;
+  auto on_step = [&](const StepRecord& rec, const Vector& u) {
+    last = rec;
+    if (root) file->append_step(step_values(rec));
+    const int every = scene.output.fields_every;
+    if (every > 0 && rec.index % every == 0) store_field(rec, u);
+    progress.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations,
+                    rec.cuts, rec.outcome.method);
+  };
+  auto should_stop = [&]() {
+    int local = g_signal != 0, any = 0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
+    return any != 0;
+  };
+
+  GrowthContinuation continuation(assembler, solver, scene.growth);
+  RCP<Vector> u = assembler.create_vector();
+  const ContinuationResult result = continuation.run(*u, on_step, should_stop);
+  if (result.steps > 0 && last_stored != last.index) store_field(last, *u);
+  progress.finish(result.status);
+
+  total_tm.reset();
+  if (root) {
+    file->set_attribute("last_converged_theta", result.last_theta);
+    file->set_attribute("accepted_steps", result.steps);
+    file->set_attribute("step_cuts", result.total_cuts);
+    file->write_timings(timer_totals());
+    file->set_status(result.status);
+    file->finish();
+    if (!a.quiet)
+      std::printf("%s: %s after %d steps (%d cuts), %.1f s\n", a.output_path.c_str(),
+                  result.status.c_str(), result.steps, result.total_cuts,
+                  total_timer->totalElapsedTime());
+  }
+  if (result.converged) return kExitConverged;
+  return g_signal ? kExitInterrupted : kExitFailed;
+}
+
+}  // namespace gyrify

@@ -1,0 +1,42 @@
+// gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
+// runs on one rank). Subcommands: run, check.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <Tpetra_Core.hpp>
+
+#include "apps/Commands.hpp"
+#include "apps/Provenance.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: gyrify <command> [arguments]\n"
+    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--quiet]\n"
+    "        grow the slab through the scene's schedule and write the result file\n"
+    "  check SCENE.yaml [--set key.path=value ...]\n"
+    "        validate the scene, print it with all defaults and the mesh it gives\n"
+    "  --version\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard scope(&argc, &argv);
+  const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+    if (root) std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? gyrify::kExitUsage : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "--version") {
+    if (root) std::printf("gyrify %s\n", gyrify::git_hash());
+    return 0;
+  }
+  if (command == "run") return gyrify::run_command(args);
+  if (command == "check") return gyrify::check_command(args);
+  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
+  return gyrify::kExitUsage;
+}

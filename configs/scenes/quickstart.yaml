@@ -1,0 +1,41 @@
+# Quickstart: inhomogeneous two-layer slab (SPEC.md section 6, growth history run
+# T0 = 0.45, A = 0.315 = 0.7 T0). Small enough for a laptop (about 2^11 cells).
+# Every key not written here takes its default; see configs/README.md.
+# Run variations without editing this file: --set mesh.level=13 --set effects.noise.seed=2
+
+# Slab [0, width) x [0, height] in cm, periodic in x. Cortex (gray matter) thickness
+# T(x) = base + amplitude sin(2 pi x / period); the period must divide the width.
+geometry:
+  width: 10.0
+  height: 10.0
+  thickness:
+    base: 0.45
+    amplitude: 0.315
+    period: 10.0
+
+# Resolution: about 2^level cells; the GM/WM interface is a mesh line.
+mesh:
+  level: 11
+
+# Small-strain moduli (only ratios matter), turned into neo-Hookean Lame parameters.
+materials:
+  gray:  {E: 3.0, nu: 0.35}
+  white: {E: 1.0, nu: 0.35}
+
+# Tangential growth theta of the cortex, from start to stop in quasi-static steps.
+growth:
+  start: 1.0
+  stop: 2.5
+  step: 0.01
+
+# Random vertical nodal forces on the cortex that seed the folding instability:
+# xi uniform in [-amplitude, amplitude) times E_GM / T0, drawn once from the seed.
+effects:
+  noise:
+    enabled: true
+    amplitude: 0.07
+    seed: 1
+
+# Store the displacement field every 10 accepted growth steps (0 = last step only).
+output:
+  fields_every: 10

@@ -1,0 +1,170 @@
+#include "engine/assembly/Assembler.hpp"
+
+#include <set>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "engine/assembly/ElasticGrowthTerm.hpp"
+#include "engine/assembly/PerturbationTerm.hpp"
+#include "engine/assembly/QuadElement.hpp"
+
+namespace gyrify {
+
+namespace {
+
+// Graph of the stiffness: owned DOF rows, columns = every free DOF of every cell sharing the node.
+RCP<const CrsGraph> make_graph(const DofMap& dofs) {
+  const SlabMesh& mesh = dofs.mesh();
+  const Map& owned = *dofs.owned_map();
+  std::vector<std::set<GO>> cols(owned.getNodeNumElements());
+  for (std::int64_t c : dofs.local_cells()) {
+    const auto nodes = mesh.cell_nodes(c);
+    for (auto a : nodes) {
+      if (!dofs.owns(a)) continue;
+      for (int i = 0; i < 2; ++i) {
+        auto& row = cols[std::size_t(owned.getLocalElement(dofs.dof(a, i)))];
+        for (auto b : nodes)
+          if (dofs.is_free(b)) {
+            row.insert(dofs.dof(b, 0));
+            row.insert(dofs.dof(b, 1));
+          }
+      }
+    }
+  }
+  Teuchos::Array<std::size_t> per_row(cols.size());
+  for (std::size_t r = 0; r < cols.size(); ++r) per_row[r] = cols[r].size();
+  auto graph = Teuchos::rcp(new CrsGraph(dofs.owned_map(), per_row()));
+  for (std::size_t r = 0; r < cols.size(); ++r) {
+    std::vector<GO> row(cols[r].begin(), cols[r].end());
+    graph->insertGlobalIndices(owned.getGlobalElement(LO(r)), Teuchos::ArrayView<const GO>(row));
+  }
+  graph->fillComplete();
+  return graph;
+}
+
+}  // namespace
+
+Assembler::Assembler(const DofMap& dofs, const Scene& scene)
+    : dofs_(dofs), graph_(make_graph(dofs)) {
+  elastic_ = std::make_unique<ElasticGrowthTerm>(dofs, scene, *graph_->getColMap());
+  if (scene.effects.noise.enabled && scene.effects.noise.amplitude > 0.0)
+    extra_terms_.push_back(std::make_unique<PerturbationTerm>(dofs, scene));
+  u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
+}
+
+Assembler::~Assembler() = default;
+
+AssemblyState Assembler::state(const Vector& u) const {
+  u_overlap_->doImport(u, *dofs_.importer(), Tpetra::INSERT);
+  AssemblyState s;
+  s.u = u_overlap_->getData(0).getRawPtr();
+  s.theta = theta_;
+  s.step = step_;
+  return s;
+}
+
+double Assembler::energy(const Vector& u) const {
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: energy");
+  Teuchos::TimeMonitor tm(*timer);
+  const AssemblyState s = state(u);
+  double W = elastic_->energy(s);
+  for (const auto& t : extra_terms_) W += t->energy(s);
+  double total = 0.0;
+  Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_SUM, W, Teuchos::outArg(total));
+  return total;
+}
+
+bool Assembler::residual(const Vector& u, Vector& r) const {
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble residual");
+  Teuchos::TimeMonitor tm(*timer);
+  const AssemblyState s = state(u);
+  r.putScalar(0.0);
+  auto data = r.getDataNonConst(0);
+  bool valid = elastic_->add_residual(s, data.getRawPtr());
+  for (const auto& t : extra_terms_) valid = t->add_residual(s, data.getRawPtr()) && valid;
+  int local = valid ? 1 : 0, global = 0;
+  Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MIN, local, Teuchos::outArg(global));
+  return global == 1;
+}
+
+void Assembler::jacobian(const Vector& u, CrsMatrix& K) const {
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble jacobian");
+  Teuchos::TimeMonitor tm(*timer);
+  const AssemblyState s = state(u);
+  K.resumeFill();
+  K.setAllToScalar(0.0);
+  elastic_->add_jacobian(s, K);
+  for (const auto& t : extra_terms_) t->add_jacobian(s, K);
+  K.fillComplete();
+}
+
+double Assembler::min_det_F(const Vector& u) const {
+  const double local = elastic_->min_det_F(state(u));
+  double global = 0.0;
+  Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MIN, local, Teuchos::outArg(global));
+  return global;
+}
+
+RCP<CrsMatrix> Assembler::create_matrix() const {
+  auto K = Teuchos::rcp(new CrsMatrix(graph_));
+  K->fillComplete();
+  return K;
+}
+
+RCP<Vector> Assembler::create_vector() const { return Teuchos::rcp(new Vector(dofs_.owned_map())); }
+
+RCP<Vector> Assembler::lumped_area() const {
+  const SlabMesh& mesh = dofs_.mesh();
+  auto m = create_vector();
+  const Map& owned = *dofs_.owned_map();
+  for (std::int64_t c : dofs_.local_cells()) {
+    const double quarter = 0.25 * quad_area(mesh.cell_coords(c));
+    for (auto n : mesh.cell_nodes(c))
+      if (dofs_.owns(n))
+        for (int i = 0; i < 2; ++i) m->sumIntoLocalValue(owned.getLocalElement(dofs_.dof(n, i)), quarter);
+  }
+  return m;
+}
+
+RCP<MultiVector> Assembler::node_coordinates() const {
+  const SlabMesh& mesh = dofs_.mesh();
+  const Map& nodes = *dofs_.owned_node_map();
+  auto X = Teuchos::rcp(new MultiVector(dofs_.owned_node_map(), 2));
+  for (LO k = 0; k < LO(nodes.getNodeNumElements()); ++k) {
+    const auto p = mesh.node_position(nodes.getGlobalElement(k) + mesh.nx());
+    X->replaceLocalValue(k, 0, p[0]);
+    X->replaceLocalValue(k, 1, p[1]);
+  }
+  return X;
+}
+
+RCP<MultiVector> Assembler::rigid_body_modes() const {
+  const SlabMesh& mesh = dofs_.mesh();
+  const Map& owned = *dofs_.owned_map();
+  auto Z = Teuchos::rcp(new MultiVector(dofs_.owned_map(), 3));
+  // Centre the rotation mode on the slab so it is not dominated by a translation.
+  const double xc = 0.5 * mesh.width(), yc = 0.5 * mesh.height();
+  for (LO k = 0; k < LO(owned.getNodeNumElements()); ++k) {
+    const GO g = owned.getGlobalElement(k);
+    const int comp = int(g % 2);
+    const auto p = mesh.node_position(g / 2 + mesh.nx());
+    Z->replaceLocalValue(k, comp, 1.0);
+    Z->replaceLocalValue(k, 2, comp == 0 ? -(p[1] - yc) : (p[0] - xc));
+  }
+  return Z;
+}
+
+std::vector<std::string> Assembler::term_names() const {
+  std::vector<std::string> names{elastic_->name()};
+  for (const auto& t : extra_terms_) names.push_back(t->name());
+  return names;
+}
+
+}  // namespace gyrify

@@ -1,0 +1,58 @@
+// The discrete problem of one scene: W(u) = sum of the enabled terms, R(u) = dW/du, K = dR/du,
+// on the owned DOF map of a DofMap. The growing elastic body is always present; the others only
+// when the scene enables them (effects.noise -> PerturbationTerm).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/assembly/AssemblyTerm.hpp"
+#include "engine/mesh/DofMap.hpp"
+
+namespace gyrify {
+
+class ElasticGrowthTerm;
+
+class Assembler {
+ public:
+  Assembler(const DofMap& dofs, const Scene& scene);
+  ~Assembler();
+
+  const DofMap& dofs() const { return dofs_; }
+  void set_growth(double theta, int step) {
+    theta_ = theta;
+    step_ = step;
+  }
+  double theta() const { return theta_; }
+
+  // All collective over the DofMap's communicator.
+  double energy(const Vector& u) const;
+  bool residual(const Vector& u, Vector& r) const;  // false if a cell is inverted (r = +inf there)
+  void jacobian(const Vector& u, CrsMatrix& K) const;
+  double min_det_F(const Vector& u) const;
+
+  RCP<CrsMatrix> create_matrix() const;  // on the fixed graph of the mesh
+  RCP<Vector> create_vector() const;     // on the owned DOF map, zero
+  // Lumped reference area of each DOF's node (the mass-like metric of pseudo-transient steps).
+  RCP<Vector> lumped_area() const;
+  // Reference coordinates of the owned nodes (2 columns) and the rigid-body modes of plane
+  // elasticity (translations x, y and the rotation (-y, x)) on the owned DOFs, for MueLu.
+  RCP<MultiVector> node_coordinates() const;
+  RCP<MultiVector> rigid_body_modes() const;
+
+  std::vector<std::string> term_names() const;
+
+ private:
+  AssemblyState state(const Vector& u) const;
+
+  const DofMap& dofs_;
+  RCP<const CrsGraph> graph_;
+  std::unique_ptr<ElasticGrowthTerm> elastic_;
+  std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;
+  RCP<Vector> u_overlap_;  // scratch: u imported to the overlap map
+  double theta_ = 1.0;
+  int step_ = 0;
+};
+
+}  // namespace gyrify

@@ -1,0 +1,32 @@
+// One additive piece of the discrete energy W(u) and of its derivatives R = dW/du, K = dR/du.
+// The Assembler is the sum of the terms a scene enables; a term that is not enabled is never
+// constructed, so it allocates nothing and costs nothing in the Newton loop.
+#pragma once
+
+#include <string>
+
+#include "engine/mesh/TpetraTypes.hpp"
+
+namespace gyrify {
+
+struct AssemblyState {
+  const double* u = nullptr;  // displacement on the overlap map (owned DOFs first, then ghosts)
+  double theta = 1.0;         // growth of the gray matter
+  int step = 0;               // growth-step counter (for fields redrawn at every step)
+};
+
+class AssemblyTerm {
+ public:
+  virtual ~AssemblyTerm() = default;
+  virtual std::string name() const = 0;
+  // This rank's share of the term's energy (each contribution counted on exactly one rank).
+  virtual double energy(const AssemblyState& s) const = 0;
+  // Adds dW/du to r (owned DOFs, local indices of the owned map). Returns false if the state is
+  // outside the term's domain (an inverted cell); the affected rows are then set to +infinity so
+  // that every norm of the residual is infinite and line searches step back.
+  virtual bool add_residual(const AssemblyState& s, double* r) const = 0;
+  // Adds d2W/du2 into K (rows: owned DOFs; K is between resumeFill and fillComplete).
+  virtual void add_jacobian(const AssemblyState& s, CrsMatrix& K) const = 0;
+};
+
+}  // namespace gyrify

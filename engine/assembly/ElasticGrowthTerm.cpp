@@ -1,0 +1,110 @@
+#include "engine/assembly/ElasticGrowthTerm.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+
+namespace gyrify {
+
+ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene, const Map& col_map)
+    : gray_(NeoHookean::from_E_nu(scene.materials.gray.E, scene.materials.gray.nu)),
+      white_(NeoHookean::from_E_nu(scene.materials.white.E, scene.materials.white.nu)) {
+  const SlabMesh& mesh = dofs.mesh();
+  const Map& overlap = *dofs.overlap_map();
+  const Map& owned = *dofs.owned_map();
+  const int rank = dofs.comm()->getRank();
+  cells_.reserve(dofs.local_cells().size());
+  for (std::int64_t c : dofs.local_cells()) {
+    Cell cell;
+    cell.X = mesh.cell_coords(c);
+    cell.gray = mesh.cell_region(c) == Region::Gray;
+    const auto nodes = mesh.cell_nodes(c);
+    cell.counted = dofs.owner(nodes[3]) == rank;
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i) {
+        const int k = 2 * a + i;
+        if (!dofs.is_free(nodes[a])) {
+          cell.overlap[k] = cell.owned[k] = cell.col[k] = -1;
+          continue;
+        }
+        const GO g = dofs.dof(nodes[a], i);
+        cell.overlap[k] = overlap.getLocalElement(g);
+        cell.owned[k] = dofs.owns(nodes[a]) ? owned.getLocalElement(g) : -1;
+        cell.col[k] = col_map.getLocalElement(g);
+      }
+    cells_.push_back(cell);
+  }
+}
+
+CellVector ElasticGrowthTerm::gather(const Cell& c, const double* u) const {
+  CellVector ue{};
+  for (int k = 0; k < 8; ++k) ue[k] = c.overlap[k] >= 0 ? u[c.overlap[k]] : 0.0;
+  return ue;
+}
+
+void ElasticGrowthTerm::evaluate(const Cell& c, const AssemblyState& s, unsigned request,
+                                 QuadElementResult& out) const {
+  const GrowthTensor growth{c.gray ? s.theta : 1.0};
+  evaluate_quad(c.X, gather(c, s.u), c.gray ? gray_ : white_, growth, request, out);
+}
+
+double ElasticGrowthTerm::energy(const AssemblyState& s) const {
+  double W = 0.0;
+  QuadElementResult res;
+  for (const Cell& c : cells_) {
+    if (!c.counted) continue;
+    evaluate(c, s, kEnergy, res);
+    W += res.energy;  // +inf for an inverted cell
+  }
+  return W;
+}
+
+bool ElasticGrowthTerm::add_residual(const AssemblyState& s, double* r) const {
+  bool valid = true;
+  QuadElementResult res;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const Cell& c : cells_) {
+    evaluate(c, s, kResidual, res);
+    for (int k = 0; k < 8; ++k)
+      if (c.owned[k] >= 0) r[c.owned[k]] = res.valid ? r[c.owned[k]] + res.residual[k] : inf;
+    valid = valid && res.valid;
+  }
+  return valid;
+}
+
+void ElasticGrowthTerm::add_jacobian(const AssemblyState& s, CrsMatrix& K) const {
+  QuadElementResult res;
+  std::array<LO, 8> cols;
+  std::array<double, 8> vals;
+  for (const Cell& c : cells_) {
+    evaluate(c, s, kTangent, res);
+    if (!res.valid) continue;  // the residual is infinite there; Newton never accepts this state
+    int n = 0;
+    std::array<int, 8> which;
+    for (int k = 0; k < 8; ++k)
+      if (c.col[k] >= 0) {
+        cols[n] = c.col[k];
+        which[n++] = k;
+      }
+    for (int k = 0; k < 8; ++k) {
+      if (c.owned[k] < 0) continue;
+      for (int m = 0; m < n; ++m) vals[m] = res.tangent[k * 8 + which[m]];
+      K.sumIntoLocalValues(c.owned[k], Teuchos::ArrayView<const LO>(cols.data(), n),
+                           Teuchos::ArrayView<const double>(vals.data(), n));
+    }
+  }
+}
+
+double ElasticGrowthTerm::min_det_F(const AssemblyState& s) const {
+  double m = std::numeric_limits<double>::infinity();
+  QuadElementResult res;
+  for (const Cell& c : cells_) {
+    evaluate(c, s, kEnergy, res);
+    m = std::min(m, res.min_J);
+  }
+  return m;
+}
+
+}  // namespace gyrify

@@ -1,0 +1,43 @@
+// The growing neo-Hookean body: sum over cells of the Q1 element energy (QuadElement.hpp),
+// gray-matter cells with F_g = diag(theta, 1), white-matter cells with F_g = I.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "engine/assembly/AssemblyTerm.hpp"
+#include "engine/assembly/QuadElement.hpp"
+#include "engine/mesh/DofMap.hpp"
+
+namespace gyrify {
+
+class ElasticGrowthTerm : public AssemblyTerm {
+ public:
+  // col_map: the column map of the Jacobian's graph (for local column indices).
+  ElasticGrowthTerm(const DofMap& dofs, const Scene& scene, const Map& col_map);
+
+  std::string name() const override { return "elastic_growth"; }
+  double energy(const AssemblyState& s) const override;
+  bool add_residual(const AssemblyState& s, double* r) const override;
+  void add_jacobian(const AssemblyState& s, CrsMatrix& K) const override;
+
+  // Smallest det F over the Gauss points of the local cells.
+  double min_det_F(const AssemblyState& s) const;
+
+ private:
+  struct Cell {
+    CellCoords X;
+    std::array<int, 8> overlap;  // overlap-map LID of each cell DOF, -1 for clamped nodes
+    std::array<int, 8> owned;    // owned-map LID, -1 if another rank owns it or it is clamped
+    std::array<int, 8> col;      // Jacobian column LID, -1 for clamped nodes
+    bool gray = false;
+    bool counted = false;        // this rank counts its energy
+  };
+  CellVector gather(const Cell& c, const double* u) const;
+  void evaluate(const Cell& c, const AssemblyState& s, unsigned request, QuadElementResult& out) const;
+
+  std::vector<Cell> cells_;
+  NeoHookean gray_, white_;
+};
+
+}  // namespace gyrify

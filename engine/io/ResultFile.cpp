@@ -1,0 +1,584 @@
+// HDF5 (C API) implementation of the result file; the layout is documented in ResultFile.hpp.
+// Every HDF5 failure becomes a std::runtime_error naming the file, the operation and HDF5's own
+// innermost message; HDF5's automatic printing of its error stack is switched off.
+#include "engine/io/ResultFile.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
+
+namespace gyrify {
+namespace {
+
+constexpr hsize_t kStepChunk = 256;
+constexpr hsize_t kMaxNodesPerChunk = 65536;
+constexpr unsigned kDeflateLevel = 1;
+
+// Owns one HDF5 identifier and closes it with the matching H5*close function.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  ~Handle() { close(); }
+  Handle(Handle&& other) noexcept
+      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      close();
+      id_ = std::exchange(other.id_, H5I_INVALID_HID);
+      closer_ = other.closer_;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+
+  hid_t get() const { return id_; }
+  bool is_open() const { return id_ >= 0; }
+  // Closes now; returns the status of the H5*close call (0 if nothing was open).
+  herr_t close() {
+    const herr_t status = id_ >= 0 ? closer_(id_) : 0;
+    id_ = H5I_INVALID_HID;
+    return status;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer closer_ = nullptr;
+};
+
+void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+herr_t keep_innermost(unsigned n, const H5E_error2_t* error, void* text) {
+  if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(text) = error->desc;
+  return 0;
+}
+
+// The most specific message on HDF5's error stack (which is cleared).
+std::string hdf5_error_text() {
+  std::string text;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &text);
+  H5Eclear2(H5E_DEFAULT);
+  return text;
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& operation) {
+  std::string message = file + ": " + operation + " failed";
+  const std::string detail = hdf5_error_text();
+  if (!detail.empty()) message += " (" + detail + ")";
+  throw std::runtime_error(message);
+}
+
+[[noreturn]] void reject(const std::string& file, const std::string& reason) {
+  throw std::runtime_error(file + ": " + reason);
+}
+
+void check(herr_t status, const std::string& file, const std::string& operation) {
+  if (status < 0) fail(file, operation);
+}
+
+Handle checked(hid_t id, Handle::Closer closer, const std::string& file,
+               const std::string& operation) {
+  if (id < 0) fail(file, operation);
+  return Handle(id, closer);
+}
+
+bool link_exists(hid_t loc, const std::string& name, const std::string& file) {
+  const htri_t exists = H5Lexists(loc, name.c_str(), H5P_DEFAULT);
+  if (exists < 0) fail(file, "look up " + name);
+  return exists > 0;
+}
+
+void check_name(const std::string& file, const std::string& kind, const std::string& name) {
+  if (name.empty() || name == "." || name.find('/') != std::string::npos) {
+    reject(file, "invalid " + kind + " name '" + name + "'");
+  }
+}
+
+// ---- creation helpers ----------------------------------------------------------------------
+
+Handle simple_space(const std::vector<hsize_t>& dims, const std::vector<hsize_t>& max_dims,
+                    const std::string& file) {
+  return checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
+                 H5Sclose, file, "create dataspace");
+}
+
+Handle scalar_space(const std::string& file) {
+  return checked(H5Screate(H5S_SCALAR), H5Sclose, file, "create scalar dataspace");
+}
+
+// Fixed-length, NUL-padded UTF-8 string type of the text's length (at least 1 byte).
+Handle string_type(std::size_t length, const std::string& file) {
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, file, "copy string type");
+  check(H5Tset_size(type.get(), std::max<std::size_t>(length, 1)), file, "set string size");
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), file, "set string padding");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), file, "set string character set");
+  return type;
+}
+
+// A fixed-length string type cannot hold zero bytes: the empty text is written as one NUL.
+std::string padded(const std::string& text) { return text.empty() ? std::string(1, '\0') : text; }
+
+Handle open_or_create_group(hid_t file_id, const std::string& name, const std::string& file) {
+  if (link_exists(file_id, name, file)) {
+    return checked(H5Gopen2(file_id, name.c_str(), H5P_DEFAULT), H5Gclose, file,
+                   "open group " + name);
+  }
+  return checked(H5Gcreate2(file_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Gclose, file, "create group " + name);
+}
+
+void delete_if_exists(hid_t loc, const std::string& name, const std::string& file) {
+  if (link_exists(loc, name, file)) {
+    check(H5Ldelete(loc, name.c_str(), H5P_DEFAULT), file, "delete " + name);
+  }
+}
+
+Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t space,
+                      hid_t create_plist, const std::string& file) {
+  return checked(
+      H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, create_plist, H5P_DEFAULT),
+      H5Dclose, file, "create dataset " + name);
+}
+
+// (Re)writes a fixed-size dataset; an existing dataset of that name is replaced.
+void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                   const std::vector<hsize_t>& dims, const void* data, const std::string& file) {
+  delete_if_exists(loc, name, file);
+  const Handle space = dims.empty() ? scalar_space(file) : simple_space(dims, dims, file);
+  const Handle dataset = create_dataset(loc, name, file_type, space.get(), H5P_DEFAULT, file);
+  if (H5Sget_simple_extent_npoints(space.get()) == 0) return;
+  check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file,
+        "write dataset " + name);
+}
+
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& text,
+                          const std::string& file) {
+  const std::string bytes = padded(text);
+  const Handle type = string_type(bytes.size(), file);
+  write_dataset(loc, name, type.get(), type.get(), {}, bytes.data(), file);
+}
+
+void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                     const void* data, const std::string& file) {
+  const htri_t exists = H5Aexists(loc, name.c_str());
+  if (exists < 0) fail(file, "look up attribute " + name);
+  if (exists > 0) check(H5Adelete(loc, name.c_str()), file, "delete attribute " + name);
+  const Handle space = scalar_space(file);
+  const Handle attribute =
+      checked(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, file, "create attribute " + name);
+  check(H5Awrite(attribute.get(), mem_type, data), file, "write attribute " + name);
+}
+
+bool deflate_available() {
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
+  unsigned config = 0;
+  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
+  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
+}
+
+// Empty dataset of `chunk`'s rank whose first dimension grows by append_row.
+Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> chunk,
+                         bool compress, const std::string& file) {
+  std::vector<hsize_t> dims = chunk;
+  std::vector<hsize_t> max_dims = chunk;
+  dims[0] = 0;
+  max_dims[0] = H5S_UNLIMITED;
+  const Handle space = simple_space(dims, max_dims, file);
+  const Handle plist =
+      checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
+  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file,
+        "set chunk size of " + name);
+  if (compress && deflate_available()) {
+    check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "set compression of " + name);
+  }
+  return create_dataset(loc, name, H5T_IEEE_F64LE, space.get(), plist.get(), file);
+}
+
+std::vector<hsize_t> extent(hid_t dataset, const std::string& file, const std::string& name) {
+  const Handle space = checked(H5Dget_space(dataset), H5Sclose, file, "get dataspace of " + name);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(file, "get rank of " + name);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
+    fail(file, "get extent of " + name);
+  }
+  return dims;
+}
+
+// Appends one row (all dimensions but the first, `values` holding all of it) to `name`.
+void append_row(hid_t loc, const std::string& name, const double* values,
+                const std::string& file) {
+  const Handle dataset = checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, file,
+                                 "open dataset " + name);
+  std::vector<hsize_t> dims = extent(dataset.get(), file, name);
+  std::vector<hsize_t> start(dims.size(), 0);
+  std::vector<hsize_t> count = dims;
+  start[0] = dims[0];
+  count[0] = 1;
+  dims[0] += 1;
+  check(H5Dset_extent(dataset.get(), dims.data()), file, "extend dataset " + name);
+  const Handle file_space =
+      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                            count.data(), nullptr),
+        file, "select row of " + name);
+  const Handle mem_space = simple_space(count, count, file);
+  check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
+                 H5P_DEFAULT, values),
+        file, "append to dataset " + name);
+}
+
+// ---- reading helpers -----------------------------------------------------------------------
+
+Handle open_dataset(hid_t file_id, const std::string& name, const std::string& file) {
+  return checked(H5Dopen2(file_id, name.c_str(), H5P_DEFAULT), H5Dclose, file,
+                 "open dataset " + name);
+}
+
+std::string strip_padding(std::string bytes) {
+  while (!bytes.empty() && bytes.back() == '\0') bytes.pop_back();
+  return bytes;
+}
+
+// Throws unless `type` (of a dataset or attribute) is a fixed-length string type.
+void check_fixed_string(hid_t type, const std::string& file, const std::string& name) {
+  const H5T_class_t type_class = H5Tget_class(type);
+  const htri_t variable = H5Tis_variable_str(type);
+  if (type_class != H5T_STRING || variable != 0) {
+    reject(file, name + " is not a fixed-length string");
+  }
+}
+
+std::string read_string_dataset(hid_t file_id, const std::string& name,
+                                const std::string& file) {
+  const Handle dataset = open_dataset(file_id, name, file);
+  const Handle type =
+      checked(H5Dget_type(dataset.get()), H5Tclose, file, "get type of " + name);
+  check_fixed_string(type.get(), file, name);
+  std::string bytes(H5Tget_size(type.get()), '\0');
+  check(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), file,
+        "read dataset " + name);
+  return strip_padding(bytes);
+}
+
+Handle open_attribute(hid_t file_id, const std::string& name, const std::string& file) {
+  return checked(H5Aopen(file_id, name.c_str(), H5P_DEFAULT), H5Aclose, file,
+                 "open attribute " + name);
+}
+
+// Reads all of `name` (any numeric element type, converted to `mem_type`) after checking that
+// its dimensions after the first are `trailing`.
+template <typename T>
+std::vector<T> read_table(hid_t file_id, const std::string& name, hid_t mem_type,
+                          const std::vector<hsize_t>& trailing, const std::string& file) {
+  const Handle dataset = open_dataset(file_id, name, file);
+  const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
+  if (dims.size() != trailing.size() + 1 || !std::equal(trailing.begin(), trailing.end(),
+                                                        dims.begin() + 1)) {
+    reject(file, name + " has an unexpected shape");
+  }
+  hsize_t count = 1;
+  for (const hsize_t d : dims) count *= d;
+  std::vector<T> values(count);
+  if (count == 0) return values;
+  check(H5Dread(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), file,
+        "read dataset " + name);
+  return values;
+}
+
+double read_scalar(hid_t loc, const std::string& name, const std::string& file) {
+  const Handle dataset = open_dataset(loc, name, file);
+  if (!extent(dataset.get(), file, name).empty()) reject(file, name + " is not a scalar");
+  double value = 0.0;
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), file,
+        "read dataset " + name);
+  return value;
+}
+
+}  // namespace
+
+// ---- ResultFile ------------------------------------------------------------------------------
+
+struct ResultFile::Impl {
+  std::string path;
+  std::string partial;
+  Handle file;
+  std::vector<std::string> step_names;  // fixed by the first append_step
+  std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
+
+  hid_t id() const {
+    if (!file.is_open()) reject(partial, "result file already finished");
+    return file.get();
+  }
+  void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
+  void fix_node_count(std::size_t n) {
+    if (n_nodes != 0 && n != n_nodes) {
+      reject(partial, std::to_string(n) + " nodes given, the file has " +
+                          std::to_string(n_nodes));
+    }
+    n_nodes = n;
+  }
+  void check_step_names(const std::map<std::string, double>& values) const {
+    const bool same = values.size() == step_names.size() &&
+                      std::equal(step_names.begin(), step_names.end(), values.begin(),
+                                 [](const std::string& a, const auto& b) { return a == b.first; });
+    if (!same) reject(partial, "append_step with a different set of series names");
+  }
+  void create_step_series(const std::map<std::string, double>& values) {
+    for (const auto& entry : values) check_name(partial, "step series", entry.first);
+    const Handle group = open_or_create_group(id(), "/steps", partial);
+    for (const auto& entry : values) {
+      create_extendible(group.get(), entry.first, {kStepChunk}, false, partial);
+      step_names.push_back(entry.first);
+    }
+  }
+  void create_fields() {
+    const Handle group = open_or_create_group(id(), "/fields", partial);
+    create_extendible(group.get(), "theta", {kStepChunk}, false, partial);
+    const hsize_t nodes_per_chunk = std::min<hsize_t>(n_nodes, kMaxNodesPerChunk);
+    create_extendible(group.get(), "displacement", {1, nodes_per_chunk, 2}, true, partial);
+  }
+};
+
+ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  silence_hdf5_errors();
+  impl_->path = path;
+  impl_->partial = path + ".partial";
+  impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                        H5Fclose, impl_->partial, "create file");
+}
+
+ResultFile::~ResultFile() = default;
+
+void ResultFile::write_scene(const std::string& yaml_text) {
+  write_string_dataset(impl_->id(), "/scene", yaml_text, impl_->partial);
+}
+
+void ResultFile::write_provenance(const std::map<std::string, std::string>& attributes) {
+  for (const auto& [name, text] : attributes) {
+    check_name(impl_->partial, "attribute", name);
+    const std::string bytes = padded(text);
+    const Handle type = string_type(bytes.size(), impl_->partial);
+    write_attribute(impl_->id(), name, type.get(), type.get(), bytes.data(), impl_->partial);
+  }
+}
+
+void ResultFile::set_attribute(const std::string& name, double value) {
+  check_name(impl_->partial, "attribute", name);
+  write_attribute(impl_->id(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, impl_->partial);
+}
+
+void ResultFile::write_mesh(const MeshArrays& mesh) {
+  const std::string& file = impl_->partial;
+  const std::size_t n_cells = mesh.cells.size() / 4;
+  if (mesh.nodes.empty() || mesh.nodes.size() % 2 != 0 || mesh.cells.size() % 4 != 0 ||
+      mesh.region.size() != n_cells) {
+    reject(file, "write_mesh with inconsistent array sizes");
+  }
+  impl_->fix_node_count(mesh.nodes.size() / 2);
+  const Handle group = open_or_create_group(impl_->id(), "/mesh", file);
+  write_dataset(group.get(), "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                {mesh.nodes.size() / 2, 2}, mesh.nodes.data(), file);
+  write_dataset(group.get(), "cells", H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4},
+                mesh.cells.data(), file);
+  write_dataset(group.get(), "region", H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells},
+                mesh.region.data(), file);
+  impl_->flush();
+}
+
+void ResultFile::append_step(const std::map<std::string, double>& values) {
+  if (values.empty()) reject(impl_->partial, "append_step without values");
+  if (impl_->step_names.empty()) {
+    impl_->create_step_series(values);
+  } else {
+    impl_->check_step_names(values);
+  }
+  const Handle group = checked(H5Gopen2(impl_->id(), "/steps", H5P_DEFAULT), H5Gclose,
+                               impl_->partial, "open group /steps");
+  for (const auto& [name, value] : values) {
+    append_row(group.get(), name, &value, impl_->partial);
+  }
+  impl_->flush();
+}
+
+void ResultFile::append_field(double theta, const std::vector<double>& displacement) {
+  if (displacement.empty() || displacement.size() % 2 != 0) {
+    reject(impl_->partial, "append_field needs 2 values per node");
+  }
+  impl_->fix_node_count(displacement.size() / 2);
+  if (!link_exists(impl_->id(), "/fields", impl_->partial)) impl_->create_fields();
+  append_row(impl_->id(), "/fields/theta", &theta, impl_->partial);
+  append_row(impl_->id(), "/fields/displacement", displacement.data(), impl_->partial);
+  impl_->flush();
+}
+
+void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
+  const Handle group = open_or_create_group(impl_->id(), "/timings", impl_->partial);
+  for (const auto& [phase, value] : seconds) {
+    check_name(impl_->partial, "timing phase", phase);
+    write_dataset(group.get(), phase, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value,
+                  impl_->partial);
+  }
+  impl_->flush();
+}
+
+void ResultFile::set_status(const std::string& status) {
+  write_string_dataset(impl_->id(), "/status", status, impl_->partial);
+  impl_->flush();
+}
+
+void ResultFile::finish() {
+  impl_->flush();
+  check(impl_->file.close(), impl_->partial, "close file");
+  std::remove(impl_->path.c_str());  // a rerun replaces an earlier result; absent is fine
+  if (std::rename(impl_->partial.c_str(), impl_->path.c_str()) != 0) {
+    reject(impl_->partial, "rename to " + impl_->path + " failed: " + std::strerror(errno));
+  }
+}
+
+const std::string& ResultFile::path() const { return impl_->path; }
+
+// ---- ResultReader ----------------------------------------------------------------------------
+
+struct ResultReader::Impl {
+  std::string path;
+  Handle file;
+};
+
+ResultReader::ResultReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  silence_hdf5_errors();
+  impl_->path = path;
+  impl_->file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path,
+                        "open file");
+}
+
+ResultReader::~ResultReader() = default;
+
+std::string ResultReader::scene() const {
+  return read_string_dataset(impl_->file.get(), "/scene", impl_->path);
+}
+
+std::string ResultReader::status() const {
+  return read_string_dataset(impl_->file.get(), "/status", impl_->path);
+}
+
+std::string ResultReader::string_attribute(const std::string& name) const {
+  const std::string& file = impl_->path;
+  const Handle attribute = open_attribute(impl_->file.get(), name, file);
+  const Handle type =
+      checked(H5Aget_type(attribute.get()), H5Tclose, file, "get type of attribute " + name);
+  check_fixed_string(type.get(), file, "attribute " + name);
+  std::string bytes(H5Tget_size(type.get()), '\0');
+  check(H5Aread(attribute.get(), type.get(), bytes.data()), file, "read attribute " + name);
+  return strip_padding(bytes);
+}
+
+double ResultReader::numeric_attribute(const std::string& name) const {
+  const std::string& file = impl_->path;
+  const Handle attribute = open_attribute(impl_->file.get(), name, file);
+  const Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, file,
+                               "get dataspace of attribute " + name);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) {
+    reject(file, "attribute " + name + " is not a single value");
+  }
+  double value = 0.0;
+  check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), file, "read attribute " + name);
+  return value;
+}
+
+bool ResultReader::has(const std::string& dataset_path) const {
+  // H5Lexists needs every intermediate group to exist, so check the path one level at a time.
+  std::string prefix;
+  std::size_t begin = 0;
+  while (begin < dataset_path.size()) {
+    std::size_t end = dataset_path.find('/', begin);
+    if (end == std::string::npos) end = dataset_path.size();
+    if (end > begin) {
+      prefix += "/" + dataset_path.substr(begin, end - begin);
+      if (!link_exists(impl_->file.get(), prefix, impl_->path)) return false;
+    }
+    begin = end + 1;
+  }
+  return true;
+}
+
+MeshArrays ResultReader::mesh() const {
+  const hid_t id = impl_->file.get();
+  const std::string& file = impl_->path;
+  MeshArrays mesh;
+  mesh.nodes = read_table<double>(id, "/mesh/nodes", H5T_NATIVE_DOUBLE, {2}, file);
+  mesh.cells = read_table<std::int64_t>(id, "/mesh/cells", H5T_NATIVE_INT64, {4}, file);
+  mesh.region = read_table<std::int32_t>(id, "/mesh/region", H5T_NATIVE_INT32, {}, file);
+  if (mesh.region.size() * 4 != mesh.cells.size()) {
+    reject(file, "/mesh/region and /mesh/cells differ in length");
+  }
+  return mesh;
+}
+
+std::vector<double> ResultReader::step_series(const std::string& name) const {
+  return read_table<double>(impl_->file.get(), "/steps/" + name, H5T_NATIVE_DOUBLE, {},
+                            impl_->path);
+}
+
+std::vector<double> ResultReader::field_thetas() const {
+  if (!has("/fields/theta")) return {};
+  return read_table<double>(impl_->file.get(), "/fields/theta", H5T_NATIVE_DOUBLE, {},
+                            impl_->path);
+}
+
+std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
+  const std::string& file = impl_->path;
+  const std::string name = "/fields/displacement";
+  const Handle dataset = open_dataset(impl_->file.get(), name, file);
+  const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
+  if (dims.size() != 3 || dims[2] != 2) reject(file, name + " has an unexpected shape");
+  if (stored_index >= dims[0]) {
+    reject(file, "displacement index " + std::to_string(stored_index) + " out of range (" +
+                     std::to_string(dims[0]) + " stored)");
+  }
+  const hsize_t start[3] = {stored_index, 0, 0};
+  const std::vector<hsize_t> count = {1, dims[1], 2};
+  const Handle file_space =
+      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count.data(),
+                            nullptr),
+        file, "select field of " + name);
+  const Handle mem_space = simple_space(count, count, file);
+  std::vector<double> values(dims[1] * 2);
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
+                H5P_DEFAULT, values.data()),
+        file, "read " + name);
+  return values;
+}
+
+std::map<std::string, double> ResultReader::timings() const {
+  std::map<std::string, double> seconds;
+  if (!has("/timings")) return seconds;
+  const std::string& file = impl_->path;
+  const Handle group = checked(H5Gopen2(impl_->file.get(), "/timings", H5P_DEFAULT), H5Gclose,
+                               file, "open group /timings");
+  H5G_info_t info;
+  check(H5Gget_info(group.get(), &info), file, "get info of /timings");
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t length = H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
+                                              nullptr, 0, H5P_DEFAULT);
+    if (length < 0) fail(file, "get name of timing " + std::to_string(i));
+    std::string name(static_cast<std::size_t>(length) + 1, '\0');
+    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(),
+                       name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(length));
+    seconds[name] = read_scalar(group.get(), name, file);
+  }
+  return seconds;
+}
+
+}  // namespace gyrify

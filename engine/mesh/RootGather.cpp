@@ -1,0 +1,27 @@
+#include "engine/mesh/RootGather.hpp"
+
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+namespace gyrify {
+
+RootGather::RootGather(const DofMap& dofs) : dofs_(dofs) {
+  const GO n = dofs.num_global_dofs();
+  const std::size_t local = dofs.comm()->getRank() == 0 ? std::size_t(n) : 0;
+  root_map_ = Teuchos::rcp(new Map(Tpetra::global_size_t(n), local, 0, dofs.comm()));
+  import_ = Teuchos::rcp(new Import(dofs.owned_map(), root_map_));
+}
+
+std::vector<double> RootGather::displacement(const Vector& u) const {
+  Vector root(root_map_);
+  root.doImport(u, *import_, Tpetra::INSERT);
+  if (dofs_.comm()->getRank() != 0) return {};
+  const auto data = root.getData(0);
+  const std::size_t clamped = 2 * std::size_t(dofs_.mesh().nx());
+  std::vector<double> full(clamped + data.size(), 0.0);
+  std::copy(data.begin(), data.end(), full.begin() + clamped);
+  return full;
+}
+
+}  // namespace gyrify

@@ -1,0 +1,71 @@
+// Structured, x-periodic quadrilateral mesh of the slab [0, L_b) x [0, H] (SPEC.md section 1).
+//
+// Node (i, j), i = 0..nx-1 (periodic: column nx is column 0), j = 0..ny (row 0 is the clamped
+// bottom, row ny the free top), has global id j * nx + i. Cell (i, j), j = 0..ny-1, has id
+// j * nx + i and nodes (i, j), (i+1, j), (i+1, j+1), (i, j+1), counter-clockwise.
+// Row j_interface = n_white is the gray/white interface and lies on y = H - T(x): every cell is
+// wholly gray matter (j >= n_white) or wholly white matter. Each column has n_gray cells of height
+// T(x)/n_gray; the white matter below is graded geometrically with depth (ratio `grading`) from the
+// gray cell height, with cell heights bounded by max_aspect * (L_b / nx), then scaled per column to
+// fill the depth H - T(x).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/scene/Scene.hpp"
+
+namespace gyrify {
+
+enum class Region : std::int32_t { White = 0, Gray = 1 };
+
+class SlabMesh {
+ public:
+  // Builds the mesh for the scene's geometry and mesh settings.
+  explicit SlabMesh(const Scene& scene);
+
+  int nx() const { return nx_; }
+  int ny() const { return n_white_ + n_gray_; }
+  int n_gray() const { return n_gray_; }
+  int n_white() const { return n_white_; }
+  std::int64_t num_nodes() const { return std::int64_t(nx_) * (ny() + 1); }
+  std::int64_t num_cells() const { return std::int64_t(nx_) * ny(); }
+  double width() const { return width_; }
+  double height() const { return height_; }
+
+  std::int64_t node_id(int i, int j) const { return std::int64_t(j) * nx_ + ((i % nx_ + nx_) % nx_); }
+  int node_row(std::int64_t node) const { return int(node / nx_); }
+  int node_column(std::int64_t node) const { return int(node % nx_); }
+  // Reference position of a node (x in [0, L_b)).
+  std::array<double, 2> node_position(std::int64_t node) const;
+
+  std::array<std::int64_t, 4> cell_nodes(std::int64_t cell) const;
+  // Reference positions of the cell's nodes, unwrapped across the periodic seam (x may equal L_b).
+  std::array<double, 8> cell_coords(std::int64_t cell) const;
+  Region cell_region(std::int64_t cell) const {
+    return (cell / nx_) >= n_white_ ? Region::Gray : Region::White;
+  }
+
+  // Largest height/width (or width/height) ratio over all cells.
+  double max_aspect_ratio() const;
+
+ private:
+  int nx_ = 0;
+  int n_gray_ = 0;
+  int n_white_ = 0;
+  double width_ = 0.0;
+  double height_ = 0.0;
+  std::vector<double> y_;  // y_[j * nx + i]: height of node (i, j)
+};
+
+// Vertical layout for a given number of columns (used to pick nx from a refinement level).
+struct ColumnLayout {
+  int n_gray = 0;
+  std::vector<double> white_fractions;  // cell heights of the white matter, top to bottom, sum 1
+};
+ColumnLayout column_layout(const Scene& scene, int nx);
+// Number of columns whose total cell count is closest to 2^level.
+int columns_for_level(const Scene& scene, int level);
+
+}  // namespace gyrify

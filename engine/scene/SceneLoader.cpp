@@ -1,0 +1,584 @@
+// Scene loading in four stages, each reporting all of its problems at once:
+//   1. structure: the YAML tree (plus overrides) is flattened to leaf key paths; unknown keys,
+//      duplicate keys and blocks that are not maps are rejected;
+//   2. types: each value is read into its Scene member (numbers, integers, true/false, names);
+//   3. ranges: each value against its own allowed range or set of names;
+//   4. relations between keys (thickness fits the slab, period divides width, ...).
+// The key table (keys_of) is the single list of keys: reading, checking and resolved_yaml all
+// walk it, so a key added there is parsed, validated and written back.
+#include "engine/scene/SceneLoader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <variant>
+
+namespace gyrify {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------- the key table
+
+// Allowed values of a numeric key: an interval, each end open or closed (infinite = no bound).
+struct Interval {
+  double lo = -kInf;
+  double hi = kInf;
+  bool lo_open = false;
+  bool hi_open = false;
+
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+
+Interval above(double lo) { return {lo, kInf, true, false}; }
+Interval at_least(double lo) { return {lo, kInf, false, false}; }
+Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
+Interval closed_open(double lo, double hi) { return {lo, hi, false, true}; }
+Interval open_open(double lo, double hi) { return {lo, hi, true, true}; }
+
+using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*>;
+
+struct Key {
+  std::string path;                  // dotted YAML path, e.g. "geometry.thickness.base"
+  Slot slot;                         // the Scene member it sets
+  Interval range;                    // numeric keys
+  std::vector<std::string> choices;  // name-valued keys (empty = any)
+};
+
+// Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
+// must be contiguous). Ranges: configs/README.md; relations between keys: check_relations.
+std::vector<Key> keys_of(Scene& s) {
+  GeometrySpec& g = s.geometry;
+  MeshSpec& m = s.mesh;
+  LayerMaterial& gm = s.materials.gray;
+  LayerMaterial& wm = s.materials.white;
+  GrowthSpec& gr = s.growth;
+  NoiseSpec& no = s.effects.noise;
+  NewtonSpec& nw = s.solver.newton;
+  LinearSpec& li = s.solver.linear;
+  MultigridSpec& mg = s.solver.multigrid;
+  return {
+      {"geometry.width", &g.width, above(0), {}},
+      {"geometry.height", &g.height, above(0), {}},
+      {"geometry.thickness.base", &g.thickness.base, above(0), {}},
+      {"geometry.thickness.amplitude", &g.thickness.amplitude, at_least(0), {}},
+      {"geometry.thickness.period", &g.thickness.period, above(0), {}},
+      {"mesh.level", &m.level, closed(4, 24), {}},
+      {"mesh.cells_x", &m.cells_x, at_least(0), {}},  // 0 or >= 4: check_relations
+      {"mesh.gray_cells", &m.gray_cells, closed(2, 64), {}},
+      {"mesh.grading", &m.grading, closed(1, 2), {}},
+      {"mesh.max_aspect", &m.max_aspect, closed(1, 100), {}},
+      {"materials.gray.E", &gm.E, above(0), {}},
+      {"materials.gray.nu", &gm.nu, closed_open(0, 0.5), {}},
+      {"materials.white.E", &wm.E, above(0), {}},
+      {"materials.white.nu", &wm.nu, closed_open(0, 0.5), {}},
+      {"growth.start", &gr.start, above(0), {}},
+      {"growth.stop", &gr.stop, above(0), {}},
+      {"growth.step", &gr.step, above(0), {}},
+      {"growth.min_step", &gr.min_step, above(0), {}},
+      {"effects.noise.enabled", &no.enabled, {}, {}},
+      {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
+      {"effects.noise.seed", &no.seed, {}, {}},
+      {"effects.noise.redraw_each_step", &no.redraw_each_step, {}, {}},
+      {"solver.newton.abs_tolerance", &nw.abs_tolerance, above(0), {}},
+      {"solver.newton.rel_tolerance", &nw.rel_tolerance, above(0), {}},
+      {"solver.newton.max_iterations", &nw.max_iterations, at_least(1), {}},
+      {"solver.newton.line_search", &nw.line_search, {}, {"backtrack", "polynomial", "full_step"}},
+      {"solver.newton.pseudo_transient", &nw.pseudo_transient, {}, {}},
+      {"solver.newton.pseudo_transient_max_iterations", &nw.pseudo_transient_max_iterations,
+       at_least(1), {}},
+      {"solver.linear.method", &li.method, {}, {"gmres", "cg"}},
+      {"solver.linear.tolerance", &li.tolerance, open_open(0, 1), {}},
+      {"solver.linear.max_iterations", &li.max_iterations, at_least(1), {}},
+      {"solver.linear.restart", &li.restart, at_least(1), {}},
+      {"solver.multigrid.smoother", &mg.smoother, {}, {"chebyshev", "sgs", "jacobi"}},
+      {"solver.multigrid.smoother_sweeps", &mg.smoother_sweeps, at_least(1), {}},
+      {"solver.multigrid.drop_tolerance", &mg.drop_tolerance, closed_open(0, 1), {}},
+      {"solver.multigrid.drop_scheme", &mg.drop_scheme, {}, {"distance laplacian", "classical"}},
+      {"solver.multigrid.coarse_max_size", &mg.coarse_max_size, at_least(1), {}},
+      {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
+      {"output.fields_every", &s.output.fields_every, at_least(0), {}},
+  };
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream in(path);
+  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+std::string join_path(const std::string& block, const std::string& name) {
+  return block.empty() ? name : block + "." + name;
+}
+
+std::string parent_of(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? "" : path.substr(0, dot);
+}
+
+std::string last_part(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+
+// The key paths of the table: leaves (values) and blocks (maps; "" is the top level).
+struct Schema {
+  std::set<std::string> leaves;
+  std::set<std::string> blocks;
+
+  std::vector<std::string> children(const std::string& block) const {
+    std::vector<std::string> names;
+    for (const auto* set : {&leaves, &blocks})
+      for (const std::string& p : *set)
+        if (!p.empty() && parent_of(p) == block) names.push_back(last_part(p));
+    return names;
+  }
+};
+
+const Schema& schema() {
+  static const Schema s = [] {
+    Schema built;
+    Scene scene;
+    built.blocks.insert("");
+    for (const Key& key : keys_of(scene)) {
+      built.leaves.insert(key.path);
+      for (std::string b = parent_of(key.path); !b.empty(); b = parent_of(b)) built.blocks.insert(b);
+    }
+    return built;
+  }();
+  return s;
+}
+
+// ---------------------------------------------------------------- messages
+
+// Collects one line per problem and throws them all together.
+class Problems {
+ public:
+  void add(const std::string& where, const std::string& path, const std::string& what) {
+    lines_.push_back(where + ": " + (path.empty() ? "" : path + ": ") + what);
+  }
+  void throw_if_any() const {
+    if (lines_.empty()) return;
+    std::string text;
+    for (const std::string& line : lines_) text += (text.empty() ? "" : "\n") + line;
+    throw SceneError(text);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+// Shortest decimal form that reads back to the same double (std::to_chars): "0.45", "30", "1e-08".
+std::string format_number(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// format_number with a '.' always ("10.0", "1.0e-08"): YAML 1.1 readers (PyYAML) take "1e-08"
+// for a string and "10" for an integer.
+std::string yaml_number(double v) {
+  std::string text = format_number(v);
+  if (std::isfinite(v) && text.find('.') == std::string::npos)
+    text.insert(std::min(text.find('e'), text.size()), ".0");
+  return text;
+}
+
+std::string describe(const Interval& r) {
+  if (r.hi == kInf) return std::string(r.lo_open ? "> " : ">= ") + format_number(r.lo);
+  return "in " + std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " +
+         format_number(r.hi) + (r.hi_open ? ")" : "]");
+}
+
+// Edit distance with adjacent transpositions counted as one edit (optimal string alignment),
+// case-insensitive.
+std::size_t edit_distance(std::string a, std::string b) {
+  auto lower = [](std::string& s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  lower(a);
+  lower(b);
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The candidate closest to `name`, if close enough to be a plausible typo.
+std::optional<std::string> nearest(const std::string& name, const std::vector<std::string>& candidates) {
+  const std::size_t limit = 1 + name.size() / 4;
+  std::optional<std::string> best;
+  std::size_t best_distance = limit + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d < best_distance) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+// " (did you mean 'x'?)" for an unknown key path, or "". Looks first for a near name in the
+// same block, then for the same name in another block (e.g. "geometry.level" -> "mesh.level").
+std::string suggestion(const std::string& path) {
+  const Schema& s = schema();
+  // The first component that is not a block of the schema is the unknown one.
+  std::string block;
+  std::string name;
+  for (const std::string& part : split_path(path)) {
+    name = part;
+    if (!s.blocks.count(join_path(block, part))) break;
+    block = join_path(block, part);
+  }
+  const std::string reached = join_path(block, name);
+  if (s.leaves.count(reached) && reached != path) return " ('" + reached + "' is a value, not a block)";
+  if (auto near = nearest(name, s.children(block))) return " (did you mean '" + *near + "'?)";
+  for (const std::string& leaf : s.leaves)
+    if (last_part(leaf) == name) return " (did you mean '" + leaf + "'?)";
+  return "";
+}
+
+// ---------------------------------------------------------------- stage 1: structure
+
+struct Entry {
+  YAML::Node value;
+  std::string where;  // "<file>:<line>" or "--set <key.path>"
+};
+using FlatScene = std::map<std::string, Entry>;  // leaf key path -> its value
+using Locate = std::function<std::string(const YAML::Node& key)>;
+
+std::string kind_of(const YAML::Node& v) {
+  if (v.IsMap()) return "a map";
+  if (v.IsSequence()) return "a list";
+  if (v.IsNull()) return "nothing";
+  return "'" + v.Scalar() + "'";
+}
+
+void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value,
+              const Locate& locate, FlatScene& flat, Problems& problems);
+
+// Adds the keys of a block (a YAML map; empty or null = all defaults).
+void add_block(const std::string& block, const YAML::Node& key, const YAML::Node& value,
+               const Locate& locate, FlatScene& flat, Problems& problems) {
+  if (value.IsNull()) return;
+  if (!value.IsMap()) {
+    problems.add(locate(key), block.empty() ? "(top level)" : block,
+                 "expected a block of keys (a map), got " + kind_of(value));
+    return;
+  }
+  for (const auto& kv : value) {
+    if (!kv.first.IsScalar()) {
+      problems.add(locate(kv.first), block, "keys must be plain names, got " + kind_of(kv.first));
+      continue;
+    }
+    // Dotted paths belong to --set only; in YAML, nesting is written with blocks.
+    if (kv.first.Scalar().find('.') != std::string::npos) {
+      problems.add(locate(kv.first), join_path(block, kv.first.Scalar()),
+                   "unknown key (dotted paths are for --set; nest the keys in blocks)");
+      continue;
+    }
+    add_node(join_path(block, kv.first.Scalar()), kv.first, kv.second, locate, flat, problems);
+  }
+}
+
+// Adds the value at `path`: a leaf as it is (its type is checked in stage 2), a block key by key.
+void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value,
+              const Locate& locate, FlatScene& flat, Problems& problems) {
+  const Schema& s = schema();
+  if (s.leaves.count(path)) {
+    const auto [it, inserted] = flat.emplace(path, Entry{value, locate(key)});
+    if (!inserted) problems.add(locate(key), path, "duplicate key (first given at " + it->second.where + ")");
+  } else if (s.blocks.count(path)) {
+    add_block(path, key, value, locate, flat, problems);
+  } else {
+    problems.add(locate(key), path, "unknown key" + suggestion(path));
+  }
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& where) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const std::string line = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1);
+    throw SceneError(where + line + ": YAML syntax error: " + e.msg);
+  }
+}
+
+FlatScene flatten_file(const YAML::Node& root, const std::string& origin, Problems& problems) {
+  const Locate at_line = [&origin](const YAML::Node& key) {
+    return origin + ":" + std::to_string(key.Mark().line + 1);
+  };
+  FlatScene flat;
+  add_block("", root, root, at_line, flat, problems);
+  return flat;
+}
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  return first == std::string::npos ? "" : s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// Applies "key.path=value" (value read as YAML; a block path takes a map) on top of `flat`.
+void apply_override(const std::string& text, FlatScene& flat, Problems& problems) {
+  const auto eq = text.find('=');
+  const std::string path = trimmed(text.substr(0, eq));
+  if (eq == std::string::npos || path.empty()) {
+    problems.add("--set " + text, "", "malformed override, expected key.path=value");
+    return;
+  }
+  const Locate here = [where = "--set " + path](const YAML::Node&) { return where; };
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    problems.add(here(value), path, "YAML syntax error in value: " + e.msg);
+    return;
+  }
+  FlatScene patch;
+  add_node(path, value, value, here, patch, problems);
+  for (auto& [leaf, entry] : patch) flat.insert_or_assign(leaf, entry);
+}
+
+// ---------------------------------------------------------------- stage 2: types
+
+// "" when `v` is a scalar that may hold a value of the `expected` kind, else what is wrong.
+// Quoted scalars are strings in YAML, so they are refused where a number or flag is expected.
+std::string scalar_problem(const YAML::Node& v, const std::string& expected, bool quoted_ok) {
+  if (v.IsNull()) return "missing value (expected " + expected + ")";
+  if (!v.IsScalar()) return "expected " + expected + ", got " + kind_of(v);
+  if (!quoted_ok && v.Tag() == "!")
+    return "expected " + expected + ", got the quoted string \"" + v.Scalar() + "\"";
+  return "";
+}
+
+// Whole-text parse with std::from_chars (locale-independent); a leading '+' is allowed.
+template <class T>
+std::optional<T> parse_whole(std::string text) {
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
+  return value;
+}
+
+std::string read_value(const YAML::Node& v, double& out) {
+  if (auto bad = scalar_problem(v, "a number", false); !bad.empty()) return bad;
+  const auto value = parse_whole<double>(v.Scalar());
+  if (!value || !std::isfinite(*value)) return "expected a finite number (got " + kind_of(v) + ")";
+  out = *value;
+  return "";
+}
+
+std::string read_value(const YAML::Node& v, int& out) {
+  if (auto bad = scalar_problem(v, "an integer", false); !bad.empty()) return bad;
+  const auto value = parse_whole<long long>(v.Scalar());
+  if (!value) return "expected an integer (got " + kind_of(v) + ")";
+  if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+    return "integer out of range (got " + v.Scalar() + ")";
+  out = static_cast<int>(*value);
+  return "";
+}
+
+std::string read_value(const YAML::Node& v, std::uint64_t& out) {
+  if (auto bad = scalar_problem(v, "an integer >= 0", false); !bad.empty()) return bad;
+  const auto value = parse_whole<unsigned long long>(v.Scalar());
+  if (!value) {
+    if (parse_whole<long long>(v.Scalar())) return "must be >= 0 (got " + v.Scalar() + ")";
+    return "expected an integer >= 0 (got " + kind_of(v) + ")";
+  }
+  out = *value;
+  return "";
+}
+
+// Only the YAML 1.2 spellings true/false: yes/no/on/off are YAML 1.1 flags that other readers
+// take as strings, so they are refused rather than guessed.
+std::string read_value(const YAML::Node& v, bool& out) {
+  if (auto bad = scalar_problem(v, "true or false", false); !bad.empty()) return bad;
+  if (v.Scalar() != "true" && v.Scalar() != "false")
+    return "expected true or false (got " + kind_of(v) + ")";
+  out = v.Scalar() == "true";
+  return "";
+}
+
+std::string read_value(const YAML::Node& v, std::string& out) {
+  if (auto bad = scalar_problem(v, "a name", true); !bad.empty()) return bad;
+  out = v.Scalar();
+  return "";
+}
+
+void read_values(const FlatScene& flat, Scene& scene, Problems& problems) {
+  for (const Key& key : keys_of(scene)) {
+    const auto it = flat.find(key.path);
+    if (it == flat.end()) continue;  // default stays
+    const std::string bad =
+        std::visit([&](auto* member) { return read_value(it->second.value, *member); }, key.slot);
+    if (!bad.empty()) problems.add(it->second.where, key.path, bad);
+  }
+}
+
+// ---------------------------------------------------------------- stages 3 and 4: values
+
+// Where a key was given; the scene origin alone for a key left at its default.
+std::string where_of(const std::string& path, const FlatScene& flat, const std::string& origin) {
+  const auto it = flat.find(path);
+  return it == flat.end() ? origin : it->second.where;
+}
+
+template <class Number>
+std::string range_problem(const Key& key, Number* value) {
+  if (!key.range.contains(static_cast<double>(*value)))
+    return "must be " + describe(key.range) + " (got " + format_number(static_cast<double>(*value)) + ")";
+  return "";
+}
+
+std::string range_problem(const Key&, std::uint64_t*) { return ""; }
+std::string range_problem(const Key&, bool*) { return ""; }
+
+std::string range_problem(const Key& key, std::string* value) {
+  const auto& names = key.choices;
+  if (names.empty() || std::find(names.begin(), names.end(), *value) != names.end()) return "";
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  const auto near = nearest(*value, names);
+  return "must be one of " + list + " (got '" + *value + "')" +
+         (near ? "; did you mean '" + *near + "'?" : "");
+}
+
+void check_ranges(Scene& scene, const FlatScene& flat, const std::string& origin, Problems& problems) {
+  for (const Key& key : keys_of(scene)) {
+    const std::string bad = std::visit([&](auto* member) { return range_problem(key, member); }, key.slot);
+    if (!bad.empty()) problems.add(where_of(key.path, flat, origin), key.path, bad);
+  }
+}
+
+// Rules that involve more than one key. A broken rule is reported at the first of its keys
+// (in the order listed) that the scene sets, since that is the one the user wrote.
+void check_relations(const Scene& s, const FlatScene& flat, const std::string& origin, Problems& problems) {
+  auto report = [&](std::initializer_list<const char*> keys, const std::string& what) {
+    const char* blamed = *keys.begin();
+    for (const char* k : keys)
+      if (flat.count(k)) {
+        blamed = k;
+        break;
+      }
+    problems.add(where_of(blamed, flat, origin), blamed, what);
+  };
+  const auto n = [](double v) { return format_number(v); };
+  const ThicknessSpec& t = s.geometry.thickness;
+
+  // T(x) = base + amplitude sin(2 pi x / period) lies in [base - amplitude, base + amplitude].
+  if (t.amplitude >= t.base)
+    report({"geometry.thickness.amplitude", "geometry.thickness.base"},
+           "amplitude (" + n(t.amplitude) + ") must be < base (" + n(t.base) + ") so that T(x) > 0");
+  if (t.base + t.amplitude >= s.geometry.height)
+    report({"geometry.thickness.base", "geometry.thickness.amplitude", "geometry.height"},
+           "base (" + n(t.base) + ") + amplitude (" + n(t.amplitude) + ") must be < height (" +
+               n(s.geometry.height) + ") so that the cortex fits in the slab (T(x) < H)");
+  // The slab is periodic in x, so T must be too; irrelevant (not checked) when amplitude = 0.
+  const double periods = s.geometry.width / t.period;
+  if (t.amplitude > 0 && (std::round(periods) < 1 ||
+                          std::abs(periods - std::round(periods)) > 1e-9 * periods))
+    report({"geometry.thickness.period", "geometry.width"},
+           "period (" + n(t.period) + ") must divide width (" + n(s.geometry.width) +
+               "): width / period = " + n(periods) + " is not an integer");
+  if (s.mesh.cells_x != 0 && s.mesh.cells_x < 4)
+    report({"mesh.cells_x"}, "must be 0 (resolution from mesh.level) or >= 4 (got " +
+                                 std::to_string(s.mesh.cells_x) + ")");
+  if (s.growth.stop < s.growth.start)
+    report({"growth.stop", "growth.start"},
+           "stop (" + n(s.growth.stop) + ") must be >= start (" + n(s.growth.start) + ")");
+  if (s.growth.min_step > s.growth.step)
+    report({"growth.min_step", "growth.step"},
+           "min_step (" + n(s.growth.min_step) + ") must be <= step (" + n(s.growth.step) + ")");
+}
+
+// ---------------------------------------------------------------- writing
+
+void emit(YAML::Emitter& out, double v) { out << yaml_number(v); }
+void emit(YAML::Emitter& out, int v) { out << v; }
+void emit(YAML::Emitter& out, std::uint64_t v) { out << v; }
+void emit(YAML::Emitter& out, bool v) { out << (v ? "true" : "false"); }
+void emit(YAML::Emitter& out, const std::string& v) { out << v; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !std::filesystem::is_regular_file(path)) throw SceneError(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml_text, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
+  const YAML::Node root = parse_yaml(yaml_text, origin);
+  Problems problems;
+  FlatScene flat = flatten_file(root, origin, problems);
+  for (const std::string& o : overrides) apply_override(o, flat, problems);
+  Scene scene;
+  read_values(flat, scene, problems);
+  problems.throw_if_any();
+  check_ranges(scene, flat, origin, problems);
+  problems.throw_if_any();
+  check_relations(scene, flat, origin, problems);
+  problems.throw_if_any();
+  scene.source_text = yaml_text;
+  return scene;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  Scene scene = parse_scene(read_file(path), path, overrides);
+  scene.source_path = path;
+  return scene;
+}
+
+std::string resolved_yaml(const Scene& scene) {
+  Scene copy = scene;  // keys_of hands out mutable member pointers; they are only read here
+  YAML::Emitter out;
+  out << YAML::Comment("resolved scene: every key with the value in force" +
+                       (scene.source_path.empty() ? std::string() : " (from " + scene.source_path + ")"));
+  out << YAML::BeginMap;
+  std::vector<std::string> open_blocks;  // outermost first
+  for (const Key& key : keys_of(copy)) {
+    std::vector<std::string> parts = split_path(key.path);
+    const std::string name = parts.back();
+    parts.pop_back();
+    // Close the blocks this key is not in, open the ones it is in.
+    std::size_t common = 0;
+    while (common < open_blocks.size() && common < parts.size() && open_blocks[common] == parts[common])
+      ++common;
+    for (std::size_t i = open_blocks.size(); i > common; --i) out << YAML::EndMap;
+    open_blocks.resize(common);
+    for (std::size_t i = common; i < parts.size(); ++i) {
+      out << YAML::Key << parts[i] << YAML::Value << YAML::BeginMap;
+      open_blocks.push_back(parts[i]);
+    }
+    out << YAML::Key << name << YAML::Value;
+    std::visit([&](auto* member) { emit(out, *member); }, key.slot);
+  }
+  for (std::size_t i = 0; i < open_blocks.size(); ++i) out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace gyrify

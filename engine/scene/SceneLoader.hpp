@@ -1,0 +1,38 @@
+// Reads a Scene (engine/scene/Scene.hpp) from YAML, applies command-line overrides and validates
+// every setting before any computation. Keys, types, defaults and ranges: configs/README.md.
+//
+// Every problem found is reported as one line
+//     <where>: <key.path>: <what is wrong>
+// where <where> is "<file>:<line>" (1-based) for a key in the file and "--set <key.path>" for an
+// override. All problems of one stage (structure and types, then single-key ranges, then
+// relations between keys) are reported together, one per line, in a single SceneError.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/scene/Scene.hpp"
+
+namespace gyrify {
+
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads the YAML file at `path`, applies `overrides` ("key.path=value", e.g. "mesh.level=14",
+// "effects.noise.enabled=false"; the value is read as YAML), validates, and returns the scene
+// with defaults filled in. Sets source_path = path and source_text = the file as read.
+// Throws SceneError ("<path>: cannot open" when the file cannot be read).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same from YAML text; `origin` names the text in messages (e.g. "<string>").
+// Sets source_text = yaml_text and leaves source_path empty.
+Scene parse_scene(const std::string& yaml_text, const std::string& origin,
+                  const std::vector<std::string>& overrides = {});
+
+// Every key with the value in force, as YAML that parse_scene reads back to an equal scene
+// (numbers are written with the fewest digits that read back to the same double).
+std::string resolved_yaml(const Scene& scene);
+
+}  // namespace gyrify

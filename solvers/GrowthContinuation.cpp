@@ -1,0 +1,94 @@
+#include "solvers/GrowthContinuation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <Tpetra_Vector.hpp>
+
+namespace gyrify {
+
+namespace {
+
+std::string format_theta(const char* what, double theta) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s at theta = %.6g", what, theta);
+  return buf;
+}
+
+void accumulate(StepOutcome& total, const StepOutcome& attempt) {
+  total.newton_iterations += attempt.newton_iterations;
+  total.linear_iterations += attempt.linear_iterations;
+  total.pseudo_transient_iterations += attempt.pseudo_transient_iterations;
+  total.residual_norm = attempt.residual_norm;
+  total.converged = attempt.converged;
+  total.method = attempt.method;
+}
+
+}  // namespace
+
+GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth)
+    : assembler_(assembler), solver_(solver), growth_(growth) {}
+
+ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step,
+                                           const StopQuery& should_stop) {
+  using clock = std::chrono::steady_clock;
+  ContinuationResult result;
+  Vector trial(u, Teuchos::Copy);
+  const double eps = 1e-9 * growth_.step;
+  double theta = growth_.start;
+  double increment = growth_.step;
+  bool first = true;
+
+  while (first || theta < growth_.stop - eps) {
+    if (should_stop && should_stop()) {
+      result.status = format_theta("interrupted", theta);
+      return result;
+    }
+    StepRecord rec;
+    rec.index = result.steps;
+    const auto t0 = clock::now();
+    double target = theta;
+    for (;;) {
+      if (!first) {
+        // Never cross the nominal grid start + k * step.
+        const double k = std::floor((theta - growth_.start) / growth_.step + 1e-6);
+        const double next_grid = growth_.start + (k + 1.0) * growth_.step;
+        target = std::min({theta + increment, next_grid, growth_.stop});
+      }
+      assembler_.set_growth(target, rec.index);
+      trial.update(1.0, u, 0.0);
+      const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
+      const StepOutcome attempt = solver_.solve(trial, allow_ptc);
+      accumulate(rec.outcome, attempt);
+      if (attempt.converged) break;
+      ++rec.cuts;
+      increment *= 0.5;
+      if (first || increment < growth_.min_step * (1.0 - 1e-12)) {
+        result.status = format_theta("failed", target);
+        result.total_cuts += rec.cuts;
+        assembler_.set_growth(theta, rec.index);
+        return result;
+      }
+    }
+    u.update(1.0, trial, 0.0);
+    rec.increment = target - theta;
+    theta = target;
+    rec.theta = theta;
+    rec.energy = assembler_.energy(u);
+    rec.min_det_F = assembler_.min_det_F(u);
+    rec.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    result.last_theta = theta;
+    result.total_cuts += rec.cuts;
+    ++result.steps;
+    if (rec.cuts == 0) increment = std::min(growth_.step, 2.0 * increment);
+    first = false;
+    if (on_step) on_step(rec, u);
+  }
+  result.converged = true;
+  result.status = "converged";
+  return result;
+}
+
+}  // namespace gyrify

@@ -1,0 +1,56 @@
+// The growth schedule (SPEC.md sections 3-4): theta from growth.start to growth.stop in steps of
+// growth.step, each solved to static equilibrium. A step that fails is cut in half and retried
+// from the last converged state; once cut twice the step solver may also use its
+// pseudo-transient stage; below growth.min_step the run stops with status
+// "failed at theta = ..." and the last converged state kept. Steps never cross the nominal grid
+// start + k * step, so after a cut the schedule returns to it. The first step solves the state
+// at theta = start itself (the equilibrium under the perturbation forces).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "engine/assembly/Assembler.hpp"
+#include "solvers/StepSolver.hpp"
+
+namespace gyrify {
+
+struct StepRecord {
+  int index = 0;             // accepted steps so far (0 = the state at theta = start)
+  double theta = 1.0;
+  double increment = 0.0;    // theta - previous theta
+  int cuts = 0;              // failed attempts before this step was accepted
+  StepOutcome outcome;       // counts summed over all attempts of this step
+  double energy = 0.0;
+  double min_det_F = 0.0;
+  double wall_seconds = 0.0; // time spent on this step, all attempts
+};
+
+struct ContinuationResult {
+  std::string status;        // "converged" | "failed at theta = ..." | "interrupted at theta = ..."
+  bool converged = false;
+  double last_theta = 0.0;   // last converged growth
+  int steps = 0;
+  int total_cuts = 0;
+};
+
+class GrowthContinuation {
+ public:
+  using StepCallback = std::function<void(const StepRecord&, const Vector& u)>;
+
+  GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth);
+
+  // Collective: true on every rank when the run is to stop (e.g. a signal arrived on any rank).
+  using StopQuery = std::function<bool()>;
+
+  // Runs the schedule from u (usually 0); u ends at the last converged state. `on_step` is called
+  // after every accepted step; `should_stop` is asked between steps.
+  ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop);
+
+ private:
+  Assembler& assembler_;
+  StepSolver& solver_;
+  GrowthSpec growth_;
+};
+
+}  // namespace gyrify

@@ -1,0 +1,149 @@
+#include "solvers/StepSolver.hpp"
+
+#include <NOX.H>
+#include <NOX_SolverStats.hpp>
+#include <NOX_Thyra.H>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "solvers/EnergyMerit.hpp"
+#include "solvers/LinearSolverSetup.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
+
+namespace gyrify {
+
+using Teuchos::ParameterList;
+using Teuchos::rcp;
+
+struct StepSolver::Impl {
+  const Assembler& assembler;
+  const Scene& scene;
+  RCP<SlabModelEvaluator> model;
+  RCP<EnergyMerit> merit;
+  double tolerance;
+
+  Impl(const Assembler& a, const Scene& s)
+      : assembler(a),
+        scene(s),
+        model(rcp(new SlabModelEvaluator(a, make_linear_solver(s, a)))),
+        merit(rcp(new EnergyMerit(a))),
+        tolerance(s.solver.newton.abs_tolerance * s.materials.gray.E * s.geometry.thickness.base) {}
+
+  void common_parameters(ParameterList& p) const {
+    auto& print = p.sublist("Printing");
+    print.set("Output Information", NOX::Utils::Error);  // identical on every rank
+    print.set("MyPID", assembler.dofs().comm()->getRank());
+    print.set("Output Processor", 0);
+    auto& dir = p.sublist("Direction");
+    dir.set("Method", "Newton");
+    auto& newton = dir.sublist("Newton");
+    newton.set("Forcing Term Method", "Constant");
+    newton.set("Rescue Bad Newton Solve", true);
+    newton.sublist("Linear Solver").set("Tolerance", scene.solver.linear.tolerance);
+  }
+
+  void backtracking(ParameterList& p, const std::string& method) const {
+    auto& ls = p.sublist("Line Search");
+    if (method == "full_step") {
+      ls.set("Method", "Full Step");
+      return;
+    }
+    const std::string nox_name = method == "polynomial" ? "Polynomial" : "Backtrack";
+    ls.set("Method", nox_name);
+    auto& bt = ls.sublist(nox_name);
+    bt.set("Minimum Step", 1.0e-6);
+    bt.set("Recovery Step", 0.0);  // a failed line search fails the step; the continuation cuts it
+    bt.set("Max Iters", 40);
+  }
+
+  RCP<NOX::StatusTest::Generic> status_tests(const NOX::Abstract::Group& start, int max_iters) const {
+    auto converged = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    converged->addStatusTest(rcp(new NOX::StatusTest::NormF(tolerance, NOX::StatusTest::NormF::Unscaled)));
+    converged->addStatusTest(rcp(new NOX::StatusTest::NormF(
+        const_cast<NOX::Abstract::Group&>(start), scene.solver.newton.rel_tolerance, NOX::StatusTest::NormF::Unscaled)));
+    auto all = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    all->addStatusTest(rcp(new NOX::StatusTest::FiniteValue));
+    all->addStatusTest(converged);
+    all->addStatusTest(rcp(new NOX::StatusTest::MaxIters(max_iters)));
+    return all;
+  }
+
+  RCP<NOX::Thyra::Group> group(const Vector& u) const {
+    auto x = Thyra::createVector(rcp(new Vector(u, Teuchos::Copy)), model->get_x_space());
+    auto g = rcp(new NOX::Thyra::Group(NOX::Thyra::Vector(x), model));
+    g->computeF();
+    return g;
+  }
+
+  // Runs a NOX solver, copies its final iterate into u and adds its counts to `out`.
+  bool run(const RCP<NOX::Thyra::Group>& g, const RCP<ParameterList>& params, int max_iters,
+           Vector& u, StepOutcome& out) const {
+    auto solver = NOX::Solver::buildSolver(g, status_tests(*g, max_iters), params);
+    const NOX::StatusTest::StatusType status = solver->solve();
+    const auto& final_group = solver->getSolutionGroup();
+    const auto& x = dynamic_cast<const NOX::Thyra::Vector&>(final_group.getX());
+    u.update(1.0, *SlabModelEvaluator::tpetra(x.getThyraVector()), 0.0);
+    const auto stats = solver->getSolverStatistics();
+    out.newton_iterations += solver->getNumIterations();
+    out.linear_iterations += stats->linearSolve.allNonlinearSolves_NumLinearIterations;
+    out.residual_norm = final_group.getNormF();
+    return status == NOX::StatusTest::Converged;
+  }
+
+  bool newton(Vector& u, StepOutcome& out) const {
+    auto p = rcp(new ParameterList("NOX"));
+    p->set("Nonlinear Solver", "Line Search Based");
+    common_parameters(*p);
+    backtracking(*p, scene.solver.newton.line_search);
+    return run(group(u), p, scene.solver.newton.max_iterations, u, out);
+  }
+
+  // Pseudo-transient continuation with the energy as merit function (see StepSolver.hpp).
+  bool pseudo_transient(Vector& u, StepOutcome& out) const {
+    const int max_ptc = scene.solver.newton.pseudo_transient_max_iterations;
+    const double T0 = scene.geometry.thickness.base;
+    const double delta0 = T0 * T0 / scene.materials.gray.E;  // shift M/delta ~ E_GM / T0^2
+    auto p = rcp(new ParameterList("NOX"));
+    p->set("Nonlinear Solver", "Pseudo-Transient");
+    common_parameters(*p);
+    backtracking(*p, "backtrack");
+    p->sublist("Solver Options").set<RCP<NOX::MeritFunction::Generic>>("User Defined Merit Function", merit);
+    auto& ptc = p->sublist("Pseudo-Transient");
+    ptc.set("deltaInit", delta0);
+    ptc.set("deltaMax", 1.0e6 * delta0);
+    ptc.set("deltaMin", 1.0e-3 * delta0);
+    ptc.set("Use Transient Residual in Direction Computation", false);
+    ptc.set("Maximum Number of Pseudo-Transient Iterations", max_ptc);
+    const int before = out.newton_iterations;
+    const bool ok = run(group(u), p, max_ptc + scene.solver.newton.max_iterations, u, out);
+    out.pseudo_transient_iterations += out.newton_iterations - before;
+    return ok;
+  }
+};
+
+StepSolver::StepSolver(const Assembler& assembler, const Scene& scene)
+    : impl_(std::make_unique<Impl>(assembler, scene)) {}
+
+StepSolver::~StepSolver() = default;
+
+double StepSolver::tolerance() const { return impl_->tolerance; }
+
+StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
+  StepOutcome out;
+  const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
+  out.converged = impl_->newton(u, out);
+  if (out.converged || !allow_pseudo_transient || !impl_->scene.solver.newton.pseudo_transient) return out;
+  out.method = "pseudo-transient";
+  u.update(1.0, *start, 0.0);
+  // Descend in energy; whatever its own status, finish with Newton from where it ended.
+  if (impl_->pseudo_transient(u, out)) {
+    out.converged = true;
+    return out;
+  }
+  if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
+  out.converged = impl_->newton(u, out);
+  return out;
+}
+
+}  // namespace gyrify

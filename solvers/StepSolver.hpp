@@ -1,0 +1,42 @@
+// Solves one growth step, R(u; theta) = 0, with NOX (SPEC.md section 4):
+//  1. line-search Newton (backtracking on ||R||), Krylov + AMG linear solves;
+//  2. if that fails and the caller allows it: pseudo-transient continuation
+//     (M/delta + K) du = -R with delta grown by switched evolution relaxation and a backtracking
+//     line search on the energy W, which follows the energy downhill where the tangent is
+//     indefinite (past the folding onset), then line-search Newton again from where it stopped.
+// See docs/solver.md for why and for measured behaviour.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "engine/assembly/Assembler.hpp"
+
+namespace gyrify {
+
+struct StepOutcome {
+  bool converged = false;
+  int newton_iterations = 0;        // all nonlinear iterations, both stages
+  int linear_iterations = 0;        // all Krylov iterations
+  int pseudo_transient_iterations = 0;
+  double residual_norm = 0.0;       // ||R||_2 at the end
+  std::string method = "newton";    // "newton" | "pseudo-transient"
+};
+
+class StepSolver {
+ public:
+  StepSolver(const Assembler& assembler, const Scene& scene);
+  ~StepSolver();
+
+  // Starts from u and leaves the final iterate in u (converged or not).
+  StepOutcome solve(Vector& u, bool allow_pseudo_transient);
+
+  // Convergence threshold on ||R||_2 in force units.
+  double tolerance() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gyrify

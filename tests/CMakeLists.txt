@@ -1,0 +1,42 @@
+# Tests, by ctest label: unit (no MPI or one rank, seconds), integration (whole runs, minutes),
+# stability (hard cases), slow (not run by CI).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(GYRIFY_MPIEXEC ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
+if(NOT DEFINED ENV{OMPI_ALLOW_RUN_AS_ROOT})
+  # ctest runs as root on CI machines; Open MPI refuses that unless told.
+  set(GYRIFY_MPI_ROOT_FLAGS --allow-run-as-root)
+endif()
+
+# A unit test executable with plain gtest_main.
+function(gyrify_unit_test name)
+  add_executable(${name} unit/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GYRIFY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gyrify_unit_test(test_scene gyrify_scene)
+gyrify_unit_test(test_material gyrify_material)
+gyrify_unit_test(test_quad_element gyrify_material)
+gyrify_unit_test(test_result_file gyrify_io)
+
+# An MPI test executable (gtest with Tpetra's ScopeGuard), run on `ranks` ranks under one label.
+add_library(gyrify_mpi_gtest_main STATIC mpi_gtest_main.cpp)
+target_link_libraries(gyrify_mpi_gtest_main PUBLIC trilinos_iface GTest::gtest)
+function(gyrify_mpi_test name dir label ranks)
+  if(NOT TARGET ${name})
+    add_executable(${name} ${dir}/${name}.cpp)
+    target_link_libraries(${name} PRIVATE ${ARGN} gyrify_mpi_gtest_main)
+    target_compile_definitions(${name} PRIVATE GYRIFY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
+  endif()
+  add_test(NAME ${name}_np${ranks}
+           COMMAND ${GYRIFY_MPIEXEC} ${ranks} ${GYRIFY_MPI_ROOT_FLAGS} --oversubscribe
+                   $<TARGET_FILE:${name}>)
+  set_tests_properties(${name}_np${ranks} PROPERTIES LABELS ${label} PROCESSORS ${ranks})
+endfunction()
+
+gyrify_mpi_test(test_assembler unit unit 1 gyrify_engine)
+gyrify_mpi_test(test_assembler unit unit 2 gyrify_engine)

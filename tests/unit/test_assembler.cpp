@@ -1,0 +1,128 @@
+// The global assembler against finite differences of itself, on 1 and 2 ranks:
+// R = dW/du (directional derivative of the energy) and K v = dR/du v, for random states with
+// det F > 0, in a mesh with both layers, at theta = 1 and 2; plus R(0) = 0 at theta = 1 without
+// noise, symmetry of K, and the perturbation force total.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "engine/assembly/Assembler.hpp"
+#include "engine/mesh/DofMap.hpp"
+
+using namespace gyrify;
+
+namespace {
+
+Scene small_scene(bool noise) {
+  Scene s;
+  s.geometry.width = 2.0;
+  s.geometry.height = 1.0;
+  s.geometry.thickness = {0.2, 0.08, 1.0};
+  s.mesh.cells_x = 12;
+  s.mesh.gray_cells = 3;
+  s.effects.noise.enabled = noise;
+  return s;
+}
+
+// A smooth random-ish displacement, the same on any number of ranks (a function of position).
+void smooth_state(const DofMap& dofs, Vector& u, double scale, int seed) {
+  const Map& map = *u.getMap();
+  for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
+    const GO g = map.getGlobalElement(k);
+    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().nx());
+    const double x = 2.0 * M_PI * p[0] / dofs.mesh().width();
+    const double v = g % 2 == 0 ? std::sin(x + seed) * p[1] : std::cos(2 * x + 0.3 * seed) * p[1] * p[1];
+    u.replaceLocalValue(k, scale * v);
+  }
+}
+
+struct Fixture {
+  Scene scene;
+  SlabMesh mesh;
+  DofMap dofs;
+  Assembler assembler;
+  explicit Fixture(bool noise)
+      : scene(small_scene(noise)), mesh(scene), dofs(mesh, Tpetra::getDefaultComm()), assembler(dofs, scene) {}
+};
+
+}  // namespace
+
+TEST(Assembler, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
+  Fixture f(true);
+  for (double theta : {1.0, 2.0}) {
+    f.assembler.set_growth(theta, 0);
+    auto u = f.assembler.create_vector(), v = f.assembler.create_vector();
+    smooth_state(f.dofs, *u, 0.05, 1);
+    smooth_state(f.dofs, *v, 1.0, 7);
+    auto r = f.assembler.create_vector();
+    ASSERT_TRUE(f.assembler.residual(*u, *r));
+    const double h = 1e-6;
+    auto up = f.assembler.create_vector(), um = f.assembler.create_vector();
+    up->update(1.0, *u, h, *v, 0.0);
+    um->update(1.0, *u, -h, *v, 0.0);
+    const double dW = (f.assembler.energy(*up) - f.assembler.energy(*um)) / (2 * h);
+    const double rv = r->dot(*v);
+    EXPECT_NEAR(dW, rv, 1e-6 * std::abs(rv)) << "theta = " << theta;
+
+    auto K = f.assembler.create_matrix();
+    f.assembler.jacobian(*u, *K);
+    auto Kv = f.assembler.create_vector(), rp = f.assembler.create_vector(), rm = f.assembler.create_vector();
+    K->apply(*v, *Kv);
+    f.assembler.residual(*up, *rp);
+    f.assembler.residual(*um, *rm);
+    auto fd = f.assembler.create_vector();
+    fd->update(1.0 / (2 * h), *rp, -1.0 / (2 * h), *rm, 0.0);
+    fd->update(-1.0, *Kv, 1.0);
+    EXPECT_LT(fd->norm2(), 1e-6 * Kv->norm2()) << "theta = " << theta;
+
+    // Symmetry: w.K v == v.K w
+    auto w = f.assembler.create_vector(), Kw = f.assembler.create_vector();
+    smooth_state(f.dofs, *w, 1.0, 3);
+    K->apply(*w, *Kw);
+    EXPECT_NEAR(w->dot(*Kv), v->dot(*Kw), 1e-11 * Kv->norm2() * w->norm2());
+  }
+}
+
+TEST(Assembler, UndeformedUngrownSlabHasZeroResidual) {
+  Fixture f(false);
+  f.assembler.set_growth(1.0, 0);
+  auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
+  ASSERT_TRUE(f.assembler.residual(*u, *r));
+  EXPECT_EQ(r->normInf(), 0.0);
+  EXPECT_EQ(f.assembler.energy(*u), 0.0);
+}
+
+TEST(Assembler, PerturbationForcesAreBoundedAndRankIndependent) {
+  Fixture f(true), quiet(false);
+  f.assembler.set_growth(1.0, 0);
+  auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
+  f.assembler.residual(*u, *r);  // r = -f
+  // |f_n| <= a E_GM / T0 * A_n; total lumped gray area is L_b * T0 (the gray layer's area).
+  const double bound = f.scene.effects.noise.amplitude * f.scene.materials.gray.E / f.scene.geometry.thickness.base;
+  EXPECT_LE(r->norm1(), bound * f.scene.geometry.width * f.scene.geometry.thickness.base * (1 + 1e-12));
+  EXPECT_GT(r->norm1(), 0.1 * bound * f.scene.geometry.width * f.scene.geometry.thickness.base);
+  // The sum of the forces is a property of the global field alone.
+  auto ones = f.assembler.create_vector();
+  ones->putScalar(1.0);
+  const double total = r->dot(*ones);
+  EXPECT_TRUE(std::isfinite(total));
+  EXPECT_EQ(quiet.assembler.term_names().size(), 1u);
+  EXPECT_EQ(f.assembler.term_names().size(), 2u);
+}
+
+TEST(Assembler, InvertedCellGivesInfiniteResidual) {
+  Fixture f(false);
+  f.assembler.set_growth(1.0, 0);
+  auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
+  smooth_state(f.dofs, *u, 50.0, 2);
+  EXPECT_FALSE(f.assembler.residual(*u, *r));
+  EXPECT_TRUE(std::isinf(r->norm2()));
+  EXPECT_TRUE(std::isinf(f.assembler.energy(*u)));
+}

@@ -1,0 +1,374 @@
+// Unit tests of the Q1 element kernel (engine/assembly/QuadElement), SPEC.md section 2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "engine/assembly/QuadElement.hpp"
+
+namespace gyrify {
+namespace {
+
+constexpr unsigned kAll = kEnergy | kResidual | kTangent;
+
+const NeoHookean kGray = NeoHookean::from_E_nu(3.0, 0.35);
+const NeoHookean kWhite = NeoHookean::from_E_nu(1.0, 0.35);
+
+// General (non-rectangular, non-parallelogram) counter-clockwise cells: an O(1) one and a small
+// flat one like those near the cortex (size 1e-2, aspect ~4, skewed).
+const CellCoords kQuadA = {0.0, 0.0, 1.0, 0.15, 1.25, 1.1, -0.15, 0.9};
+const CellCoords kQuadB = {0.50, 0.30, 0.54, 0.302, 0.5415, 0.3128, 0.5012, 0.3105};
+
+template <std::size_t N>
+double norm(const std::array<double, N>& a) {
+  double s = 0.0;
+  for (double v : a) s += v * v;
+  return std::sqrt(s);
+}
+
+template <std::size_t N>
+double rel_err(const std::array<double, N>& a, const std::array<double, N>& ref) {
+  std::array<double, N> d{};
+  for (std::size_t i = 0; i < N; ++i) d[i] = a[i] - ref[i];
+  return norm(d) / norm(ref);
+}
+
+double cell_size(const CellCoords& X) { return std::sqrt(quad_area(X)); }
+
+QuadElementResult eval(const CellCoords& X, const CellVector& u, const NeoHookean& law,
+                       double theta, unsigned request = kAll) {
+  QuadElementResult r;
+  evaluate_quad(X, u, law, GrowthTensor{theta}, request, r);
+  return r;
+}
+
+Mat2 mul(const Mat2& A, const Mat2& B) {
+  return {A[0] * B[0] + A[1] * B[2], A[0] * B[1] + A[1] * B[3],
+          A[2] * B[0] + A[3] * B[2], A[2] * B[1] + A[3] * B[3]};
+}
+
+// u_a = (F0 - I) X_a + c, a homogeneous deformation.
+CellVector homogeneous(const CellCoords& X, const Mat2& F0, double cx = 0.0, double cy = 0.0) {
+  CellVector u{};
+  for (int a = 0; a < 4; ++a) {
+    const double x = X[2 * a], y = X[2 * a + 1];
+    u[2 * a] = (F0[0] - 1.0) * x + F0[1] * y + cx;
+    u[2 * a + 1] = F0[2] * x + (F0[3] - 1.0) * y + cy;
+  }
+  return u;
+}
+
+// Random displacement fields with det F > 0.05 at every Gauss point: a random homogeneous part
+// around F_base (I or F_g) plus random nodal perturbations of size `amp` x cell size.
+std::vector<CellVector> random_fields(const CellCoords& X, double theta, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const double h = cell_size(X);
+  std::vector<CellVector> out;
+  const double amps[] = {1e-4, 0.05, 0.2, 0.4};
+  for (int n = 0; out.size() < 16 && n < 10000; ++n) {
+    const double amp = amps[out.size() % 4];
+    const bool grown = (out.size() / 4) % 2 == 1;
+    Mat2 F0 = {(grown ? theta : 1.0) + amp * U(rng), amp * U(rng), amp * U(rng), 1.0 + amp * U(rng)};
+    CellVector u = homogeneous(X, F0, 0.3 * h * U(rng), 0.3 * h * U(rng));
+    for (double& v : u) v += amp * h * U(rng);
+    const QuadElementResult r = eval(X, u, kWhite, 1.0, 0u);
+    if (r.valid && r.min_J > 0.05) out.push_back(u);
+  }
+  EXPECT_EQ(out.size(), 16u);
+  return out;
+}
+
+struct Case {
+  const char* name;
+  const NeoHookean* law;
+  double theta;
+};
+const Case kCases[] = {{"gray theta=1", &kGray, 1.0},
+                       {"gray theta=2", &kGray, 2.0},
+                       {"white theta=1", &kWhite, 1.0},
+                       {"white theta=2", &kWhite, 2.0}};
+
+TEST(QuadElement, QuadAreaOfKnownQuads) {
+  EXPECT_NEAR(quad_area({0, 0, 1, 0, 1, 1, 0, 1}), 1.0, 1e-15);
+  EXPECT_NEAR(quad_area({1, 2, 4, 2, 4, 2.5, 1, 2.5}), 1.5, 1e-15);
+  // (0,0),(2,0),(3,2),(0,1): shoelace (0 + 4 + 3 + 0) / 2 = 3.5. The bilinear j is linear in
+  // (xi, eta), so the 2x2 Gauss sum is exact.
+  EXPECT_NEAR(quad_area({0, 0, 2, 0, 3, 2, 0, 1}), 3.5, 1e-14);
+  // kQuadA by the shoelace formula.
+  double s = 0.0;
+  for (int a = 0; a < 4; ++a) {
+    const int b = (a + 1) % 4;
+    s += kQuadA[2 * a] * kQuadA[2 * b + 1] - kQuadA[2 * b] * kQuadA[2 * a + 1];
+  }
+  EXPECT_NEAR(quad_area(kQuadA), 0.5 * s, 1e-15);
+}
+
+TEST(QuadElement, ZeroDisplacementUngrownIsExactlyZero) {
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    const QuadElementResult r = eval(X, CellVector{}, kGray, 1.0);
+    ASSERT_TRUE(r.valid);
+    EXPECT_EQ(r.energy, 0.0);
+    EXPECT_EQ(r.min_J, 1.0);
+    for (double v : r.residual) EXPECT_EQ(v, 0.0);
+  }
+}
+
+TEST(QuadElement, ResidualIsDerivativeOfEnergy) {
+  double max_err = 0.0;
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    const double h = 1e-6 * cell_size(X);
+    for (const Case& c : kCases) {
+      for (const CellVector& u : random_fields(X, c.theta, 11)) {
+        const QuadElementResult r = eval(X, u, *c.law, c.theta);
+        ASSERT_TRUE(r.valid);
+        CellVector fd{};
+        for (int d = 0; d < 8; ++d) {
+          CellVector up = u, um = u;
+          up[d] += h;
+          um[d] -= h;
+          fd[d] = (eval(X, up, *c.law, c.theta, kEnergy).energy -
+                   eval(X, um, *c.law, c.theta, kEnergy).energy) /
+                  (2.0 * h);
+        }
+        const double e = rel_err(r.residual, fd);
+        max_err = std::max(max_err, e);
+        EXPECT_LT(e, 1e-6) << c.name;
+      }
+    }
+  }
+  std::printf("[ info ] residual vs FD(energy): max rel err %.3e\n", max_err);
+}
+
+TEST(QuadElement, TangentIsDerivativeOfResidual) {
+  double max_err = 0.0;
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    const double h = 1e-6 * cell_size(X);
+    for (const Case& c : kCases) {
+      for (const CellVector& u : random_fields(X, c.theta, 12)) {
+        const QuadElementResult r = eval(X, u, *c.law, c.theta);
+        ASSERT_TRUE(r.valid);
+        CellMatrix fd{};
+        for (int d = 0; d < 8; ++d) {
+          CellVector up = u, um = u;
+          up[d] += h;
+          um[d] -= h;
+          const CellVector rp = eval(X, up, *c.law, c.theta, kResidual).residual;
+          const CellVector rm = eval(X, um, *c.law, c.theta, kResidual).residual;
+          for (int i = 0; i < 8; ++i) fd[i * 8 + d] = (rp[i] - rm[i]) / (2.0 * h);
+        }
+        const double e = rel_err(r.tangent, fd);
+        max_err = std::max(max_err, e);
+        EXPECT_LT(e, 1e-6) << c.name;
+      }
+    }
+  }
+  std::printf("[ info ] tangent vs FD(residual): max rel err %.3e\n", max_err);
+}
+
+// Straightforward evaluation through NeoHookean::stress/tangent and the header's formulas
+// P = J_g P_e F_g^-T, dP_iJ/dF_kL = J_g sum_{M,N} A_e_iMkN Finv_g_JM Finv_g_LN; checks the
+// kernel's simplified inline forms against the material class.
+void reference_element(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta,
+                       double& W, CellVector& r, CellMatrix& K) {
+  const GrowthTensor g{theta};
+  const Mat2 Fgi = g.inverse();
+  const double gp = 1.0 / std::sqrt(3.0);
+  const double xiq[4] = {-gp, gp, gp, -gp}, etaq[4] = {-gp, -gp, gp, gp};
+  const double xia[4] = {-1, 1, 1, -1}, etaa[4] = {-1, -1, 1, 1};
+  W = 0.0;
+  r = {};
+  K = {};
+  for (int q = 0; q < 4; ++q) {
+    double dNr[4][2];
+    Mat2 Jm = {0, 0, 0, 0};  // dX_i/dxi_J
+    for (int a = 0; a < 4; ++a) {
+      dNr[a][0] = 0.25 * xia[a] * (1 + etaa[a] * etaq[q]);
+      dNr[a][1] = 0.25 * etaa[a] * (1 + xia[a] * xiq[q]);
+      for (int i = 0; i < 2; ++i)
+        for (int J = 0; J < 2; ++J) Jm[2 * i + J] += X[2 * a + i] * dNr[a][J];
+    }
+    const double j = det(Jm);
+    const Mat2 Jinv = {Jm[3] / j, -Jm[1] / j, -Jm[2] / j, Jm[0] / j};
+    double dN[4][2];
+    for (int a = 0; a < 4; ++a)
+      for (int J = 0; J < 2; ++J) dN[a][J] = dNr[a][0] * Jinv[0 * 2 + J] + dNr[a][1] * Jinv[1 * 2 + J];
+    Mat2 F = {1, 0, 0, 1};
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i)
+        for (int J = 0; J < 2; ++J) F[2 * i + J] += u[2 * a + i] * dN[a][J];
+    const Mat2 Fe = mul(F, Fgi);
+    W += j * g.J() * law.energy(Fe);
+    const Mat2 Pe = law.stress(Fe);
+    const Tangent2 A = law.tangent(Fe);
+    Mat2 P{};
+    for (int i = 0; i < 2; ++i)
+      for (int J = 0; J < 2; ++J)
+        for (int M = 0; M < 2; ++M) P[2 * i + J] += g.J() * Pe[2 * i + M] * Fgi[2 * J + M];
+    Tangent2 C{};
+    for (int i = 0; i < 2; ++i)
+      for (int J = 0; J < 2; ++J)
+        for (int k = 0; k < 2; ++k)
+          for (int L = 0; L < 2; ++L)
+            for (int M = 0; M < 2; ++M)
+              for (int N = 0; N < 2; ++N)
+                C[(2 * i + J) * 4 + 2 * k + L] +=
+                    g.J() * A[(2 * i + M) * 4 + 2 * k + N] * Fgi[2 * J + M] * Fgi[2 * L + N];
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i) {
+        for (int J = 0; J < 2; ++J) r[2 * a + i] += j * P[2 * i + J] * dN[a][J];
+        for (int b = 0; b < 4; ++b)
+          for (int k = 0; k < 2; ++k)
+            for (int J = 0; J < 2; ++J)
+              for (int L = 0; L < 2; ++L)
+                K[(2 * a + i) * 8 + 2 * b + k] += j * dN[a][J] * C[(2 * i + J) * 4 + 2 * k + L] * dN[b][L];
+      }
+  }
+}
+
+TEST(QuadElement, MatchesMaterialClassContraction) {
+  double max_err = 0.0;
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    for (const Case& c : kCases) {
+      for (const CellVector& u : random_fields(X, c.theta, 13)) {
+        const QuadElementResult res = eval(X, u, *c.law, c.theta);
+        double W;
+        CellVector r;
+        CellMatrix K;
+        reference_element(X, u, *c.law, c.theta, W, r, K);
+        // The reference goes through F = I + H, losing the digits of H below 1e-16; for the
+        // near-identity fields (|H_e| ~ 1e-4) that is ~1e-12 relative, hence 1e-10 here.
+        EXPECT_NEAR(res.energy, W, 1e-10 * std::fabs(W)) << c.name;
+        const double er = rel_err(res.residual, r), eK = rel_err(res.tangent, K);
+        max_err = std::max({max_err, er, eK});
+        EXPECT_LT(er, 1e-10) << c.name;
+        EXPECT_LT(eK, 1e-12) << c.name;
+      }
+    }
+  }
+  std::printf("[ info ] kernel vs NeoHookean-class contraction: max rel err %.3e\n", max_err);
+}
+
+TEST(QuadElement, TangentIsSymmetric) {
+  for (const Case& c : kCases) {
+    for (const CellVector& u : random_fields(kQuadA, c.theta, 14)) {
+      const QuadElementResult r = eval(kQuadA, u, *c.law, c.theta);
+      const double scale = norm(r.tangent);
+      for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 8; ++k)
+          EXPECT_LE(std::fabs(r.tangent[i * 8 + k] - r.tangent[k * 8 + i]), 1e-14 * scale);
+    }
+  }
+}
+
+TEST(QuadElement, EnergyInvariantUnderRigidRotation) {
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    for (const Case& c : kCases) {
+      for (const CellVector& u : random_fields(X, c.theta, 15)) {
+        const double W = eval(X, u, *c.law, c.theta).energy;
+        for (double phi : {0.4, -1.3, 2.8}) {
+          const double cs = std::cos(phi), sn = std::sin(phi);
+          CellVector ur{};  // u' = (R - I) X + R u
+          for (int a = 0; a < 4; ++a) {
+            const double xx = X[2 * a] + u[2 * a], xy = X[2 * a + 1] + u[2 * a + 1];
+            ur[2 * a] = cs * xx - sn * xy - X[2 * a];
+            ur[2 * a + 1] = sn * xx + cs * xy - X[2 * a + 1];
+          }
+          const QuadElementResult rr = eval(X, ur, *c.law, c.theta);
+          ASSERT_TRUE(rr.valid);
+          // Fields with amp 1e-4 at theta = 1 have W ~ 1e-8 mu h^2: the rotated gradient
+          // R F - I = O(1) carries rounding ~1e-16, i.e. ~1e-12 relative to a strain of 1e-4.
+          const double tol = 1e-12 * W + 1e-15 * c.law->mu * quad_area(X);
+          EXPECT_NEAR(rr.energy, W, tol) << c.name << " phi " << phi;
+        }
+      }
+    }
+  }
+}
+
+TEST(QuadElement, HomogeneousDeformationPatch) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> U(-0.5, 0.5);
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    for (const Case& c : kCases) {
+      const GrowthTensor g{c.theta};
+      for (int n = 0; n < 10; ++n) {
+        Mat2 F0 = {1.0 + U(rng), U(rng), U(rng), 1.0 + U(rng)};
+        if (det(F0) < 0.1) continue;
+        const CellVector u = homogeneous(X, F0, U(rng), U(rng));
+        const QuadElementResult r = eval(X, u, *c.law, c.theta);
+        ASSERT_TRUE(r.valid);
+        EXPECT_NEAR(r.min_J, det(F0), 1e-13);
+        const double expect = quad_area(X) * g.J() * c.law->energy(mul(F0, g.inverse()));
+        EXPECT_NEAR(r.energy, expect, 1e-12 * expect) << c.name;
+        // Constant stress: the nodal forces of the cell balance, sum_a r_a = P sum_a grad N_a = 0.
+        const double scale = norm(r.residual);
+        EXPECT_NEAR(r.residual[0] + r.residual[2] + r.residual[4] + r.residual[6], 0.0, 1e-13 * scale);
+        EXPECT_NEAR(r.residual[1] + r.residual[3] + r.residual[5] + r.residual[7], 0.0, 1e-13 * scale);
+      }
+    }
+  }
+}
+
+TEST(QuadElement, InvertedCellIsInvalid) {
+  // Node 2 (top right of kQuadA) pushed through the opposite (bottom) edge 0-1.
+  CellVector u{};
+  u[4] = 0.5 - kQuadA[4];
+  u[5] = -0.5 - kQuadA[5];
+  for (const Case& c : kCases) {
+    const QuadElementResult r = eval(kQuadA, u, *c.law, c.theta);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.energy, std::numeric_limits<double>::infinity());
+    EXPECT_LT(r.min_J, 0.0);
+    // The same with only the energy requested.
+    const QuadElementResult re = eval(kQuadA, u, *c.law, c.theta, kEnergy);
+    EXPECT_FALSE(re.valid);
+    EXPECT_EQ(re.energy, std::numeric_limits<double>::infinity());
+  }
+  // A uniform compression through zero volume.
+  const QuadElementResult r2 = eval(kQuadA, homogeneous(kQuadA, {1.0, 0.0, 0.0, -0.2}), kGray, 1.0);
+  EXPECT_FALSE(r2.valid);
+  EXPECT_NEAR(r2.min_J, -0.2, 1e-14);
+}
+
+TEST(QuadElement, RequestsAreIndependent) {
+  for (const Case& c : kCases) {
+    for (const CellVector& u : random_fields(kQuadA, c.theta, 16)) {
+      const QuadElementResult all = eval(kQuadA, u, *c.law, c.theta);
+      const QuadElementResult rW = eval(kQuadA, u, *c.law, c.theta, kEnergy);
+      const QuadElementResult rr = eval(kQuadA, u, *c.law, c.theta, kResidual);
+      const QuadElementResult rK = eval(kQuadA, u, *c.law, c.theta, kTangent);
+      EXPECT_EQ(all.energy, rW.energy);
+      EXPECT_EQ(all.residual, rr.residual);
+      EXPECT_EQ(all.tangent, rK.tangent);
+      EXPECT_EQ(all.min_J, rW.min_J);
+    }
+  }
+}
+
+// SPEC.md section 2 exact check at the element level: a GM cell (any shape) uniformly grown
+// with u = (0, (s - 1) Y), s the root of mu (s^2 - 1) + lambda ln(s/theta) = 0, has P_yy = P_yx = 0,
+// so every y-component of its nodal forces vanishes (r_ay = int P_yJ dN_a/dX_J).
+TEST(QuadElement, SpecUniformGrowthHasNoVerticalForces) {
+  const NeoHookean& law = kGray;
+  for (double theta : {1.3, 2.0, 2.5}) {
+    double s = 1.0;
+    for (int it = 0; it < 50; ++it)
+      s -= (law.mu * (s * s - 1.0) + law.lambda * std::log(s / theta)) / (2.0 * law.mu * s + law.lambda / s);
+    for (const CellCoords& X : {kQuadA, kQuadB}) {
+      const QuadElementResult r = eval(X, homogeneous(X, {1.0, 0.0, 0.0, s}), law, theta);
+      ASSERT_TRUE(r.valid);
+      const double scale = norm(r.residual);
+      EXPECT_GT(scale, 0.0);  // the x-forces do not vanish: the GM is compressed along x
+      for (int a = 0; a < 4; ++a) EXPECT_LE(std::fabs(r.residual[2 * a + 1]), 1e-13 * scale);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyrify

@@ -1,0 +1,248 @@
+// ResultFile / ResultReader: everything written is read back exactly, the .partial file is
+// renamed only by finish(), and a run that stops early (destroyed or killed) leaves a readable
+// .partial file.
+#include "engine/io/ResultFile.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace gyrify {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = "mesh:\n  nx: 4   # cells\ngrowth:\n  rate: 1.5e-3\n  name: \"g\xc3\xa9\"\n";
+
+MeshArrays small_mesh() {
+  MeshArrays mesh;
+  mesh.nodes = {0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 1.0};
+  mesh.cells = {0, 1, 4, 3, 1, 2, 5, 4};
+  mesh.region = {0, 1};
+  return mesh;
+}
+
+std::map<std::string, double> step_values(int step) {
+  return {{"theta", 1.0 + 0.1 * step},
+          {"newton_iterations", 3.0 + step},
+          {"residual_norm", 1e-10 / (step + 1)}};
+}
+
+std::vector<double> field(double scale) {
+  std::vector<double> values(12);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = scale * (0.1 + i) / 3.0;
+  return values;
+}
+
+class ResultFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("gyrify_result_file_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    path_ = (dir_ / "run.h5").string();
+    partial_ = path_ + ".partial";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+  std::string path_;
+  std::string partial_;
+};
+
+TEST_F(ResultFileTest, RoundTripsEverything) {
+  const MeshArrays mesh = small_mesh();
+  {
+    ResultFile out(path_);
+    EXPECT_EQ(out.path(), path_);
+    EXPECT_TRUE(fs::exists(partial_));
+    out.write_scene(kScene);
+    out.write_provenance({{"git_hash", "0123abc"}, {"ranks", "4"}, {"build_type", "Release"},
+                          {"empty", ""}});
+    out.set_attribute("mu", 1.25);
+    out.set_attribute("mu", 2.5);  // overwrite
+    out.write_mesh(mesh);
+    for (int step = 0; step < 5; ++step) out.append_step(step_values(step));
+    out.append_field(1.1, field(1.0));
+    out.append_field(1.4, field(-2.0));
+    out.set_status("interrupted");
+    out.write_timings({{"assembly", 1.5}, {"solve", 0.25}});
+    out.write_timings({{"solve", 0.75}, {"output", 0.125}});  // overwrite one, add one
+    out.set_status("failed at theta = 1.4");
+    out.set_status("converged");
+    out.finish();
+    EXPECT_TRUE(fs::exists(path_));
+    EXPECT_FALSE(fs::exists(partial_));
+  }
+
+  ResultReader in(path_);
+  EXPECT_EQ(in.scene(), kScene);
+  EXPECT_EQ(in.status(), "converged");
+  EXPECT_EQ(in.string_attribute("git_hash"), "0123abc");
+  EXPECT_EQ(in.string_attribute("ranks"), "4");
+  EXPECT_EQ(in.string_attribute("build_type"), "Release");
+  EXPECT_EQ(in.string_attribute("empty"), "");
+  EXPECT_EQ(in.numeric_attribute("mu"), 2.5);
+
+  const MeshArrays back = in.mesh();
+  EXPECT_EQ(back.nodes, mesh.nodes);
+  EXPECT_EQ(back.cells, mesh.cells);
+  EXPECT_EQ(back.region, mesh.region);
+
+  for (const auto& [name, unused] : step_values(0)) {
+    std::vector<double> expected;
+    for (int step = 0; step < 5; ++step) expected.push_back(step_values(step).at(name));
+    EXPECT_EQ(in.step_series(name), expected) << name;
+  }
+
+  EXPECT_EQ(in.field_thetas(), (std::vector<double>{1.1, 1.4}));
+  EXPECT_EQ(in.displacement(0), field(1.0));
+  EXPECT_EQ(in.displacement(1), field(-2.0));
+  EXPECT_THROW(in.displacement(2), std::runtime_error);
+
+  EXPECT_EQ(in.timings(),
+            (std::map<std::string, double>{{"assembly", 1.5}, {"output", 0.125}, {"solve", 0.75}}));
+
+  EXPECT_TRUE(in.has("/mesh/nodes"));
+  EXPECT_TRUE(in.has("steps/theta"));
+  EXPECT_TRUE(in.has("/fields/displacement"));
+  EXPECT_FALSE(in.has("/steps/energy"));
+  EXPECT_FALSE(in.has("/nothing/here"));
+}
+
+TEST_F(ResultFileTest, EmptyTextAndEmptyFileReadBack) {
+  {
+    ResultFile out(path_);
+    out.write_scene("");
+    out.set_status("");
+    out.finish();
+  }
+  ResultReader in(path_);
+  EXPECT_EQ(in.scene(), "");
+  EXPECT_EQ(in.status(), "");
+  EXPECT_TRUE(in.field_thetas().empty());
+  EXPECT_TRUE(in.timings().empty());
+  EXPECT_FALSE(in.has("/mesh"));
+  EXPECT_THROW(in.mesh(), std::runtime_error);
+  EXPECT_THROW(in.step_series("theta"), std::runtime_error);
+  EXPECT_THROW(in.numeric_attribute("mu"), std::runtime_error);
+}
+
+TEST_F(ResultFileTest, DestroyedWithoutFinishLeavesReadablePartial) {
+  {
+    ResultFile out(path_);
+    out.write_scene(kScene);
+    for (int step = 0; step < 3; ++step) out.append_step(step_values(step));
+    out.append_field(1.2, field(0.5));
+  }
+  EXPECT_FALSE(fs::exists(path_));
+  ASSERT_TRUE(fs::exists(partial_));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+
+  ResultReader in(partial_);
+  EXPECT_EQ(in.scene(), kScene);
+  EXPECT_EQ(in.step_series("theta"), (std::vector<double>{1.0, 1.1, 1.2}));
+  EXPECT_EQ(in.displacement(0), field(0.5));
+  EXPECT_FALSE(in.has("/status"));
+}
+
+TEST_F(ResultFileTest, KilledRunLeavesPartialReadableUpToLastStep) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      ResultFile out(path_);
+      out.write_mesh(small_mesh());
+      for (int step = 0; step < 4; ++step) out.append_step(step_values(step));
+      out.append_field(1.3, field(3.0));
+      ::raise(SIGKILL);  // no destructor, no close: only what append_* flushed is on disk
+    } catch (...) {
+    }
+    ::_exit(1);  // never run the rest of the test program in the child
+  }
+  int wait_status = 0;
+  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(wait_status));
+
+  EXPECT_FALSE(fs::exists(path_));
+  ResultReader in(partial_);
+  EXPECT_EQ(in.step_series("newton_iterations"), (std::vector<double>{3.0, 4.0, 5.0, 6.0}));
+  EXPECT_EQ(in.mesh().cells, small_mesh().cells);
+  EXPECT_EQ(in.field_thetas(), (std::vector<double>{1.3}));
+  EXPECT_EQ(in.displacement(0), field(3.0));
+}
+
+TEST_F(ResultFileTest, MismatchedStepNamesThrow) {
+  ResultFile out(path_);
+  out.append_step(step_values(0));
+
+  auto missing = step_values(1);
+  missing.erase("theta");
+  EXPECT_THROW(out.append_step(missing), std::runtime_error);
+  auto extra = step_values(1);
+  extra["energy"] = 1.0;
+  EXPECT_THROW(out.append_step(extra), std::runtime_error);
+  auto renamed = missing;
+  renamed["energy"] = 1.0;
+  EXPECT_THROW(out.append_step(renamed), std::runtime_error);
+  EXPECT_THROW(out.append_step({}), std::runtime_error);
+
+  out.append_step(step_values(1));  // still usable after a rejected call
+  out.finish();
+  ResultReader in(path_);
+  EXPECT_EQ(in.step_series("theta"), (std::vector<double>{1.0, 1.1}));
+  EXPECT_FALSE(in.has("/steps/energy"));
+}
+
+TEST_F(ResultFileTest, FieldOfWrongSizeThrows) {
+  ResultFile out(path_);
+  out.write_mesh(small_mesh());  // 6 nodes
+  EXPECT_THROW(out.append_field(1.0, std::vector<double>(10)), std::runtime_error);
+  EXPECT_THROW(out.append_field(1.0, std::vector<double>(11)), std::runtime_error);
+  out.append_field(1.0, field(1.0));
+
+  ResultFile other((dir_ / "other.h5").string());
+  other.append_field(1.0, std::vector<double>(8));  // the first field fixes 4 nodes
+  EXPECT_THROW(other.append_field(1.1, field(1.0)), std::runtime_error);
+  EXPECT_THROW(other.write_mesh(small_mesh()), std::runtime_error);
+}
+
+TEST_F(ResultFileTest, RerunReplacesEarlierResult) {
+  for (const std::string status : {"failed at theta = 1.2", "converged"}) {
+    ResultFile out(path_);
+    out.set_status(status);
+    out.finish();
+  }
+  EXPECT_EQ(ResultReader(path_).status(), "converged");
+  EXPECT_FALSE(fs::exists(partial_));
+}
+
+TEST_F(ResultFileTest, UseAfterFinishThrows) {
+  ResultFile out(path_);
+  out.finish();
+  EXPECT_THROW(out.set_status("converged"), std::runtime_error);
+  EXPECT_THROW(out.finish(), std::runtime_error);
+}
+
+TEST_F(ResultFileTest, ErrorsNameTheFileAndOperation) {
+  const std::string missing = (dir_ / "missing.h5").string();
+  try {
+    ResultReader in(missing);
+    FAIL() << "opened a missing file";
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(missing), std::string::npos) << message;
+    EXPECT_NE(message.find("open file"), std::string::npos) << message;
+  }
+  EXPECT_THROW(ResultFile((dir_ / "no_dir" / "run.h5").string()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gyrify
