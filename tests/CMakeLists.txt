@@ -40,3 +40,13 @@ endfunction()
 
 gyrify_mpi_test(test_assembler unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_assembler unit unit 2 gyrify_engine)
+
+gyrify_mpi_test(test_prebuckling integration integration 1 gyrify_solvers)
+gyrify_mpi_test(test_prebuckling integration integration 2 gyrify_solvers)
+
+# Runs the gyrify program (and mpirun) as separate processes: not itself an MPI program.
+add_executable(test_run_cli integration/test_run_cli.cpp)
+target_link_libraries(test_run_cli PRIVATE gyrify_io GTest::gtest_main)
+target_compile_definitions(test_run_cli PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
+add_dependencies(test_run_cli gyrify)
+gtest_discover_tests(test_run_cli PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,174 @@
+// The gyrify program as a user runs it: bad scenes stop before any computation with one line
+// naming file:line and key and leave no result file; a run writes the documented layout; the same
+// scene on 1 and 2 MPI ranks gives the same displacement to 1e-8 relative before folding.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "engine/io/ResultFile.hpp"
+
+namespace fs = std::filesystem;
+using gyrify::ResultReader;
+
+namespace {
+
+const char* kSmallScene = R"(geometry:
+  width: 4.0
+  height: 4.0
+  thickness: {base: 0.3, amplitude: 0.1, period: 4.0}
+mesh: {cells_x: 32, gray_cells: 3}
+growth: {start: 1.0, stop: 1.1, step: 0.02}
+effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
+output: {fields_every: 1}
+)";
+
+struct ProcessResult {
+  int exit_code;
+  std::string output;  // stdout + stderr
+};
+
+fs::path work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("gyrify_cli_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+fs::path write_scene(const std::string& name, const std::string& text) {
+  const fs::path p = work_dir() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+ProcessResult run(const std::string& args, int ranks = 1) {
+  std::string cmd = "cd " + work_dir().string() + " && ";
+  if (ranks > 1) cmd += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
+  cmd += std::string(GYRIFY_BINARY) + " " + args + " 2>&1";
+  ProcessResult r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+struct BadScene {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* expected;  // substring of the one-line error
+};
+
+class BadScenes : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadScenes, StopBeforeComputingWithFileLineAndKey) {
+  const BadScene& b = GetParam();
+  const fs::path scene = write_scene(std::string(b.name) + ".yaml", replace(kSmallScene, b.from, b.to));
+  const fs::path out = work_dir() / (std::string(b.name) + ".h5");
+  const ProcessResult r = run("run " + scene.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.expected), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(scene.filename().string() + ":"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, BadScenes,
+    ::testing::Values(
+        BadScene{"unknown_key", "  thickness:", "  thicknes:", ":4: geometry.thicknes"},
+        BadScene{"base_not_positive", "base: 0.3", "base: -0.3", ":4: geometry.thickness.base"},
+        BadScene{"amplitude_too_large", "amplitude: 0.1", "amplitude: 0.3", ":4: geometry.thickness.amplitude"},
+        BadScene{"nu_incompressible", "effects:", "materials: {gray: {nu: 0.5}}\neffects:", ":7: materials.gray.nu"},
+        BadScene{"step_not_positive", "step: 0.02", "step: 0.0", ":6: growth.step"},
+        BadScene{"period_not_dividing", "period: 4.0", "period: 3.0", ":4: geometry.thickness.period"},
+        BadScene{"wrong_type", "cells_x: 32", "cells_x: many", ":5: mesh.cells_x"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, BadOverrideNamesTheKey) {
+  const fs::path scene = write_scene("good.yaml", kSmallScene);
+  const ProcessResult r = run("run " + scene.string() + " -o bad_override.h5 --set mesh.gray_cells=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("mesh.gray_cells"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(work_dir() / "bad_override.h5"));
+}
+
+TEST(Cli, CheckPrintsResolvedSceneAndMesh) {
+  const fs::path scene = write_scene("check.yaml", kSmallScene);
+  const ProcessResult r = run("check " + scene.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("cells across the thinnest cortex: 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dofs:"), std::string::npos);
+  EXPECT_NE(r.output.find("min_step"), std::string::npos) << "defaults are printed";
+}
+
+TEST(Cli, OneAndTwoRanksGiveTheSameDisplacement) {
+  const fs::path scene = write_scene("ranks.yaml", kSmallScene);
+  const std::string tight =
+      " --quiet --set solver.newton.abs_tolerance=1e-13 --set solver.newton.rel_tolerance=1e-14"
+      " --set solver.linear.tolerance=1e-10";
+  const ProcessResult r1 = run("run " + scene.string() + " -o np1.h5" + tight, 1);
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const ProcessResult r2 = run("run " + scene.string() + " -o np2.h5" + tight, 2);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+
+  const ResultReader a((work_dir() / "np1.h5").string()), b((work_dir() / "np2.h5").string());
+  EXPECT_EQ(a.status(), "converged");
+  EXPECT_EQ(b.string_attribute("ranks"), "2");
+  const auto ta = a.field_thetas(), tb = b.field_thetas();
+  ASSERT_EQ(ta.size(), tb.size());
+  ASSERT_GE(ta.size(), 5u);
+  for (std::size_t k = 0; k < ta.size(); ++k) {
+    const auto ua = a.displacement(k), ub = b.displacement(k);
+    ASSERT_EQ(ua.size(), ub.size());
+    double diff = 0.0, norm = 0.0;
+    for (std::size_t i = 0; i < ua.size(); ++i) {
+      diff = std::max(diff, std::abs(ua[i] - ub[i]));
+      norm = std::max(norm, std::abs(ua[i]));
+    }
+    EXPECT_GT(norm, 0.0);
+    EXPECT_LT(diff, 1e-8 * norm) << "stored field " << k << " at theta = " << ta[k];
+  }
+}
+
+TEST(Cli, ResultFileHasTheDocumentedLayout) {
+  const fs::path scene = write_scene("layout.yaml", kSmallScene);
+  const ProcessResult r = run("run " + scene.string() + " -o layout.h5 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(work_dir() / "layout.h5.partial"));
+  const ResultReader f((work_dir() / "layout.h5").string());
+  EXPECT_EQ(f.status(), "converged");
+  EXPECT_NE(f.scene().find("thickness"), std::string::npos);
+  EXPECT_FALSE(f.string_attribute("git_hash").empty());
+  EXPECT_EQ(f.string_attribute("seed"), "3");
+  for (const char* d : {"/mesh/nodes", "/mesh/cells", "/mesh/region", "/steps/theta",
+                        "/steps/newton_iterations", "/steps/linear_iterations", "/steps/wall_seconds",
+                        "/steps/residual_norm", "/steps/energy", "/fields/displacement", "/fields/theta"})
+    EXPECT_TRUE(f.has(d)) << d;
+  const auto theta = f.step_series("theta");
+  ASSERT_EQ(theta.size(), 6u);  // 1.00 (initial equilibrium), 1.02, ..., 1.10
+  EXPECT_DOUBLE_EQ(theta.front(), 1.0);
+  EXPECT_NEAR(theta.back(), 1.1, 1e-12);
+  const auto mesh = f.mesh();
+  EXPECT_EQ(mesh.nodes.size() / 2, mesh.cells.size() / 4 + 32);  // nx * (ny + 1) nodes, nx * ny cells
+  EXPECT_EQ(f.displacement(0).size(), mesh.nodes.size());
+}
