@@ -44,7 +44,8 @@ target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
 add_library(gyrify_engine STATIC
   engine/mesh/DofMap.cpp engine/mesh/RootGather.cpp
   engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
-  engine/assembly/PerturbationTerm.cpp)
+  engine/assembly/PerturbationTerm.cpp
+  engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)
 target_include_directories(gyrify_engine PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
 target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trilinos_iface
   ${METIS_LIBRARY})
@@ -73,3 +74,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# --- benchmarks (not built by default: cmake --build build --target bench_linear) ---------------
+add_executable(bench_linear EXCLUDE_FROM_ALL tools/bench/linear_solver_bench.cpp)
+target_link_libraries(bench_linear PRIVATE gyrify_solvers gyrify_scene MPI::MPI_CXX)

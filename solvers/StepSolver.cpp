@@ -1,5 +1,7 @@
 #include "solvers/StepSolver.hpp"
 
+#include <cstdlib>
+
 #include <NOX.H>
 #include <NOX_SolverStats.hpp>
 #include <NOX_Thyra.H>
@@ -17,13 +19,13 @@ using Teuchos::ParameterList;
 using Teuchos::rcp;
 
 struct StepSolver::Impl {
-  const Assembler& assembler;
+  Assembler& assembler;
   const Scene& scene;
   RCP<SlabModelEvaluator> model;
   RCP<EnergyMerit> merit;
   double tolerance;
 
-  Impl(const Assembler& a, const Scene& s)
+  Impl(Assembler& a, const Scene& s)
       : assembler(a),
         scene(s),
         model(rcp(new SlabModelEvaluator(a, make_linear_solver(s, a)))),
@@ -32,7 +34,12 @@ struct StepSolver::Impl {
 
   void common_parameters(ParameterList& p) const {
     auto& print = p.sublist("Printing");
-    print.set("Output Information", NOX::Utils::Error);  // identical on every rank
+    // Identical on every rank (STACK.md pitfall 2). GYRIFY_NOX_VERBOSE=1 prints every Newton
+    // iteration and line search, for diagnosing a step that does not converge.
+    const bool verbose = std::getenv("GYRIFY_NOX_VERBOSE") != nullptr;
+    print.set("Output Information", verbose ? NOX::Utils::Error + NOX::Utils::Warning + NOX::Utils::OuterIteration +
+                                                  NOX::Utils::InnerIteration
+                                            : int(NOX::Utils::Error));
     print.set("MyPID", assembler.dofs().comm()->getRank());
     print.set("Output Processor", 0);
     auto& dir = p.sublist("Direction");
@@ -122,7 +129,7 @@ struct StepSolver::Impl {
   }
 };
 
-StepSolver::StepSolver(const Assembler& assembler, const Scene& scene)
+StepSolver::StepSolver(Assembler& assembler, const Scene& scene)
     : impl_(std::make_unique<Impl>(assembler, scene)) {}
 
 StepSolver::~StepSolver() = default;
@@ -131,6 +138,7 @@ double StepSolver::tolerance() const { return impl_->tolerance; }
 
 StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
   StepOutcome out;
+  impl_->assembler.update_couplings(u);
   const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
   out.converged = impl_->newton(u, out);
   if (out.converged || !allow_pseudo_transient || !impl_->scene.solver.newton.pseudo_transient) return out;

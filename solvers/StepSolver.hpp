@@ -25,10 +25,11 @@ struct StepOutcome {
 
 class StepSolver {
  public:
-  StepSolver(const Assembler& assembler, const Scene& scene);
+  StepSolver(Assembler& assembler, const Scene& scene);
   ~StepSolver();
 
-  // Starts from u and leaves the final iterate in u (converged or not).
+  // Starts from u and leaves the final iterate in u (converged or not). First refreshes the
+  // Jacobian's graph for the contact pairs near each other at u.
   StepOutcome solve(Vector& u, bool allow_pseudo_transient);
 
   // Convergence threshold on ||R||_2 in force units.

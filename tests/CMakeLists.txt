@@ -50,3 +50,6 @@ target_link_libraries(test_run_cli PRIVATE gyrify_io GTest::gtest_main)
 target_compile_definitions(test_run_cli PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
 add_dependencies(test_run_cli gyrify)
 gtest_discover_tests(test_run_cli PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+gyrify_mpi_test(test_contact unit unit 1 gyrify_engine)
+gyrify_mpi_test(test_contact unit unit 2 gyrify_engine)

@@ -1,6 +1,8 @@
 #include "engine/assembly/Assembler.hpp"
 
+#include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
@@ -14,13 +16,16 @@
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 #include "engine/assembly/PerturbationTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
+#include "engine/contact/SurfaceContactTerm.hpp"
 
 namespace gyrify {
 
 namespace {
 
-// Graph of the stiffness: owned DOF rows, columns = every free DOF of every cell sharing the node.
-RCP<const CrsGraph> make_graph(const DofMap& dofs) {
+// Graph of the stiffness: owned DOF rows, columns = every free DOF of every cell sharing the node,
+// plus the node couplings given by non-local terms (contact pairs).
+RCP<const CrsGraph> make_graph(const DofMap& dofs,
+                               const std::vector<std::pair<std::int64_t, std::int64_t>>& extra) {
   const SlabMesh& mesh = dofs.mesh();
   const Map& owned = *dofs.owned_map();
   std::vector<std::set<GO>> cols(owned.getNodeNumElements());
@@ -38,6 +43,14 @@ RCP<const CrsGraph> make_graph(const DofMap& dofs) {
       }
     }
   }
+  for (const auto& [a, b] : extra) {
+    if (!dofs.owns(a) || !dofs.is_free(b)) continue;
+    for (int i = 0; i < 2; ++i) {
+      auto& row = cols[std::size_t(owned.getLocalElement(dofs.dof(a, i)))];
+      row.insert(dofs.dof(b, 0));
+      row.insert(dofs.dof(b, 1));
+    }
+  }
   Teuchos::Array<std::size_t> per_row(cols.size());
   for (std::size_t r = 0; r < cols.size(); ++r) per_row[r] = cols[r].size();
   auto graph = Teuchos::rcp(new CrsGraph(dofs.owned_map(), per_row()));
@@ -52,10 +65,13 @@ RCP<const CrsGraph> make_graph(const DofMap& dofs) {
 }  // namespace
 
 Assembler::Assembler(const DofMap& dofs, const Scene& scene)
-    : dofs_(dofs), graph_(make_graph(dofs)) {
-  elastic_ = std::make_unique<ElasticGrowthTerm>(dofs, scene, *graph_->getColMap());
+    : dofs_(dofs), graph_(make_graph(dofs, {})) {
+  elastic_ = std::make_unique<ElasticGrowthTerm>(dofs, scene);
+  elastic_->bind(*graph_->getColMap());
   if (scene.effects.noise.enabled && scene.effects.noise.amplitude > 0.0)
     extra_terms_.push_back(std::make_unique<PerturbationTerm>(dofs, scene));
+  if (scene.effects.contact.enabled)
+    extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
   u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
 }
 
@@ -65,6 +81,7 @@ AssemblyState Assembler::state(const Vector& u) const {
   u_overlap_->doImport(u, *dofs_.importer(), Tpetra::INSERT);
   AssemblyState s;
   s.u = u_overlap_->getData(0).getRawPtr();
+  s.owned_u = &u;
   s.theta = theta_;
   s.step = step_;
   return s;
@@ -97,6 +114,8 @@ bool Assembler::residual(const Vector& u, Vector& r) const {
 void Assembler::jacobian(const Vector& u, CrsMatrix& K) const {
   static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble jacobian");
   Teuchos::TimeMonitor tm(*timer);
+  if (K.getCrsGraph() != graph_)
+    throw std::logic_error("Assembler::jacobian: matrix made on an earlier graph (update_couplings)");
   const AssemblyState s = state(u);
   K.resumeFill();
   K.setAllToScalar(0.0);
@@ -110,6 +129,29 @@ double Assembler::min_det_F(const Vector& u) const {
   double global = 0.0;
   Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MIN, local, Teuchos::outArg(global));
   return global;
+}
+
+bool Assembler::update_couplings(const Vector& u) {
+  const AssemblyState s = state(u);
+  std::vector<std::pair<std::int64_t, std::int64_t>> extra;
+  for (const auto& t : extra_terms_) t->add_couplings(s, extra);
+  std::sort(extra.begin(), extra.end());
+  extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+  // Keep the graph while it covers every coupling asked for (a superset is harmless).
+  const bool covered = std::includes(couplings_.begin(), couplings_.end(), extra.begin(), extra.end());
+  int local = covered ? 0 : 1, any = 0;
+  Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
+  if (!any) return false;
+  couplings_ = std::move(extra);
+  graph_ = make_graph(dofs_, couplings_);
+  elastic_->bind(*graph_->getColMap());
+  return true;
+}
+
+const AssemblyTerm* Assembler::term(const std::string& name) const {
+  for (const auto& t : extra_terms_)
+    if (t->name() == name) return t.get();
+  return elastic_->name() == name ? elastic_.get() : nullptr;
 }
 
 RCP<CrsMatrix> Assembler::create_matrix() const {

@@ -32,7 +32,11 @@ class Assembler {
   void jacobian(const Vector& u, CrsMatrix& K) const;
   double min_det_F(const Vector& u) const;
 
-  RCP<CrsMatrix> create_matrix() const;  // on the fixed graph of the mesh
+  // Rebuilds the Jacobian's graph if the terms' couplings beyond the cells (contact pairs near
+  // each other at state u) changed; returns true if it did. Matrices made before stay valid
+  // for their old graph. Collective.
+  bool update_couplings(const Vector& u);
+  RCP<CrsMatrix> create_matrix() const;  // on the current graph
   RCP<Vector> create_vector() const;     // on the owned DOF map, zero
   // Lumped reference area of each DOF's node (the mass-like metric of pseudo-transient steps).
   RCP<Vector> lumped_area() const;
@@ -42,12 +46,15 @@ class Assembler {
   RCP<MultiVector> rigid_body_modes() const;
 
   std::vector<std::string> term_names() const;
+  // The term of that name, or nullptr when the scene does not enable it.
+  const AssemblyTerm* term(const std::string& name) const;
 
  private:
   AssemblyState state(const Vector& u) const;
 
   const DofMap& dofs_;
   RCP<const CrsGraph> graph_;
+  std::vector<std::pair<std::int64_t, std::int64_t>> couplings_;  // extra couplings in graph_
   std::unique_ptr<ElasticGrowthTerm> elastic_;
   std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;
   RCP<Vector> u_overlap_;  // scratch: u imported to the overlap map

@@ -3,7 +3,10 @@
 // constructed, so it allocates nothing and costs nothing in the Newton loop.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/mesh/TpetraTypes.hpp"
 
@@ -11,6 +14,7 @@ namespace gyrify {
 
 struct AssemblyState {
   const double* u = nullptr;  // displacement on the overlap map (owned DOFs first, then ghosts)
+  const Vector* owned_u = nullptr;  // the same state on the owned map (for non-local terms)
   double theta = 1.0;         // growth of the gray matter
   int step = 0;               // growth-step counter (for fields redrawn at every step)
 };
@@ -27,6 +31,13 @@ class AssemblyTerm {
   virtual bool add_residual(const AssemblyState& s, double* r) const = 0;
   // Adds d2W/du2 into K (rows: owned DOFs; K is between resumeFill and fillComplete).
   virtual void add_jacobian(const AssemblyState& s, CrsMatrix& K) const = 0;
+  // Node pairs (global mesh ids) this term may couple beyond the cells' own couplings, for the
+  // Jacobian's graph at state s. Terms that couple only within cells add nothing.
+  virtual void add_couplings(const AssemblyState& s,
+                             std::vector<std::pair<std::int64_t, std::int64_t>>& out) const {
+    (void)s;
+    (void)out;
+  }
 };
 
 }  // namespace gyrify

@@ -8,7 +8,7 @@
 
 namespace gyrify {
 
-ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene, const Map& col_map)
+ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
     : gray_(NeoHookean::from_E_nu(scene.materials.gray.E, scene.materials.gray.nu)),
       white_(NeoHookean::from_E_nu(scene.materials.white.E, scene.materials.white.nu)) {
   const SlabMesh& mesh = dofs.mesh();
@@ -27,15 +27,21 @@ ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene, con
         const int k = 2 * a + i;
         if (!dofs.is_free(nodes[a])) {
           cell.overlap[k] = cell.owned[k] = cell.col[k] = -1;
+          cell.gid[k] = -1;
           continue;
         }
         const GO g = dofs.dof(nodes[a], i);
         cell.overlap[k] = overlap.getLocalElement(g);
         cell.owned[k] = dofs.owns(nodes[a]) ? owned.getLocalElement(g) : -1;
-        cell.col[k] = col_map.getLocalElement(g);
+        cell.gid[k] = g;
       }
     cells_.push_back(cell);
   }
+}
+
+void ElasticGrowthTerm::bind(const Map& col_map) {
+  for (Cell& c : cells_)
+    for (int k = 0; k < 8; ++k) c.col[k] = c.gid[k] >= 0 ? col_map.getLocalElement(c.gid[k]) : -1;
 }
 
 CellVector ElasticGrowthTerm::gather(const Cell& c, const double* u) const {

@@ -13,8 +13,9 @@ namespace gyrify {
 
 class ElasticGrowthTerm : public AssemblyTerm {
  public:
-  // col_map: the column map of the Jacobian's graph (for local column indices).
-  ElasticGrowthTerm(const DofMap& dofs, const Scene& scene, const Map& col_map);
+  ElasticGrowthTerm(const DofMap& dofs, const Scene& scene);
+  // Binds the Jacobian's column map (local column indices); again whenever the graph changes.
+  void bind(const Map& col_map);
 
   std::string name() const override { return "elastic_growth"; }
   double energy(const AssemblyState& s) const override;
@@ -29,6 +30,7 @@ class ElasticGrowthTerm : public AssemblyTerm {
     CellCoords X;
     std::array<int, 8> overlap;  // overlap-map LID of each cell DOF, -1 for clamped nodes
     std::array<int, 8> owned;    // owned-map LID, -1 if another rank owns it or it is clamped
+    std::array<GO, 8> gid;       // global DOF id, -1 for clamped nodes
     std::array<int, 8> col;      // Jacobian column LID, -1 for clamped nodes
     bool gray = false;
     bool counted = false;        // this rank counts its energy

@@ -56,8 +56,18 @@ struct NoiseSpec {
   bool redraw_each_step = false;
 };
 
+// Self-contact of the top surface (SPEC.md section 4; engine/contact/SurfaceContactTerm.hpp):
+// a barrier acting below the distance `distance` x (cell width), of strength
+// stiffness * E_GM / (distance x cell width)^2.
+struct ContactSpec {
+  bool enabled = true;
+  double distance = 0.5;   // activation distance d_hat as a fraction of the cell width L_b / nx
+  double stiffness = 0.1;  // dimensionless barrier strength
+};
+
 struct EffectsSpec {
   NoiseSpec noise;
+  ContactSpec contact;
 };
 
 struct NewtonSpec {

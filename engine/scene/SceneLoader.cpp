@@ -67,6 +67,7 @@ std::vector<Key> keys_of(Scene& s) {
   LayerMaterial& wm = s.materials.white;
   GrowthSpec& gr = s.growth;
   NoiseSpec& no = s.effects.noise;
+  ContactSpec& co = s.effects.contact;
   NewtonSpec& nw = s.solver.newton;
   LinearSpec& li = s.solver.linear;
   MultigridSpec& mg = s.solver.multigrid;
@@ -93,6 +94,9 @@ std::vector<Key> keys_of(Scene& s) {
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
       {"effects.noise.seed", &no.seed, {}, {}},
       {"effects.noise.redraw_each_step", &no.redraw_each_step, {}, {}},
+      {"effects.contact.enabled", &co.enabled, {}, {}},
+      {"effects.contact.distance", &co.distance, open_open(0, 1), {}},
+      {"effects.contact.stiffness", &co.stiffness, above(0), {}},
       {"solver.newton.abs_tolerance", &nw.abs_tolerance, above(0), {}},
       {"solver.newton.rel_tolerance", &nw.rel_tolerance, above(0), {}},
       {"solver.newton.max_iterations", &nw.max_iterations, at_least(1), {}},

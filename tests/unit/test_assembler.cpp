@@ -28,6 +28,7 @@ Scene small_scene(bool noise) {
   s.mesh.cells_x = 12;
   s.mesh.gray_cells = 3;
   s.effects.noise.enabled = noise;
+  s.effects.contact.enabled = false;  // tests/unit/test_contact.cpp covers contact
   return s;
 }
 

@@ -1,0 +1,177 @@
+#include "engine/contact/SurfaceContactTerm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+namespace gyrify {
+
+namespace {
+// Candidate radius for the graph at the start of a step, in units of d_hat: pairs this close may
+// become active within the step.
+constexpr double kCouplingRadius = 4.0;
+}  // namespace
+
+SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) : dofs_(dofs) {
+  const SlabMesh& mesh = dofs.mesh();
+  const ContactSpec& c = scene.effects.contact;
+  n_ = mesh.nx();
+  width_ = mesh.width();
+  d_hat_ = c.distance * mesh.width() / mesh.nx();
+  barrier_.s_hat = d_hat_ * d_hat_;
+  barrier_.kappa = c.stiffness * scene.materials.gray.E / barrier_.s_hat;
+  const Map& owned = *dofs.owned_map();
+  std::vector<GO> gids;
+  for (int k = 0; k < n_; ++k) {
+    const std::int64_t node = mesh.node_id(k, mesh.ny());
+    mesh_node_.push_back(node);
+    const auto p = mesh.node_position(node);
+    X_.insert(X_.end(), {p[0], p[1]});
+    std::array<int, 2> own{};
+    for (int i = 0; i < 2; ++i) {
+      gids.push_back(dofs.dof(node, i));
+      own[i] = dofs.owns(node) ? owned.getLocalElement(dofs.dof(node, i)) : -1;
+    }
+    owned_.push_back(own);
+  }
+  surface_map_ = Teuchos::rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                                      Teuchos::ArrayView<const GO>(gids), 0, dofs.comm()));
+  surface_import_ = Teuchos::rcp(new Import(dofs.owned_map(), surface_map_));
+  surface_u_ = Teuchos::rcp(new Vector(surface_map_));
+}
+
+std::vector<double> SurfaceContactTerm::positions(const AssemblyState& s) const {
+  surface_u_->doImport(*s.owned_u, *surface_import_, Tpetra::INSERT);
+  const auto u = surface_u_->getData(0);
+  std::vector<double> x(X_);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += u[i];
+  return x;
+}
+
+std::array<int, 3> SurfaceContactTerm::nodes_of(const Pair& p) const {
+  return {p.node, p.segment, (p.segment + 1) % n_};
+}
+
+Coords6 SurfaceContactTerm::coords(const std::vector<double>& x, const Pair& p) const {
+  const int a = p.segment, b = (p.segment + 1) % n_;
+  const double b_shift = (b == 0) ? width_ : 0.0;  // the segment across the seam ends at x_0 + L
+  return {x[2 * p.node] + p.shift * width_, x[2 * p.node + 1], x[2 * a], x[2 * a + 1],
+          x[2 * b] + b_shift, x[2 * b + 1]};
+}
+
+std::vector<SurfaceContactTerm::Pair> SurfaceContactTerm::pairs_within(const std::vector<double>& x,
+                                                                        double radius) const {
+  // Node images sorted by x: each node at shifts -1, 0, +1 periods.
+  struct Image {
+    double x, y;
+    int node, shift;
+  };
+  std::vector<Image> images;
+  images.reserve(3 * std::size_t(n_));
+  for (int k = 0; k < n_; ++k)
+    for (int m = -1; m <= 1; ++m) images.push_back({x[2 * k] + m * width_, x[2 * k + 1], k, m});
+  std::sort(images.begin(), images.end(), [](const Image& a, const Image& b) { return a.x < b.x; });
+  std::vector<Pair> pairs;
+  const double r2 = radius * radius;
+  for (int k = 0; k < n_; ++k) {
+    const Coords6 seg = coords(x, {0, 0, k});
+    const double x0 = std::min(seg[2], seg[4]) - radius, x1 = std::max(seg[2], seg[4]) + radius;
+    const double y0 = std::min(seg[3], seg[5]) - radius, y1 = std::max(seg[3], seg[5]) + radius;
+    auto it = std::lower_bound(images.begin(), images.end(), x0,
+                               [](const Image& im, double v) { return im.x < v; });
+    for (; it != images.end() && it->x <= x1; ++it) {
+      if (it->y < y0 || it->y > y1) continue;
+      if (it->node == k || it->node == (k + 1) % n_) continue;  // incident to the segment
+      const Pair p{it->node, it->shift, k};
+      if (point_segment_squared_distance(coords(x, p), false).s < r2) pairs.push_back(p);
+    }
+  }
+  return pairs;
+}
+
+bool SurfaceContactTerm::admissible(const std::vector<double>& x, const std::vector<Pair>& pairs) const {
+  for (const Pair& p : pairs) {
+    // A node close to a segment must be on its outer side; near an end point the side is that
+    // of the neighbouring segment, which has its own pair.
+    const Coords6 q = coords(x, p);
+    const SquaredDistance d = point_segment_squared_distance(q, false);
+    if (d.s <= 0.0 || (d.interior && side_of_segment(q) <= 0.0)) return false;
+  }
+  return true;
+}
+
+double SurfaceContactTerm::energy(const AssemblyState& s) const {
+  const std::vector<double> x = positions(s);
+  const auto pairs = pairs_within(x, d_hat_);
+  active_ = int(pairs.size());
+  if (!admissible(x, pairs)) return std::numeric_limits<double>::infinity();
+  if (dofs_.comm()->getRank() != 0) return 0.0;  // replicated pairs: counted once
+  double W = 0.0;
+  for (const Pair& p : pairs) W += barrier_.kappa * barrier_.value(point_segment_squared_distance(coords(x, p), false).s);
+  return W;
+}
+
+bool SurfaceContactTerm::add_residual(const AssemblyState& s, double* r) const {
+  const std::vector<double> x = positions(s);
+  const auto pairs = pairs_within(x, d_hat_);
+  active_ = int(pairs.size());
+  const bool ok = admissible(x, pairs);
+  for (const Pair& p : pairs) {
+    const SquaredDistance d = point_segment_squared_distance(coords(x, p), false);
+    const double f = barrier_.kappa * barrier_.first(d.s);
+    const auto nodes = nodes_of(p);
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 2; ++i) {
+        const int lid = owned_[std::size_t(nodes[a])][i];
+        if (lid < 0) continue;
+        r[lid] = ok ? r[lid] + f * d.grad[2 * a + i] : std::numeric_limits<double>::infinity();
+      }
+  }
+  return ok;
+}
+
+void SurfaceContactTerm::add_jacobian(const AssemblyState& s, CrsMatrix& K) const {
+  const std::vector<double> x = positions(s);
+  const auto pairs = pairs_within(x, d_hat_);
+  const Map& cols = *K.getColMap();
+  dropped_ = 0;
+  for (const Pair& p : pairs) {
+    const SquaredDistance d = point_segment_squared_distance(coords(x, p), true);
+    const double b1 = barrier_.kappa * barrier_.first(d.s), b2 = barrier_.kappa * barrier_.second(d.s);
+    const auto nodes = nodes_of(p);
+    std::array<LO, 6> col;
+    for (int b = 0; b < 3; ++b)
+      for (int k = 0; k < 2; ++k) col[2 * b + k] = cols.getLocalElement(dofs_.dof(mesh_node_[std::size_t(nodes[b])], k));
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 2; ++i) {
+        const int row = owned_[std::size_t(nodes[a])][i];
+        if (row < 0) continue;
+        const int ri = 2 * a + i;
+        for (int c = 0; c < 6; ++c) {
+          const double v = b2 * d.grad[ri] * d.grad[c] + b1 * d.hess[ri * 6 + c];
+          if (col[c] == Teuchos::OrdinalTraits<LO>::invalid() ||
+              K.sumIntoLocalValues(row, Teuchos::ArrayView<const LO>(&col[c], 1),
+                                   Teuchos::ArrayView<const double>(&v, 1)) != 1)
+            ++dropped_;
+        }
+      }
+  }
+}
+
+void SurfaceContactTerm::add_couplings(const AssemblyState& s,
+                                       std::vector<std::pair<std::int64_t, std::int64_t>>& out) const {
+  const std::vector<double> x = positions(s);
+  for (const Pair& p : pairs_within(x, kCouplingRadius * d_hat_)) {
+    const auto nodes = nodes_of(p);
+    for (int a : nodes)
+      for (int b : nodes)
+        if (a != b) out.emplace_back(mesh_node_[std::size_t(a)], mesh_node_[std::size_t(b)]);
+  }
+}
+
+}  // namespace gyrify
