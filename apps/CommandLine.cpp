@@ -25,6 +25,8 @@ RunArguments parse_run_arguments(const std::vector<std::string>& args) {
       a.overrides.push_back(value("--set"));
     } else if (s.rfind("--set=", 0) == 0) {
       a.overrides.push_back(s.substr(6));
+    } else if (s == "--from") {
+      a.initial_state = value("--from");
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {

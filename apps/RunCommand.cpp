@@ -80,13 +80,30 @@ int run_command(const std::vector<std::string>& args) {
   }
   const auto loaded = load_scene_argument(a, root);
   if (!loaded) return kExitUsage;
-  const Scene& scene = *loaded;
+  Scene scene = *loaded;
+  std::vector<double> initial_field;
+  if (!a.initial_state.empty()) {
+    try {
+      const ResultReader from(a.initial_state);
+      const auto thetas = from.field_thetas();
+      if (thetas.empty()) throw std::runtime_error("no stored field");
+      initial_field = from.displacement(thetas.size() - 1);
+      scene.growth.start = thetas.back();
+    } catch (const std::exception& e) {
+      if (root) std::fprintf(stderr, "gyrify run: --from %s: %s\n", a.initial_state.c_str(), e.what());
+      return kExitUsage;
+    }
+  }
   for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_signal);
 
   auto total_timer = Teuchos::TimeMonitor::getNewCounter("gyrify: total");
   std::optional<Teuchos::TimeMonitor> total_tm(std::in_place, *total_timer);
   std::optional<Teuchos::TimeMonitor> setup_tm(std::in_place, *Teuchos::TimeMonitor::getNewCounter("gyrify: setup"));
   const SlabMesh mesh(scene);
+  if (!initial_field.empty() && initial_field.size() != std::size_t(2 * mesh.num_nodes())) {
+    if (root) std::fprintf(stderr, "gyrify run: --from %s: its mesh differs from this scene's\n", a.initial_state.c_str());
+    return kExitUsage;
+  }
   const DofMap dofs(mesh, comm);
   Assembler assembler(dofs, scene);
   StepSolver solver(assembler, scene);
@@ -99,6 +116,7 @@ int run_command(const std::vector<std::string>& args) {
     prov["scene_path"] = scene.source_path;
     prov["scene_source"] = scene.source_text;
     prov["seed"] = std::to_string(scene.effects.noise.seed);
+    prov["initial_state"] = a.initial_state;
     std::string terms;
     for (const auto& t : assembler.term_names()) terms += (terms.empty() ? "" : ",") + t;
     prov["terms"] = terms;
@@ -132,6 +150,7 @@ int run_command(const std::vector<std::string>& args) {
 
   GrowthContinuation continuation(assembler, solver, scene.growth);
   RCP<Vector> u = assembler.create_vector();
+  if (!initial_field.empty()) gather.scatter(initial_field, *u);
   const ContinuationResult result = continuation.run(*u, on_step, should_stop);
   if (result.steps > 0 && last_stored != last.index) store_field(last, *u);
   progress.finish(result.status);

@@ -14,8 +14,9 @@ namespace {
 
 const char* kUsage =
     "usage: gyrify <command> [arguments]\n"
-    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--quiet]\n"
-    "        grow the slab through the scene's schedule and write the result file\n"
+    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5] [--quiet]\n"
+    "        grow the slab through the scene's schedule and write the result file;\n"
+    "        --from starts from the last stored field (and its growth) of an earlier result\n"
     "  check SCENE.yaml [--set key.path=value ...]\n"
     "        validate the scene, print it with all defaults and the mesh it gives\n"
     "  --version\n";

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include <NOX.H>
+#include <Teuchos_oblackholestream.hpp>
 #include <NOX_SolverStats.hpp>
 #include <NOX_Thyra.H>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -39,7 +40,12 @@ struct StepSolver::Impl {
     const bool verbose = std::getenv("GYRIFY_NOX_VERBOSE") != nullptr;
     print.set("Output Information", verbose ? NOX::Utils::Error + NOX::Utils::Warning + NOX::Utils::OuterIteration +
                                                   NOX::Utils::InnerIteration
-                                            : int(NOX::Utils::Error));
+                                            : 0);  // failures are handled and recorded by the continuation
+    if (!verbose) {  // some NOX solvers print failures unconditionally
+      const RCP<std::ostream> sink = Teuchos::rcp(new Teuchos::oblackholestream);
+      print.set("Output Stream", sink);
+      print.set("Error Stream", sink);
+    }
     print.set("MyPID", assembler.dofs().comm()->getRank());
     print.set("Output Processor", 0);
     auto& dir = p.sublist("Direction");

@@ -53,3 +53,9 @@ gtest_discover_tests(test_run_cli PROPERTIES LABELS integration DISCOVERY_TIMEOU
 
 gyrify_mpi_test(test_contact unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_contact unit unit 2 gyrify_engine)
+
+add_executable(test_onset integration/test_onset.cpp)
+target_link_libraries(test_onset PRIVATE gyrify_io GTest::gtest_main)
+target_compile_definitions(test_onset PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
+add_dependencies(test_onset gyrify)
+gtest_discover_tests(test_onset PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

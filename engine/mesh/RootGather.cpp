@@ -24,4 +24,11 @@ std::vector<double> RootGather::displacement(const Vector& u) const {
   return full;
 }
 
+void RootGather::scatter(const std::vector<double>& full, Vector& u) const {
+  const Map& map = *u.getMap();
+  const std::size_t clamped = 2 * std::size_t(dofs_.mesh().nx());
+  for (LO k = 0; k < LO(map.getNodeNumElements()); ++k)
+    u.replaceLocalValue(k, full.at(clamped + std::size_t(map.getGlobalElement(k))));
+}
+
 }  // namespace gyrify

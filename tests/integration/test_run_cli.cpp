@@ -14,9 +14,11 @@
 #include <string>
 
 #include "engine/io/ResultFile.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
 
 namespace fs = std::filesystem;
 using gyrify::ResultReader;
+using namespace gyrify_test;
 
 namespace {
 
@@ -29,39 +31,6 @@ growth: {start: 1.0, stop: 1.1, step: 0.02}
 effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
 output: {fields_every: 1}
 )";
-
-struct ProcessResult {
-  int exit_code;
-  std::string output;  // stdout + stderr
-};
-
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("gyrify_cli_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-fs::path write_scene(const std::string& name, const std::string& text) {
-  const fs::path p = work_dir() / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-ProcessResult run(const std::string& args, int ranks = 1) {
-  std::string cmd = "cd " + work_dir().string() + " && ";
-  if (ranks > 1) cmd += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
-  cmd += std::string(GYRIFY_BINARY) + " " + args + " 2>&1";
-  ProcessResult r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

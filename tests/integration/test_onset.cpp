@@ -1,0 +1,70 @@
+// The growth continuation through the folding onset (issue: the unfolded state turns unstable
+// near theta 1.3, the tangent becomes indefinite and Newton from the previous state alone can
+// fail step after step). A homogeneous slab (T = 0.25 cm, about four film-on-substrate
+// wavelengths 5.96 T wide) grows from 1.0 to 1.6 with noise and contact on; every step must
+// converge, the surface must stay flat well before the onset and be folded after it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/io/ResultFile.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
+
+using gyrify::ResultReader;
+using namespace gyrify_test;
+
+namespace {
+
+const char* kHomogeneous = R"(geometry:
+  width: 6.0
+  height: 6.0
+  thickness: {base: 0.25, amplitude: 0.0, period: 6.0}
+mesh: {cells_x: 96, gray_cells: 4}
+growth: {start: 1.0, stop: 1.6, step: 0.01}
+effects:
+  noise: {enabled: true, amplitude: 0.07, seed: 1}
+  contact: {enabled: true}
+output: {fields_every: 10}
+)";
+
+// Peak-to-peak vertical displacement of the top surface in a stored field.
+double surface_relief(const ResultReader& f, std::size_t stored, int nx) {
+  const auto u = f.displacement(stored);
+  const std::size_t n = u.size() / 2;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = n - std::size_t(nx); k < n; ++k) {
+    lo = std::min(lo, u[2 * k + 1]);
+    hi = std::max(hi, u[2 * k + 1]);
+  }
+  return hi - lo;
+}
+
+}  // namespace
+
+TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
+  const auto scene = write_scene("onset.yaml", kHomogeneous);
+  const ProcessResult r = run("run " + scene.string() + " -o onset.h5 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "onset.h5").string());
+  ASSERT_EQ(f.status(), "converged");
+  const auto theta = f.step_series("theta");
+  EXPECT_NEAR(theta.back(), 1.6, 1e-12);
+  const auto residual = f.step_series("residual_norm");
+  for (double res : residual) EXPECT_TRUE(std::isfinite(res));
+  const auto stored = f.field_thetas();
+  ASSERT_GE(stored.size(), 6u);
+  const double T = 0.25;
+  // Stored every 10 steps: index 0 is theta = 1.0, 1 is 1.1, the last 1.6. Before the onset the
+  // relief is the linear response to the perturbation forces (about 0.2 T at a = 0.07) and barely
+  // grows; past it the folds grow by an order of magnitude and deeper than the cortex is thick.
+  EXPECT_NEAR(stored[1], 1.1, 1e-9);
+  const double flat = surface_relief(f, 1, 96);
+  EXPECT_LT(flat, 1.5 * surface_relief(f, 0, 96)) << "before the onset the relief barely grows";
+  EXPECT_LT(flat, 0.5 * T);
+  const double folded = surface_relief(f, stored.size() - 1, 96);
+  EXPECT_GT(folded, 10.0 * flat) << "after the onset it folds";
+  EXPECT_GT(folded, 2.0 * T);
+  const auto det = f.step_series("min_det_F");
+  EXPECT_GT(*std::min_element(det.begin(), det.end()), 0.0);
+}
