@@ -40,8 +40,13 @@ def main():
                 polys[c, a_, 0] += width
     colours = np.where(region[:, None] == 1, [0.80, 0.45, 0.45], [0.93, 0.90, 0.80])
     fig, ax = plt.subplots(figsize=(10, 4))
-    ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="k" if a.mesh else "face",
-                                     linewidths=0.1 if a.mesh else 0.2))
+    # The slab is periodic: draw the neighbouring periods too, so material carried across x = 0
+    # or x = L_b by u_x shows in the window [0, L_b).
+    for shift in (-width, 0.0, width):
+        moved = polys.copy()
+        moved[:, :, 0] += shift
+        ax.add_collection(PolyCollection(moved, facecolors=colours, edgecolors="k" if a.mesh else "face",
+                                         linewidths=0.1 if a.mesh else 0.2))
     ax.set_xlim(0, width)
     ax.set_ylim(*(a.ylim or (x[:, 1].min(), x[:, 1].max() * 1.02)))
     ax.set_aspect("equal")
