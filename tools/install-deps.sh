@@ -16,9 +16,10 @@ trilinos=(trilinos-dev libtrilinos-amesos-dev libtrilinos-amesos2-dev libtrilino
   libtrilinos-triutils-dev libtrilinos-xpetra-dev libtrilinos-zoltan-dev libtrilinos-zoltan2-dev
   libptscotch-dev)
 libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-dev)
+tests=(libgtest-dev)  # tests/CMakeLists.txt: find_package(GTest REQUIRED)
 python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
 
-wanted=("${build_tools[@]}" "${trilinos[@]}" "${libs[@]}" "${python[@]}")
+wanted=("${build_tools[@]}" "${trilinos[@]}" "${libs[@]}" "${tests[@]}" "${python[@]}")
 missing=()
 for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

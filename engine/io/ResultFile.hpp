@@ -4,7 +4,8 @@
 //
 // Layout (global mesh order, independent of the number of ranks):
 //   /scene                  string   resolved scene (YAML text)
-//   /status                 string   "converged" | "failed at theta = ..." | "interrupted"
+//   /status                 string   "running" (while the run goes on) | "converged" |
+//                                    "failed at theta = ..." | "interrupted at theta = ..."
 //   attributes on /         git_hash, ranks, seed, date, build_type, ... (strings), and the
 //                           numeric attributes given with set_attribute
 //   /mesh/nodes             double   [n_nodes][2]  reference coordinates
