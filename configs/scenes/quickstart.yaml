@@ -1,5 +1,8 @@
-# Quickstart: inhomogeneous two-layer slab (SPEC.md section 6, growth history run
-# T0 = 0.45, A = 0.315 = 0.7 T0). Small enough for a laptop (about 2^11 cells).
+# Quickstart: an inhomogeneous two-layer slab (T0 = 0.25 cm, A = 0.08 cm = 0.32 T0) grown
+# through the whole schedule to theta = 2.5: about seven folds, deepest where the cortex is
+# thinnest. Small enough for a laptop (about 2^11 cells, a few minutes on one core).
+# The study's growth-history case (T0 = 0.45, A = 0.315) does not yet get past theta = 1.655
+# (docs/solver.md).
 # Every key not written here takes its default; see configs/README.md.
 # Run variations without editing this file: --set mesh.level=13 --set effects.noise.seed=2
 
@@ -9,8 +12,8 @@ geometry:
   width: 10.0
   height: 10.0
   thickness:
-    base: 0.45
-    amplitude: 0.315
+    base: 0.25
+    amplitude: 0.08
     period: 10.0
 
 # Resolution: about 2^level cells; the GM/WM interface is a mesh line.
@@ -35,6 +38,9 @@ effects:
     enabled: true
     amplitude: 0.07
     seed: 1
+  # Self-contact of the top surface, needed once the folds close.
+  contact:
+    enabled: true
 
 # Store the displacement field every 10 accepted growth steps (0 = last step only).
 output:
