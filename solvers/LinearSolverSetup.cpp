@@ -1,5 +1,7 @@
 #include "solvers/LinearSolverSetup.hpp"
 
+#include <cmath>
+
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Tpetra_Map.hpp>
@@ -9,6 +11,38 @@ namespace gyrify {
 
 namespace {
 
+using Coordinates = Tpetra::MultiVector<double, LO, GO>;
+
+// Node coordinates for MueLu, which uses them for distance-Laplacian dropping (how strongly two
+// nodes are coupled) and for the Zoltan2 repartitioning of coarse levels. The slab is x-periodic,
+// and in plain (x, y) the columns on either side of the seam are a whole width L_b apart: every
+// coupling across the seam looked weak and was dropped, which cut the aggregation graph and the
+// filtered matrix of the prolongator smoothing along the seam on every level (about 2x the Krylov
+// iterations at level 14, docs/multigrid.md). So x goes on a circle of circumference L_b:
+// (R cos(x/R), R sin(x/R), y) with R = L_b / (2 pi), which keeps the distance between neighbours
+// (to a relative O((dx/R)^2)) and joins the seam.
+RCP<Coordinates> periodic_coordinates(const Assembler& assembler) {
+  const RCP<MultiVector> X = assembler.node_coordinates();
+  const double R = assembler.dofs().mesh().width() / (2.0 * M_PI);
+  auto C = Teuchos::rcp(new Coordinates(X->getMap(), 3));
+  const auto x = X->getData(0), y = X->getData(1);
+  for (LO k = 0; k < LO(X->getLocalLength()); ++k) {
+    C->replaceLocalValue(k, 0, R * std::cos(x[k] / R));
+    C->replaceLocalValue(k, 1, R * std::sin(x[k] / R));
+    C->replaceLocalValue(k, 2, y[k]);
+  }
+  return C;
+}
+
+// Smoothed aggregation for plane elasticity on the graded slab mesh (measured in
+// docs/multigrid.md with tools/bench/linear_solver_bench.cpp):
+// - distance-Laplacian dropping at 0.02 on the periodic coordinates above: where WM cells are
+//   tall (aspect up to mesh.max_aspect) the weak vertical couplings are dropped and aggregates
+//   follow the strong horizontal ones (semi-coarsening), elsewhere aggregates are isotropic;
+// - symmetric Gauss-Seidel, 2 sweeps (scene default): more robust than Chebyshev on the
+//   growth-prestressed, indefinite tangent past the folding onset;
+// - the rigid-body modes (with the rotation) as near-null space: translations alone double the
+//   iterations and can break down.
 Teuchos::ParameterList muelu_parameters(const Scene& scene, const Assembler& assembler) {
   const MultigridSpec& mg = scene.solver.multigrid;
   Teuchos::ParameterList p;
@@ -40,7 +74,7 @@ Teuchos::ParameterList muelu_parameters(const Scene& scene, const Assembler& ass
     p.set("repartition: max imbalance", 1.2);
     p.set("repartition: remap parts", false);
   }
-  p.set("Coordinates", Teuchos::RCP<Tpetra::MultiVector<double, LO, GO>>(assembler.node_coordinates()));
+  p.set("Coordinates", periodic_coordinates(assembler));
   p.set("Nullspace", Teuchos::RCP<Tpetra::MultiVector<>>(assembler.rigid_body_modes()));
   return p;
 }

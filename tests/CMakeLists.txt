@@ -44,18 +44,19 @@ gyrify_mpi_test(test_assembler unit unit 2 gyrify_engine)
 gyrify_mpi_test(test_prebuckling integration integration 1 gyrify_solvers)
 gyrify_mpi_test(test_prebuckling integration integration 2 gyrify_solvers)
 
-# Runs the gyrify program (and mpirun) as separate processes: not itself an MPI program.
-add_executable(test_run_cli integration/test_run_cli.cpp)
-target_link_libraries(test_run_cli PRIVATE gyrify_io GTest::gtest_main)
-target_compile_definitions(test_run_cli PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
-add_dependencies(test_run_cli gyrify)
-gtest_discover_tests(test_run_cli PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+# A test that runs the gyrify program (and mpirun) as separate processes: not itself an MPI
+# program (tests/integration/GyrifyProcess.hpp).
+function(gyrify_process_test name label)
+  add_executable(${name} integration/${name}.cpp)
+  target_link_libraries(${name} PRIVATE gyrify_io GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
+  add_dependencies(${name} gyrify)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gyrify_process_test(test_run_cli integration)
 
 gyrify_mpi_test(test_contact unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_contact unit unit 2 gyrify_engine)
 
-add_executable(test_onset integration/test_onset.cpp)
-target_link_libraries(test_onset PRIVATE gyrify_io GTest::gtest_main)
-target_compile_definitions(test_onset PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
-add_dependencies(test_onset gyrify)
-gtest_discover_tests(test_onset PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+gyrify_process_test(test_onset integration)

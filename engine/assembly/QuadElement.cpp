@@ -11,6 +11,8 @@
 // NeoHookean.cpp. No heap allocation; only what `request` asks for is computed.
 #include "engine/assembly/QuadElement.hpp"
 
+#include "engine/material/LogSeries.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -61,16 +63,6 @@ inline double reference_map(const CellCoords& X, int q, double (*dN)[2]) {
     }
   }
   return j;
-}
-
-// x - log1p(x), accurate at small |x| (see NeoHookean.cpp).
-inline double x_minus_log1p(double x, double lnJ) {
-  if (std::fabs(x) > 0.1) return x - lnJ;
-  const double u = x / (2.0 + x);
-  const double u2 = u * u;
-  const double series =
-      1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 * (1.0 / 9 + u2 * (1.0 / 11 + u2 * (1.0 / 13)))));
-  return x * u - 2.0 * u * u2 * series;
 }
 
 }  // namespace

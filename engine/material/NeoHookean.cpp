@@ -11,6 +11,8 @@
 // The element kernel (engine/assembly/QuadElement.cpp) uses the same formulas inline.
 #include "engine/material/NeoHookean.hpp"
 
+#include "engine/material/LogSeries.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -18,18 +20,6 @@
 namespace gyrify {
 
 namespace {
-
-// x - log1p(x) for x > -1 with full relative accuracy at small |x| (the value is ~x^2/2).
-// lnJ = log1p(x) is passed in since the caller has it.
-inline double x_minus_log1p(double x, double lnJ) {
-  if (std::fabs(x) > 0.1) return x - lnJ;
-  // log1p(x) = 2 atanh(u), u = x / (2 + x), |u| <= 0.0527; x - 2u = x u.
-  const double u = x / (2.0 + x);
-  const double u2 = u * u;
-  const double series =
-      1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 * (1.0 / 9 + u2 * (1.0 / 11 + u2 * (1.0 / 13)))));
-  return x * u - 2.0 * u * u2 * series;
-}
 
 }  // namespace
 

@@ -88,8 +88,8 @@ struct LinearSpec {
 };
 
 struct MultigridSpec {
-  std::string smoother = "chebyshev";  // chebyshev | sgs | jacobi
-  int smoother_sweeps = 2;             // Chebyshev degree or relaxation sweeps
+  std::string smoother = "sgs";        // chebyshev | sgs | jacobi (docs/multigrid.md)
+  int smoother_sweeps = 2;             // relaxation sweeps or Chebyshev degree
   double drop_tolerance = 0.02;        // aggregation drop tolerance (distance Laplacian)
   std::string drop_scheme = "distance laplacian";  // distance laplacian | classical
   int coarse_max_size = 500;

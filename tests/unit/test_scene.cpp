@@ -104,7 +104,7 @@ solver:
     max_iterations: 1000
     restart: 30
   multigrid:
-    smoother: sgs
+    smoother: chebyshev
     smoother_sweeps: 3
     drop_tolerance: 0.0
     drop_scheme: classical
@@ -188,7 +188,7 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.solver.linear.tolerance, 0.001);
   EXPECT_EQ(s.solver.linear.max_iterations, 1000);
   EXPECT_EQ(s.solver.linear.restart, 30);
-  EXPECT_EQ(s.solver.multigrid.smoother, "sgs");
+  EXPECT_EQ(s.solver.multigrid.smoother, "chebyshev");
   EXPECT_EQ(s.solver.multigrid.smoother_sweeps, 3);
   EXPECT_EQ(s.solver.multigrid.drop_tolerance, 0.0);
   EXPECT_EQ(s.solver.multigrid.drop_scheme, "classical");
@@ -407,13 +407,14 @@ TEST(SceneFiles, Quickstart) {
   const std::string path = source_file("configs/scenes/quickstart.yaml");
   const Scene s = load_scene(path);
   EXPECT_EQ(s.source_path, path);
-  EXPECT_NE(s.source_text.find("amplitude: 0.315"), std::string::npos);
+  EXPECT_NE(s.source_text.find("amplitude: 0.08"), std::string::npos);
   EXPECT_EQ(s.geometry.width, 10.0);
   EXPECT_EQ(s.geometry.height, 10.0);
-  EXPECT_EQ(s.geometry.thickness.base, 0.45);
-  EXPECT_EQ(s.geometry.thickness.amplitude, 0.315);
+  EXPECT_EQ(s.geometry.thickness.base, 0.25);
+  EXPECT_EQ(s.geometry.thickness.amplitude, 0.08);
   EXPECT_EQ(s.geometry.thickness.period, 10.0);
   EXPECT_EQ(s.mesh.level, 11);
+  EXPECT_TRUE(s.effects.contact.enabled);
   EXPECT_EQ(s.growth.start, 1.0);
   EXPECT_EQ(s.growth.stop, 2.5);
   EXPECT_EQ(s.growth.step, 0.01);
@@ -437,11 +438,11 @@ TEST(SceneFiles, Homogeneous) {
 TEST(SceneFiles, ErrorsNameTheFile) {
   const std::string path = source_file("configs/scenes/quickstart.yaml");
   try {
-    load_scene(path, {"geometry.thickness.base=0.3"});
+    load_scene(path, {"geometry.thickness.base=0.07"});
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
-    // The override made the file's amplitude (0.315) too large: reported at its line.
-    EXPECT_EQ(std::string(e.what()).rfind(path + ":13: geometry.thickness.amplitude: ", 0), 0u) << e.what();
+    // The override made the file's amplitude (0.08) too large: reported at its line.
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":16: geometry.thickness.amplitude: ", 0), 0u) << e.what();
   }
 }
 
