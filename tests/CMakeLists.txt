@@ -46,11 +46,15 @@ gyrify_mpi_test(test_prebuckling integration integration 2 gyrify_solvers)
 
 # A test that runs the gyrify program (and mpirun) as separate processes: not itself an MPI
 # program (tests/integration/GyrifyProcess.hpp).
-function(gyrify_process_test name label)
+function(gyrify_process_executable name)
   add_executable(${name} integration/${name}.cpp)
   target_link_libraries(${name} PRIVATE gyrify_io GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>")
+  target_compile_definitions(${name} PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>"
+                                             GYRIFY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} gyrify)
+endfunction()
+function(gyrify_process_test name label)
+  gyrify_process_executable(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -60,3 +64,10 @@ gyrify_mpi_test(test_contact unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_contact unit unit 2 gyrify_engine)
 
 gyrify_process_test(test_onset integration)
+
+# Level 16 (about 130k DOFs) is left to the `slow` label.
+gyrify_process_executable(test_krylov_levels)
+gtest_discover_tests(test_krylov_levels TEST_FILTER "KrylovIterations.*" PROPERTIES LABELS integration
+                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_krylov_levels TEST_FILTER "KrylovIterationsSlow.*" PROPERTIES LABELS slow
+                     DISCOVERY_TIMEOUT 60)
