@@ -4,20 +4,23 @@
 //
 //   zero   K(u = 0, theta = growth.start), rhs -R(0): the first Newton system of a run
 //          (the rhs is the perturbation force).
-//   grown  K(u*, theta* + dtheta), rhs -R(u*, theta* + dtheta): the first Newton system of the
-//          growth step theta* -> theta* + dtheta, where u* is a folded equilibrium at theta*
-//          (default 1.3, past the folding onset of quickstart.yaml). u* comes from the engine's
-//          own GrowthContinuation + StepSolver from u = 0 on the mesh of --source-level (default
-//          12), is interpolated to the measured mesh and polished there by the engine's Newton
-//          solve at theta*. So every level measures the same physical state, a folded equilibrium
-//          whose tangent has a few negative eigenvalues; a continuation on each mesh separately
-//          can end on different branches (at level 14 it stays on the unfolded branch, a saddle
+//   grown  K(u*, theta* + dtheta), rhs -R(u*, theta* + dtheta) + R(u*, theta*): the first Newton
+//          system of the growth step theta* -> theta* + dtheta (R(u*, theta*) ~ 0 at an
+//          equilibrium, so the rhs is the load of the growth increment). u* is a folded
+//          equilibrium at theta* (default 1.3, past the folding onset of the growth-history case
+//          T0 = 0.45, A = 0.315). It comes from the engine's own GrowthContinuation + StepSolver
+//          from u = 0 on the mesh of --source-level (default 12) and is carried to the measured
+//          level by interpolation and the engine's Newton solve at theta*, level by level, so
+//          every level measures the same physical state. A continuation on each mesh separately
+//          can end on different branches (at level 14 it stayed on the unfolded branch, a saddle
 //          with many negative eigenvalues near zero). States are cached (--state-dir), keyed by
 //          everything that defines the discrete problem but not by solver settings, and reused
-//          only while they are equilibria of the engine as compiled, so before/after comparisons
-//          of solver settings measure the same matrix.
+//          only while they are still equilibria of the engine as compiled, so before/after
+//          comparisons of solver settings measure the same matrices. A state whose Newton polish
+//          does not converge is kept as "approximate" (with a warning on every use).
 //
-// One table row per (state, repetition). Collective; runs on any number of ranks.
+// One table row per (state, repetition); lines starting with '#' are information. Collective;
+// runs on any number of ranks. docs/multigrid.md has the measurements.
 //
 //   bench_linear SCENE.yaml [--set key.path=value]... [options]
 //     --states zero,grown      which states to measure (default both)
@@ -28,13 +31,21 @@
 //     --state-dir DIR          cache of grown states (default ./bench-states)
 //     --repeat N               solve each system N times (fresh preconditioner each time)
 //     --rhs newton|ones        right-hand side: the Newton rhs (default) or K * (1, 1, ...)
-//     --muelu 'key=value'      override/add a MueLu key in the Stratimikos list (exploration only;
-//                              'sub/key=value' for a sublist, value typed as int, double, bool or
-//                              string; 'key=' removes the key). Rows then say "custom".
-//     --nullspace 2|3          2 drops the rotation mode (translations only)
-//     --label TEXT             free text in the last column
-//     --header                 print the table header (default: yes; --no-header to omit)
+//     --label TEXT             free text in the last column (which also lists --set solver.*)
+//     --no-header              omit the table header
 //     --print-params           print the Stratimikos list used
+//   Exploration (rows then say "custom" instead of "engine"):
+//     --muelu 'key=value'      override/add a MueLu key in the Stratimikos list ('sub/key=value'
+//                              for a sublist; value typed as int, double, bool or string;
+//                              'key=' removes the key)
+//     --coords engine|plain|circle   node coordinates given to MueLu: the engine's, the plain
+//                              reference (x, y) (the engine before docs/multigrid.md), or x on a
+//                              circle (periodic, what the engine now does)
+//     --nullspace engine|2|current   near-null space: the engine's (Assembler::rigid_body_modes),
+//                              translations only, or the rigid modes of the deformed
+//                              configuration (rotation about X + u)
+//   Diagnostics:
+//     --shift S                measure K + S diag(K) instead of K (S > 0 lifts small eigenvalues)
 //     --dump PREFIX            write K and b of each state to PREFIX_<state>_K.mtx / _b.mtx
 #include <mpi.h>
 #include <sys/resource.h>
@@ -117,18 +128,20 @@ struct Options {
   int repeat = 1;
   std::string rhs = "newton";
   std::vector<std::string> muelu;
-  int nullspace = 3;
+  std::string nullspace = "engine";
   std::string label;
   bool header = true;
   bool print_params = false;
-  std::string dump;  // write K and b of each state as Matrix Market files with this prefix
+  std::string dump;
+  double shift = 0.0;
+  std::string coords = "engine";  // diagnostic: measure K + shift * diag(K) instead of K  // write K and b of each state as Matrix Market files with this prefix
 };
 
 [[noreturn]] void usage(const std::string& why) {
   throw std::invalid_argument(why + "\nusage: bench_linear SCENE.yaml [--set key=value]... "
                                     "[--states zero,grown] [--theta T] [--state-step S] [--dtheta D] "
                                     "[--source-level N] [--state-dir DIR] [--repeat N] [--rhs newton|ones] "
-                                    "[--muelu key=value]... [--nullspace 2|3] [--label TEXT] "
+                                    "[--muelu key=value]... [--coords engine|plain|circle] [--nullspace engine|2|current] [--label TEXT] "
                                     "[--no-header] [--print-params]");
 }
 
@@ -158,12 +171,14 @@ Options parse(int argc, char** argv) {
     else if (a == "--repeat") o.repeat = std::stoi(value());
     else if (a == "--rhs") o.rhs = value();
     else if (a == "--muelu") o.muelu.push_back(value());
-    else if (a == "--nullspace") o.nullspace = std::stoi(value());
+    else if (a == "--nullspace") o.nullspace = value();
     else if (a == "--label") o.label = value();
     else if (a == "--no-header") o.header = false;
     else if (a == "--header") o.header = true;
     else if (a == "--print-params") o.print_params = true;
     else if (a == "--dump") o.dump = value();
+    else if (a == "--shift") o.shift = std::stod(value());
+    else if (a == "--coords") o.coords = value();
     else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
     else if (o.scene_path.empty()) o.scene_path = a;
     else usage("more than one scene file");
@@ -171,8 +186,11 @@ Options parse(int argc, char** argv) {
   if (o.scene_path.empty()) usage("no scene file");
   for (const auto& s : o.states)
     if (s != "zero" && s != "grown") usage("unknown state " + s);
+  if (o.coords != "engine" && o.coords != "plain" && o.coords != "circle")
+    usage("--coords must be engine, plain or circle");
   if (o.rhs != "newton" && o.rhs != "ones") usage("--rhs must be newton or ones");
-  if (o.nullspace != 2 && o.nullspace != 3) usage("--nullspace must be 2 or 3");
+  if (o.nullspace != "engine" && o.nullspace != "2" && o.nullspace != "current")
+    usage("--nullspace must be engine, 2 or current");
   if (o.repeat < 1) usage("--repeat must be >= 1");
   return o;
 }
@@ -401,13 +419,16 @@ std::array<double, 2> sample(const SlabMesh& m, const std::vector<double>& full,
 }
 
 // The grown state u*: the equilibrium at theta* on this mesh. With --source-level N (and a
-// different level here) it is the level-N equilibrium from the continuation, interpolated to
-// this mesh and polished by the engine's Newton solve at theta*, so that every level measures the
-// same folded state (a continuation on each mesh can land on different branches: past the onset
-// the unfolded branch is a saddle with many negative eigenvalues, the folded one has few).
+// different level here) it is the level-N equilibrium from the continuation, carried to this
+// level through every second level in between (N, N+2, ..., each interpolated from the one
+// before and polished by the engine's Newton solve at theta*; levels below N come from N
+// directly), so that every level measures the same folded state: a continuation on each mesh
+// separately can end on different branches (past the onset the unfolded branch is a saddle with
+// many negative eigenvalues near zero, the folded one has few).
 double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, const DofMap& dofs,
                    Assembler& assembler, Vector& u) {
-  if (o.source_level == 0 || (scene.mesh.cells_x == 0 && scene.mesh.level == o.source_level))
+  const int level = scene.mesh.level;
+  if (o.source_level == 0 || (scene.mesh.cells_x == 0 && level == o.source_level))
     return continuation_state(o, scene, mesh, dofs, assembler, u);
   const bool root = dofs.comm()->getRank() == 0;
   std::ostringstream key;
@@ -416,43 +437,64 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
   const std::string path = state_path(o, key.str());
   double theta = 0.0;
   if (load_cached(path, mesh, dofs, assembler, u, theta)) return theta;
+  // A state whose Newton polish did not converge (kept so that it is not redone every time).
+  const std::string approx = state_path(o, key.str() + " | approximate");
+  {
+    int ok = read_state(approx, mesh, dofs, u, theta) ? 1 : 0, all = 0;
+    Teuchos::reduceAll(*dofs.comm(), Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all));
+    if (all == 1) {
+      const double rel = relative_residual(assembler, u, theta);
+      if (std::isfinite(rel)) {
+        if (root)
+          std::printf("# WARNING: state %s is approximate (Newton polish did not converge): "
+                      "||R(u*)|| / ||R(0)|| = %.2g at theta* = %.4g\n", approx.c_str(), rel, theta);
+        return theta;
+      }
+    }
+  }
 
-  std::vector<double> source;
+  const int previous = (scene.mesh.cells_x == 0 && level > o.source_level)
+                           ? std::max(o.source_level, level - 2)
+                           : o.source_level;
   {
     Scene src = scene;
-    src.mesh.level = o.source_level;
+    src.mesh.level = previous;
     src.mesh.cells_x = 0;
     const SlabMesh smesh(src);
     const DofMap sdofs(smesh, dofs.comm());
     Assembler sassembler(sdofs, src);
     RCP<Vector> su = sassembler.create_vector();
-    theta = continuation_state(o, src, smesh, sdofs, sassembler, *su);
-    source = gather_everywhere(sdofs, *su);
-    const SlabMesh& sm = smesh;
+    theta = grown_state(o, src, smesh, sdofs, sassembler, *su);
+    const std::vector<double> source = gather_everywhere(sdofs, *su);
     const Map& owned = *dofs.owned_map();
     for (LO k = 0; k < LO(owned.getNodeNumElements()); ++k) {
       const GO g = owned.getGlobalElement(k);
       const auto p = mesh.node_position(g / 2 + mesh.nx());
-      u.replaceLocalValue(k, sample(sm, source, p[0], p[1])[std::size_t(g % 2)]);
+      u.replaceLocalValue(k, sample(smesh, source, p[0], p[1])[std::size_t(g % 2)]);
     }
   }
   const double before = relative_residual(assembler, u, theta);
   RCP<Vector> interpolated = Teuchos::rcp(new Vector(u, Teuchos::Copy));
-  StepSolver solver(assembler, scene);
+  Scene polish = scene;
+  polish.solver.newton.max_iterations = std::max(polish.solver.newton.max_iterations, 60);
+  StepSolver solver(assembler, polish);
   const auto t0 = clock_type::now();
+  // Line-search Newton only: the pseudo-transient fallback took over 15 minutes at level 16.
   const StepOutcome out = solver.solve(u, false);
   const double after = relative_residual(assembler, u, theta);
   if (root)
     std::printf("# level %d state interpolated from level %d (||R|| / ||R(0)|| = %.2g), Newton at "
                 "theta* = %.4g: %s, %d iterations, %d Krylov, %.1f s, ||R|| / ||R(0)|| = %.2g\n",
-                scene.mesh.level, o.source_level, before, theta,
-                out.converged ? "converged" : "NOT converged", out.newton_iterations,
-                out.linear_iterations, seconds_since(t0), after);
+                level, previous, before, theta, out.converged ? "converged" : "NOT converged",
+                out.newton_iterations, out.linear_iterations, seconds_since(t0), after);
   if (out.converged && after <= 1e-6) {
     write_state(path, dofs, u, theta);
   } else {
-    if (root) std::printf("# WARNING: using the interpolated state (not an equilibrium), not cached\n");
-    u.update(1.0, *interpolated, 0.0);
+    if (!(after < before)) u.update(1.0, *interpolated, 0.0);
+    if (root)
+      std::printf("# WARNING: polish did not converge; the %s state is used and cached as approximate\n",
+                  after < before ? "partly polished" : "interpolated");
+    write_state(approx, dofs, u, theta);
   }
   return theta;
 }
@@ -468,24 +510,62 @@ struct Row {
   bool converged = false;
 };
 
+// Rigid-body modes of the deformed configuration x = X + u: translations and the rotation
+// (-(y - yc), x - xc), which K maps to about zero at an equilibrium (K (W x) = W R(u)).
+RCP<MultiVector> current_rigid_modes(const Assembler& assembler, const Vector& u) {
+  const DofMap& dofs = assembler.dofs();
+  const SlabMesh& mesh = dofs.mesh();
+  const Map& owned = *dofs.owned_map();
+  auto Z = Teuchos::rcp(new MultiVector(dofs.owned_map(), 3));
+  const auto ud = u.getData(0);
+  const double xc = 0.5 * mesh.width(), yc = 0.5 * mesh.height();
+  for (LO k = 0; k + 1 < LO(owned.getNodeNumElements()); k += 2) {
+    const GO g = owned.getGlobalElement(k);  // the x DOF; k + 1 is the y DOF of the same node
+    const auto p = mesh.node_position(g / 2 + mesh.nx());
+    const double x = p[0] + ud[std::size_t(k)] - xc, y = p[1] + ud[std::size_t(k) + 1] - yc;
+    Z->replaceLocalValue(k, 0, 1.0);
+    Z->replaceLocalValue(k + 1, 1, 1.0);
+    Z->replaceLocalValue(k, 2, -y);
+    Z->replaceLocalValue(k + 1, 2, x);
+  }
+  return Z;
+}
+
 Row measure(const Options& o, const Scene& scene, const Assembler& assembler,
-            const RCP<const CrsMatrix>& K, const Vector& b) {
+            const RCP<const CrsMatrix>& K, const Vector& b, const Vector& u) {
   const Comm& comm = *assembler.dofs().comm();
   // The engine's list (stratimikos_parameters) and factory (make_linear_solver); with
   // exploration overrides the same list is modified and built the same way.
   RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
-  const bool custom = !o.muelu.empty() || o.nullspace != 3;
+  const bool custom = !o.muelu.empty() || o.nullspace != "engine" || o.coords != "engine";
   if (!custom) {
     factory = make_linear_solver(scene, assembler);
   } else {
     RCP<Teuchos::ParameterList> p = stratimikos_parameters(scene, assembler);
     auto& mp = p->sublist("Preconditioner Types").sublist("MueLu");
     for (const auto& m : o.muelu) apply_muelu_override(mp, m);
-    if (o.nullspace == 2) {
+    if (o.nullspace == "2") {
       const RCP<MultiVector> Z = assembler.rigid_body_modes();
       const Teuchos::Array<std::size_t> cols = Teuchos::tuple<std::size_t>(0, 1);
       RCP<MultiVector> Z2 = Z->subCopy(cols());
       mp.set("Nullspace", Teuchos::RCP<Tpetra::MultiVector<>>(Z2));
+    }
+    if (o.coords == "plain") {
+      mp.set("Coordinates", Teuchos::RCP<Tpetra::MultiVector<double, LO, GO>>(assembler.node_coordinates()));
+    } else if (o.coords == "circle") {
+      const RCP<MultiVector> X = assembler.node_coordinates();
+      auto C = Teuchos::rcp(new Tpetra::MultiVector<double, LO, GO>(X->getMap(), 3));
+      const double L = assembler.dofs().mesh().width(), R = L / (2.0 * M_PI);
+      const auto x = X->getData(0), y = X->getData(1);
+      for (LO k = 0; k < LO(X->getLocalLength()); ++k) {
+        C->replaceLocalValue(k, 0, R * std::cos(x[std::size_t(k)] / R));
+        C->replaceLocalValue(k, 1, R * std::sin(x[std::size_t(k)] / R));
+        C->replaceLocalValue(k, 2, y[std::size_t(k)]);
+      }
+      mp.set("Coordinates", Teuchos::RCP<Tpetra::MultiVector<double, LO, GO>>(C));
+    }
+    if (o.nullspace == "current") {
+      mp.set("Nullspace", Teuchos::RCP<Tpetra::MultiVector<>>(current_rigid_modes(assembler, u)));
     }
     Stratimikos::DefaultLinearSolverBuilder builder;
     Stratimikos::enableMueLu<LO, GO, Node>(builder);
@@ -561,7 +641,7 @@ int run(int argc, char** argv) {
     p->print(std::cout, Teuchos::ParameterList::PrintOptions().showTypes(true).indent(2));
   }
 
-  const bool custom = !o.muelu.empty() || o.nullspace != 3;
+  const bool custom = !o.muelu.empty() || o.nullspace != "engine" || o.coords != "engine";
   if (root && o.header)
     std::printf("%-5s %5s %8s %6s %-5s %6s %6s %9s %9s %9s %8s %4s  %s\n", "level", "ranks", "dofs",
                 "aspect", "state", "theta", "iters", "setup_s", "solve_s", "relres", "rss_MB", "conv",
@@ -579,6 +659,15 @@ int run(int argc, char** argv) {
     if (o.rhs == "newton") {
       assembler.residual(*u, *b);
       b->scale(-1.0);
+      if (state == "grown") {
+        // Minus the residual left at theta* (about 0 at an equilibrium): b is then the load of the
+        // growth increment alone, also for an approximate state.
+        RCP<Vector> r_star = assembler.create_vector();
+        assembler.set_growth(theta - o.dtheta, 1);
+        assembler.residual(*u, *r_star);
+        assembler.set_growth(theta, 1);
+        b->update(1.0, *r_star, 1.0);
+      }
     } else {
       Vector ones(dofs.owned_map());
       ones.putScalar(1.0);
@@ -603,15 +692,31 @@ int run(int argc, char** argv) {
     } else {
       b->norm2();  // collective, as on rank 0
     }
+    if (o.shift != 0.0) {
+      Vector d(dofs.owned_map());
+      K->getLocalDiagCopy(d);
+      const auto dd = d.getData(0);
+      const Map& rows = *K->getRowMap();
+      const Map& cols = *K->getColMap();
+      K->resumeFill();
+      for (LO r = 0; r < LO(rows.getNodeNumElements()); ++r) {
+        const LO c = cols.getLocalElement(rows.getGlobalElement(r));
+        const double v = o.shift * dd[std::size_t(r)];
+        K->sumIntoLocalValues(r, Teuchos::ArrayView<const LO>(&c, 1), Teuchos::ArrayView<const double>(&v, 1));
+      }
+      K->fillComplete();
+    }
     if (!o.dump.empty()) {
       using Writer = Tpetra::MatrixMarket::Writer<CrsMatrix>;
       Writer::writeSparseFile(o.dump + "_" + state + "_K.mtx", K);
       Writer::writeDenseFile(o.dump + "_" + state + "_b.mtx", b);
     }
     for (int rep = 0; rep < o.repeat; ++rep) {
-      const Row row = measure(o, scene, assembler, K, *b);
+      const Row row = measure(o, scene, assembler, K, *b, *u);
       if (root) {
         std::string config = custom ? "custom" : "engine";
+        for (const auto& ov : o.overrides)
+          if (ov.rfind("solver.", 0) == 0) config += " " + ov.substr(7);
         if (!o.label.empty()) config += " " + o.label;
         std::printf("%-5d %5d %8lld %6.2f %-5s %6.3f %6d %9.3f %9.3f %9.2e %8.1f %4s  %s\n",
                     scene.mesh.cells_x > 0 ? -1 : scene.mesh.level, comm->getSize(),
