@@ -34,8 +34,9 @@ int check_command(const std::vector<std::string>& args) {
   std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.nx()));
   std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(),
               T.min(), T.max());
-  std::printf("cell width: %.4g cm, largest cell aspect ratio: %.3g\n", mesh.width() / mesh.nx(),
-              mesh.max_aspect_ratio());
+  std::printf("cell width: %.4g cm, largest cell aspect ratio: %.3g (white), %.3g (gray)\n",
+              mesh.width() / mesh.nx(), mesh.max_aspect_ratio(Region::White),
+              mesh.max_aspect_ratio(Region::Gray));
   return 0;
 }
 

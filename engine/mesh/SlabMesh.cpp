@@ -10,8 +10,11 @@ namespace gyrify {
 
 // Gray cells: at least mesh.gray_cells, and enough that gray cells of the base thickness are about
 // square (width L_b/nx). White cells from the interface down: h_0 = T0 / n_gray,
-// h_{k+1} = min(grading * h_k, max_aspect * dx), until they fill the depth H - T0; the heights are
-// then scaled to fill it exactly and stored as fractions of it.
+// h_{k+1} = min(grading * h_k, h_max), until they fill the depth H - T0; the heights are then
+// scaled to fill it exactly and stored as fractions of it. Each column scales them by
+// (H - T(x)) / (H - T0) <= (H - T_min) / (H - T0), so h_max = max_aspect * dx divided by that
+// factor keeps every white cell within the aspect bound; the last cell never exceeds h_max
+// either (it is split rather than stretched).
 ColumnLayout column_layout(const Scene& scene, int nx) {
   const auto& g = scene.geometry;
   const auto& m = scene.mesh;
@@ -19,14 +22,16 @@ ColumnLayout column_layout(const Scene& scene, int nx) {
   ColumnLayout layout;
   layout.n_gray = std::max(m.gray_cells, int(std::ceil(g.thickness.base / dx - 1e-9)));
   const double depth = g.height - g.thickness.base;
-  const double h_max = m.max_aspect * dx;
+  const double T_min = g.thickness.base - g.thickness.amplitude;
+  const double h_max = m.max_aspect * dx * depth / (g.height - T_min);
   double h = std::min(g.thickness.base / layout.n_gray, h_max);
   double filled = 0.0;
   std::vector<double> heights;
   while (filled < depth * (1.0 - 1e-12)) {
-    // The last cell takes what is left if that is closer to h than adding a sliver.
+    // End without a sliver and without exceeding h_max: the last cell takes what is left when
+    // that is small enough, otherwise the last two share it.
     const double left = depth - filled;
-    const double take = left < 1.5 * h ? left : h;
+    const double take = left <= std::min(1.5 * h, h_max) ? left : (left < 2.0 * h ? 0.5 * left : h);
     heights.push_back(take);
     filled += take;
     h = std::min(h * m.grading, h_max);
@@ -102,10 +107,11 @@ std::array<double, 8> SlabMesh::cell_coords(std::int64_t cell) const {
   return X;
 }
 
-double SlabMesh::max_aspect_ratio() const {
+double SlabMesh::max_aspect_ratio(Region region) const {
   const double dx = width_ / nx_;
   double worst = 1.0;
-  for (int j = 0; j < ny(); ++j)
+  const int j0 = region == Region::Gray ? n_white_ : 0, j1 = region == Region::Gray ? ny() : n_white_;
+  for (int j = j0; j < j1; ++j)
     for (int i = 0; i < nx_; ++i) {
       const double h = y_[std::size_t(j + 1) * nx_ + i] - y_[std::size_t(j) * nx_ + i];
       if (h <= 0.0) throw std::logic_error("SlabMesh: non-positive cell height");

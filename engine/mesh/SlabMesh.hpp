@@ -47,8 +47,10 @@ class SlabMesh {
     return (cell / nx_) >= n_white_ ? Region::Gray : Region::White;
   }
 
-  // Largest height/width (or width/height) ratio over all cells.
-  double max_aspect_ratio() const;
+  // Largest height/width (or width/height) ratio over the cells of one layer. The white
+  // matter's is bounded by mesh.max_aspect; the gray matter's follows from the gray cell count
+  // (flat cells where the cortex is thinnest).
+  double max_aspect_ratio(Region region) const;
 
  private:
   int nx_ = 0;

@@ -623,7 +623,7 @@ int run(int argc, char** argv) {
   const DofMap dofs(mesh, comm);
   Assembler assembler(dofs, scene);
   const double build_s = seconds_since(t0);
-  const double aspect = mesh.max_aspect_ratio();
+  const double aspect = mesh.max_aspect_ratio(gyrify::Region::White);
   if (root) {
     std::printf("# %s %s: nx %d, ny %d (gray %d, white %d), %lld cells, %lld DOFs, max aspect %.2f, "
                 "%d ranks, mesh+assembler %.2f s\n",

@@ -1,0 +1,95 @@
+// The slab mesh: about 2^level cells, the gray/white interface on the mesh line y = H - T(x),
+// every cell wholly gray or white, the cell aspect ratio within mesh.max_aspect, periodic
+// numbering, and counter-clockwise cells of positive area.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/mesh/SlabMesh.hpp"
+#include "engine/mesh/ThicknessField.hpp"
+
+using namespace gyrify;
+
+namespace {
+Scene uneven_scene(int level) {
+  Scene s;
+  s.geometry.thickness = {0.45, 0.315, 10.0};
+  s.mesh.level = level;
+  return s;
+}
+double signed_area(const std::array<double, 8>& X) {
+  double a = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const int l = (k + 1) % 4;
+    a += X[2 * k] * X[2 * l + 1] - X[2 * l] * X[2 * k + 1];
+  }
+  return 0.5 * a;
+}
+}  // namespace
+
+TEST(SlabMesh, CellCountFollowsTheLevel) {
+  for (int level : {10, 12, 14, 16}) {
+    const SlabMesh mesh(uneven_scene(level));
+    const double ratio = double(mesh.num_cells()) / std::ldexp(1.0, level);
+    EXPECT_GT(ratio, 0.8) << level;
+    EXPECT_LT(ratio, 1.25) << level;
+  }
+}
+
+TEST(SlabMesh, InterfaceIsAMeshLineAndAspectIsBounded) {
+  for (double max_aspect : {2.0, 8.0, 16.0}) {
+    Scene s = uneven_scene(13);
+    s.mesh.max_aspect = max_aspect;
+    const SlabMesh mesh(s);
+    const ThicknessField T(s.geometry.thickness);
+    // Tall white cells (height / width) are bounded; flat ones only occur right under a cortex
+    // resolved by mesh.gray_cells cells, and are reported by max_aspect_ratio.
+    double tallest = 0.0;
+    const double dx = mesh.width() / mesh.nx();
+    for (int j = 0; j < mesh.n_white(); ++j)
+      for (int i = 0; i < mesh.nx(); ++i)
+        tallest = std::max(tallest, (mesh.node_position(mesh.node_id(i, j + 1))[1] -
+                                     mesh.node_position(mesh.node_id(i, j))[1]) / dx);
+    EXPECT_LE(tallest, max_aspect * (1 + 1e-9)) << max_aspect;
+    EXPECT_GT(tallest, 0.5 * max_aspect) << "the bound is reached in the deep white matter";
+    EXPECT_GE(mesh.max_aspect_ratio(Region::White), tallest);
+    EXPECT_GE(mesh.n_gray(), s.mesh.gray_cells);
+    for (int i = 0; i < mesh.nx(); ++i) {
+      const auto p = mesh.node_position(mesh.node_id(i, mesh.n_white()));
+      EXPECT_NEAR(p[1], s.geometry.height - T(p[0]), 1e-12);
+      EXPECT_EQ(mesh.node_position(mesh.node_id(i, 0))[1], 0.0);
+      EXPECT_NEAR(mesh.node_position(mesh.node_id(i, mesh.ny()))[1], s.geometry.height, 1e-12);
+    }
+  }
+}
+
+TEST(SlabMesh, CellsArePositiveAndWhollyInOneLayer) {
+  const Scene s = uneven_scene(11);
+  const SlabMesh mesh(s);
+  const ThicknessField T(s.geometry.thickness);
+  double total = 0.0;
+  for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+    const auto X = mesh.cell_coords(c);
+    const double a = signed_area(X);
+    ASSERT_GT(a, 0.0) << "cell " << c;
+    total += a;
+    double yc = 0.0, xc = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      xc += 0.25 * X[2 * k];
+      yc += 0.25 * X[2 * k + 1];
+    }
+    const bool gray = yc > s.geometry.height - T(xc);
+    EXPECT_EQ(gray, mesh.cell_region(c) == Region::Gray) << "cell " << c;
+  }
+  EXPECT_NEAR(total, s.geometry.width * s.geometry.height, 1e-9);
+}
+
+TEST(SlabMesh, NumberingIsPeriodic) {
+  const SlabMesh mesh(uneven_scene(10));
+  const int nx = mesh.nx();
+  EXPECT_EQ(mesh.node_id(nx, 3), mesh.node_id(0, 3));
+  EXPECT_EQ(mesh.node_id(-1, 3), mesh.node_id(nx - 1, 3));
+  const auto seam = mesh.cell_nodes(nx - 1);  // last cell of the bottom row
+  EXPECT_EQ(seam[1], mesh.node_id(0, 0));
+  EXPECT_NEAR(mesh.cell_coords(nx - 1)[2], mesh.width(), 1e-12);  // unwrapped across the seam
+}
