@@ -71,7 +71,7 @@ struct EffectsSpec {
 };
 
 struct NewtonSpec {
-  double abs_tolerance = 1.0e-8;  // ||R||_2 (unscaled) at convergence, relative to E_GM * L_b
+  double abs_tolerance = 1.0e-8;  // ||R||_2 (unscaled) at convergence, in units of E_GM * T0
   double rel_tolerance = 1.0e-9;  // ||R|| / ||R_0|| of the step
   int max_iterations = 25;
   std::string line_search = "backtrack";  // backtrack | polynomial | full_step
