@@ -1,6 +1,8 @@
 // Unit tests of the plane-strain neo-Hookean law (engine/material), SPEC.md section 2.
 #include <gtest/gtest.h>
 
+#include "tests/unit/ArrayNorms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,19 +28,8 @@ Mat2 mul(const Mat2& A, const Mat2& B) {
 
 Mat2 rotation(double phi) { return {std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi)}; }
 
-template <std::size_t N>
-double norm(const std::array<double, N>& a) {
-  double s = 0.0;
-  for (double v : a) s += v * v;
-  return std::sqrt(s);
-}
-
-template <std::size_t N>
-double rel_err(const std::array<double, N>& a, const std::array<double, N>& ref) {
-  std::array<double, N> d{};
-  for (std::size_t i = 0; i < N; ++i) d[i] = a[i] - ref[i];
-  return norm(d) / norm(ref);
-}
+using gyrify_test::norm;
+using gyrify_test::rel_err;
 
 // Test deformation gradients, all with det F > 0: near I, moderate, strongly stretched/sheared,
 // compressed, and random ones.

@@ -1,6 +1,8 @@
 // Unit tests of the Q1 element kernel (engine/assembly/QuadElement), SPEC.md section 2.
 #include <gtest/gtest.h>
 
+#include "tests/unit/ArrayNorms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,19 +26,8 @@ const NeoHookean kWhite = NeoHookean::from_E_nu(1.0, 0.35);
 const CellCoords kQuadA = {0.0, 0.0, 1.0, 0.15, 1.25, 1.1, -0.15, 0.9};
 const CellCoords kQuadB = {0.50, 0.30, 0.54, 0.302, 0.5415, 0.3128, 0.5012, 0.3105};
 
-template <std::size_t N>
-double norm(const std::array<double, N>& a) {
-  double s = 0.0;
-  for (double v : a) s += v * v;
-  return std::sqrt(s);
-}
-
-template <std::size_t N>
-double rel_err(const std::array<double, N>& a, const std::array<double, N>& ref) {
-  std::array<double, N> d{};
-  for (std::size_t i = 0; i < N; ++i) d[i] = a[i] - ref[i];
-  return norm(d) / norm(ref);
-}
+using gyrify_test::norm;
+using gyrify_test::rel_err;
 
 double cell_size(const CellCoords& X) { return std::sqrt(quad_area(X)); }
 
