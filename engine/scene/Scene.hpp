@@ -106,6 +106,11 @@ struct OutputSpec {
   int fields_every = 10;  // store displacement every N accepted growth steps (0 = last only)
 };
 
+// Observables of the deformed surface (SPEC.md section 5; engine/observables/).
+struct ObservablesSpec {
+  double curvature_threshold = 2.0;  // theta_c: growth at which <C^2> first reaches this [cm^-2]
+};
+
 struct Scene {
   GeometrySpec geometry;
   MeshSpec mesh;
@@ -114,6 +119,7 @@ struct Scene {
   EffectsSpec effects;
   SolverSpec solver;
   OutputSpec output;
+  ObservablesSpec observables;
 
   std::string source_path;  // file the scene came from ("" if built in code)
   std::string source_text;  // the YAML as read (before overrides)

@@ -115,6 +115,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.multigrid.coarse_max_size", &mg.coarse_max_size, at_least(1), {}},
       {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
       {"output.fields_every", &s.output.fields_every, at_least(0), {}},
+      {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
   };
 }
 

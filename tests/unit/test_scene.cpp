@@ -56,6 +56,10 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.solver.multigrid.coarse_max_size, b.solver.multigrid.coarse_max_size);
   EXPECT_EQ(a.solver.multigrid.max_levels, b.solver.multigrid.max_levels);
   EXPECT_EQ(a.output.fields_every, b.output.fields_every);
+  EXPECT_EQ(a.effects.contact.enabled, b.effects.contact.enabled);
+  EXPECT_EQ(a.effects.contact.distance, b.effects.contact.distance);
+  EXPECT_EQ(a.effects.contact.stiffness, b.effects.contact.stiffness);
+  EXPECT_EQ(a.observables.curvature_threshold, b.observables.curvature_threshold);
 }
 
 // Every key, each with a value different from its default.
