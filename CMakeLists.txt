@@ -36,6 +36,9 @@ target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(gyrify_geometry STATIC engine/mesh/SlabMesh.cpp)
 target_include_directories(gyrify_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 
+add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp)
+target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
@@ -68,7 +71,7 @@ add_executable(gyrify
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io)
+target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -17,6 +17,7 @@
 #include "engine/assembly/Assembler.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/mesh/RootGather.hpp"
+#include "engine/observables/SurfaceObservables.hpp"
 #include "engine/scene/SceneLoader.hpp"
 #include "solvers/GrowthContinuation.hpp"
 
@@ -53,6 +54,36 @@ std::map<std::string, double> step_values(const StepRecord& r) {
           {"residual_norm", r.outcome.residual_norm},
           {"energy", r.energy},
           {"min_det_F", r.min_det_F}};
+}
+
+// Top-surface nodes, then interface nodes, column by column.
+std::vector<std::int64_t> surface_nodes(const SlabMesh& mesh) {
+  std::vector<std::int64_t> nodes;
+  for (int row : {mesh.ny(), mesh.n_white()})
+    for (int i = 0; i < mesh.nx(); ++i) nodes.push_back(mesh.node_id(i, row));
+  return nodes;
+}
+
+// The observables of SPEC.md section 5 from the displacement of surface_nodes() (rank 0).
+std::map<std::string, double> surface_values(const SlabMesh& mesh, const std::vector<double>& u) {
+  SurfaceGeometry g;
+  g.width = mesh.width();
+  const auto nodes = surface_nodes(mesh);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const auto p = mesh.node_position(nodes[k]);
+    const bool top = k < std::size_t(mesh.nx());
+    auto& out = top ? g.top : g.interface;
+    out.insert(out.end(), {p[0] + u[2 * k], p[1] + u[2 * k + 1]});
+    if (top) {
+      g.X.push_back(p[0]);
+      g.top_uy.push_back(u[2 * k + 1]);
+    }
+  }
+  const SurfaceObservables o = measure_surface(g);
+  return {{"contour_length", o.contour_length},     {"mean_sq_curvature", o.mean_sq_curvature},
+          {"mean_thickness", o.mean_thickness},     {"sulcal_thickness", o.sulcal_thickness},
+          {"gyral_thickness", o.gyral_thickness},   {"mean_wavenumber", o.mean_wavenumber},
+          {"mean_wavelength", o.mean_wavelength}};
 }
 
 std::map<std::string, double> timer_totals() {
@@ -108,6 +139,7 @@ int run_command(const std::vector<std::string>& args) {
   Assembler assembler(dofs, scene);
   StepSolver solver(assembler, scene);
   const RootGather gather(dofs);
+  const RootGather surface_gather(dofs, surface_nodes(mesh));
   std::unique_ptr<ResultFile> file;
   if (root) {
     file = std::make_unique<ResultFile>(a.output_path);
@@ -134,9 +166,17 @@ int run_command(const std::vector<std::string>& args) {
     last_stored = rec.index;
   };
   StepRecord last;
+  std::vector<double> thetas, curvatures;  // for theta_c (rank 0)
   auto on_step = [&](const StepRecord& rec, const Vector& u) {
     last = rec;
-    if (root) file->append_step(step_values(rec));
+    const std::vector<double> surface = surface_gather.displacement(u);  // collective
+    if (root) {
+      auto values = step_values(rec);
+      values.merge(surface_values(mesh, surface));
+      thetas.push_back(rec.theta);
+      curvatures.push_back(values.at("mean_sq_curvature"));
+      file->append_step(values);
+    }
     const int every = scene.output.fields_every;
     if (every > 0 && rec.index % every == 0) store_field(rec, u);
     progress.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations,
@@ -160,6 +200,9 @@ int run_command(const std::vector<std::string>& args) {
     file->set_attribute("last_converged_theta", result.last_theta);
     file->set_attribute("accepted_steps", result.steps);
     file->set_attribute("step_cuts", result.total_cuts);
+    // theta_c: growth at which <C^2> first reaches the threshold (NaN if it never does).
+    file->set_attribute("theta_c", first_crossing(thetas, curvatures, scene.observables.curvature_threshold));
+    file->set_attribute("curvature_threshold", scene.observables.curvature_threshold);
     file->write_timings(timer_totals());
     file->set_status(result.status);
     file->finish();

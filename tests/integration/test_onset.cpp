@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/io/ResultFile.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
@@ -65,6 +66,15 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
   const double folded = surface_relief(f, stored.size() - 1, 96);
   EXPECT_GT(folded, 10.0 * flat) << "after the onset it folds";
   EXPECT_GT(folded, 2.0 * T);
+  // The observables see the onset: theta_c (<C^2> reaching 2 cm^-2) lies between the flat and
+  // the folded states, and the folds are spaced near the film-on-substrate wavelength 5.96 T.
+  const double theta_c = f.numeric_attribute("theta_c");
+  std::printf("theta_c = %.4f, final mean wavelength = %.4f cm (5.96 T = %.4f)\n", theta_c,
+              f.step_series("mean_wavelength").back(), 5.96 * T);
+  EXPECT_GT(theta_c, 1.1);
+  EXPECT_LT(theta_c, 1.6);
+  EXPECT_NEAR(f.step_series("mean_wavelength").back(), 5.96 * T, 0.25 * 5.96 * T);
+  EXPECT_NEAR(f.step_series("contour_length").front(), 6.0, 0.01 * 6.0);
   const auto det = f.step_series("min_det_F");
   EXPECT_GT(*std::min_element(det.begin(), det.end()), 0.0);
 }

@@ -1,0 +1,54 @@
+// Per-step observables of the deformed top surface (SPEC.md section 5): contour length, mean
+// squared curvature, cortical thickness (mean, in sulci, in gyri) and the spectrum of u_y along
+// the top surface with its mean wavenumber and wavelength; and theta_c, the first growth at which
+// a series reaches a threshold. Pure functions: no Trilinos, no MPI (give them the whole surface).
+//
+// The top surface and the interface are closed periodic polylines: after the last node comes
+// node 0 shifted by (width, 0), before node 0 the last node shifted by (-width, 0).
+#pragma once
+
+#include <vector>
+
+namespace gyrify {
+
+struct SurfaceGeometry {
+  double width = 0.0;              // L_b, the period in x (reference)
+  std::vector<double> X;           // reference x of the n top-surface nodes, increasing, in
+                                   // [0, L_b), uniformly spaced (X[j] = X[0] + j L_b / n)
+  std::vector<double> top;         // deformed top-surface positions, 2 per node (x, y)
+  std::vector<double> interface;   // deformed gray/white interface positions, 2 per node, same
+                                   // columns (any count >= 2 is accepted)
+  std::vector<double> top_uy;      // u_y of the top-surface nodes (spectrum, material coordinate)
+};
+
+struct SurfaceObservables {
+  double contour_length = 0.0;     // sum of the segment lengths over one period
+  double mean_sq_curvature = 0.0;  // length-weighted mean of k^2 (cm^-2)
+  double mean_thickness = 0.0;     // length-weighted mean of the local thickness
+  double sulcal_thickness = 0.0;   // ... over nodes with k > 0 (NaN if none)
+  double gyral_thickness = 0.0;    // ... over nodes with k < 0 (NaN if none)
+  double mean_wavenumber = 0.0;    // sum k |h_k|^2 / sum |h_k|^2, k = 2 pi m / L_b (NaN if all 0)
+  double mean_wavelength = 0.0;    // 2 pi / mean_wavenumber (NaN if the spectrum is all zero)
+  std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. n/2 (index 0 -> mode 1)
+};
+
+// Throws std::invalid_argument on inconsistent sizes, n < 3, width <= 0 or non-uniform X.
+SurfaceObservables measure_surface(const SurfaceGeometry& g);
+
+// Per-node pieces of measure_surface (same conventions), exposed for tests and output.
+// Signed Menger curvature of the top polyline: > 0 in a valley seen from above (sulcus).
+std::vector<double> surface_curvature(const SurfaceGeometry& g);
+// Node weights l_i = half the lengths of the two top segments at node i.
+std::vector<double> surface_node_weights(const SurfaceGeometry& g);
+// Distance from each top node to the (periodic) deformed interface polyline.
+std::vector<double> surface_thickness(const SurfaceGeometry& g);
+
+// theta_c: the first growth at which series reaches threshold (series >= threshold), linearly
+// interpolated between the step before and the step that reaches it; theta[0] if series[0]
+// already does; NaN if never (or empty). Non-finite samples never count as reaching it; if the
+// sample before the crossing is not finite, the crossing step's theta is returned.
+// Throws std::invalid_argument if the sizes differ.
+double first_crossing(const std::vector<double>& theta, const std::vector<double>& series,
+                      double threshold);
+
+}  // namespace gyrify
