@@ -15,6 +15,7 @@
 #include "apps/Provenance.hpp"
 #include "apps/SceneArgument.hpp"
 #include "engine/assembly/Assembler.hpp"
+#include "engine/contact/SurfaceContactTerm.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/mesh/RootGather.hpp"
 #include "engine/observables/SurfaceObservables.hpp"
@@ -167,12 +168,14 @@ int run_command(const std::vector<std::string>& args) {
   };
   StepRecord last;
   std::vector<double> thetas, curvatures;  // for theta_c (rank 0)
+  const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
   auto on_step = [&](const StepRecord& rec, const Vector& u) {
     last = rec;
     const std::vector<double> surface = surface_gather.displacement(u);  // collective
     if (root) {
       auto values = step_values(rec);
       values.merge(surface_values(mesh, surface));
+      if (contact) values["active_contacts"] = contact->active_pairs();  // node-segment pairs
       thetas.push_back(rec.theta);
       curvatures.push_back(values.at("mean_sq_curvature"));
       file->append_step(values);
