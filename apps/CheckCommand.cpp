@@ -13,15 +13,10 @@ namespace gyrify {
 
 int check_command(const std::vector<std::string>& args) {
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
-  RunArguments a;
-  try {
-    a = parse_run_arguments(args);
-  } catch (const UsageError& e) {
-    if (root) std::fprintf(stderr, "gyrify check: %s\n", e.what());
-    return kExitUsage;
-  }
-  const auto scene = load_scene_argument(a, root);
-  if (!scene) return kExitUsage;
+  const auto input = parse_scene_command(args, "check", root);
+  if (!input) return kExitUsage;
+  const RunArguments& a = input->args;
+  const auto scene = &input->scene;
   if (!root) return 0;
   const SlabMesh mesh(*scene);
   const ThicknessField T(scene->geometry.thickness);

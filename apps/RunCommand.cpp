@@ -103,16 +103,10 @@ std::map<std::string, double> timer_totals() {
 int run_command(const std::vector<std::string>& args) {
   const RCP<const Comm> comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
-  RunArguments a;
-  try {
-    a = parse_run_arguments(args);
-  } catch (const UsageError& e) {
-    if (root) std::fprintf(stderr, "gyrify run: %s\n", e.what());
-    return kExitUsage;
-  }
-  const auto loaded = load_scene_argument(a, root);
-  if (!loaded) return kExitUsage;
-  Scene scene = *loaded;
+  const auto input = parse_scene_command(args, "run", root);
+  if (!input) return kExitUsage;
+  const RunArguments& a = input->args;
+  Scene scene = input->scene;
   std::vector<double> initial_field;
   if (!a.initial_state.empty()) {
     try {

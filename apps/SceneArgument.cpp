@@ -6,13 +6,18 @@
 
 namespace gyrify {
 
-std::optional<Scene> load_scene_argument(const RunArguments& args, bool print_errors) {
+std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args,
+                                                const char* command, bool print_errors) {
   try {
-    return load_scene(args.scene_path, args.overrides);
+    RunArguments a = parse_run_arguments(args);
+    Scene scene = load_scene(a.scene_path, a.overrides);
+    return SceneCommand{std::move(a), std::move(scene)};
+  } catch (const UsageError& e) {
+    if (print_errors) std::fprintf(stderr, "gyrify %s: %s\n", command, e.what());
   } catch (const SceneError& e) {
     if (print_errors) std::fprintf(stderr, "gyrify: %s\n", e.what());
-    return std::nullopt;
   }
+  return std::nullopt;
 }
 
 }  // namespace gyrify

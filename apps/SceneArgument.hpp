@@ -1,5 +1,6 @@
-// Loads and validates the scene named on a command line; on error rank 0 prints the one-line
-// message (file:line: key: what) and the caller exits before computing anything.
+// The command line of `gyrify run` and `gyrify check` and the scene it names, loaded and
+// validated; on error rank 0 prints the one-line message (file:line: key: what) and the caller
+// exits before computing anything.
 #pragma once
 
 #include <optional>
@@ -9,6 +10,13 @@
 
 namespace gyrify {
 
-std::optional<Scene> load_scene_argument(const RunArguments& args, bool print_errors);
+struct SceneCommand {
+  RunArguments args;
+  Scene scene;
+};
+
+// `command` names the subcommand in messages ("run", "check").
+std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args,
+                                                const char* command, bool print_errors);
 
 }  // namespace gyrify
