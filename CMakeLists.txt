@@ -36,8 +36,10 @@ target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(gyrify_geometry STATIC engine/mesh/SlabMesh.cpp)
 target_include_directories(gyrify_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp)
+add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
+  engine/observables/SelfIntersection.cpp engine/observables/StepObservables.cpp)
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_observables PUBLIC gyrify_geometry)
 
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 // gyrify run SCENE.yaml: one simulation through the whole growth schedule, one result file.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <map>
@@ -18,6 +19,7 @@
 #include "engine/contact/SurfaceContactTerm.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/mesh/RootGather.hpp"
+#include "engine/observables/StepObservables.hpp"
 #include "engine/observables/SurfaceObservables.hpp"
 #include "engine/scene/SceneLoader.hpp"
 #include "solvers/GrowthContinuation.hpp"
@@ -55,36 +57,6 @@ std::map<std::string, double> step_values(const StepRecord& r) {
           {"residual_norm", r.outcome.residual_norm},
           {"energy", r.energy},
           {"min_det_F", r.min_det_F}};
-}
-
-// Top-surface nodes, then interface nodes, column by column.
-std::vector<std::int64_t> surface_nodes(const SlabMesh& mesh) {
-  std::vector<std::int64_t> nodes;
-  for (int row : {mesh.ny(), mesh.n_white()})
-    for (int i = 0; i < mesh.nx(); ++i) nodes.push_back(mesh.node_id(i, row));
-  return nodes;
-}
-
-// The observables of SPEC.md section 5 from the displacement of surface_nodes() (rank 0).
-std::map<std::string, double> surface_values(const SlabMesh& mesh, const std::vector<double>& u) {
-  SurfaceGeometry g;
-  g.width = mesh.width();
-  const auto nodes = surface_nodes(mesh);
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const auto p = mesh.node_position(nodes[k]);
-    const bool top = k < std::size_t(mesh.nx());
-    auto& out = top ? g.top : g.interface;
-    out.insert(out.end(), {p[0] + u[2 * k], p[1] + u[2 * k + 1]});
-    if (top) {
-      g.X.push_back(p[0]);
-      g.top_uy.push_back(u[2 * k + 1]);
-    }
-  }
-  const SurfaceObservables o = measure_surface(g);
-  return {{"contour_length", o.contour_length},     {"mean_sq_curvature", o.mean_sq_curvature},
-          {"mean_thickness", o.mean_thickness},     {"sulcal_thickness", o.sulcal_thickness},
-          {"gyral_thickness", o.gyral_thickness},   {"mean_wavenumber", o.mean_wavenumber},
-          {"mean_wavelength", o.mean_wavelength}};
 }
 
 std::map<std::string, double> timer_totals() {
@@ -154,30 +126,44 @@ int run_command(const std::vector<std::string>& args) {
   setup_tm.reset();
 
   ProgressLine progress(root && !a.quiet, scene.growth.start, scene.growth.stop);
+  const ObservablesSpec& wanted = scene.observables;
   int last_stored = -1;
+  std::vector<double> spectrum;  // of the last accepted step (rank 0)
   auto store_field = [&](const StepRecord& rec, const Vector& u) {
     const std::vector<double> field = gather.displacement(u);  // collective
-    if (root) file->append_field(rec.theta, field);
+    if (root) file->append_field(rec.theta, field, spectrum);
     last_stored = rec.index;
   };
   StepRecord last;
   std::vector<double> thetas, curvatures;  // for theta_c (rank 0)
+  int steps_past_onset = -1;               // -1 until theta_c is reached
   const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
   auto on_step = [&](const StepRecord& rec, const Vector& u) {
     last = rec;
     const std::vector<double> surface = surface_gather.displacement(u);  // collective
+    int go_on = 1;
     if (root) {
+      StepObservations obs = observe_surface(mesh, wanted, surface);
       auto values = step_values(rec);
-      values.merge(surface_values(mesh, surface));
+      values.merge(obs.series);
       if (contact) values["active_contacts"] = contact->active_pairs();  // node-segment pairs
-      thetas.push_back(rec.theta);
-      curvatures.push_back(values.at("mean_sq_curvature"));
       file->append_step(values);
+      spectrum = std::move(obs.spectrum);
+      if (wanted.wants("curvature")) {
+        thetas.push_back(rec.theta);
+        curvatures.push_back(values.at("mean_sq_curvature"));
+        if (steps_past_onset >= 0) ++steps_past_onset;
+        else if (curvatures.back() >= wanted.curvature_threshold) steps_past_onset = 0;
+      }
+      const int after = scene.growth.stop_after_onset;
+      if (after > 0 && steps_past_onset >= after) go_on = 0;
     }
+    Teuchos::broadcast(*comm, 0, Teuchos::outArg(go_on));
     const int every = scene.output.fields_every;
     if (every > 0 && rec.index % every == 0) store_field(rec, u);
     progress.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations,
                     rec.cuts, rec.outcome.method);
+    return go_on != 0;
   };
   auto should_stop = [&]() {
     int local = g_signal != 0, any = 0;
@@ -197,9 +183,19 @@ int run_command(const std::vector<std::string>& args) {
     file->set_attribute("last_converged_theta", result.last_theta);
     file->set_attribute("accepted_steps", result.steps);
     file->set_attribute("step_cuts", result.total_cuts);
-    // theta_c: growth at which <C^2> first reaches the threshold (NaN if it never does).
-    file->set_attribute("theta_c", first_crossing(thetas, curvatures, scene.observables.curvature_threshold));
-    file->set_attribute("curvature_threshold", scene.observables.curvature_threshold);
+    // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
+    const double theta_c = first_crossing(thetas, curvatures, wanted.curvature_threshold);
+    file->set_attribute("theta_c", theta_c);
+    file->set_attribute("curvature_threshold", wanted.curvature_threshold);
+    const bool early = result.converged && scene.growth.stop_after_onset > 0 && steps_past_onset >= 0 &&
+                       result.last_theta < scene.growth.stop - 1e-9 * scene.growth.step;
+    file->set_attribute("theta_c_reason",
+                        !wanted.wants("curvature") ? "curvature not in observables.compute"
+                        : std::isfinite(theta_c)  ? "<C^2> reached the threshold"
+                                                  : "<C^2> stayed below the threshold up to the last converged step");
+    file->set_attribute("stop_reason", !result.converged ? "the schedule did not finish (see /status)"
+                                       : early           ? "growth.stop_after_onset steps past theta_c"
+                                                         : "growth.stop reached");
     file->write_timings(timer_totals());
     file->set_status(result.status);
     file->finish();

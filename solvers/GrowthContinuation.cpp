@@ -84,7 +84,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     ++result.steps;
     if (rec.cuts == 0) increment = std::min(growth_.step, 2.0 * increment);
     first = false;
-    if (on_step) on_step(rec, u);
+    if (on_step && !on_step(rec, u)) break;
   }
   result.converged = true;
   result.status = "converged";

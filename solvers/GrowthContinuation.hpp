@@ -36,7 +36,9 @@ struct ContinuationResult {
 
 class GrowthContinuation {
  public:
-  using StepCallback = std::function<void(const StepRecord&, const Vector& u)>;
+  // Returns false to end the schedule there (the run then counts as converged); collective:
+  // every rank must return the same.
+  using StepCallback = std::function<bool(const StepRecord&, const Vector& u)>;
 
   GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth);
 
@@ -44,7 +46,7 @@ class GrowthContinuation {
   using StopQuery = std::function<bool()>;
 
   // Runs the schedule from u (usually 0); u ends at the last converged state. `on_step` is called
-  // after every accepted step; `should_stop` is asked between steps.
+  // after every accepted step; `should_stop` is asked between steps (an interruption).
   ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop);
 
  private:

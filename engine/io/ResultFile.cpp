@@ -304,6 +304,33 @@ double read_scalar(hid_t loc, const std::string& name, const std::string& file) 
   return value;
 }
 
+// Row `index` of an extendible dataset (all dimensions but the first).
+std::vector<double> read_row(hid_t file_id, const std::string& name, std::size_t index,
+                             const std::string& file) {
+  const Handle dataset = open_dataset(file_id, name, file);
+  const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
+  if (index >= dims[0]) {
+    reject(file, name + " row " + std::to_string(index) + " out of range (" +
+                     std::to_string(dims[0]) + " stored)");
+  }
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = index;
+  count[0] = 1;
+  const Handle file_space =
+      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                            count.data(), nullptr),
+        file, "select row of " + name);
+  const Handle mem_space = simple_space(count, count, file);
+  hsize_t size = 1;
+  for (std::size_t d = 1; d < dims.size(); ++d) size *= dims[d];
+  std::vector<double> values(size);
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
+                H5P_DEFAULT, values.data()),
+        file, "read " + name);
+  return values;
+}
+
 }  // namespace
 
 // ---- ResultFile ------------------------------------------------------------------------------
@@ -314,6 +341,7 @@ struct ResultFile::Impl {
   Handle file;
   std::vector<std::string> step_names;  // fixed by the first append_step
   std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
+  std::size_t n_modes = 0;              // spectrum length, fixed by the first append_field
 
   hid_t id() const {
     if (!file.is_open()) reject(partial, "result file already finished");
@@ -346,6 +374,7 @@ struct ResultFile::Impl {
     create_extendible(group.get(), "theta", {kStepChunk}, false, partial);
     const hsize_t nodes_per_chunk = std::min<hsize_t>(n_nodes, kMaxNodesPerChunk);
     create_extendible(group.get(), "displacement", {1, nodes_per_chunk, 2}, true, partial);
+    if (n_modes > 0) create_extendible(group.get(), "spectrum", {1, n_modes}, true, partial);
   }
 };
 
@@ -370,6 +399,10 @@ void ResultFile::write_provenance(const std::map<std::string, std::string>& attr
     const Handle type = string_type(bytes.size(), impl_->partial);
     write_attribute(impl_->id(), name, type.get(), type.get(), bytes.data(), impl_->partial);
   }
+}
+
+void ResultFile::set_attribute(const std::string& name, const std::string& text) {
+  write_provenance({{name, text}});
 }
 
 void ResultFile::set_attribute(const std::string& name, double value) {
@@ -410,14 +443,22 @@ void ResultFile::append_step(const std::map<std::string, double>& values) {
   impl_->flush();
 }
 
-void ResultFile::append_field(double theta, const std::vector<double>& displacement) {
+void ResultFile::append_field(double theta, const std::vector<double>& displacement,
+                              const std::vector<double>& spectrum) {
   if (displacement.empty() || displacement.size() % 2 != 0) {
     reject(impl_->partial, "append_field needs 2 values per node");
   }
   impl_->fix_node_count(displacement.size() / 2);
-  if (!link_exists(impl_->id(), "/fields", impl_->partial)) impl_->create_fields();
+  if (!link_exists(impl_->id(), "/fields", impl_->partial)) {
+    impl_->n_modes = spectrum.size();
+    impl_->create_fields();
+  } else if (spectrum.size() != impl_->n_modes) {
+    reject(impl_->partial, "append_field with " + std::to_string(spectrum.size()) +
+                               " spectrum values, the file has " + std::to_string(impl_->n_modes));
+  }
   append_row(impl_->id(), "/fields/theta", &theta, impl_->partial);
   append_row(impl_->id(), "/fields/displacement", displacement.data(), impl_->partial);
+  if (!spectrum.empty()) append_row(impl_->id(), "/fields/spectrum", spectrum.data(), impl_->partial);
   impl_->flush();
 }
 
@@ -536,28 +577,15 @@ std::vector<double> ResultReader::field_thetas() const {
 }
 
 std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
-  const std::string& file = impl_->path;
   const std::string name = "/fields/displacement";
-  const Handle dataset = open_dataset(impl_->file.get(), name, file);
-  const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
-  if (dims.size() != 3 || dims[2] != 2) reject(file, name + " has an unexpected shape");
-  if (stored_index >= dims[0]) {
-    reject(file, "displacement index " + std::to_string(stored_index) + " out of range (" +
-                     std::to_string(dims[0]) + " stored)");
-  }
-  const hsize_t start[3] = {stored_index, 0, 0};
-  const std::vector<hsize_t> count = {1, dims[1], 2};
-  const Handle file_space =
-      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count.data(),
-                            nullptr),
-        file, "select field of " + name);
-  const Handle mem_space = simple_space(count, count, file);
-  std::vector<double> values(dims[1] * 2);
-  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
-                H5P_DEFAULT, values.data()),
-        file, "read " + name);
-  return values;
+  const Handle dataset = open_dataset(impl_->file.get(), name, impl_->path);
+  const std::vector<hsize_t> dims = extent(dataset.get(), impl_->path, name);
+  if (dims.size() != 3 || dims[2] != 2) reject(impl_->path, name + " has an unexpected shape");
+  return read_row(impl_->file.get(), name, stored_index, impl_->path);
+}
+
+std::vector<double> ResultReader::spectrum(std::size_t stored_index) const {
+  return read_row(impl_->file.get(), "/fields/spectrum", stored_index, impl_->path);
 }
 
 std::map<std::string, double> ResultReader::timings() const {

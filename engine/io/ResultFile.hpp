@@ -16,6 +16,8 @@
 //                            residual_norm, energy, and observables added by later code)
 //   /fields/theta           double   [n_stored]
 //   /fields/displacement    double   [n_stored][n_nodes][2]
+//   /fields/spectrum        double   [n_stored][n_modes]  |h_m|^2 of u_y along the top surface,
+//                                    m = 1 .. n_modes (only when the spectrum is computed)
 //   /timings/<phase>        double   seconds per phase (attributes would do, datasets are simpler
 //                           to read)
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
@@ -47,12 +49,15 @@ class ResultFile {
   void write_scene(const std::string& yaml_text);
   void write_provenance(const std::map<std::string, std::string>& attributes);
   void set_attribute(const std::string& name, double value);
+  void set_attribute(const std::string& name, const std::string& text);
   void write_mesh(const MeshArrays& mesh);
   // Appends one value per named series under /steps/ (all series must be appended together,
   // with the same set of names at every step); the file is flushed after each call.
   void append_step(const std::map<std::string, double>& values);
-  // Appends a displacement field (2 values per node, global order) under /fields/.
-  void append_field(double theta, const std::vector<double>& displacement);
+  // Appends a displacement field (2 values per node, global order) under /fields/, and the
+  // spectrum at that step when given (the same length at every call; empty = none).
+  void append_field(double theta, const std::vector<double>& displacement,
+                    const std::vector<double>& spectrum = {});
   void write_timings(const std::map<std::string, double>& seconds);
   void set_status(const std::string& status);
   // Flushes, closes and renames "<path>.partial" to <path>.
@@ -82,6 +87,7 @@ class ResultReader {
   std::vector<double> step_series(const std::string& name) const;
   std::vector<double> field_thetas() const;
   std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
+  std::vector<double> spectrum(std::size_t stored_index) const;      // |h_m|^2, m = 1, 2, ...
   std::map<std::string, double> timings() const;
 
  private:

@@ -123,32 +123,41 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g) {
   return t;
 }
 
-SurfaceObservables measure_surface(const SurfaceGeometry& g) {
+SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what) {
   validate(g);
   const std::size_t n = g.X.size();
   SurfaceObservables o;
+  o.contour_length = o.mean_sq_curvature = o.mean_thickness = kNaN;
+  o.sulcal_thickness = o.gyral_thickness = o.mean_wavenumber = o.mean_wavelength = kNaN;
 
-  const std::vector<double> k = surface_curvature(g);
-  const std::vector<double> w = surface_node_weights(g);
-  const std::vector<double> t = surface_thickness(g);
-
-  o.contour_length = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    o.contour_length += seg_len(node(g.top, static_cast<long>(i), g.width),
-                                node(g.top, static_cast<long>(i) + 1, g.width));
-
-  double sk = 0.0, sw = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { sk += k[i] * k[i] * w[i]; sw += w[i]; }
-  o.mean_sq_curvature = sw > 0.0 ? sk / sw : kNaN;
-
-  o.mean_thickness = weighted_mean(t, w);
-  std::vector<double> ts, ws, tg, wg;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (k[i] > 0.0) { ts.push_back(t[i]); ws.push_back(w[i]); }
-    if (k[i] < 0.0) { tg.push_back(t[i]); wg.push_back(w[i]); }
+  if (what.contour_length) {
+    o.contour_length = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      o.contour_length += seg_len(node(g.top, static_cast<long>(i), g.width),
+                                  node(g.top, static_cast<long>(i) + 1, g.width));
   }
-  o.sulcal_thickness = weighted_mean(ts, ws);
-  o.gyral_thickness = weighted_mean(tg, wg);
+
+  if (what.curvature || what.thickness) {
+    const std::vector<double> k = surface_curvature(g);
+    const std::vector<double> w = surface_node_weights(g);
+    if (what.curvature) {
+      double sk = 0.0, sw = 0.0;
+      for (std::size_t i = 0; i < n; ++i) { sk += k[i] * k[i] * w[i]; sw += w[i]; }
+      o.mean_sq_curvature = sw > 0.0 ? sk / sw : kNaN;
+    }
+    if (what.thickness) {
+      const std::vector<double> t = surface_thickness(g);
+      o.mean_thickness = weighted_mean(t, w);
+      std::vector<double> ts, ws, tg, wg;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (k[i] > 0.0) { ts.push_back(t[i]); ws.push_back(w[i]); }
+        if (k[i] < 0.0) { tg.push_back(t[i]); wg.push_back(w[i]); }
+      }
+      o.sulcal_thickness = weighted_mean(ts, ws);
+      o.gyral_thickness = weighted_mean(tg, wg);
+    }
+  }
+  if (!what.spectrum) return o;
 
   // Plain O(n^2) DFT, h_m = (1/n) sum_j u_j exp(-2 pi i m j / n), with exact twiddle indices
   // (m j mod n) into a table of cos/sin(2 pi r / n). The phase of X[0] does not change |h_m|.
@@ -179,9 +188,6 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g) {
   if (den > 0.0) {
     o.mean_wavenumber = num / den;
     o.mean_wavelength = 2.0 * kPi / o.mean_wavenumber;
-  } else {
-    o.mean_wavenumber = kNaN;
-    o.mean_wavelength = kNaN;
   }
   return o;
 }

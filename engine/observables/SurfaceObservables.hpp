@@ -32,8 +32,17 @@ struct SurfaceObservables {
   std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. n/2 (index 0 -> mode 1)
 };
 
+// Which groups measure_surface computes; the others are left NaN (spectrum: empty). The
+// thickness in sulci and gyri needs the curvature's sign, which is then computed either way.
+struct SurfaceSelection {
+  bool contour_length = true;
+  bool curvature = true;   // mean_sq_curvature
+  bool thickness = true;   // mean, sulcal and gyral thickness (the costliest: O(n m))
+  bool spectrum = true;    // spectrum, mean_wavenumber, mean_wavelength (O(n^2))
+};
+
 // Throws std::invalid_argument on inconsistent sizes, n < 3, width <= 0 or non-uniform X.
-SurfaceObservables measure_surface(const SurfaceGeometry& g);
+SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what = {});
 
 // Per-node pieces of measure_surface (same conventions), exposed for tests and output.
 // Signed Menger curvature of the top polyline: > 0 in a valley seen from above (sulcus).

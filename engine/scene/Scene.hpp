@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace gyrify {
 
@@ -47,6 +48,9 @@ struct GrowthSpec {
   double stop = 2.5;
   double step = 0.01;
   double min_step = 1.0e-4;
+  // End the run this many accepted steps after theta_c is reached (0: run to `stop`); the run
+  // still ends at `stop` if theta_c is never reached. Needs the curvature observable.
+  int stop_after_onset = 0;
 };
 
 struct NoiseSpec {
@@ -108,6 +112,22 @@ struct OutputSpec {
 
 // Observables of the deformed surface (SPEC.md section 5; engine/observables/).
 struct ObservablesSpec {
+  // Every observable group a run may compute; a group not in `compute` is never computed.
+  //   contour_length      /steps/contour_length
+  //   curvature           /steps/mean_sq_curvature and theta_c
+  //   thickness           /steps/{mean,sulcal,gyral}_thickness
+  //   spectrum            /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum
+  //   self_intersections  /steps/self_intersections
+  //   bifurcation         theta_bifurcation (a second, noise-free continuation; solvers/)
+  static std::vector<std::string> all() {
+    return {"contour_length", "curvature", "thickness", "spectrum", "self_intersections", "bifurcation"};
+  }
+  bool wants(const std::string& group) const {
+    for (const auto& g : compute)
+      if (g == group) return true;
+    return false;
+  }
+  std::vector<std::string> compute = all();
   double curvature_threshold = 2.0;  // theta_c: growth at which <C^2> first reaches this [cm^-2]
 };
 

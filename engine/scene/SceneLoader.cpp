@@ -49,13 +49,14 @@ Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
 Interval closed_open(double lo, double hi) { return {lo, hi, false, true}; }
 Interval open_open(double lo, double hi) { return {lo, hi, true, true}; }
 
-using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*>;
+using Names = std::vector<std::string>;
+using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*, Names*>;
 
 struct Key {
   std::string path;                  // dotted YAML path, e.g. "geometry.thickness.base"
   Slot slot;                         // the Scene member it sets
   Interval range;                    // numeric keys
-  std::vector<std::string> choices;  // name-valued keys (empty = any)
+  std::vector<std::string> choices;  // name-valued and list-of-names keys (empty = any)
 };
 
 // Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
@@ -90,6 +91,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"growth.stop", &gr.stop, above(0), {}},
       {"growth.step", &gr.step, above(0), {}},
       {"growth.min_step", &gr.min_step, above(0), {}},
+      {"growth.stop_after_onset", &gr.stop_after_onset, at_least(0), {}},
       {"effects.noise.enabled", &no.enabled, {}, {}},
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
       {"effects.noise.seed", &no.seed, {}, {}},
@@ -115,6 +117,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.multigrid.coarse_max_size", &mg.coarse_max_size, at_least(1), {}},
       {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
       {"output.fields_every", &s.output.fields_every, at_least(0), {}},
+      {"observables.compute", &s.observables.compute, {}, ObservablesSpec::all()},
       {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
   };
 }
@@ -430,6 +433,18 @@ std::string read_value(const YAML::Node& v, std::string& out) {
   return "";
 }
 
+// A list of names, written [a, b] or as a block list; [] is an empty list.
+std::string read_value(const YAML::Node& v, Names& out) {
+  if (!v.IsSequence()) return "expected a list of names, e.g. [a, b] (got " + kind_of(v) + ")";
+  Names names;
+  for (const auto& item : v) {
+    if (!item.IsScalar()) return "expected a list of names, got an item that is " + kind_of(item);
+    names.push_back(item.Scalar());
+  }
+  out = std::move(names);
+  return "";
+}
+
 void read_values(const FlatScene& flat, Scene& scene, Problems& problems) {
   for (const Key& key : keys_of(scene)) {
     const auto it = flat.find(key.path);
@@ -458,6 +473,7 @@ std::string range_problem(const Key& key, Number* value) {
 std::string range_problem(const Key&, std::uint64_t*) { return ""; }
 std::string range_problem(const Key&, bool*) { return ""; }
 
+
 std::string range_problem(const Key& key, std::string* value) {
   const auto& names = key.choices;
   if (names.empty() || std::find(names.begin(), names.end(), *value) != names.end()) return "";
@@ -466,6 +482,15 @@ std::string range_problem(const Key& key, std::string* value) {
   const auto near = nearest(*value, names);
   return "must be one of " + list + " (got '" + *value + "')" +
          (near ? "; did you mean '" + *near + "'?" : "");
+}
+
+std::string range_problem(const Key& key, Names* value) {
+  std::set<std::string> seen;
+  for (std::string& name : *value) {
+    if (!seen.insert(name).second) return "lists '" + name + "' twice";
+    if (auto bad = range_problem(key, &name); !bad.empty()) return bad;
+  }
+  return "";
 }
 
 void check_ranges(Scene& scene, const FlatScene& flat, const std::string& origin, Problems& problems) {
@@ -508,6 +533,9 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   if (s.mesh.cells_x != 0 && s.mesh.cells_x < 4)
     report({"mesh.cells_x"}, "must be 0 (resolution from mesh.level) or >= 4 (got " +
                                  std::to_string(s.mesh.cells_x) + ")");
+  if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
+    report({"growth.stop_after_onset", "observables.compute"},
+           "needs theta_c, so observables.compute must list 'curvature'");
   if (s.growth.stop < s.growth.start)
     report({"growth.stop", "growth.start"},
            "stop (" + n(s.growth.stop) + ") must be >= start (" + n(s.growth.start) + ")");
@@ -523,6 +551,7 @@ void emit(YAML::Emitter& out, int v) { out << v; }
 void emit(YAML::Emitter& out, std::uint64_t v) { out << v; }
 void emit(YAML::Emitter& out, bool v) { out << (v ? "true" : "false"); }
 void emit(YAML::Emitter& out, const std::string& v) { out << v; }
+void emit(YAML::Emitter& out, const Names& v) { out << YAML::Flow << v; }
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

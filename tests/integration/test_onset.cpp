@@ -77,4 +77,22 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
   EXPECT_NEAR(f.step_series("contour_length").front(), 6.0, 0.01 * 6.0);
   const auto det = f.step_series("min_det_F");
   EXPECT_GT(*std::min_element(det.begin(), det.end()), 0.0);
+  // Sulci end thinner than gyri (SPEC.md section 6): the cortex is compressed at the bottom of
+  // a fold and stretched over its crest.
+  const double sulcal = f.step_series("sulcal_thickness").back();
+  const double gyral = f.step_series("gyral_thickness").back();
+  std::printf("sulcal / gyral thickness at theta 1.6: %.4f / %.4f\n", sulcal, gyral);
+  EXPECT_LT(sulcal, gyral);
+  // With self-contact on, the top surface never crosses itself (independent segment check).
+  for (double crossings : f.step_series("self_intersections")) EXPECT_EQ(crossings, 0.0);
+  // The spectrum is stored with each field: 48 modes of the 96 top nodes, and its mean
+  // wavenumber is the recorded one.
+  const auto spectrum = f.spectrum(stored.size() - 1);
+  ASSERT_EQ(spectrum.size(), 48u);
+  double num = 0.0, den = 0.0;
+  for (std::size_t m = 0; m < spectrum.size(); ++m) {
+    num += 2.0 * M_PI * double(m + 1) / 6.0 * spectrum[m];
+    den += spectrum[m];
+  }
+  EXPECT_NEAR(num / den, f.step_series("mean_wavenumber").back(), 1e-9 * num / den);
 }

@@ -1,13 +1,15 @@
 // Surface observables (SPEC.md section 5) on surfaces with known answers: a flat slab; a pure
 // sinusoid (arc length and mean squared curvature against fine quadrature, second-order
 // convergence, the spectrum of a pure mode); zigzags with exact curvature and thickness; a rigid
-// translation across the periodic seam; theta_c by first_crossing.
+// translation across the periodic seam; theta_c by first_crossing; the observable selection;
+// self-intersection counts of polylines whose crossings are known by construction.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
+#include "engine/observables/SelfIntersection.hpp"
 #include "engine/observables/SurfaceObservables.hpp"
 
 using namespace gyrify;
@@ -248,4 +250,74 @@ TEST(FirstCrossing, FirstOfSeveralCrossingsAndSizeMismatch) {
   const std::vector<double> s{0.0, 4.0, 0.0, 4.0, 0.0};
   EXPECT_DOUBLE_EQ(first_crossing(theta, s, 1.0), 1.25);
   EXPECT_THROW(first_crossing({1.0, 2.0}, {1.0}, 0.5), std::invalid_argument);
+}
+
+TEST(SurfaceObservables, OnlyTheSelectedGroupsAreComputed) {
+  const SurfaceGeometry g = sinusoid(64);
+  SurfaceSelection what;
+  what.contour_length = what.thickness = what.spectrum = false;
+  const SurfaceObservables o = measure_surface(g, what);
+  EXPECT_GT(o.mean_sq_curvature, 0.0);
+  EXPECT_TRUE(std::isnan(o.contour_length));
+  EXPECT_TRUE(std::isnan(o.mean_thickness) && std::isnan(o.sulcal_thickness) && std::isnan(o.gyral_thickness));
+  EXPECT_TRUE(std::isnan(o.mean_wavelength) && std::isnan(o.mean_wavenumber));
+  EXPECT_TRUE(o.spectrum.empty());
+  // The selected values equal those of a full measurement.
+  EXPECT_EQ(o.mean_sq_curvature, measure_surface(g).mean_sq_curvature);
+  what = SurfaceSelection{};
+  what.curvature = false;
+  const SurfaceObservables t = measure_surface(g, what);
+  EXPECT_TRUE(std::isnan(t.mean_sq_curvature));
+  EXPECT_EQ(t.sulcal_thickness, measure_surface(g).sulcal_thickness);  // the sign is still known
+}
+
+namespace {
+
+// (x, y) pairs of a polyline.
+std::vector<double> polyline(std::initializer_list<std::pair<double, double>> pts) {
+  std::vector<double> xy;
+  for (const auto& p : pts) xy.insert(xy.end(), {p.first, p.second});
+  return xy;
+}
+
+}  // namespace
+
+TEST(SelfIntersection, SmoothAndFoldedButOpenSurfacesHaveNone) {
+  // A sinusoid of large amplitude (steep walls, still a graph) and a flat line.
+  EXPECT_EQ(count_self_intersections(sinusoid(200, 10.0, 4, 2.0).top, 10.0), 0);
+  EXPECT_EQ(count_self_intersections(sinusoid(8, 10.0, 1, 0.0).top, 10.0), 0);
+  // An overhanging fold that does not close: x goes back, the walls stay apart.
+  const auto fold = polyline({{0, 0}, {2, 0}, {3, -1}, {2.5, -2}, {3.5, -2}, {4, -1}, {5, 0}, {8, 0}});
+  EXPECT_EQ(count_self_intersections(fold, 10.0), 0);
+}
+
+TEST(SelfIntersection, ClosedFoldWhoseWallsCrossCountsEachCrossingOnce) {
+  // The walls of the sulcus cross: segment (2,0)-(4,-2) crosses segment (2,-2)-(4,0) once.
+  const auto crossed = polyline({{0, 0}, {2, 0}, {4, -2}, {2, -2}, {4, 0}, {8, 0}});
+  EXPECT_EQ(count_self_intersections(crossed, 10.0), 1);
+  // A zigzag whose two vertical segments x = 3 and x = 2 cross the first segment (y = 0).
+  const auto twice = polyline({{0, 0}, {4, 0}, {4, 1}, {3, 1}, {3, -1}, {2, -1}, {2, 1}, {1, 1}, {1, 2}, {6, 2}});
+  EXPECT_EQ(count_self_intersections(twice, 10.0), 2);
+  // Touching counts: node (2.5, -1) lies on the wall (2, 0)-(3, -2), so both segments that meet
+  // at that node touch it.
+  const auto touching = polyline({{0, 0}, {2, 0}, {3, -2}, {2, -2}, {2.5, -1}, {1, -1}, {1, -3}, {8, -3}});
+  EXPECT_EQ(count_self_intersections(touching, 10.0), 2);
+}
+
+TEST(SelfIntersection, CrossingAcrossThePeriodicSeam) {
+  // The last segments reach past x = width and cross the first segment's periodic image.
+  const auto seam = polyline({{0.5, 0}, {2, 0}, {5, 0}, {9, 0}, {11, -1}, {10.2, 1}});
+  // last segment: (10.2, 1) -> node 0 image (10.5, 0); segment (9,0)-(11,-1) and (11,-1)-(10.2,1)
+  // against the image of (0.5,0)-(2,0) at (10.5,0)-(12,0): (11,-1)-(10.2,1) crosses y = 0 at
+  // x = 10.6, inside [10.5, 12]: one crossing (the adjacent last segment is excluded).
+  EXPECT_EQ(count_self_intersections(seam, 10.0), 1);
+  // The same surface shifted by a whole period counts the same.
+  auto shifted = seam;
+  for (std::size_t i = 0; i < shifted.size(); i += 2) shifted[i] -= 10.0;
+  EXPECT_EQ(count_self_intersections(shifted, 10.0), 1);
+}
+
+TEST(SelfIntersection, RejectsTooFewNodes) {
+  EXPECT_THROW(count_self_intersections(polyline({{0, 0}, {1, 0}, {2, 0}}), 3.0), std::invalid_argument);
+  EXPECT_THROW(count_self_intersections(polyline({{0, 0}, {1, 0}, {2, 0}, {3, 0}}), 0.0), std::invalid_argument);
 }

@@ -214,6 +214,28 @@ TEST_F(ResultFileTest, FieldOfWrongSizeThrows) {
   EXPECT_THROW(other.write_mesh(small_mesh()), std::runtime_error);
 }
 
+TEST_F(ResultFileTest, SpectrumStoredWithTheFields) {
+  {
+    ResultFile out(path_);
+    out.write_mesh(small_mesh());
+    out.append_field(1.0, field(1.0), {0.5, 0.25, 0.125});
+    out.append_field(1.5, field(1.5), {1.0, 2.0, 3.0});
+    EXPECT_THROW(out.append_field(2.0, field(2.0), {1.0}), std::runtime_error);
+    EXPECT_THROW(out.append_field(2.0, field(2.0)), std::runtime_error);
+    out.set_attribute("theta_c_reason", std::string("never reached"));
+    out.finish();
+  }
+  const ResultReader in(path_);
+  EXPECT_EQ(in.spectrum(0), (std::vector<double>{0.5, 0.25, 0.125}));
+  EXPECT_EQ(in.spectrum(1), (std::vector<double>{1.0, 2.0, 3.0}));
+  EXPECT_THROW(in.spectrum(2), std::runtime_error);
+  EXPECT_EQ(in.string_attribute("theta_c_reason"), "never reached");
+
+  ResultFile without((dir_ / "none.h5").string());  // no spectrum at the first field: none ever
+  without.append_field(1.0, field(1.0));
+  EXPECT_THROW(without.append_field(1.1, field(1.1), {1.0}), std::runtime_error);
+}
+
 TEST_F(ResultFileTest, RerunReplacesEarlierResult) {
   for (const std::string status : {"failed at theta = 1.2", "converged"}) {
     ResultFile out(path_);

@@ -34,6 +34,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.growth.stop, b.growth.stop);
   EXPECT_EQ(a.growth.step, b.growth.step);
   EXPECT_EQ(a.growth.min_step, b.growth.min_step);
+  EXPECT_EQ(a.growth.stop_after_onset, b.growth.stop_after_onset);
+  EXPECT_EQ(a.observables.compute, b.observables.compute);
   EXPECT_EQ(a.effects.noise.enabled, b.effects.noise.enabled);
   EXPECT_EQ(a.effects.noise.amplitude, b.effects.noise.amplitude);
   EXPECT_EQ(a.effects.noise.seed, b.effects.noise.seed);
@@ -88,6 +90,7 @@ growth:
   stop: 3.0
   step: 0.02
   min_step: 1.0e-5
+  stop_after_onset: 4
 effects:
   noise:
     enabled: false
@@ -116,6 +119,11 @@ solver:
     max_levels: 6
 output:
   fields_every: 0
+observables:
+  compute:
+    - spectrum
+    - curvature
+  curvature_threshold: 1.5
 )";
 
 // The message of the SceneError that parsing `yaml` (named bad.yaml) throws; "" if none.
@@ -199,6 +207,11 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.solver.multigrid.coarse_max_size, 1000);
   EXPECT_EQ(s.solver.multigrid.max_levels, 6);
   EXPECT_EQ(s.output.fields_every, 0);
+  EXPECT_EQ(s.growth.stop_after_onset, 4);
+  EXPECT_EQ(s.observables.compute, (std::vector<std::string>{"spectrum", "curvature"}));
+  EXPECT_TRUE(s.observables.wants("curvature"));
+  EXPECT_FALSE(s.observables.wants("thickness"));
+  EXPECT_EQ(s.observables.curvature_threshold, 1.5);
   EXPECT_EQ(s.source_text, kFullScene);
 }
 
@@ -376,6 +389,27 @@ TEST(SceneErrors, OtherRangesAndNames) {
   EXPECT_EQ(error_of("solver:\n  multigrid:\n    drop_scheme: laplacian\n"),
             "bad.yaml:3: solver.multigrid.drop_scheme: must be one of distance laplacian, classical "
             "(got 'laplacian')");
+}
+
+TEST(SceneErrors, ObservableSelection) {
+  EXPECT_EQ(Scene().observables.compute, ObservablesSpec::all());  // default: everything
+  EXPECT_TRUE(parse_scene("observables: {compute: []}", "<string>").observables.compute.empty());
+  EXPECT_EQ(error_of("observables:\n  compute: [curvature, spectra]\n"),
+            "bad.yaml:2: observables.compute: must be one of contour_length, curvature, thickness, "
+            "spectrum, self_intersections, bifurcation (got 'spectra'); did you mean 'spectrum'?");
+  EXPECT_EQ(error_of("observables:\n  compute: [curvature, curvature]\n"),
+            "bad.yaml:2: observables.compute: lists 'curvature' twice");
+  EXPECT_EQ(error_of("observables:\n  compute: curvature\n"),
+            "bad.yaml:2: observables.compute: expected a list of names, e.g. [a, b] (got 'curvature')");
+  EXPECT_EQ(error_of("observables:\n  compute: [[curvature]]\n"),
+            "bad.yaml:2: observables.compute: expected a list of names, got an item that is a list");
+  EXPECT_EQ(error_of("growth:\n  stop_after_onset: 3\nobservables:\n  compute: [spectrum]\n"),
+            "bad.yaml:2: growth.stop_after_onset: needs theta_c, so observables.compute must list "
+            "'curvature'");
+  EXPECT_EQ(error_of("growth:\n  stop_after_onset: -1\n"),
+            "bad.yaml:2: growth.stop_after_onset: must be >= 0 (got -1)");
+  const Scene s = parse_scene("", "<string>", {"observables.compute=[thickness]"});
+  EXPECT_EQ(s.observables.compute, (std::vector<std::string>{"thickness"}));
 }
 
 TEST(SceneErrors, AllProblemsOfAStageOnePerLine) {

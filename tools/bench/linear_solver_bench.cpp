@@ -383,6 +383,7 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
                   r.outcome.linear_iterations, r.outcome.pseudo_transient_iterations, r.cuts,
                   r.wall_seconds);
     std::fflush(stdout);
+    return true;
   };
   const ContinuationResult res = continuation.run(u, on_step, [] { return false; });
   theta = res.last_theta;

@@ -1,0 +1,40 @@
+# Homogeneous cortex of the study (SPEC.md section 6): A = 0, L_b = 100 cm, much larger than
+# the fold wavelength (about 5.96 T0). The study runs T0 in [0.1, 0.5]; this file sets
+# T0 = 0.25, the thickness whose observables the study shows against theta.
+#
+# Resolution: cells_x sets the cell width dx = L_b / cells_x; the study sweeps dx = T0 / 1.5,
+# T0 / 2 and T0 / 3 (tools/study/wavelength_study.py) and extrapolates to dx -> 0.
+# 800 columns (dx = T0 / 2, about 19 000 cells) run to the onset on a 2-core machine in
+# minutes; to theta = 2.5 with self-contact it is a cluster job. Change it with, e.g.,
+#   --set mesh.cells_x=1600      (dx = T0 / 4)
+# Every key not written here takes its default; see configs/README.md.
+
+geometry:
+  width: 100.0
+  height: 100.0
+  thickness:
+    base: 0.25
+    amplitude: 0.0
+
+# Four gray cells across the cortex; the white matter coarsens by 1.5 per cell going down and
+# may reach 100 cell widths in height deep down, where the folds do not reach (their
+# displacement decays over about one wavelength).
+mesh:
+  cells_x: 800
+  gray_cells: 4
+  grading: 1.5
+  max_aspect: 100
+
+growth:
+  start: 1.0
+  stop: 2.5
+  step: 0.01
+
+effects:
+  noise:
+    enabled: true
+    amplitude: 0.07
+    seed: 1
+
+output:
+  fields_every: 10

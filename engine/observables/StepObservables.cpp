@@ -1,0 +1,62 @@
+#include "engine/observables/StepObservables.hpp"
+
+#include <stdexcept>
+
+#include "engine/observables/SelfIntersection.hpp"
+#include "engine/observables/SurfaceObservables.hpp"
+
+namespace gyrify {
+
+std::vector<std::int64_t> surface_nodes(const SlabMesh& mesh) {
+  std::vector<std::int64_t> nodes;
+  for (int row : {mesh.ny(), mesh.n_white()})
+    for (int i = 0; i < mesh.nx(); ++i) nodes.push_back(mesh.node_id(i, row));
+  return nodes;
+}
+
+StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& spec,
+                                 const std::vector<double>& u_surface) {
+  const auto nodes = surface_nodes(mesh);
+  if (u_surface.size() != 2 * nodes.size())
+    throw std::invalid_argument("observe_surface: need 2 displacement values per surface node");
+  SurfaceGeometry g;
+  g.width = mesh.width();
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const auto p = mesh.node_position(nodes[k]);
+    const bool top = k < std::size_t(mesh.nx());
+    auto& out = top ? g.top : g.interface;
+    out.insert(out.end(), {p[0] + u_surface[2 * k], p[1] + u_surface[2 * k + 1]});
+    if (top) {
+      g.X.push_back(p[0]);
+      g.top_uy.push_back(u_surface[2 * k + 1]);
+    }
+  }
+  SurfaceSelection what;
+  what.contour_length = spec.wants("contour_length");
+  what.curvature = spec.wants("curvature");
+  what.thickness = spec.wants("thickness");
+  what.spectrum = spec.wants("spectrum");
+
+  StepObservations obs;
+  auto& v = obs.series;
+  if (what.contour_length || what.curvature || what.thickness || what.spectrum) {
+    SurfaceObservables o = measure_surface(g, what);
+    if (what.contour_length) v["contour_length"] = o.contour_length;
+    if (what.curvature) v["mean_sq_curvature"] = o.mean_sq_curvature;
+    if (what.thickness) {
+      v["mean_thickness"] = o.mean_thickness;
+      v["sulcal_thickness"] = o.sulcal_thickness;
+      v["gyral_thickness"] = o.gyral_thickness;
+    }
+    if (what.spectrum) {
+      v["mean_wavenumber"] = o.mean_wavenumber;
+      v["mean_wavelength"] = o.mean_wavelength;
+      obs.spectrum = std::move(o.spectrum);
+    }
+  }
+  if (spec.wants("self_intersections"))
+    v["self_intersections"] = double(count_self_intersections(g.top, g.width));
+  return obs;
+}
+
+}  // namespace gyrify
