@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Trilinos 13.2 REQUIRED COMPONENTS
-  Teuchos Tpetra Belos Ifpack2 Amesos2 MueLu Thyra ThyraTpetraAdapters Stratimikos NOX)
+  Teuchos Tpetra Belos Ifpack2 Amesos2 MueLu Thyra ThyraTpetraAdapters Stratimikos NOX Anasazi)
 set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
@@ -55,10 +55,11 @@ target_include_directories(gyrify_engine PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_IN
 target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trilinos_iface
   ${METIS_LIBRARY})
 
-# --- NOX, Thyra, Stratimikos, Belos, MueLu: only here --------------------------------------------
+# --- NOX, Thyra, Stratimikos, Belos, MueLu, Anasazi: only here --------------------------------------------
 add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
-  solvers/StepSolver.cpp solvers/GrowthContinuation.cpp)
+  solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
+  solvers/UnfoldedBranch.cpp)
 target_link_libraries(gyrify_solvers PUBLIC gyrify_engine)
 
 # --- the program ---------------------------------------------------------------------------------

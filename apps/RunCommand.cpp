@@ -1,4 +1,5 @@
 // gyrify run SCENE.yaml: one simulation through the whole growth schedule, one result file.
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "engine/observables/SurfaceObservables.hpp"
 #include "engine/scene/SceneLoader.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/UnfoldedBranch.hpp"
 
 namespace gyrify {
 
@@ -61,7 +63,7 @@ std::map<std::string, double> step_values(const StepRecord& r) {
 
 std::map<std::string, double> timer_totals() {
   std::map<std::string, double> t;
-  for (const char* phase : {"total", "setup", "energy", "assemble residual", "assemble jacobian"}) {
+  for (const char* phase : {"total", "setup", "energy", "assemble residual", "assemble jacobian", "bifurcation"}) {
     const auto timer = Teuchos::TimeMonitor::lookupCounter(std::string("gyrify: ") + phase);
     std::string key = phase;
     for (char& ch : key) ch = ch == ' ' ? '_' : ch;
@@ -178,13 +180,36 @@ int run_command(const std::vector<std::string>& args) {
   if (result.steps > 0 && last_stored != last.index) store_field(last, *u);
   progress.finish(result.status);
 
+  double theta_c = root ? first_crossing(thetas, curvatures, wanted.curvature_threshold) : 0.0;
+  Teuchos::broadcast(*comm, 0, Teuchos::outArg(theta_c));
+  if (wanted.wants("bifurcation")) {
+    // The unfolded branch needs to be followed past the bifurcation only, which comes before
+    // the folds are deep enough for theta_c; a quarter of growth beyond theta_c bounds the cost.
+    Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewCounter("gyrify: bifurcation"));
+    BifurcationSearch search;
+    search.theta_max = std::isfinite(theta_c) ? std::min(scene.growth.stop, theta_c + 0.25) : scene.growth.stop;
+    // Probing starts a little before theta_c, on the grid (K is positive definite until then
+    // in every case seen; docs/observables.md).
+    if (std::isfinite(theta_c))
+      search.first_probe = scene.growth.start +
+                           search.probe * std::floor((theta_c - 0.1 - scene.growth.start) / search.probe);
+    if (root && !a.quiet) std::fprintf(stderr, "following the unfolded branch for theta_bifurcation\n");
+    const BifurcationEstimate b = find_bifurcation(dofs, scene, search);
+    if (root) {
+      file->set_attribute("theta_bifurcation", b.theta);
+      file->set_attribute("theta_bifurcation_reason", b.reason);
+      file->set_attribute("bifurcation_eigen_iterations", b.eigen_iterations);
+      file->write_array("/bifurcation/theta", b.thetas);
+      file->write_array("/bifurcation/negative_eigenvalue", b.eigenvalues);
+    }
+  }
+
   total_tm.reset();
   if (root) {
     file->set_attribute("last_converged_theta", result.last_theta);
     file->set_attribute("accepted_steps", result.steps);
     file->set_attribute("step_cuts", result.total_cuts);
     // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
-    const double theta_c = first_crossing(thetas, curvatures, wanted.curvature_threshold);
     file->set_attribute("theta_c", theta_c);
     file->set_attribute("curvature_threshold", wanted.curvature_threshold);
     const bool early = result.converged && scene.growth.stop_after_onset > 0 && steps_past_onset >= 0 &&

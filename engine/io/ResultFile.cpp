@@ -472,6 +472,17 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
   impl_->flush();
 }
 
+void ResultFile::write_array(const std::string& path, const std::vector<double>& values) {
+  const auto slash = path.rfind('/');
+  if (slash == std::string::npos || slash == 0 || path[0] != '/')
+    reject(impl_->partial, "write_array needs a path /group/name (got '" + path + "')");
+  check_name(impl_->partial, "array", path.substr(slash + 1));
+  const Handle group = open_or_create_group(impl_->id(), path.substr(0, slash), impl_->partial);
+  write_dataset(group.get(), path.substr(slash + 1), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                {values.size()}, values.data(), impl_->partial);
+  impl_->flush();
+}
+
 void ResultFile::set_status(const std::string& status) {
   write_string_dataset(impl_->id(), "/status", status, impl_->partial);
   impl_->flush();
@@ -568,6 +579,10 @@ MeshArrays ResultReader::mesh() const {
 std::vector<double> ResultReader::step_series(const std::string& name) const {
   return read_table<double>(impl_->file.get(), "/steps/" + name, H5T_NATIVE_DOUBLE, {},
                             impl_->path);
+}
+
+std::vector<double> ResultReader::array(const std::string& path) const {
+  return read_table<double>(impl_->file.get(), path, H5T_NATIVE_DOUBLE, {}, impl_->path);
 }
 
 std::vector<double> ResultReader::field_thetas() const {

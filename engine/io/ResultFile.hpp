@@ -18,6 +18,8 @@
 //   /fields/displacement    double   [n_stored][n_nodes][2]
 //   /fields/spectrum        double   [n_stored][n_modes]  |h_m|^2 of u_y along the top surface,
 //                                    m = 1 .. n_modes (only when the spectrum is computed)
+//   /bifurcation/<name>     double   [n]           probes of the unfolded branch (theta, and
+//                                    negative_eigenvalue: NaN where positive definite)
 //   /timings/<phase>        double   seconds per phase (attributes would do, datasets are simpler
 //                           to read)
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
@@ -59,6 +61,8 @@ class ResultFile {
   void append_field(double theta, const std::vector<double>& displacement,
                     const std::vector<double>& spectrum = {});
   void write_timings(const std::map<std::string, double>& seconds);
+  // A whole 1-D series at `path` (e.g. "/bifurcation/theta"), its group created if needed.
+  void write_array(const std::string& path, const std::vector<double>& values);
   void set_status(const std::string& status);
   // Flushes, closes and renames "<path>.partial" to <path>.
   void finish();
@@ -85,6 +89,7 @@ class ResultReader {
   bool has(const std::string& dataset_path) const;
   MeshArrays mesh() const;
   std::vector<double> step_series(const std::string& name) const;
+  std::vector<double> array(const std::string& path) const;  // as written by write_array
   std::vector<double> field_thetas() const;
   std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
   std::vector<double> spectrum(std::size_t stored_index) const;      // |h_m|^2, m = 1, 2, ...

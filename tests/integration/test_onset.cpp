@@ -73,6 +73,13 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
               f.step_series("mean_wavelength").back(), 5.96 * T);
   EXPECT_GT(theta_c, 1.1);
   EXPECT_LT(theta_c, 1.6);
+  // The threshold-free estimate: the unfolded branch loses positive definiteness before the
+  // folds are deep enough for theta_c (1.3441 at this resolution; test_bifurcation checks the
+  // eigenvalues against a dense solver).
+  const double theta_b = f.numeric_attribute("theta_bifurcation");
+  std::printf("theta_bifurcation = %.4f (%s)\n", theta_b, f.string_attribute("theta_bifurcation_reason").c_str());
+  EXPECT_GT(theta_b, 1.25);
+  EXPECT_LT(theta_b, theta_c);
   EXPECT_NEAR(f.step_series("mean_wavelength").back(), 5.96 * T, 0.25 * 5.96 * T);
   EXPECT_NEAR(f.step_series("contour_length").front(), 6.0, 0.01 * 6.0);
   const auto det = f.step_series("min_det_F");

@@ -1,13 +1,16 @@
 #!/usr/bin/python3
 """Wavelength study of the homogeneous cortex (SPEC.md section 6; docs/wavelength.md).
 
-Runs configs/paper/homogeneous.yaml (A = 0, L_b = 100) for several thicknesses T at several
-cell widths dx = T / c, each up to a few steps past theta_c (growth.stop_after_onset), then:
-  * the mean wavelength <lambda_F> at the first step past theta_c, per run;
-  * its linear extrapolation in dx to dx -> 0, per T;
+Runs configs/paper/homogeneous.yaml (A = 0) for several thicknesses T at several cell widths
+dx = T / c, from theta = 1 to 2.5 with self-contact, then:
+  * the mean wavelength <lambda_F> at the first step past theta_c and at theta = 2.5, per run;
+  * their linear extrapolation in dx to dx -> 0, per T;
   * the fit <lambda> = c_fit T of the extrapolated points, with R^2;
   * theta_c and sulcal / gyral thickness per run;
   * the sensitivity to the noise (amplitude halved and doubled, two more seeds) at one T.
+The box is L_b = H = box T (default 100 T, about 17 film-on-substrate wavelengths) rather than
+the study's 100 cm for every T: the runs then cost the same for every T at a given c, and the
+thin cortices stay affordable on a small machine (docs/wavelength.md). --box 0 keeps 100 cm.
 Results go to OUT/ (one HDF5 file per run, reused when present: the study resumes) and the
 report (table, figure) between the markers of docs/wavelength.md.
 
@@ -38,15 +41,19 @@ def run_name(T, c, tag=""):
 def runs(args):
     """(file name, --set overrides) of every run of the study."""
     out = []
-    common = ["growth.stop_after_onset=%d" % args.past_onset, "output.fields_every=10",
+    common = ["output.fields_every=10",
               "observables.compute=[contour_length, curvature, thickness, spectrum, self_intersections]"]
+
+    def geometry(T, c):
+        width = args.box * T if args.box > 0 else 100.0
+        return [f"geometry.thickness.base={T}", f"geometry.width={width:g}", f"geometry.height={width:g}",
+                f"mesh.cells_x={int(round(c * width / T))}"]
+
     for T in args.thicknesses:
         for c in args.refinements:
-            cells = int(round(c * 100.0 / T))
-            out.append((run_name(T, c), common + [f"geometry.thickness.base={T}", f"mesh.cells_x={cells}"]))
+            out.append((run_name(T, c), common + geometry(T, c)))
     T, c = args.noise_thickness, args.noise_refinement
-    cells = int(round(c * 100.0 / T))
-    base = common + [f"geometry.thickness.base={T}", f"mesh.cells_x={cells}"]
+    base = common + geometry(T, c)
     for a in (0.035, 0.14):
         out.append((run_name(T, c, f"_a{a:g}"), base + [f"effects.noise.amplitude={a}"]))
     for seed in (2, 3):
@@ -57,15 +64,22 @@ def runs(args):
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
     todo = [(n, s) for n, s in runs(args) if not os.path.exists(os.path.join(args.out, n))]
-    print(f"{len(todo)} runs to do in {args.out}", flush=True)
-    for name, sets in todo:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
-               args.gyrify, "run", SCENE, "--quiet", "-o", os.path.join(args.out, name)]
-        for s in sets:
-            cmd += ["--set", s]
-        t0 = time.time()
-        rc = subprocess.call(cmd)
-        print(f"{name}: exit {rc}, {time.time() - t0:.0f} s", flush=True)
+    print(f"{len(todo)} runs to do in {args.out}, {args.parallel} at a time", flush=True)
+    running = []
+    while todo or running:
+        while todo and len(running) < args.parallel:
+            name, sets = todo.pop(0)
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
+                   args.gyrify, "run", SCENE, "--quiet", "-o", os.path.join(args.out, name)]
+            for s in sets:
+                cmd += ["--set", s]
+            running.append((name, time.time(), subprocess.Popen(cmd)))
+        time.sleep(2)
+        for job in list(running):
+            name, t0, proc = job
+            if proc.poll() is not None:
+                print(f"{name}: exit {proc.returncode}, {time.time() - t0:.0f} s", flush=True)
+                running.remove(job)
 
 
 def first_past_onset(f):
@@ -82,14 +96,17 @@ def measure(path):
         last = len(s["theta"]) - 1
         cells = f["mesh/cells"].shape[0]
         nx = len(np.unique(np.round(f["mesh/nodes"][:, 0], 9)))
+        width = float(np.max(f["mesh/nodes"][:, 0])) * nx / (nx - 1)
+        final = abs(s["theta"][last] - 2.5) < 1e-9
         return dict(
             status=f["status"][()].decode(), theta_c=float(f.attrs["theta_c"]),
             lam=float(s["mean_wavelength"][i]) if i is not None else np.nan,
+            lam_end=float(s["mean_wavelength"][last]) if final else np.nan,
             theta_first=float(s["theta"][i]) if i is not None else np.nan,
             theta_last=float(s["theta"][last]),
             sulcal=float(s["sulcal_thickness"][last]), gyral=float(s["gyral_thickness"][last]),
             crossings=int(np.max(s["self_intersections"][()])),
-            cells=cells, dx=100.0 / nx, seconds=float(f["timings/total"][()]),
+            cells=cells, dx=width / nx, width=width, seconds=float(f["timings/total"][()]),
             ranks=f.attrs["ranks"].decode() if isinstance(f.attrs["ranks"], bytes) else str(f.attrs["ranks"]))
 
 
@@ -99,22 +116,36 @@ def linear_fit(x, y):
     return a, b
 
 
+def extrapolate(ms, key):
+    """Intercept at dx = 0 of the line through (dx, m[key]) of the runs ms (NaN if < 2 points)."""
+    pts = [(m["dx"], m[key]) for m in ms if np.isfinite(m[key])]
+    if len(pts) < 2:
+        return np.nan, len(pts)
+    dx, y = map(np.array, zip(*pts))
+    return linear_fit(dx, y)[0], len(pts)
+
+
+def slope_fit(Ts, lam):
+    """lambda = c T through the origin: (c, R^2, free-line slope, free-line intercept)."""
+    c_fit = float(np.sum(Ts * lam) / np.sum(Ts * Ts))
+    r2 = 1.0 - np.sum((lam - c_fit * Ts) ** 2) / np.sum((lam - lam.mean()) ** 2)
+    a_free, b_free = linear_fit(Ts, lam)
+    return c_fit, r2, b_free, a_free
+
+
 def report(args):
     rows, extrap = [], {}
     for T in args.thicknesses:
-        pts = []
+        ms = []
         for c in args.refinements:
             p = os.path.join(args.out, run_name(T, c))
-            if not os.path.exists(p):
-                continue
-            m = measure(p)
-            m.update(T=T, c=c)
-            rows.append(m)
-            if np.isfinite(m["lam"]):
-                pts.append((m["dx"], m["lam"], m["theta_c"]))
-        if len(pts) >= 2:
-            dx, lam, tc = map(np.array, zip(*pts))
-            extrap[T] = dict(lam=linear_fit(dx, lam)[0], theta_c=linear_fit(dx, tc)[0], n=len(pts))
+            if os.path.exists(p):
+                m = measure(p)
+                m.update(T=T, c=c)
+                ms.append(m)
+        rows += ms
+        e = {k: extrapolate(ms, k) for k in ("lam", "lam_end", "theta_c")}
+        extrap[T] = e
     noise = []
     T, c = args.noise_thickness, args.noise_refinement
     for tag, label in [("", "a = 0.07, seed 1"), ("_a0.035", "a = 0.035"), ("_a0.14", "a = 0.14"),
@@ -123,44 +154,50 @@ def report(args):
         if os.path.exists(p):
             noise.append((label, measure(p)))
 
+    box = f"L_b = H = {args.box:g} T" if args.box > 0 else "L_b = H = 100 cm"
     lines = [BEGIN, "",
              f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} "
-             f"from the runs in `{os.path.relpath(args.out, ROOT)}` "
-             f"(each stopped {args.past_onset} steps past theta_c).", "",
+             f"from the runs in `{os.path.relpath(args.out, ROOT)}` ({box}, theta 1 to 2.5, "
+             f"self-contact on, {rows[0]['ranks'] if rows else '?'} rank(s) per run).", "",
              "### Every run", "",
-             "| T (cm) | dx = T/c | cells | theta_c | <lambda_F> at first step past theta_c (cm) | "
-             "<lambda_F> / T | sulcal / gyral thickness at the last step (theta) | crossing segment pairs | run time (s) | status |",
+             "| T (cm) | dx | cells | theta_c | <lambda_F> / T at the first step past theta_c | "
+             "<lambda_F> / T at theta 2.5 | sulcal / gyral thickness at the last step | "
+             "max crossing segment pairs | run time (s) | status |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for m in rows:
         lines.append(
-            f"| {m['T']:.2f} | T/{m['c']:g} | {m['cells']} | {m['theta_c']:.4f} | {m['lam']:.4f} "
-            f"(theta {m['theta_first']:.2f}) | {m['lam'] / m['T']:.3f} | {m['sulcal']:.4f} / {m['gyral']:.4f} "
-            f"({m['theta_last']:.2f}) | {m['crossings']} | {m['seconds']:.0f} | {m['status']} |")
-    fit_text = []
-    if len(extrap) >= 2:
-        Ts = np.array(sorted(extrap))
-        lam = np.array([extrap[t]["lam"] for t in Ts])
-        c_fit = float(np.sum(Ts * lam) / np.sum(Ts * Ts))  # through the origin
-        r2 = 1.0 - np.sum((lam - c_fit * Ts) ** 2) / np.sum((lam - lam.mean()) ** 2)
-        a_free, b_free = linear_fit(Ts, lam)
-        lines += ["", "### Extrapolated to dx -> 0 (linear in dx)", "",
-                  "| T (cm) | runs | <lambda_F> (cm) | <lambda_F> / T | theta_c |", "|---|---|---|---|---|"]
-        for t in Ts:
-            e = extrap[t]
-            lines.append(f"| {t:.2f} | {e['n']} | {e['lam']:.4f} | {e['lam'] / t:.3f} | {e['theta_c']:.4f} |")
-        fit_text = [
-            "", f"Fit through the origin: **<lambda_F> = {c_fit:.3f} T**, R^2 = {r2:.4f} "
-            f"(film-on-substrate estimate: {FILM_SUBSTRATE_SLOPE:.2f} T; ratio {c_fit / FILM_SUBSTRATE_SLOPE:.3f}). "
-            f"Free line: <lambda_F> = {b_free:.3f} T + {a_free:+.4f} cm."]
-        lines += fit_text
-        plot(args, rows, extrap, c_fit)
+            f"| {m['T']:.2f} | T/{m['c']:g} | {m['cells']} | {m['theta_c']:.4f} | {m['lam'] / m['T']:.3f} "
+            f"(theta {m['theta_first']:.2f}) | {m['lam_end'] / m['T']:.3f} | {m['sulcal']:.4f} / {m['gyral']:.4f} "
+            f"(theta {m['theta_last']:.2f}) | {m['crossings']} | {m['seconds']:.0f} | {m['status']} |")
+    lines += ["", "### Extrapolated linearly in dx to dx -> 0", "",
+              "| T (cm) | runs | theta_c | <lambda_F> past theta_c (cm) | / T | <lambda_F> at theta 2.5 (cm) | / T |",
+              "|---|---|---|---|---|---|---|"]
+    for t in sorted(extrap):
+        e = extrap[t]
+        lines.append(f"| {t:.2f} | {e['lam'][1]} | {e['theta_c'][0]:.4f} | {e['lam'][0]:.4f} | "
+                     f"{e['lam'][0] / t:.3f} | {e['lam_end'][0]:.4f} | {e['lam_end'][0] / t:.3f} |")
+    fits = {}
+    for key, label in (("lam", "first step past theta_c"), ("lam_end", "theta = 2.5")):
+        Ts = np.array([t for t in sorted(extrap) if np.isfinite(extrap[t][key][0])])
+        if len(Ts) >= 2:
+            lam = np.array([extrap[t][key][0] for t in Ts])
+            c_fit, r2, b_free, a_free = slope_fit(Ts, lam)
+            fits[key] = c_fit
+            lines += ["", f"At the {label}: **<lambda_F> = {c_fit:.3f} T**, R^2 = {r2:.4f} "
+                      f"(film-on-substrate estimate {FILM_SUBSTRATE_SLOPE:.2f} T: ratio "
+                      f"{c_fit / FILM_SUBSTRATE_SLOPE:.3f}); free line {b_free:.3f} T {a_free:+.4f} cm "
+                      f"({len(Ts)} thicknesses)."]
+    if fits:
+        plot(args, rows, extrap, fits)
         lines += ["", "![wavelength against thickness](img/wavelength.png)"]
     if noise:
-        ref = noise[0][1]["lam"]
+        ref, ref_end = noise[0][1]["lam"], noise[0][1]["lam_end"]
         lines += ["", f"### Noise sensitivity (T = {T}, dx = T/{c:g})", "",
-                  "| perturbation | theta_c | <lambda_F> (cm) | change |", "|---|---|---|---|"]
+                  "| perturbation | theta_c | <lambda_F> past theta_c (cm) | change | <lambda_F> at 2.5 (cm) | change |",
+                  "|---|---|---|---|---|---|"]
         for label, m in noise:
-            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam']:.4f} | {100 * (m['lam'] / ref - 1):+.1f}% |")
+            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam']:.4f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
+                         f"{m['lam_end']:.4f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% |")
     lines += ["", END]
     text = open(args.report).read() if os.path.exists(args.report) else f"# Wavelength study\n\n{BEGIN}\n{END}\n"
     if BEGIN not in text:
@@ -170,28 +207,35 @@ def report(args):
     print("\n".join(lines))
 
 
-def plot(args, rows, extrap, c_fit):
+def plot(args, rows, extrap, fits):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    Ts = np.array(sorted(extrap))
-    for m in rows:
-        ax[0].plot(m["dx"] / m["T"], m["lam"] / m["T"], "o", color=plt.cm.viridis(m["T"] / 0.55))
-    for t in Ts:
-        ms = [m for m in rows if m["T"] == t and np.isfinite(m["lam"])]
-        x = np.array([0.0] + [m["dx"] / t for m in ms])
-        a, b = linear_fit([m["dx"] for m in ms], [m["lam"] for m in ms])
-        ax[0].plot(x, (a + b * x * t) / t, "-", color=plt.cm.viridis(t / 0.55), label=f"T = {t:.2f}")
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    colour = lambda t: plt.cm.viridis(t / 0.55)
+    for key, marker, ls in (("lam", "o", "-"), ("lam_end", "s", ":")):
+        for t in sorted(extrap):
+            ms = [m for m in rows if m["T"] == t and np.isfinite(m[key])]
+            if not ms:
+                continue
+            ax[0].plot([m["dx"] / t for m in ms], [m[key] / t for m in ms], marker, color=colour(t))
+            a, n = extrapolate(ms, key)
+            if n >= 2:
+                x = np.array([0.0] + [m["dx"] / t for m in ms])
+                b = linear_fit([m["dx"] for m in ms], [m[key] for m in ms])[1]
+                ax[0].plot(x, (a + b * x * t) / t, ls, color=colour(t),
+                           label=f"T = {t:.2f}" if key == "lam" else None)
     ax[0].axhline(FILM_SUBSTRATE_SLOPE, ls="--", color="k", lw=0.8, label="5.96 (film on substrate)")
     ax[0].set_xlabel("dx / T")
-    ax[0].set_ylabel("<lambda_F> / T at the first step past theta_c")
+    ax[0].set_ylabel("<lambda_F> / T   (o past theta_c, s at theta 2.5)")
     ax[0].set_xlim(left=0)
     ax[0].legend(fontsize=7)
-    lam = np.array([extrap[t]["lam"] for t in Ts])
-    ax[1].plot(Ts, lam, "o", label="extrapolated to dx -> 0")
     tt = np.linspace(0, 0.55, 10)
-    ax[1].plot(tt, c_fit * tt, "-", label=f"fit {c_fit:.2f} T")
+    for key, marker, label in (("lam", "o", "past theta_c"), ("lam_end", "s", "theta = 2.5")):
+        Ts = [t for t in sorted(extrap) if np.isfinite(extrap[t][key][0])]
+        if key in fits:
+            ax[1].plot(Ts, [extrap[t][key][0] for t in Ts], marker, label=f"{label}, dx -> 0")
+            ax[1].plot(tt, fits[key] * tt, "-", lw=0.8, label=f"fit {fits[key]:.2f} T")
     ax[1].plot(tt, FILM_SUBSTRATE_SLOPE * tt, "--", color="k", lw=0.8, label="5.96 T")
     ax[1].set_xlabel("T (cm)")
     ax[1].set_ylabel("<lambda_F> (cm)")
@@ -209,12 +253,13 @@ def main():
     p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "wavelength"))
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "wavelength.md"))
     p.add_argument("--ranks", type=int, default=1)
-    p.add_argument("--thicknesses", type=float, nargs="+", default=[0.5, 0.4, 0.3, 0.25, 0.2, 0.1])
-    p.add_argument("--refinements", type=float, nargs="+", default=[1.5, 2.0, 3.0],
+    p.add_argument("--thicknesses", type=float, nargs="+", default=[0.1, 0.2, 0.25, 0.3, 0.4, 0.5])
+    p.add_argument("--refinements", type=float, nargs="+", default=[1.5, 2.0],
                    help="c in dx = T / c")
-    p.add_argument("--past-onset", type=int, default=3, help="steps run past theta_c")
+    p.add_argument("--box", type=float, default=100.0, help="L_b = H = box x T (0: 100 cm)")
+    p.add_argument("--parallel", type=int, default=1, help="runs at a time")
     p.add_argument("--noise-thickness", type=float, default=0.25)
-    p.add_argument("--noise-refinement", type=float, default=2.0)
+    p.add_argument("--noise-refinement", type=float, default=1.5)
     args = p.parse_args()
     args.out = os.path.abspath(args.out)
     if args.what in ("run", "all"):

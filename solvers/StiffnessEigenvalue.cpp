@@ -1,0 +1,122 @@
+#include "solvers/StiffnessEigenvalue.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <AnasaziBasicEigenproblem.hpp>
+#include <AnasaziBlockKrylovSchurSolMgr.hpp>
+#include <AnasaziThyraAdapter.hpp>
+#include <Thyra_DefaultDiagonalLinearOp.hpp>
+#include <Thyra_DefaultInverseLinearOp.hpp>
+#include <Thyra_DefaultMultipliedLinearOp.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "engine/assembly/CounterRandom.hpp"
+#include "solvers/LinearSolverSetup.hpp"
+
+namespace gyrify {
+
+using Node = Tpetra::Map<>::node_type;
+using MV = Thyra::MultiVectorBase<double>;
+using OP = Thyra::LinearOpBase<double>;
+
+// T = M^1/2 K(u)^-1 M^1/2 and a copy of the start vector.
+struct ShiftInvert {
+  RCP<const OP> op;
+  RCP<MV> start;
+};
+
+struct StiffnessEigenvalue::Impl {
+  const Assembler& assembler;
+  RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
+  RCP<const Thyra::VectorSpaceBase<double>> space;
+  RCP<const OP> sqrt_mass;
+  RCP<MultiVector> start;
+  int iterations = 0;
+
+  Impl(const Assembler& a, const Scene& scene) : assembler(a) {
+    Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
+    inner.solver.linear.method = "gmres";
+    inner.solver.linear.tolerance = 1e-9;
+    inner.solver.linear.max_iterations = std::max(inner.solver.linear.max_iterations, 1000);
+    factory = make_linear_solver(inner, a);
+    space = Thyra::createVectorSpace<double, LO, GO, Node>(a.dofs().owned_map());
+    RCP<Vector> m = a.lumped_area();
+    {
+      auto d = m->getDataNonConst(0);
+      for (auto& x : d) x = std::sqrt(x);
+    }
+    sqrt_mass = Thyra::diagonal<double>(Thyra::createVector(m, space));
+    start = Teuchos::rcp(new MultiVector(a.dofs().owned_map(), 1));
+    auto s = start->getDataNonConst(0);
+    const auto map = a.dofs().owned_map();
+    for (LO i = 0; i < LO(s.size()); ++i)
+      s[i] = counter_uniform(0x5eed, std::uint64_t(map->getGlobalElement(i)), 0) - 0.5;
+  }
+
+  ShiftInvert shift_invert(const Vector& u) {
+    iterations = 0;
+    const RCP<CrsMatrix> K = assembler.create_matrix();
+    assembler.jacobian(u, *K);
+    const RCP<const OP> K_op = Thyra::createConstLinearOp<double, LO, GO, Node>(
+        Teuchos::rcp_implicit_cast<const Tpetra::Operator<>>(K));
+    const RCP<const Thyra::LinearOpWithSolveBase<double>> lows =
+        Thyra::linearOpWithSolve<double>(*factory, K_op);
+    const RCP<const OP> K_inv = Thyra::inverse<double>(lows, Teuchos::null, Thyra::IGNORE_SOLVE_FAILURE);
+    const RCP<MultiVector> x0 = Teuchos::rcp(new MultiVector(*start, Teuchos::Copy));
+    return {Thyra::multiply<double>(sqrt_mass, K_inv, sqrt_mass),
+            Thyra::createMultiVector<double, LO, GO, Node>(x0, space)};
+  }
+};
+
+StiffnessEigenvalue::StiffnessEigenvalue(const Assembler& assembler, const Scene& scene)
+    : impl_(std::make_unique<Impl>(assembler, scene)) {}
+
+StiffnessEigenvalue::~StiffnessEigenvalue() = default;
+
+int StiffnessEigenvalue::last_iterations() const { return impl_->iterations; }
+
+namespace {
+
+// The extreme eigenvalue `which` ("SR" or "LR") of the symmetric operator `op`; NaN if not
+// converged. Adds the Krylov-Schur iterations to `iterations`.
+double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which,
+                          int max_restarts, int& iterations) {
+  auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, x0));
+  problem->setHermitian(true);
+  problem->setNEV(1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!problem->setProblem()) return nan;
+  Teuchos::ParameterList pl;
+  pl.set("Which", which);
+  pl.set("Block Size", 1);
+  pl.set("Num Blocks", 20);
+  pl.set("Maximum Restarts", max_restarts);
+  pl.set("Convergence Tolerance", 1e-6);
+  pl.set("Verbosity", int(Anasazi::Errors));
+  Anasazi::BlockKrylovSchurSolMgr<double, MV, OP> solver(problem, pl);
+  const Anasazi::ReturnType ret = solver.solve();
+  iterations += solver.getNumIters();
+  const auto& sol = problem->getSolution();
+  if (ret != Anasazi::Converged || sol.numVecs < 1) return nan;
+  return sol.Evals[0].realpart;
+}
+
+}  // namespace
+
+double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) {
+  const ShiftInvert t = impl_->shift_invert(u);
+  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", 2, impl_->iterations);
+  return most_negative < 0.0 ? 1.0 / most_negative : std::numeric_limits<double>::infinity();
+}
+
+double StiffnessEigenvalue::lowest_positive(const Vector& u) {
+  const ShiftInvert t = impl_->shift_invert(u);
+  return 1.0 / extreme_eigenvalue(t.op, t.start, "LR", 20, impl_->iterations);
+}
+
+}  // namespace gyrify

@@ -1,0 +1,45 @@
+// The lowest eigenvalue of the tangent stiffness K(u) = dR/du measured against the lumped
+// reference area M (the generalised problem K v = lambda M v, so that lambda does not scale
+// with the mesh: units E / cm^2); it changes sign where the state loses stability (the
+// bifurcation of the unfolded branch).
+//
+// Computed by Anasazi's block Krylov-Schur on the shift-and-invert operator
+// T = M^1/2 K^-1 M^1/2 (symmetric, eigenvalues 1 / lambda), whose solves are Belos GMRES +
+// MueLu from the scene's solver settings with a tight tolerance. Two extreme eigenvalues of T:
+//   * the most negative ("SR"): if it is < 0, K is indefinite and lambda = 1 / it is the
+//     negative eigenvalue nearest zero (the one that just crossed). A negative eigenvalue of T
+//     is exterior and separated from the positive ones, which accumulate at 0+, so a few
+//     restarts find it; without one, "SR" hunts in that accumulation and is cut short;
+//   * the largest ("LR"): lambda = 1 / it is the lowest eigenvalue of K when K is positive
+//     definite.
+// The eigenvalue nearest zero alone would not do: once a fold mode has crossed, its eigenvalue
+// runs negative fast, and soft modes of the white matter (its shear modes over the depth,
+// about mu_WM (pi / 2H)^2) are nearer zero.
+#pragma once
+
+#include <memory>
+
+#include "engine/assembly/Assembler.hpp"
+
+namespace gyrify {
+
+class StiffnessEigenvalue {
+ public:
+  StiffnessEigenvalue(const Assembler& assembler, const Scene& scene);
+  ~StiffnessEigenvalue();
+
+  // Collective. NaN if Anasazi does not converge. The start vector is a counter-based random
+  // field keyed by the global DOF id, so the result does not depend on the number of ranks.
+  // The negative eigenvalue of (K(u), M) nearest zero; +infinity when none is found (K is
+  // positive definite).
+  double negative_eigenvalue(const Vector& u);
+  // The lowest eigenvalue of (K(u), M), for K positive definite (else meaningless).
+  double lowest_positive(const Vector& u);
+  int last_iterations() const;  // Krylov-Schur iterations of the last call (one solve each)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gyrify

@@ -1,0 +1,104 @@
+#include "solvers/UnfoldedBranch.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <Tpetra_Vector.hpp>
+
+#include "engine/assembly/Assembler.hpp"
+#include "solvers/GrowthContinuation.hpp"
+#include "solvers/StepSolver.hpp"
+#include "solvers/StiffnessEigenvalue.hpp"
+
+namespace gyrify {
+
+namespace {
+
+std::string at(const char* what, double theta) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s%.6g", what, theta);
+  return buf;
+}
+
+}  // namespace
+
+BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
+                                     const BifurcationSearch& search) {
+  Scene branch = scene;
+  branch.effects.noise.enabled = false;
+  branch.effects.contact.enabled = false;
+  branch.solver.newton.pseudo_transient = false;
+  Assembler assembler(dofs, branch);
+  StepSolver solver(assembler, branch);
+  StiffnessEigenvalue eigen(assembler, branch);
+  BifurcationEstimate est;
+  est.theta = std::numeric_limits<double>::quiet_NaN();
+
+  // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
+  auto advance = [&](Vector& u, double from, double to) {
+    GrowthSpec g = branch.growth;
+    g.start = from;
+    g.stop = to;
+    GrowthContinuation continuation(assembler, solver, g);
+    const ContinuationResult r = continuation.run(u, {}, {});
+    return r.converged;
+  };
+  // The negative eigenvalue nearest zero at (u, theta), +inf when K is positive definite.
+  auto negative = [&](const Vector& u, double theta) {
+    assembler.set_growth(theta, 0);
+    const double l = eigen.negative_eigenvalue(u);
+    est.eigen_iterations += eigen.last_iterations();
+    est.thetas.push_back(theta);
+    est.eigenvalues.push_back(std::isfinite(l) ? l : std::numeric_limits<double>::quiet_NaN());
+    return l;
+  };
+
+  const double start = branch.growth.start;
+  RCP<Vector> u = assembler.create_vector();
+  if (!advance(*u, start, start)) {
+    est.reason = at("the unfolded branch did not converge at theta = ", start);
+    return est;
+  }
+  // Probe until K has a negative eigenvalue; (theta_lo, u_lo): the last state found (or taken)
+  // positive definite.
+  double theta_lo = start;
+  Vector u_lo(*u, Teuchos::Copy);
+  double theta_hi = search.first_probe > start ? search.first_probe : start + search.probe;
+  for (;;) {
+    theta_hi = std::min(theta_hi, search.theta_max);
+    if (!advance(*u, theta_lo, theta_hi)) {
+      est.reason = at("the unfolded branch did not converge beyond theta = ", theta_lo);
+      return est;
+    }
+    if (negative(*u, theta_hi) < 0.0) break;
+    theta_lo = theta_hi;
+    u_lo.update(1.0, *u, 0.0);
+    if (theta_lo >= search.theta_max - 1e-12) {
+      est.reason = at("the tangent stiffness stays positive definite on the unfolded branch up to theta = ",
+                      theta_lo);
+      return est;
+    }
+    theta_hi = theta_lo + search.probe;
+  }
+  while (theta_hi - theta_lo > search.tolerance) {
+    const double theta_m = 0.5 * (theta_lo + theta_hi);
+    u->update(1.0, u_lo, 0.0);
+    if (!advance(*u, theta_lo, theta_m)) {
+      est.reason = at("the unfolded branch did not converge at theta = ", theta_m);
+      return est;
+    }
+    if (negative(*u, theta_m) < 0.0) {
+      theta_hi = theta_m;
+    } else {
+      theta_lo = theta_m;
+      u_lo.update(1.0, *u, 0.0);
+    }
+  }
+  est.theta = 0.5 * (theta_lo + theta_hi);
+  est.reason = at("the tangent stiffness of the unfolded branch turns indefinite between theta = ", theta_lo) +
+               at(" and ", theta_hi);
+  return est;
+}
+
+}  // namespace gyrify

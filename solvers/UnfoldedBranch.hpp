@@ -1,0 +1,43 @@
+// theta_bifurcation: the growth at which the tangent stiffness of the unfolded branch loses
+// positive definiteness (a second estimate of the folding onset, independent of the curvature
+// threshold of theta_c; docs/observables.md).
+//
+// The unfolded branch is the scene's state without the perturbation forces and without
+// contact, followed by line-search Newton only (pseudo-transient steps would descend the energy
+// off the branch once it is unstable). With A = 0 it stays exactly flat past the bifurcation.
+// Along it K is probed for a negative eigenvalue (StiffnessEigenvalue) every `probe` of growth
+// from `first_probe` on (K is taken as positive definite at growth.start, the ungrown body);
+// the first probe that finds one brackets the loss of positive definiteness with the last that
+// did not, and the bracket is bisected down to `tolerance`, each trial state solved again from
+// the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/mesh/DofMap.hpp"
+#include "engine/scene/Scene.hpp"
+
+namespace gyrify {
+
+struct BifurcationEstimate {
+  double theta = 0.0;                // theta_bifurcation (NaN when not found; see reason)
+  std::string reason;                // how it was found, or why it was not
+  std::vector<double> thetas;        // every growth at which lambda was computed, in order
+  std::vector<double> eigenvalues;   // the negative eigenvalue of (K, M) nearest zero there
+                                     // (E / cm^2); NaN where K was positive definite
+  int eigen_iterations = 0;          // Krylov-Schur iterations in all (one inner solve each)
+};
+
+struct BifurcationSearch {
+  double first_probe = 0.0;    // growth of the first probe (<= growth.start: start + probe)
+  double theta_max = 2.5;      // follow the branch up to here at most
+  double probe = 0.05;         // growth between probes
+  double tolerance = 1e-3;     // width of the final bracket in theta
+};
+
+// Collective over the DofMap's communicator.
+BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
+                                     const BifurcationSearch& search);
+
+}  // namespace gyrify
