@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
 #include "engine/io/ResultFile.hpp"
+#include "engine/io/XdmfIndex.hpp"
 #include "engine/mesh/RootGather.hpp"
 #include "engine/observables/StepObservables.hpp"
 #include "engine/observables/SurfaceObservables.hpp"
@@ -110,8 +112,20 @@ int run_command(const std::vector<std::string>& args) {
   const RootGather gather(dofs);
   const RootGather surface_gather(dofs, surface_nodes(mesh));
   std::unique_ptr<ResultFile> file;
+  int opened = 1;
   if (root) {
-    file = std::make_unique<ResultFile>(a.output_path);
+    try {  // the result's directory is created if needed
+      const auto dir = std::filesystem::path(a.output_path).parent_path();
+      if (!dir.empty()) std::filesystem::create_directories(dir);
+      file = std::make_unique<ResultFile>(a.output_path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gyrify run: -o %s: %s\n", a.output_path.c_str(), e.what());
+      opened = 0;
+    }
+  }
+  Teuchos::broadcast(*comm, 0, Teuchos::outArg(opened));
+  if (!opened) return kExitUsage;
+  if (root) {
     file->write_scene(resolved_yaml(scene));
     auto prov = provenance(comm->getSize());
     prov["scene_path"] = scene.source_path;
@@ -130,10 +144,12 @@ int run_command(const std::vector<std::string>& args) {
   ProgressLine progress(root && !a.quiet, scene.growth.start, scene.growth.stop);
   const ObservablesSpec& wanted = scene.observables;
   int last_stored = -1;
-  std::vector<double> spectrum;  // of the last accepted step (rank 0)
+  std::vector<double> spectrum;       // of the last accepted step (rank 0)
+  std::vector<double> stored_thetas;  // for the XDMF index
   auto store_field = [&](const StepRecord& rec, const Vector& u) {
     const std::vector<double> field = gather.displacement(u);  // collective
     if (root) file->append_field(rec.theta, field, spectrum);
+    stored_thetas.push_back(rec.theta);
     last_stored = rec.index;
   };
   StepRecord last;
@@ -224,6 +240,11 @@ int run_command(const std::vector<std::string>& args) {
     file->write_timings(timer_totals());
     file->set_status(result.status);
     file->finish();
+    if (!stored_thetas.empty()) {
+      const std::string name = std::filesystem::path(a.output_path).filename().string();
+      write_xdmf(xdmf_path_for(a.output_path),
+                 {name, std::size_t(mesh.num_nodes()), std::size_t(mesh.num_cells()), stored_thetas});
+    }
     if (!a.quiet)
       std::printf("%s: %s after %d steps (%d cuts), %.1f s\n", a.output_path.c_str(),
                   result.status.c_str(), result.steps, result.total_cuts,

@@ -140,4 +140,37 @@ TEST(Cli, ResultFileHasTheDocumentedLayout) {
   const auto mesh = f.mesh();
   EXPECT_EQ(mesh.nodes.size() / 2, mesh.cells.size() / 4 + 32);  // nx * (ny + 1) nodes, nx * ny cells
   EXPECT_EQ(f.displacement(0).size(), mesh.nodes.size());
+  // Every observable group by default: their series, the spectrum with the fields, the
+  // bifurcation probes, and the XDMF index next to the file.
+  for (const char* d : {"/steps/contour_length", "/steps/mean_sq_curvature", "/steps/mean_thickness",
+                        "/steps/sulcal_thickness", "/steps/gyral_thickness", "/steps/mean_wavelength",
+                        "/steps/self_intersections", "/fields/spectrum", "/bifurcation/theta"})
+    EXPECT_TRUE(f.has(d)) << d;
+  EXPECT_EQ(f.spectrum(0).size(), 16u);  // 32 top nodes
+  EXPECT_TRUE(fs::exists(work_dir() / "layout.xdmf"));
+  EXPECT_EQ(f.string_attribute("stop_reason"), "growth.stop reached");
+}
+
+TEST(Cli, ObservablesNotAskedForAreNotComputed) {
+  const fs::path scene = write_scene("selection.yaml", kSmallScene);
+  const ProcessResult r =
+      run("run " + scene.string() + " -o selection/run.h5 --quiet --set 'observables.compute=[curvature]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;  // the directory selection/ is created
+  const ResultReader f((work_dir() / "selection" / "run.h5").string());
+  EXPECT_TRUE(f.has("/steps/mean_sq_curvature"));
+  for (const char* d : {"/steps/contour_length", "/steps/mean_thickness", "/steps/mean_wavelength",
+                        "/steps/self_intersections", "/fields/spectrum", "/bifurcation"})
+    EXPECT_FALSE(f.has(d)) << d;
+  EXPECT_TRUE(std::isnan(f.numeric_attribute("theta_c")));  // <C^2> stays small up to 1.1
+  EXPECT_EQ(f.string_attribute("theta_c_reason"),
+            "<C^2> stayed below the threshold up to the last converged step");
+  EXPECT_EQ(f.timings().at("bifurcation"), 0.0);
+}
+
+TEST(Cli, UnwritableResultStopsWithAMessage) {
+  const fs::path scene = write_scene("unwritable.yaml", kSmallScene);
+  write_scene("a_file", "not a directory");
+  const ProcessResult r = run("run " + scene.string() + " -o a_file/run.h5 --quiet", 2);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("gyrify run: -o a_file/run.h5:"), std::string::npos) << r.output;
 }

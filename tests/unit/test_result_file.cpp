@@ -2,6 +2,7 @@
 // renamed only by finish(), and a run that stops early (destroyed or killed) leaves a readable
 // .partial file.
 #include "engine/io/ResultFile.hpp"
+#include "engine/io/XdmfIndex.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -268,3 +269,28 @@ TEST_F(ResultFileTest, ErrorsNameTheFileAndOperation) {
 
 }  // namespace
 }  // namespace gyrify
+
+TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
+  using namespace gyrify;
+  const XdmfLayout layout{"run.h5", 6, 2, {1.0, 1.5}};
+  const std::string x = xdmf_text(layout);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = x.find(what); at != std::string::npos; at = x.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<Grid Name=\"theta "), 2u);
+  EXPECT_EQ(count("<Time Value=\"1\"/>"), 1u);
+  EXPECT_EQ(count("<Time Value=\"1.5\"/>"), 1u);
+  EXPECT_EQ(count("run.h5:/mesh/cells"), 2u);
+  EXPECT_EQ(count("run.h5:/mesh/region"), 2u);
+  // Per step: the deformed geometry (both components) and u_x, u_y, each a hyperslab of
+  // /fields/displacement [2][6][2] starting at that step's row.
+  EXPECT_EQ(count("Dimensions=\"2 6 2\""), 6u);
+  EXPECT_EQ(count(">0 0 0 1 1 1 1 6 2<"), 1u);
+  EXPECT_EQ(count(">1 0 1 1 1 1 1 6 1<"), 1u);
+  EXPECT_EQ(count("NumberOfElements=\"2\""), 2u);
+  EXPECT_EQ(count("<"), count(">"));
+  EXPECT_EQ(xdmf_path_for("out/run.h5"), "out/run.xdmf");
+  EXPECT_EQ(xdmf_path_for("run.hdf5"), "run.hdf5.xdmf");
+}

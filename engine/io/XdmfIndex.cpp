@@ -1,0 +1,84 @@
+#include "engine/io/XdmfIndex.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace gyrify {
+
+namespace {
+
+std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::string& dims,
+                const char* type, int precision) {
+  std::ostringstream s;
+  s << "<DataItem Format=\"HDF\" Dimensions=\"" << dims << "\" NumberType=\"" << type
+    << "\" Precision=\"" << precision << "\">" << l.h5_name << ":" << dataset << "</DataItem>";
+  return s.str();
+}
+
+// Rows [step] and column `component` (or both columns when component < 0) of
+// /fields/displacement [n_stored][n_nodes][2].
+std::string displacement_slab(const XdmfLayout& l, std::size_t step, int component) {
+  const std::size_t n = l.n_nodes, ns = l.thetas.size();
+  const std::size_t first = component < 0 ? 0 : std::size_t(component);
+  const std::size_t count = component < 0 ? 2 : 1;
+  std::ostringstream s;
+  s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << " " << count << "\">"
+    << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << step << " 0 " << first << " 1 1 1 1 " << n
+    << " " << count << "</DataItem>"
+    << hdf(l, "/fields/displacement", std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
+    << "</DataItem>";
+  return s.str();
+}
+
+}  // namespace
+
+std::string xdmf_text(const XdmfLayout& l) {
+  const std::string nn = std::to_string(l.n_nodes), nc = std::to_string(l.n_cells);
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+    << "<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"growth\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < l.thetas.size(); ++k) {
+    char theta[32];
+    std::snprintf(theta, sizeof theta, "%.17g", l.thetas[k]);
+    x << "   <Grid Name=\"theta " << theta << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << theta << "\"/>\n"
+      << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << nc << "\">"
+      << hdf(l, "/mesh/cells", nc + " 4", "Int", 8) << "</Topology>\n"
+      << "    <Geometry GeometryType=\"XY\">"
+      << "<DataItem ItemType=\"Function\" Function=\"$0 + $1\" Dimensions=\"" << nn << " 2\">"
+      << hdf(l, "/mesh/nodes", nn + " 2", "Float", 8) << displacement_slab(l, k, -1)
+      << "</DataItem></Geometry>\n";
+    for (int c = 0; c < 2; ++c)
+      x << "    <Attribute Name=\"u_" << (c == 0 ? 'x' : 'y')
+        << "\" AttributeType=\"Scalar\" Center=\"Node\">" << displacement_slab(l, k, c)
+        << "</Attribute>\n";
+    x << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << hdf(l, "/mesh/region", nc, "Int", 4) << "</Attribute>\n"
+      << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  const std::string ext = ".h5";
+  if (h5_path.size() > ext.size() && h5_path.compare(h5_path.size() - ext.size(), ext.size(), ext) == 0)
+    return h5_path.substr(0, h5_path.size() - ext.size()) + ".xdmf";
+  return h5_path + ".xdmf";
+}
+
+void write_xdmf(const std::string& path, const XdmfLayout& layout) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << xdmf_text(layout);
+    if (!out) throw std::runtime_error(tmp + ": cannot write the XDMF index");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(tmp + ": cannot rename to " + path);
+}
+
+}  // namespace gyrify
