@@ -1,0 +1,35 @@
+# Third of the three shapes the study compares with brain sections (SPEC.md section 6): T0 =
+# 0.367, A = 0.198, L_t = L_b = 10 cm.
+#
+# Resolution: about 2^12 cells, the reduced default for a 2-core machine (the thinnest cortex
+# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 cells: on a
+# cluster, e.g.
+#   mpirun -np 16 gyrify run configs/paper/brain_section_3.yaml --set mesh.level=16
+# Every key not written here takes its default; see configs/README.md.
+
+geometry:
+  width: 10.0
+  height: 10.0
+  thickness:
+    base: 0.367
+    amplitude: 0.198
+    period: 10.0
+
+mesh:
+  level: 12
+
+growth:
+  start: 1.0
+  stop: 2.5
+  step: 0.01
+
+effects:
+  noise:
+    enabled: true
+    amplitude: 0.07
+    seed: 1
+  contact:
+    enabled: true
+
+output:
+  fields_every: 10

@@ -1,0 +1,36 @@
+# Growth history of the study (SPEC.md section 6): T0 = 0.45, A = 0.315 (0.7 T0), L_t = L_b =
+# 10 cm. Expected: first one deep sulcus at the thickness minimum, then more sulci, then
+# shallow sulci at the thickest parts.
+#
+# Resolution: about 2^12 cells, the reduced default for a 2-core machine (the thinnest cortex
+# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 cells: on a
+# cluster, e.g.
+#   mpirun -np 16 gyrify run configs/paper/growth_history.yaml --set mesh.level=16
+# Every key not written here takes its default; see configs/README.md.
+
+geometry:
+  width: 10.0
+  height: 10.0
+  thickness:
+    base: 0.45
+    amplitude: 0.315
+    period: 10.0
+
+mesh:
+  level: 12
+
+growth:
+  start: 1.0
+  stop: 2.5
+  step: 0.01
+
+effects:
+  noise:
+    enabled: true
+    amplitude: 0.07
+    seed: 1
+  contact:
+    enabled: true
+
+output:
+  fields_every: 10

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""Pictures of a gyrify result file.
+
+  (a) the deformed slab at chosen stored steps, gray matter and white matter coloured, the
+      mesh optionally drawn: one panel per step;
+  (b) the observables against theta (contour length, <C^2>, thickness in sulci and gyri,
+      mean wavelength, self-intersections), theta_c and theta_bifurcation marked.
+
+usage: tools/plot_run.py RESULT.h5 [-o PREFIX] [--theta 1.5 2.0 2.5 | --fields 0 -1]
+                         [--mesh] [--ylim Y0 Y1] [--xlim X0 X1]
+writes PREFIX_shapes.png and PREFIX_observables.png (PREFIX: the result's name without .h5).
+Use Debian's /usr/bin/python3 (python3-h5py, python3-matplotlib).
+"""
+import argparse
+import math
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import PolyCollection
+
+GRAY_MATTER = (0.80, 0.45, 0.45)
+WHITE_MATTER = (0.93, 0.90, 0.80)
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def slab_width(nodes):
+    """L_b: the reference nodes cover [0, L_b) with uniform spacing in x."""
+    xs = np.unique(np.round(nodes[:, 0], 12))
+    return float(xs[-1] + (xs[1] - xs[0]))
+
+
+def deformed_cells(f, index):
+    """Deformed cell polygons [n_cells][4][2] of stored field `index`, cells across the seam
+    unwrapped, and the region of each cell."""
+    X = f["mesh/nodes"][:]
+    cells = f["mesh/cells"][:]
+    width = slab_width(X)
+    polys = (X + f["fields/displacement"][index])[cells]
+    ref = X[cells][:, :, 0]
+    seam = ref.max(axis=1) - ref.min(axis=1) > 0.5 * width
+    right = (ref < 0.5 * width) & seam[:, None]  # nodes of seam cells at x ~ 0 belong at x ~ L_b
+    polys[:, :, 0] += np.where(right, width, 0.0)
+    return polys, f["mesh/region"][:], width
+
+
+def draw_slab(ax, f, index, mesh=False, xlim=None, ylim=None):
+    polys, region, width = deformed_cells(f, index)
+    colours = np.where(region[:, None] == 1, GRAY_MATTER, WHITE_MATTER)
+    # The slab is periodic: draw the neighbouring periods too, so that material carried across
+    # x = 0 or x = L_b shows in the window.
+    for shift in (-width, 0.0, width):
+        moved = polys.copy()
+        moved[:, :, 0] += shift
+        ax.add_collection(PolyCollection(moved, facecolors=colours, edgecolors="k" if mesh else "face",
+                                         linewidths=0.1 if mesh else 0.2))
+    top = polys[region == 1][:, :, 1]
+    ax.set_xlim(*(xlim or (0.0, width)))
+    if ylim:
+        ax.set_ylim(*ylim)
+    else:  # the cortex and a band of white matter below it as deep as the folds
+        lo, hi = top.min(), top.max()
+        ax.set_ylim(lo - 0.5 * (hi - lo) - 0.1, hi + 0.05 * (hi - lo) + 0.05)
+    ax.set_aspect("equal")
+    ax.set_title(f"theta = {f['fields/theta'][index]:.3f}", fontsize=9)
+
+
+def stored_indices(f, thetas, fields):
+    stored = f["fields/theta"][:]
+    if thetas:
+        return sorted({int(np.argmin(np.abs(stored - t))) for t in thetas})
+    if fields:
+        return [i % len(stored) for i in fields]
+    picks = np.linspace(0, len(stored) - 1, min(4, len(stored)))
+    return sorted({int(round(p)) for p in picks})
+
+
+def plot_shapes(f, indices, args, out):
+    n = len(indices)
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n), squeeze=False)
+    for ax, k in zip(axes[:, 0], indices):
+        draw_slab(ax, f, k, mesh=args.mesh, xlim=args.xlim, ylim=args.ylim)
+    fig.suptitle(f"{args.result} ({text(f['status'][()])})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=130)
+
+
+PANELS = [  # (series, label)
+    (("contour_length",), "contour length (cm)"),
+    (("mean_sq_curvature",), "<C^2> (cm^-2)"),
+    (("mean_thickness", "sulcal_thickness", "gyral_thickness"), "thickness (cm)"),
+    (("mean_wavelength",), "<lambda_F> (cm)"),
+    (("self_intersections",), "crossing segment pairs"),
+]
+
+
+def plot_observables(f, args, out):
+    steps = f["steps"]
+    theta = steps["theta"][:]
+    panels = [(names, label) for names, label in PANELS if all(n in steps for n in names)]
+    if not panels:
+        return False
+    theta_c = float(f.attrs.get("theta_c", math.nan))
+    theta_b = float(f.attrs.get("theta_bifurcation", math.nan))
+    cols = 2
+    rows = (len(panels) + 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(10, 2.8 * rows), squeeze=False)
+    for ax, (names, label) in zip(axes.flat, panels):
+        for name in names:
+            ax.plot(theta, steps[name][:], lw=1.2, label=name.replace("_", " "))
+        if "mean_sq_curvature" in names:
+            ax.axhline(float(f.attrs["curvature_threshold"]), color="0.5", lw=0.6, ls=":")
+            ax.set_yscale("log")
+        if "mean_wavelength" in names:
+            ax.set_yscale("log")
+        if np.isfinite(theta_c):
+            ax.axvline(theta_c, color="r", lw=0.8, ls="--", label=f"theta_c = {theta_c:.4f}")
+        if np.isfinite(theta_b):
+            ax.axvline(theta_b, color="b", lw=0.8, ls=":", label=f"theta_bifurcation = {theta_b:.4f}")
+        ax.set_xlabel("theta")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.axis("off")
+    fig.suptitle(f"{args.result} ({text(f['status'][()])})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return True
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("result")
+    ap.add_argument("-o", "--output", default=None, help="prefix of the pictures")
+    ap.add_argument("--theta", type=float, nargs="+", help="stored steps nearest these growths")
+    ap.add_argument("--fields", type=int, nargs="+", help="stored field indices (-1: last)")
+    ap.add_argument("--mesh", action="store_true", help="draw cell edges")
+    ap.add_argument("--xlim", type=float, nargs=2, default=None)
+    ap.add_argument("--ylim", type=float, nargs=2, default=None)
+    args = ap.parse_args()
+    prefix = args.output or (args.result[:-3] if args.result.endswith(".h5") else args.result)
+    with h5py.File(args.result, "r") as f:
+        if "fields" in f:
+            plot_shapes(f, stored_indices(f, args.theta, args.fields), args, prefix + "_shapes.png")
+            print(prefix + "_shapes.png")
+        if plot_observables(f, args, prefix + "_observables.png"):
+            print(prefix + "_observables.png")
+
+
+if __name__ == "__main__":
+    main()

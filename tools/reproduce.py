@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Run one of the study's figures (SPEC.md section 6) from the scenes in configs/paper/ and
+draw it.
+
+  tools/reproduce.py --list
+  tools/reproduce.py FIGURE [--out DIR] [--ranks N] [--set key.path=value ...] [--draw-only]
+
+Each figure names its runs (a scene of configs/paper/ plus --set overrides); a run whose result
+file is already in DIR (default build/reproduce/FIGURE) is not run again, so an interrupted
+figure resumes. Extra --set options apply to every run of the figure, e.g.
+--set mesh.level=16 on a cluster. The wavelength study (<lambda_F> against T, extrapolated in
+the mesh size) has its own tool: tools/study/wavelength_study.py. The phase map of theta_c over
+(T0, A) is a sweep (jobs/).
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_run  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PAPER = os.path.join(ROOT, "configs", "paper")
+
+
+def homogeneous_box(T):
+    """The homogeneous scene at thickness T in a box of 40 T (about 7 wavelengths), dx = T / 2."""
+    return [f"geometry.thickness.base={T}", f"geometry.width={40 * T:g}", f"geometry.height={40 * T:g}",
+            "mesh.cells_x=80"]
+
+
+FIGURES = {
+    "homogeneous_observables": dict(
+        text="observables against theta for the homogeneous cortex T = 0.25, L_b = 100 (cluster size: "
+             "38 400 DOFs to theta = 2.5)",
+        runs=[("T0.25", "homogeneous.yaml", [])], draw="observables"),
+    "homogeneous_shapes": dict(
+        text="folded shapes at theta = 2.5 of homogeneous cortices T = 0.1 ... 0.5 (boxes of 40 T, dx = T/2)",
+        runs=[(f"T{T:.2f}", "homogeneous.yaml", homogeneous_box(T)) for T in (0.1, 0.2, 0.3, 0.4, 0.5)],
+        draw="last_shapes"),
+    "amplitude_shapes": dict(
+        text="shapes at theta = 2.5 for T0 = 0.3 and A = 0, 0.3, 0.6, 0.9 T0 (L_t = L_b = 10)",
+        runs=[(f"A{f:.1f}T0", "inhomogeneous.yaml", [f"geometry.thickness.amplitude={0.3 * f:g}"])
+              for f in (0.0, 0.3, 0.6, 0.9)],
+        draw="last_shapes"),
+    "growth_history": dict(
+        text="growth history of T0 = 0.45, A = 0.315: shapes at several theta and the observables",
+        runs=[("history", "growth_history.yaml", [])], draw="history"),
+    "brain_sections": dict(
+        text="the three shapes the study compares with brain sections: (T0, A) = (0.189, 0.102), "
+             "(0.500, 0.180), (0.367, 0.198)",
+        runs=[(f"section{k}", f"brain_section_{k}.yaml", []) for k in (1, 2, 3)], draw="last_shapes"),
+}
+
+
+def run_all(name, fig, args):
+    results = []
+    for tag, scene, sets in fig["runs"]:
+        out = os.path.join(args.out, f"{tag}.h5")
+        results.append((tag, out))
+        if os.path.exists(out) or args.draw_only:
+            continue
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks), args.gyrify, "run",
+               os.path.join(PAPER, scene), "-o", out]
+        for s in sets + (args.set or []):
+            cmd += ["--set", s]
+        print(" ".join(cmd), flush=True)
+        rc = subprocess.call(cmd)
+        print(f"{tag}: exit {rc}", flush=True)
+    return [(t, p) for t, p in results if os.path.exists(p)]
+
+
+def draw(name, fig, results, args):
+    png = os.path.join(args.out, f"{name}.png")
+    if fig["draw"] == "observables":
+        with h5py.File(results[0][1], "r") as f:
+            plot_run.plot_observables(f, argparse.Namespace(result=results[0][1]), png)
+    elif fig["draw"] == "last_shapes":
+        figure, axes = plt.subplots(len(results), 1, figsize=(10, 2.4 * len(results)), squeeze=False)
+        for ax, (tag, path) in zip(axes[:, 0], results):
+            with h5py.File(path, "r") as f:
+                plot_run.draw_slab(ax, f, -1)
+                ax.set_title(f"{tag}: theta = {f['fields/theta'][-1]:.3f} ({plot_run.text(f['status'][()])})",
+                             fontsize=9)
+        figure.tight_layout()
+        figure.savefig(png, dpi=120)
+    elif fig["draw"] == "history":
+        path = results[0][1]
+        with h5py.File(path, "r") as f:
+            stored = f["fields/theta"][:]
+            picks = sorted({int(np.argmin(np.abs(stored - t))) for t in (1.3, 1.5, 1.7, 2.0, 2.5)})
+            figure, axes = plt.subplots(len(picks), 1, figsize=(10, 2.4 * len(picks)), squeeze=False)
+            for ax, k in zip(axes[:, 0], picks):
+                plot_run.draw_slab(ax, f, k)
+            figure.suptitle(f"{path} ({plot_run.text(f['status'][()])})", fontsize=10)
+            figure.tight_layout()
+            figure.savefig(png, dpi=120)
+            plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))
+    print(png)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("figure", nargs="?", choices=sorted(FIGURES))
+    ap.add_argument("--list", action="store_true", help="the figures and their runs")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--ranks", type=int, default=1)
+    ap.add_argument("--set", action="append", help="override for every run (repeatable)")
+    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    ap.add_argument("--draw-only", action="store_true", help="draw from the results present")
+    args = ap.parse_args()
+    if args.list or not args.figure:
+        for name, fig in FIGURES.items():
+            print(f"{name}: {fig['text']}")
+            for tag, scene, sets in fig["runs"]:
+                print(f"    {tag}: configs/paper/{scene} {' '.join('--set ' + s for s in sets)}")
+        return 0
+    fig = FIGURES[args.figure]
+    args.out = args.out or os.path.join(ROOT, "build", "reproduce", args.figure)
+    os.makedirs(args.out, exist_ok=True)
+    results = run_all(args.figure, fig, args)
+    if not results:
+        print("no results to draw", file=sys.stderr)
+        return 1
+    draw(args.figure, fig, results, args)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
