@@ -220,8 +220,22 @@ int run_command(const std::vector<std::string>& args) {
     }
   }
 
+  // Time in each enabled term of the run (the slowest rank's), and which effects were on.
+  std::map<std::string, double> term_times = assembler.term_seconds();
+  for (auto& [name, seconds] : term_times) {
+    double slowest = 0.0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, seconds, Teuchos::outArg(slowest));
+    seconds = slowest;
+  }
   total_tm.reset();
   if (root) {
+    const double total = total_timer->totalElapsedTime();
+    for (const char* effect : {"noise", "contact"}) {
+      const auto it = term_times.find(effect);
+      file->set_attribute(std::string("effect_") + effect, it == term_times.end() ? "off" : "on");
+      file->set_attribute(std::string("effect_") + effect + "_time_share",
+                          it == term_times.end() ? 0.0 : it->second / total);
+    }
     file->set_attribute("last_converged_theta", result.last_theta);
     file->set_attribute("accepted_steps", result.steps);
     file->set_attribute("step_cuts", result.total_cuts);
@@ -237,7 +251,9 @@ int run_command(const std::vector<std::string>& args) {
     file->set_attribute("stop_reason", !result.converged ? "the schedule did not finish (see /status)"
                                        : early           ? "growth.stop_after_onset steps past theta_c"
                                                          : "growth.stop reached");
-    file->write_timings(timer_totals());
+    auto timings = timer_totals();
+    for (const auto& [name, seconds] : term_times) timings["term_" + name] = seconds;
+    file->write_timings(timings);
     file->set_status(result.status);
     file->finish();
     if (!stored_thetas.empty()) {

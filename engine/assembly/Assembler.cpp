@@ -1,6 +1,7 @@
 #include "engine/assembly/Assembler.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <stdexcept>
 
@@ -62,6 +63,21 @@ RCP<const CrsGraph> make_graph(const DofMap& dofs,
   return graph;
 }
 
+// Adds the wall time of its scope to `seconds`.
+class ScopeClock {
+ public:
+  explicit ScopeClock(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeClock() {
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopeClock(const ScopeClock&) = delete;
+  ScopeClock& operator=(const ScopeClock&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 Assembler::Assembler(const DofMap& dofs, const Scene& scene)
@@ -72,6 +88,7 @@ Assembler::Assembler(const DofMap& dofs, const Scene& scene)
     extra_terms_.push_back(std::make_unique<PerturbationTerm>(dofs, scene));
   if (scene.effects.contact.enabled)
     extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
+  term_seconds_.assign(1 + extra_terms_.size(), 0.0);
   u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
 }
 
@@ -91,8 +108,15 @@ double Assembler::energy(const Vector& u) const {
   static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: energy");
   Teuchos::TimeMonitor tm(*timer);
   const AssemblyState s = state(u);
-  double W = elastic_->energy(s);
-  for (const auto& t : extra_terms_) W += t->energy(s);
+  double W = 0.0;
+  {
+    ScopeClock clock(term_seconds_[0]);
+    W = elastic_->energy(s);
+  }
+  for (std::size_t k = 0; k < extra_terms_.size(); ++k) {
+    ScopeClock clock(term_seconds_[k + 1]);
+    W += extra_terms_[k]->energy(s);
+  }
   double total = 0.0;
   Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_SUM, W, Teuchos::outArg(total));
   return total;
@@ -104,8 +128,15 @@ bool Assembler::residual(const Vector& u, Vector& r) const {
   const AssemblyState s = state(u);
   r.putScalar(0.0);
   auto data = r.getDataNonConst(0);
-  bool valid = elastic_->add_residual(s, data.getRawPtr());
-  for (const auto& t : extra_terms_) valid = t->add_residual(s, data.getRawPtr()) && valid;
+  bool valid = true;
+  {
+    ScopeClock clock(term_seconds_[0]);
+    valid = elastic_->add_residual(s, data.getRawPtr());
+  }
+  for (std::size_t k = 0; k < extra_terms_.size(); ++k) {
+    ScopeClock clock(term_seconds_[k + 1]);
+    valid = extra_terms_[k]->add_residual(s, data.getRawPtr()) && valid;
+  }
   int local = valid ? 1 : 0, global = 0;
   Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MIN, local, Teuchos::outArg(global));
   return global == 1;
@@ -119,8 +150,14 @@ void Assembler::jacobian(const Vector& u, CrsMatrix& K) const {
   const AssemblyState s = state(u);
   K.resumeFill();
   K.setAllToScalar(0.0);
-  elastic_->add_jacobian(s, K);
-  for (const auto& t : extra_terms_) t->add_jacobian(s, K);
+  {
+    ScopeClock clock(term_seconds_[0]);
+    elastic_->add_jacobian(s, K);
+  }
+  for (std::size_t k = 0; k < extra_terms_.size(); ++k) {
+    ScopeClock clock(term_seconds_[k + 1]);
+    extra_terms_[k]->add_jacobian(s, K);
+  }
   K.fillComplete();
 }
 
@@ -134,7 +171,10 @@ double Assembler::min_det_F(const Vector& u) const {
 bool Assembler::update_couplings(const Vector& u) {
   const AssemblyState s = state(u);
   std::vector<std::pair<std::int64_t, std::int64_t>> extra;
-  for (const auto& t : extra_terms_) t->add_couplings(s, extra);
+  for (std::size_t k = 0; k < extra_terms_.size(); ++k) {
+    ScopeClock clock(term_seconds_[k + 1]);
+    extra_terms_[k]->add_couplings(s, extra);
+  }
   std::sort(extra.begin(), extra.end());
   extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
   // Keep the graph while it covers every coupling asked for (a superset is harmless).
@@ -201,6 +241,12 @@ RCP<MultiVector> Assembler::rigid_body_modes() const {
     Z->replaceLocalValue(k, 2, comp == 0 ? -(p[1] - yc) : (p[0] - xc));
   }
   return Z;
+}
+
+std::map<std::string, double> Assembler::term_seconds() const {
+  std::map<std::string, double> t{{elastic_->name(), term_seconds_[0]}};
+  for (std::size_t k = 0; k < extra_terms_.size(); ++k) t[extra_terms_[k]->name()] = term_seconds_[k + 1];
+  return t;
 }
 
 std::vector<std::string> Assembler::term_names() const {

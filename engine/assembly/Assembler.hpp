@@ -3,6 +3,7 @@
 // when the scene enables them (effects.noise -> PerturbationTerm).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ class Assembler {
   RCP<MultiVector> rigid_body_modes() const;
 
   std::vector<std::string> term_names() const;
+  // Wall time this rank spent in each enabled term (energy, residual, Jacobian and, for
+  // contact, the pair search of update_couplings), by term name, since construction.
+  std::map<std::string, double> term_seconds() const;
   // The term of that name, or nullptr when the scene does not enable it.
   const AssemblyTerm* term(const std::string& name) const;
 
@@ -57,7 +61,8 @@ class Assembler {
   std::vector<std::pair<std::int64_t, std::int64_t>> couplings_;  // extra couplings in graph_
   std::unique_ptr<ElasticGrowthTerm> elastic_;
   std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;
-  RCP<Vector> u_overlap_;  // scratch: u imported to the overlap map
+  RCP<Vector> u_overlap_;
+  mutable std::vector<double> term_seconds_;  // [0] elastic, then extra_terms_  // scratch: u imported to the overlap map
   double theta_ = 1.0;
   int step_ = 0;
 };

@@ -149,6 +149,29 @@ TEST(Cli, ResultFileHasTheDocumentedLayout) {
   EXPECT_EQ(f.spectrum(0).size(), 16u);  // 32 top nodes
   EXPECT_TRUE(fs::exists(work_dir() / "layout.xdmf"));
   EXPECT_EQ(f.string_attribute("stop_reason"), "growth.stop reached");
+  // Effects: both on (contact by default), each with its time and share of the run.
+  EXPECT_EQ(f.string_attribute("effect_noise"), "on");
+  EXPECT_EQ(f.string_attribute("effect_contact"), "on");
+  const auto t = f.timings();
+  for (const char* term : {"term_elastic_growth", "term_noise", "term_contact"}) EXPECT_GT(t.at(term), 0.0) << term;
+  EXPECT_NEAR(f.numeric_attribute("effect_contact_time_share"), t.at("term_contact") / t.at("total"), 1e-12);
+}
+
+TEST(Cli, AnEffectSwitchedOffIsNeitherBuiltNorTimed) {
+  const fs::path scene = write_scene("effects_off.yaml", kSmallScene);
+  const ProcessResult r = run("run " + scene.string() +
+                              " -o effects_off.h5 --quiet --set effects.contact.enabled=false"
+                              " --set effects.noise.enabled=false --set 'observables.compute=[curvature]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "effects_off.h5").string());
+  EXPECT_EQ(f.string_attribute("effect_noise"), "off");
+  EXPECT_EQ(f.string_attribute("effect_contact"), "off");
+  EXPECT_EQ(f.string_attribute("terms"), "elastic_growth");
+  EXPECT_EQ(f.numeric_attribute("effect_contact_time_share"), 0.0);
+  const auto t = f.timings();
+  EXPECT_EQ(t.count("term_contact"), 0u);
+  EXPECT_EQ(t.count("term_noise"), 0u);
+  EXPECT_FALSE(f.has("/steps/active_contacts"));
 }
 
 TEST(Cli, ObservablesNotAskedForAreNotComputed) {

@@ -45,9 +45,7 @@ def runs(args):
               "observables.compute=[contour_length, curvature, thickness, spectrum, self_intersections]"]
 
     def geometry(T, c):
-        width = args.box * T if args.box > 0 else 100.0
-        return [f"geometry.thickness.base={T}", f"geometry.width={width:g}", f"geometry.height={width:g}",
-                f"mesh.cells_x={int(round(c * width / T))}"]
+        return geometry_of(args, T, c)
 
     for T in args.thicknesses:
         for c in args.refinements:
@@ -61,9 +59,26 @@ def runs(args):
     return out
 
 
+def bifurcation_runs(args):
+    """theta_c and theta_bifurcation against the mesh size at T = noise_thickness: each run
+    stops two steps past theta_c."""
+    T = args.noise_thickness
+    sets = ["output.fields_every=0", "growth.stop_after_onset=2", "observables.compute=[curvature, bifurcation]"]
+    return [(run_name(T, c, "_bif"), sets + geometry_of(args, T, c)) for c in args.bifurcation_refinements]
+
+
+def geometry_of(args, T, c):
+    width = args.box * T if args.box > 0 else 100.0
+    return [f"geometry.thickness.base={T}", f"geometry.width={width:g}", f"geometry.height={width:g}",
+            f"mesh.cells_x={int(round(c * width / T))}"]
+
+
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
-    todo = [(n, s) for n, s in runs(args) if not os.path.exists(os.path.join(args.out, n))]
+    todo = [(n, s) for n, s in runs(args) + bifurcation_runs(args)
+            if not os.path.exists(os.path.join(args.out, n))]
+    if args.only_bifurcation:
+        todo = [(n, s) for n, s in todo if n.endswith("_bif.h5")]
     print(f"{len(todo)} runs to do in {args.out}, {args.parallel} at a time", flush=True)
     running = []
     while todo or running:
@@ -108,6 +123,10 @@ def measure(path):
             crossings=int(np.max(s["self_intersections"][()])),
             cells=cells, dx=width / nx, width=width, seconds=float(f["timings/total"][()]),
             ranks=f.attrs["ranks"].decode() if isinstance(f.attrs["ranks"], bytes) else str(f.attrs["ranks"]))
+
+
+def plot_text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 def linear_fit(x, y):
@@ -198,6 +217,34 @@ def report(args):
         for label, m in noise:
             lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam']:.4f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
                          f"{m['lam_end']:.4f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% |")
+    bif = []
+    for name, sets in bifurcation_runs(args):
+        p = os.path.join(args.out, name)
+        if os.path.exists(p):
+            with h5py.File(p, "r") as f:
+                nx = len(np.unique(np.round(f["mesh/nodes"][:, 0], 9)))
+                width = float(np.max(f["mesh/nodes"][:, 0])) * nx / (nx - 1)
+                t = f["timings"]
+                bif.append(dict(dx=width / nx, cells=f["mesh/cells"].shape[0], theta_c=float(f.attrs["theta_c"]),
+                                theta_b=float(f.attrs["theta_bifurcation"]),
+                                reason=plot_text(f.attrs["theta_bifurcation_reason"]),
+                                run=float(t["total"][()]) - float(t["bifurcation"][()]),
+                                search=float(t["bifurcation"][()])))
+    if bif:
+        T = args.noise_thickness
+        lines += ["", f"### theta_c and theta_bifurcation against the mesh size (T = {T})", "",
+                  "| dx | cells | theta_c | theta_bifurcation | run to theta_c + 2 steps (s) | bifurcation search (s) |",
+                  "|---|---|---|---|---|---|"]
+        for b in bif:
+            lines.append(f"| T/{T / b['dx']:.3g} | {b['cells']} | {b['theta_c']:.4f} | {b['theta_b']:.4f} | "
+                         f"{b['run']:.0f} | {b['search']:.0f} |")
+        if len(bif) >= 2:
+            dx = np.array([b["dx"] for b in bif])
+            for key, label in (("theta_c", "theta_c"), ("theta_b", "theta_bifurcation")):
+                y = np.array([b[key] for b in bif])
+                ok = np.isfinite(y)
+                if ok.sum() >= 2:
+                    lines.append(f"\n{label} extrapolated linearly in dx to dx -> 0: {linear_fit(dx[ok], y[ok])[0]:.4f}")
     lines += ["", END]
     text = open(args.report).read() if os.path.exists(args.report) else f"# Wavelength study\n\n{BEGIN}\n{END}\n"
     if BEGIN not in text:
@@ -260,6 +307,8 @@ def main():
     p.add_argument("--parallel", type=int, default=1, help="runs at a time")
     p.add_argument("--noise-thickness", type=float, default=0.25)
     p.add_argument("--noise-refinement", type=float, default=1.5)
+    p.add_argument("--bifurcation-refinements", type=float, nargs="+", default=[1.5, 2.0, 3.0, 4.0])
+    p.add_argument("--only-bifurcation", action="store_true", help="run only the theta_bifurcation runs")
     args = p.parse_args()
     args.out = os.path.abspath(args.out)
     if args.what in ("run", "all"):
