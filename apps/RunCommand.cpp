@@ -56,6 +56,7 @@ std::map<std::string, double> step_values(const StepRecord& r) {
           {"newton_iterations", r.outcome.newton_iterations},
           {"linear_iterations", r.outcome.linear_iterations},
           {"pseudo_transient_iterations", r.outcome.pseudo_transient_iterations},
+          {"converged_by_pseudo_transient", r.outcome.converged_by_pseudo_transient ? 1.0 : 0.0},
           {"cuts", r.cuts},
           {"wall_seconds", r.wall_seconds},
           {"residual_norm", r.outcome.residual_norm},
@@ -166,6 +167,7 @@ int run_command(const std::vector<std::string>& args) {
       values.merge(obs.series);
       if (contact) values["active_contacts"] = contact->active_pairs();  // node-segment pairs
       file->append_step(values);
+      file->append_newton_history(rec.index, rec.outcome.residual_history);
       spectrum = std::move(obs.spectrum);
       if (wanted.wants("curvature")) {
         thetas.push_back(rec.theta);

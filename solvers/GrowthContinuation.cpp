@@ -24,6 +24,8 @@ void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.residual_norm = attempt.residual_norm;
   total.converged = attempt.converged;
   total.method = attempt.method;
+  total.residual_history = attempt.residual_history;
+  total.converged_by_pseudo_transient = attempt.converged_by_pseudo_transient;
 }
 
 }  // namespace

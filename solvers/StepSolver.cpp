@@ -19,6 +19,26 @@ namespace gyrify {
 using Teuchos::ParameterList;
 using Teuchos::rcp;
 
+namespace {
+
+// Records ||F|| of every iterate (the initial one included) of a NOX solve; never decides.
+class ResidualHistory : public NOX::StatusTest::Generic {
+ public:
+  explicit ResidualHistory(std::vector<double>& out) : out_(out) {}
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& problem,
+                                          NOX::StatusTest::CheckType) override {
+    out_.push_back(problem.getSolutionGroup().getNormF());
+    return NOX::StatusTest::Unconverged;  // an OR combo then goes on to the real tests
+  }
+  NOX::StatusTest::StatusType getStatus() const override { return NOX::StatusTest::Unconverged; }
+  std::ostream& print(std::ostream& stream, int) const override { return stream; }
+
+ private:
+  std::vector<double>& out_;
+};
+
+}  // namespace
+
 struct StepSolver::Impl {
   Assembler& assembler;
   const Scene& scene;
@@ -70,12 +90,14 @@ struct StepSolver::Impl {
     bt.set("Max Iters", 40);
   }
 
-  RCP<NOX::StatusTest::Generic> status_tests(const NOX::Abstract::Group& start, int max_iters) const {
+  RCP<NOX::StatusTest::Generic> status_tests(const NOX::Abstract::Group& start, int max_iters,
+                                             std::vector<double>& history) const {
     auto converged = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     converged->addStatusTest(rcp(new NOX::StatusTest::NormF(tolerance, NOX::StatusTest::NormF::Unscaled)));
     converged->addStatusTest(rcp(new NOX::StatusTest::NormF(
         const_cast<NOX::Abstract::Group&>(start), scene.solver.newton.rel_tolerance, NOX::StatusTest::NormF::Unscaled)));
     auto all = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    all->addStatusTest(rcp(new ResidualHistory(history)));  // first: always evaluated
     all->addStatusTest(rcp(new NOX::StatusTest::FiniteValue));
     all->addStatusTest(converged);
     all->addStatusTest(rcp(new NOX::StatusTest::MaxIters(max_iters)));
@@ -92,7 +114,8 @@ struct StepSolver::Impl {
   // Runs a NOX solver, copies its final iterate into u and adds its counts to `out`.
   bool run(const RCP<NOX::Thyra::Group>& g, const RCP<ParameterList>& params, int max_iters,
            Vector& u, StepOutcome& out) const {
-    auto solver = NOX::Solver::buildSolver(g, status_tests(*g, max_iters), params);
+    out.residual_history.clear();  // of the last solve only
+    auto solver = NOX::Solver::buildSolver(g, status_tests(*g, max_iters, out.residual_history), params);
     const NOX::StatusTest::StatusType status = solver->solve();
     const auto& final_group = solver->getSolutionGroup();
     const auto& x = dynamic_cast<const NOX::Thyra::Vector&>(final_group.getX());
@@ -153,6 +176,7 @@ StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
   // Descend in energy; whatever its own status, finish with Newton from where it ended.
   if (impl_->pseudo_transient(u, out)) {
     out.converged = true;
+    out.converged_by_pseudo_transient = true;
     return out;
   }
   if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);

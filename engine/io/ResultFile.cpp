@@ -472,6 +472,21 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
   impl_->flush();
 }
 
+void ResultFile::append_newton_history(int step, const std::vector<double>& residuals) {
+  if (!link_exists(impl_->id(), "/newton", impl_->partial)) {
+    const Handle group = open_or_create_group(impl_->id(), "/newton", impl_->partial);
+    for (const char* name : {"step", "iteration", "residual"})
+      create_extendible(group.get(), name, {kStepChunk}, false, impl_->partial);
+  }
+  for (std::size_t k = 0; k < residuals.size(); ++k) {
+    const double step_value = step, iteration = double(k);
+    append_row(impl_->id(), "/newton/step", &step_value, impl_->partial);
+    append_row(impl_->id(), "/newton/iteration", &iteration, impl_->partial);
+    append_row(impl_->id(), "/newton/residual", &residuals[k], impl_->partial);
+  }
+  impl_->flush();
+}
+
 void ResultFile::write_array(const std::string& path, const std::vector<double>& values) {
   const auto slash = path.rfind('/');
   if (slash == std::string::npos || slash == 0 || path[0] != '/')

@@ -20,6 +20,8 @@
 //                                    m = 1 .. n_modes (only when the spectrum is computed)
 //   /bifurcation/<name>     double   [n]           probes of the unfolded branch (theta, and
 //                                    negative_eigenvalue: NaN where positive definite)
+//   /newton/{step,iteration,residual}  double [n]  ||R||_2 of every iterate of the solve that
+//                                    ended each accepted step (iteration 0: its start)
 //   /timings/<phase>        double   seconds per phase (attributes would do, datasets are simpler
 //                           to read)
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
@@ -61,6 +63,8 @@ class ResultFile {
   void append_field(double theta, const std::vector<double>& displacement,
                     const std::vector<double>& spectrum = {});
   void write_timings(const std::map<std::string, double>& seconds);
+  // Appends the residual norms of the solve that ended accepted step `step` under /newton/.
+  void append_newton_history(int step, const std::vector<double>& residuals);
   // A whole 1-D series at `path` (e.g. "/bifurcation/theta"), its group created if needed.
   void write_array(const std::string& path, const std::vector<double>& values);
   void set_status(const std::string& status);
