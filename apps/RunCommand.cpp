@@ -244,6 +244,8 @@ int run_command(const std::vector<std::string>& args) {
     // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
     file->set_attribute("theta_c", theta_c);
     file->set_attribute("curvature_threshold", wanted.curvature_threshold);
+    file->set_attribute("newton_tolerance", solver.tolerance());  // ||R||_2, force units
+    file->set_attribute("newton_rel_tolerance", scene.solver.newton.rel_tolerance);
     const bool early = result.converged && scene.growth.stop_after_onset > 0 && steps_past_onset >= 0 &&
                        result.last_theta < scene.growth.stop - 1e-9 * scene.growth.step;
     file->set_attribute("theta_c_reason",

@@ -51,7 +51,11 @@ gyrify_mpi_test(test_bifurcation integration integration 2 gyrify_solvers)
 # A test that runs the gyrify program (and mpirun) as separate processes: not itself an MPI
 # program (tests/integration/GyrifyProcess.hpp).
 function(gyrify_process_executable name)
-  add_executable(${name} integration/${name}.cpp)
+  set(source integration/${name}.cpp)
+  if(ARGC GREATER 1)
+    set(source ${ARGV1})
+  endif()
+  add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE gyrify_io GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GYRIFY_BINARY="$<TARGET_FILE:gyrify>"
                                              GYRIFY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -75,3 +79,10 @@ gtest_discover_tests(test_krylov_levels TEST_FILTER "KrylovIterations.*" PROPERT
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(test_krylov_levels TEST_FILTER "KrylovIterationsSlow.*" PROPERTIES LABELS slow
                      DISCOVERY_TIMEOUT 60)
+
+# The hard cases (configs/stability/, docs/stability.md): one executable per label.
+gyrify_process_executable(test_hard_cases stability/test_hard_cases.cpp)
+gtest_discover_tests(test_hard_cases PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)
+gyrify_process_executable(test_hard_cases_slow stability/test_hard_cases.cpp)
+target_compile_definitions(test_hard_cases_slow PRIVATE GYRIFY_SLOW_CASES)
+gtest_discover_tests(test_hard_cases_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,12 @@
+# Hard case: a thick uneven cortex with deep sulci, T0 = 0.45, A = 0.315 (the study's growth
+# history), theta to 2.5 with self-contact; about 2^11 cells.
+geometry:
+  width: 10.0
+  height: 10.0
+  thickness: {base: 0.45, amplitude: 0.315, period: 10.0}
+mesh: {level: 11}
+growth: {start: 1.0, stop: 2.5, step: 0.01}
+effects:
+  noise: {enabled: true, amplitude: 0.07, seed: 1}
+  contact: {enabled: true}
+output: {fields_every: 10}
