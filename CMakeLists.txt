@@ -59,7 +59,7 @@ target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trili
 add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
-  solvers/UnfoldedBranch.cpp)
+  solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp)
 target_link_libraries(gyrify_solvers PUBLIC gyrify_engine)
 
 # --- the program ---------------------------------------------------------------------------------

@@ -166,6 +166,12 @@ int run_command(const std::vector<std::string>& args) {
       auto values = step_values(rec);
       values.merge(obs.series);
       if (contact) values["active_contacts"] = contact->active_pairs();  // node-segment pairs
+      if (scene.solver.branch_switching) {
+        values["stability_tested"] = rec.stability_tested ? 1.0 : 0.0;
+        // 0 where the stiffness was not tested or found positive definite
+        values["negative_eigenvalue"] = rec.negative_eigenvalue < 0.0 ? rec.negative_eigenvalue : 0.0;
+        values["branch_switched"] = rec.branch_switched ? 1.0 : 0.0;
+      }
       file->append_step(values);
       file->append_newton_history(rec.index, rec.outcome.residual_history);
       spectrum = std::move(obs.spectrum);
@@ -192,6 +198,11 @@ int run_command(const std::vector<std::string>& args) {
   };
 
   GrowthContinuation continuation(assembler, solver, scene.growth);
+  std::unique_ptr<BranchSwitch> branch_switch;
+  if (scene.solver.branch_switching) {
+    branch_switch = std::make_unique<BranchSwitch>(assembler, solver, scene);
+    continuation.set_branch_switch(branch_switch.get());
+  }
   RCP<Vector> u = assembler.create_vector();
   if (!initial_field.empty()) gather.scatter(initial_field, *u);
   const ContinuationResult result = continuation.run(*u, on_step, should_stop);

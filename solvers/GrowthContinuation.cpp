@@ -75,6 +75,17 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       }
     }
     u.update(1.0, trial, 0.0);
+    if (branch_switch_ && !branch_switch_->done()) {
+      const BranchSwitchRecord b = branch_switch_->after_step(u);
+      rec.stability_tested = b.tested;
+      rec.negative_eigenvalue = b.eigenvalue;
+      rec.branch_switched = b.switched;
+      if (b.switched) {
+        const std::string method = rec.outcome.method;
+        accumulate(rec.outcome, b.descent);
+        rec.outcome.method = method;
+      }
+    }
     rec.increment = target - theta;
     theta = target;
     rec.theta = theta;

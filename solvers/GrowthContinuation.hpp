@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine/assembly/Assembler.hpp"
+#include "solvers/BranchSwitch.hpp"
 #include "solvers/StepSolver.hpp"
 
 namespace gyrify {
@@ -24,6 +25,11 @@ struct StepRecord {
   double energy = 0.0;
   double min_det_F = 0.0;
   double wall_seconds = 0.0; // time spent on this step, all attempts
+  // With branch switching (solver.branch_switching): the state was tested, the negative
+  // stiffness eigenvalue found (+inf: none), and whether it was moved to another branch.
+  bool stability_tested = false;
+  double negative_eigenvalue = 0.0;
+  bool branch_switched = false;
 };
 
 struct ContinuationResult {
@@ -49,7 +55,11 @@ class GrowthContinuation {
   // after every accepted step; `should_stop` is asked between steps (an interruption).
   ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop);
 
+  // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
+  void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }
+
  private:
+  BranchSwitch* branch_switch_ = nullptr;
   Assembler& assembler_;
   StepSolver& solver_;
   GrowthSpec growth_;

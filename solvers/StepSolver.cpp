@@ -184,4 +184,16 @@ StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
   return out;
 }
 
+StepOutcome StepSolver::descend(Vector& u) {
+  StepOutcome out;
+  out.method = "pseudo-transient";
+  impl_->assembler.update_couplings(u);
+  if (impl_->pseudo_transient(u, out)) {
+    out.converged = out.converged_by_pseudo_transient = true;
+    return out;
+  }
+  out.converged = impl_->newton(u, out);
+  return out;
+}
+
 }  // namespace gyrify

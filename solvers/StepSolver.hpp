@@ -36,6 +36,9 @@ class StepSolver {
   // Starts from u and leaves the final iterate in u (converged or not). First refreshes the
   // Jacobian's graph for the contact pairs near each other at u.
   StepOutcome solve(Vector& u, bool allow_pseudo_transient);
+  // Descends the energy from u first (the pseudo-transient stage), then converges with Newton
+  // from where it ended: for leaving an unstable equilibrium (BranchSwitch).
+  StepOutcome descend(Vector& u);
 
   // Convergence threshold on ||R||_2 in force units.
   double tolerance() const;

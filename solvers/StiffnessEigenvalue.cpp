@@ -35,10 +35,15 @@ struct StiffnessEigenvalue::Impl {
   RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   RCP<const Thyra::VectorSpaceBase<double>> space;
   RCP<const OP> sqrt_mass;
+  RCP<Vector> inv_sqrt_mass;
   RCP<MultiVector> start;
   int iterations = 0;
+  double zero_tolerance = 0.0;
 
-  Impl(const Assembler& a, const Scene& scene) : assembler(a) {
+  Impl(const Assembler& a, const Scene& scene)
+      : assembler(a),
+        zero_tolerance(1e-6 * scene.materials.gray.E /
+                       (scene.geometry.thickness.base * scene.geometry.thickness.base)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
     inner.solver.linear.method = "gmres";
     inner.solver.linear.tolerance = 1e-9;
@@ -51,6 +56,8 @@ struct StiffnessEigenvalue::Impl {
       for (auto& x : d) x = std::sqrt(x);
     }
     sqrt_mass = Thyra::diagonal<double>(Thyra::createVector(m, space));
+    inv_sqrt_mass = Teuchos::rcp(new Vector(*m, Teuchos::Copy));
+    inv_sqrt_mass->reciprocal(*m);
     start = Teuchos::rcp(new MultiVector(a.dofs().owned_map(), 1));
     auto s = start->getDataNonConst(0);
     const auto map = a.dofs().owned_map();
@@ -80,12 +87,15 @@ StiffnessEigenvalue::~StiffnessEigenvalue() = default;
 
 int StiffnessEigenvalue::last_iterations() const { return impl_->iterations; }
 
+double StiffnessEigenvalue::zero_tolerance() const { return impl_->zero_tolerance; }
+
 namespace {
 
 // The extreme eigenvalue `which` ("SR" or "LR") of the symmetric operator `op`; NaN if not
-// converged. Adds the Krylov-Schur iterations to `iterations`.
+// converged. Adds the Krylov-Schur iterations to `iterations`; its eigenvector in `vector`
+// when asked.
 double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which,
-                          int max_restarts, int& iterations) {
+                          int max_restarts, int& iterations, RCP<MV>* vector = nullptr) {
   auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, x0));
   problem->setHermitian(true);
   problem->setNEV(1);
@@ -103,6 +113,7 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
   iterations += solver.getNumIters();
   const auto& sol = problem->getSolution();
   if (ret != Anasazi::Converged || sol.numVecs < 1) return nan;
+  if (vector) *vector = sol.Evecs;
   return sol.Evals[0].realpart;
 }
 
@@ -111,7 +122,21 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
 double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) {
   const ShiftInvert t = impl_->shift_invert(u);
   const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", 2, impl_->iterations);
-  return most_negative < 0.0 ? 1.0 / most_negative : std::numeric_limits<double>::infinity();
+  const double lambda = most_negative < 0.0 ? 1.0 / most_negative : 0.0;
+  return lambda < -impl_->zero_tolerance ? lambda : std::numeric_limits<double>::infinity();
+}
+
+double StiffnessEigenvalue::negative_mode(const Vector& u, Vector& mode) {
+  const ShiftInvert t = impl_->shift_invert(u);
+  RCP<MV> y;
+  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", 2, impl_->iterations, &y);
+  if (!(most_negative < 0.0) || !(1.0 / most_negative < -impl_->zero_tolerance))
+    return std::numeric_limits<double>::infinity();
+  // T y = (1/lambda) y with y = M^1/2 v: v = M^-1/2 y.
+  const RCP<const MultiVector> y_tpetra =
+      Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>::getConstTpetraMultiVector(y);
+  mode.elementWiseMultiply(1.0, *impl_->inv_sqrt_mass, *y_tpetra->getVector(0), 0.0);
+  return 1.0 / most_negative;
 }
 
 double StiffnessEigenvalue::lowest_positive(const Vector& u) {

@@ -31,11 +31,15 @@ class StiffnessEigenvalue {
   // Collective. NaN if Anasazi does not converge. The start vector is a counter-based random
   // field keyed by the global DOF id, so the result does not depend on the number of ranks.
   // The negative eigenvalue of (K(u), M) nearest zero; +infinity when none is found (K is
-  // positive definite).
+  // positive semi-definite). Eigenvalues above -zero_tolerance() count as zero: a folded
+  // homogeneous slab has a neutral mode (it may slide along x), found at about -1e-12.
   double negative_eigenvalue(const Vector& u);
+  // The same, and its eigenvector v (K v = lambda M v) in `mode` when there is one.
+  double negative_mode(const Vector& u, Vector& mode);
   // The lowest eigenvalue of (K(u), M), for K positive definite (else meaningless).
   double lowest_positive(const Vector& u);
-  int last_iterations() const;  // Krylov-Schur iterations of the last call (one solve each)
+  int last_iterations() const;
+  double zero_tolerance() const;  // 1e-6 E_GM / T0^2  // Krylov-Schur iterations of the last call (one solve each)
 
  private:
   struct Impl;

@@ -104,6 +104,10 @@ struct SolverSpec {
   NewtonSpec newton;
   LinearSpec linear;
   MultigridSpec multigrid;
+  // After each accepted step, test the tangent stiffness for a negative eigenvalue and, if it
+  // has one, move the state off the unstable branch along that mode (solvers/BranchSwitch.hpp).
+  // For perfect scenes (no perturbation), which otherwise follow the unstable flat branch.
+  bool branch_switching = false;
 };
 
 struct OutputSpec {

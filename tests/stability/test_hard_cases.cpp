@@ -23,6 +23,7 @@ struct HardCase {
   const char* name;        // configs/stability/<name>.yaml
   bool converges = true;   // false: must stop with "failed at theta = ..."
   bool crosses = false;    // true: contact off, the surface must cross itself
+  bool switches = false;   // true: no perturbation; branch switching must make it fold
 };
 
 void print_summary(const std::string& name, const ResultReader& f) {
@@ -93,6 +94,11 @@ TEST_P(HardCases, StayNumericallyStable) {
   }
   const bool contact_on = f.string_attribute("effect_contact") == "on";
   expect_invariants(f, contact_on);
+  if (c.switches) {
+    const auto switched = f.step_series("branch_switched");
+    EXPECT_GT(*std::max_element(switched.begin(), switched.end()), 0.0);
+    EXPECT_TRUE(std::isfinite(f.numeric_attribute("theta_c"))) << "the perfect slab must fold";
+  }
   if (c.crosses) {
     ASSERT_FALSE(contact_on);
     const auto x = f.step_series("self_intersections");
@@ -112,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
     Stability, HardCases,
     ::testing::Values(HardCase{"contact_on"}, HardCase{"contact_off", true, true},
                       HardCase{"impossible_tolerance", false}, HardCase{"coarsest_mesh"},
-                      HardCase{"perfect_bifurcation"}, HardCase{"stiffness_ratio_1"},
+                      HardCase{"perfect_bifurcation", true, false, true}, HardCase{"stiffness_ratio_1"},
                       HardCase{"stiffness_ratio_10"}),
     case_name);
 #endif

@@ -1,0 +1,75 @@
+#include "solvers/BranchSwitch.hpp"
+
+#include <cmath>
+
+#include <Tpetra_Vector.hpp>
+
+#include "solvers/StiffnessEigenvalue.hpp"
+
+namespace gyrify {
+
+constexpr int kStableTests = 3;
+
+struct BranchSwitch::Impl {
+  Assembler& assembler;
+  StepSolver& solver;
+  StiffnessEigenvalue eigen;
+  double amplitude;  // largest displacement of the push, in cm
+  bool switched = false;  // at least once
+  int stable_since = 0;   // consecutive positive-definite tests since the last switch
+  bool done = false;
+
+  Impl(Assembler& a, StepSolver& s, const Scene& scene, double amp)
+      : assembler(a), solver(s), eigen(a, scene), amplitude(amp * scene.geometry.thickness.base) {}
+};
+
+BranchSwitch::BranchSwitch(Assembler& assembler, StepSolver& solver, const Scene& scene, double amplitude)
+    : impl_(std::make_unique<Impl>(assembler, solver, scene, amplitude)) {}
+
+BranchSwitch::~BranchSwitch() = default;
+
+bool BranchSwitch::done() const { return impl_->done; }
+
+BranchSwitchRecord BranchSwitch::after_step(Vector& u) {
+  Impl& m = *impl_;
+  BranchSwitchRecord rec;
+  if (m.done) return rec;
+  rec.tested = true;
+  Vector mode(u.getMap());
+  rec.eigenvalue = m.eigen.negative_mode(u, mode);
+  rec.eigen_iterations = m.eigen.last_iterations();
+  if (!(rec.eigenvalue < 0.0)) {
+    // Near the bifurcation the folds are shallow and the next step's Newton may fall back to
+    // the unstable symmetric state; stop testing once the state has stayed stable a while.
+    if (m.switched && ++m.stable_since >= kStableTests) m.done = true;
+    return rec;
+  }
+
+  const double scale = m.amplitude / mode.normInf();
+  const double W0 = m.assembler.energy(u);
+  Vector best(u, Teuchos::Copy);
+  double best_W = W0;
+  // Either sign of the mode lowers the energy to second order; the cubic term picks one.
+  for (double sign : {1.0, -1.0}) {
+    Vector trial(u, Teuchos::Copy);
+    trial.update(sign * scale, mode, 1.0);
+    const StepOutcome out = m.solver.descend(trial);
+    if (!out.converged) continue;
+    const double W = m.assembler.energy(trial);
+    if (W < best_W) {
+      best_W = W;
+      best.update(1.0, trial, 0.0);
+      rec.descent = out;
+    }
+  }
+  if (best_W < W0) {
+    u.update(1.0, best, 0.0);
+    rec.switched = true;
+    rec.energy_drop = W0 - best_W;
+    m.switched = true;
+    m.stable_since = 0;
+  }
+  return rec;
+}
+
+}  // namespace gyrify
