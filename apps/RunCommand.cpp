@@ -112,6 +112,15 @@ int run_command(const std::vector<std::string>& args) {
   StepSolver solver(assembler, scene);
   const RootGather gather(dofs);
   const RootGather surface_gather(dofs, surface_nodes(mesh));
+  const std::size_t surface_size = surface_nodes(mesh).size();
+  SurfaceShare share;
+  share.part = std::size_t(comm->getRank());
+  share.parts = std::size_t(comm->getSize());
+  share.sum = [&comm](std::vector<double>& v) {
+    std::vector<double> total(v.size());
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, int(v.size()), v.data(), total.data());
+    v.swap(total);
+  };
   std::unique_ptr<ResultFile> file;
   int opened = 1;
   if (root) {
@@ -159,10 +168,13 @@ int run_command(const std::vector<std::string>& args) {
   const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
   auto on_step = [&](const StepRecord& rec, const Vector& u) {
     last = rec;
-    const std::vector<double> surface = surface_gather.displacement(u);  // collective
+    // Every rank measures the whole surface, each taking its share of the costly loops.
+    std::vector<double> surface = surface_gather.displacement(u);  // collective
+    surface.resize(2 * surface_size);
+    Teuchos::broadcast(*comm, 0, int(surface.size()), surface.data());
+    StepObservations obs = observe_surface(mesh, wanted, surface, share);  // collective
     int go_on = 1;
     if (root) {
-      StepObservations obs = observe_surface(mesh, wanted, surface);
       auto values = step_values(rec);
       values.merge(obs.series);
       if (contact) values["active_contacts"] = contact->active_pairs();  // node-segment pairs

@@ -15,7 +15,7 @@ std::vector<std::int64_t> surface_nodes(const SlabMesh& mesh) {
 }
 
 StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& spec,
-                                 const std::vector<double>& u_surface) {
+                                 const std::vector<double>& u_surface, const SurfaceShare& share) {
   const auto nodes = surface_nodes(mesh);
   if (u_surface.size() != 2 * nodes.size())
     throw std::invalid_argument("observe_surface: need 2 displacement values per surface node");
@@ -40,7 +40,7 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
   StepObservations obs;
   auto& v = obs.series;
   if (what.contour_length || what.curvature || what.thickness || what.spectrum) {
-    SurfaceObservables o = measure_surface(g, what);
+    SurfaceObservables o = measure_surface(g, what, share);
     if (what.contour_length) v["contour_length"] = o.contour_length;
     if (what.curvature) v["mean_sq_curvature"] = o.mean_sq_curvature;
     if (what.thickness) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/mesh/SlabMesh.hpp"
+#include "engine/observables/SurfaceObservables.hpp"
 
 namespace gyrify {
 
@@ -21,8 +22,9 @@ struct StepObservations {
   std::vector<double> spectrum;          // |h_m|^2, m = 1 .. nx/2 (empty unless asked for)
 };
 
-// `u_surface`: the displacement (x, y) of surface_nodes(mesh), in that order.
+// `u_surface`: the displacement (x, y) of surface_nodes(mesh), in that order. With a share the
+// costly loops are split over its parts (SurfaceShare): call it on every part.
 StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& spec,
-                                 const std::vector<double>& u_surface);
+                                 const std::vector<double>& u_surface, const SurfaceShare& share = {});
 
 }  // namespace gyrify

@@ -101,12 +101,12 @@ std::vector<double> surface_node_weights(const SurfaceGeometry& g) {
 
 // Full search over every interface segment (O(n m)), each taken at the periodic image whose
 // midpoint is nearest the top point in x and at the images one period either side.
-std::vector<double> surface_thickness(const SurfaceGeometry& g) {
+std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceShare& share) {
   validate(g);
   const long n = static_cast<long>(g.X.size());
   const long m = static_cast<long>(g.interface.size() / 2);
   std::vector<double> t(n, 0.0);
-  for (long i = 0; i < n; ++i) {
+  for (long i = static_cast<long>(share.part); i < n; i += static_cast<long>(share.parts)) {
     const P2 p = node(g.top, i, g.width);
     double best = std::numeric_limits<double>::infinity();
     for (long j = 0; j < m; ++j) {
@@ -123,7 +123,13 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g) {
   return t;
 }
 
-SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what) {
+SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what,
+                                   const SurfaceShare& share) {
+  if (share.parts == 0 || share.part >= share.parts || (share.parts > 1 && !share.sum))
+    throw std::invalid_argument("measure_surface: need part < parts, and a sum for parts > 1");
+  auto combine = [&](std::vector<double>& v) {
+    if (share.parts > 1) share.sum(v);
+  };
   validate(g);
   const std::size_t n = g.X.size();
   SurfaceObservables o;
@@ -146,7 +152,8 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
       o.mean_sq_curvature = sw > 0.0 ? sk / sw : kNaN;
     }
     if (what.thickness) {
-      const std::vector<double> t = surface_thickness(g);
+      std::vector<double> t = surface_thickness(g, share);
+      combine(t);
       o.mean_thickness = weighted_mean(t, w);
       std::vector<double> ts, ws, tg, wg;
       for (std::size_t i = 0; i < n; ++i) {
@@ -168,8 +175,7 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
   }
   const std::size_t modes = n / 2;
   o.spectrum.assign(modes, 0.0);
-  double num = 0.0, den = 0.0;
-  for (std::size_t mode = 1; mode <= modes; ++mode) {
+  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts) {
     double re = 0.0, im = 0.0;
     std::size_t r = 0;
     for (std::size_t j = 0; j < n; ++j) {
@@ -180,10 +186,13 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
     }
     re /= static_cast<double>(n);
     im /= static_cast<double>(n);
-    const double p = re * re + im * im;
-    o.spectrum[mode - 1] = p;
-    num += 2.0 * kPi * static_cast<double>(mode) / g.width * p;
-    den += p;
+    o.spectrum[mode - 1] = re * re + im * im;
+  }
+  combine(o.spectrum);
+  double num = 0.0, den = 0.0;
+  for (std::size_t mode = 1; mode <= modes; ++mode) {
+    num += 2.0 * kPi * static_cast<double>(mode) / g.width * o.spectrum[mode - 1];
+    den += o.spectrum[mode - 1];
   }
   if (den > 0.0) {
     o.mean_wavenumber = num / den;

@@ -7,6 +7,8 @@
 // node 0 shifted by (width, 0), before node 0 the last node shifted by (-width, 0).
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace gyrify {
@@ -41,16 +43,28 @@ struct SurfaceSelection {
   bool spectrum = true;    // spectrum, mean_wavenumber, mean_wavelength (O(n^2))
 };
 
+// A share of the two costly loops (the thickness search over top nodes, the Fourier modes) for
+// computing them in parallel: the caller runs measure_surface on `parts` processes with the
+// same surface, each with its `part`, and `sum` adds a vector over all of them in place (an
+// MPI all-reduce; the engine stays free of MPI). Every part then holds the same observables.
+struct SurfaceShare {
+  std::size_t part = 0;
+  std::size_t parts = 1;
+  std::function<void(std::vector<double>&)> sum;  // empty when parts == 1
+};
+
 // Throws std::invalid_argument on inconsistent sizes, n < 3, width <= 0 or non-uniform X.
-SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what = {});
+SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what = {},
+                                   const SurfaceShare& share = {});
 
 // Per-node pieces of measure_surface (same conventions), exposed for tests and output.
 // Signed Menger curvature of the top polyline: > 0 in a valley seen from above (sulcus).
 std::vector<double> surface_curvature(const SurfaceGeometry& g);
 // Node weights l_i = half the lengths of the two top segments at node i.
 std::vector<double> surface_node_weights(const SurfaceGeometry& g);
-// Distance from each top node to the (periodic) deformed interface polyline.
-std::vector<double> surface_thickness(const SurfaceGeometry& g);
+// Distance from each top node to the (periodic) deformed interface polyline; with a share, only
+// the nodes i = part (mod parts), the others 0.
+std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceShare& share = {});
 
 // theta_c: the first growth at which series reaches threshold (series >= threshold), linearly
 // interpolated between the step before and the step that reaches it; theta[0] if series[0]

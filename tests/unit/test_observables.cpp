@@ -321,3 +321,36 @@ TEST(SelfIntersection, RejectsTooFewNodes) {
   EXPECT_THROW(count_self_intersections(polyline({{0, 0}, {1, 0}, {2, 0}}), 3.0), std::invalid_argument);
   EXPECT_THROW(count_self_intersections(polyline({{0, 0}, {1, 0}, {2, 0}, {3, 0}}), 0.0), std::invalid_argument);
 }
+
+TEST(SurfaceObservables, SharedOverPartsGivesTheSameObservables) {
+  // Three parts, each seeing the partial vectors of all three (as an all-reduce would give).
+  const SurfaceGeometry g = sinusoid(60, 10.0, 3, 0.4);
+  const SurfaceObservables whole = measure_surface(g);
+  constexpr std::size_t parts = 3;
+  // Pass 1: each part's own contributions, collected in call order (thickness, then spectrum).
+  std::vector<std::vector<std::vector<double>>> pieces(parts);
+  for (std::size_t p = 0; p < parts; ++p) {
+    SurfaceShare share{p, parts, [&, p](std::vector<double>& v) { pieces[p].push_back(v); }};
+    measure_surface(g, {}, share);
+  }
+  // Pass 2: the sum handed back is the sum over parts of the same call.
+  for (std::size_t p = 0; p < parts; ++p) {
+    std::size_t call = 0;
+    SurfaceShare share{p, parts, [&](std::vector<double>& v) {
+                         std::vector<double> total(v.size(), 0.0);
+                         for (std::size_t q = 0; q < parts; ++q)
+                           for (std::size_t i = 0; i < v.size(); ++i) total[i] += pieces[q][call][i];
+                         ++call;
+                         v = total;
+                       }};
+    const SurfaceObservables o = measure_surface(g, {}, share);
+    EXPECT_EQ(call, 2u);
+    EXPECT_NEAR(o.mean_thickness, whole.mean_thickness, 1e-14);
+    EXPECT_NEAR(o.sulcal_thickness, whole.sulcal_thickness, 1e-14);
+    EXPECT_NEAR(o.mean_wavelength, whole.mean_wavelength, 1e-12);
+    ASSERT_EQ(o.spectrum.size(), whole.spectrum.size());
+    for (std::size_t m = 0; m < o.spectrum.size(); ++m) EXPECT_NEAR(o.spectrum[m], whole.spectrum[m], 1e-16);
+  }
+  EXPECT_THROW(measure_surface(g, {}, SurfaceShare{3, 3, {}}), std::invalid_argument);
+  EXPECT_THROW(measure_surface(g, {}, SurfaceShare{0, 2, {}}), std::invalid_argument);
+}
