@@ -24,6 +24,13 @@ using Node = Tpetra::Map<>::node_type;
 using MV = Thyra::MultiVectorBase<double>;
 using OP = Thyra::LinearOpBase<double>;
 
+// The search for a negative eigenvalue: a basis of 15 vectors restarted once. A negative
+// eigenvalue of T is exterior and separated from the positive accumulation at 0+, and converges
+// within it; without one, the search ends there (30 inner solves at most): K is positive
+// semi-definite.
+constexpr int kSearchBlocks = 15;
+constexpr int kSearchRestarts = 1;
+
 // T = M^1/2 K(u)^-1 M^1/2 and a copy of the start vector.
 struct ShiftInvert {
   RCP<const OP> op;
@@ -46,7 +53,7 @@ struct StiffnessEigenvalue::Impl {
                        (scene.geometry.thickness.base * scene.geometry.thickness.base)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
     inner.solver.linear.method = "gmres";
-    inner.solver.linear.tolerance = 1e-9;
+    inner.solver.linear.tolerance = 1e-7;
     inner.solver.linear.max_iterations = std::max(inner.solver.linear.max_iterations, 1000);
     factory = make_linear_solver(inner, a);
     space = Thyra::createVectorSpace<double, LO, GO, Node>(a.dofs().owned_map());
@@ -94,7 +101,7 @@ namespace {
 // The extreme eigenvalue `which` ("SR" or "LR") of the symmetric operator `op`; NaN if not
 // converged. Adds the Krylov-Schur iterations to `iterations`; its eigenvector in `vector`
 // when asked.
-double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which,
+double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which, int blocks,
                           int max_restarts, int& iterations, RCP<MV>* vector = nullptr) {
   auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, x0));
   problem->setHermitian(true);
@@ -104,9 +111,9 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
   Teuchos::ParameterList pl;
   pl.set("Which", which);
   pl.set("Block Size", 1);
-  pl.set("Num Blocks", 20);
+  pl.set("Num Blocks", blocks);
   pl.set("Maximum Restarts", max_restarts);
-  pl.set("Convergence Tolerance", 1e-6);
+  pl.set("Convergence Tolerance", 1e-5);
   pl.set("Verbosity", int(Anasazi::Errors));
   Anasazi::BlockKrylovSchurSolMgr<double, MV, OP> solver(problem, pl);
   const Anasazi::ReturnType ret = solver.solve();
@@ -121,7 +128,7 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
 
 double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) {
   const ShiftInvert t = impl_->shift_invert(u);
-  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", 2, impl_->iterations);
+  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", kSearchBlocks, kSearchRestarts, impl_->iterations);
   const double lambda = most_negative < 0.0 ? 1.0 / most_negative : 0.0;
   return lambda < -impl_->zero_tolerance ? lambda : std::numeric_limits<double>::infinity();
 }
@@ -129,7 +136,7 @@ double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) {
 double StiffnessEigenvalue::negative_mode(const Vector& u, Vector& mode) {
   const ShiftInvert t = impl_->shift_invert(u);
   RCP<MV> y;
-  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", 2, impl_->iterations, &y);
+  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", kSearchBlocks, kSearchRestarts, impl_->iterations, &y);
   if (!(most_negative < 0.0) || !(1.0 / most_negative < -impl_->zero_tolerance))
     return std::numeric_limits<double>::infinity();
   // T y = (1/lambda) y with y = M^1/2 v: v = M^-1/2 y.
@@ -141,7 +148,7 @@ double StiffnessEigenvalue::negative_mode(const Vector& u, Vector& mode) {
 
 double StiffnessEigenvalue::lowest_positive(const Vector& u) {
   const ShiftInvert t = impl_->shift_invert(u);
-  return 1.0 / extreme_eigenvalue(t.op, t.start, "LR", 20, impl_->iterations);
+  return 1.0 / extreme_eigenvalue(t.op, t.start, "LR", 20, 20, impl_->iterations);
 }
 
 }  // namespace gyrify

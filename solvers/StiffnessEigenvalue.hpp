@@ -5,7 +5,7 @@
 //
 // Computed by Anasazi's block Krylov-Schur on the shift-and-invert operator
 // T = M^1/2 K^-1 M^1/2 (symmetric, eigenvalues 1 / lambda), whose solves are Belos GMRES +
-// MueLu from the scene's solver settings with a tight tolerance. Two extreme eigenvalues of T:
+// MueLu from the scene's solver settings at relative tolerance 1e-7. Two extreme eigenvalues of T:
 //   * the most negative ("SR"): if it is < 0, K is indefinite and lambda = 1 / it is the
 //     negative eigenvalue nearest zero (the one that just crossed). A negative eigenvalue of T
 //     is exterior and separated from the positive ones, which accumulate at 0+, so a few

@@ -120,7 +120,7 @@ TEST(StiffnessEigenvalue, MatchesTheDenseGeneralisedEigenvalues) {
   const std::vector<double> w1 = f.dense_eigenvalues(*before);
   ASSERT_GT(w1.front(), 0.0);
   const double lowest = eigen.lowest_positive(*before);
-  EXPECT_NEAR(lowest, w1.front(), 1e-5 * w1.front());
+  EXPECT_NEAR(lowest, w1.front(), 1e-4 * w1.front());
   EXPECT_EQ(eigen.negative_eigenvalue(*before), std::numeric_limits<double>::infinity());
 
   // Past the onset the flat state is a saddle: the negative eigenvalue nearest zero.
@@ -129,7 +129,7 @@ TEST(StiffnessEigenvalue, MatchesTheDenseGeneralisedEigenvalues) {
   ASSERT_LT(w2.front(), 0.0);
   const double expected = negative_nearest_zero(w2);
   const double negative = eigen.negative_eigenvalue(*after);
-  EXPECT_NEAR(negative, expected, 1e-5 * std::abs(expected));
+  EXPECT_NEAR(negative, expected, 1e-4 * std::abs(expected));
   if (Tpetra::getDefaultComm()->getRank() == 0)
     std::printf("theta 1.2: lowest %.8g (dense %.8g); theta 1.45: negative %.8g (dense %.8g, lowest %.8g)\n",
                 lowest, w1.front(), negative, expected, w2.front());

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "engine/io/ResultFile.hpp"
@@ -25,6 +26,9 @@ struct HardCase {
   bool crosses = false;    // true: contact off, the surface must cross itself
   bool switches = false;   // true: no perturbation; branch switching must make it fold
 };
+
+// gtest prints a parameter with this (ctest's test list too).
+void PrintTo(const HardCase& c, std::ostream* os) { *os << c.name; }
 
 void print_summary(const std::string& name, const ResultReader& f) {
   const auto n = f.step_series("newton_iterations"), k = f.step_series("linear_iterations"),

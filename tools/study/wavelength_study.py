@@ -1,22 +1,27 @@
 #!/usr/bin/python3
 """Wavelength study of the homogeneous cortex (SPEC.md section 6; docs/wavelength.md).
 
-Runs configs/paper/homogeneous.yaml (A = 0) for several thicknesses T at several cell widths
-dx = T / c, from theta = 1 to 2.5 with self-contact, then:
-  * the mean wavelength <lambda_F> at the first step past theta_c and at theta = 2.5, per run;
-  * their linear extrapolation in dx to dx -> 0, per T;
-  * the fit <lambda> = c_fit T of the extrapolated points, with R^2;
-  * theta_c and sulcal / gyral thickness per run;
-  * the sensitivity to the noise (amplitude halved and doubled, two more seeds) at one T.
-The box is L_b = H = box T (default 100 T, about 17 film-on-substrate wavelengths) rather than
-the study's 100 cm for every T: the runs then cost the same for every T at a given c, and the
-thin cortices stay affordable on a small machine (docs/wavelength.md). --box 0 keeps 100 cm.
+In a homogeneous slab whose box (L_b = H = box x T), cells (dx = T / c) and perturbation
+(nodal force ~ area x E_GM / T0) all scale with T, the whole problem is the same in the
+coordinates x / T: displacements scale with T, curvatures with 1 / T, and the fold wavelength is
+exactly proportional to T. The study uses that:
+  * full runs (theta 1 to 2.5, self-contact) at T = 0.1 and 0.2, each at dx = T/1.5 and T/2:
+    the two T must agree in x / T (a check of the scaling and of the implementation);
+  * <lambda_F> / T at theta = 2.5 and at the first step past theta_c, extrapolated linearly in
+    dx to dx -> 0; <lambda_F> = c T for every T with that c;
+  * theta_c for every T in 0.1 ... 0.5 from the T = 0.1 runs' <C^2>(theta) scaled by (0.1/T)^2
+    (the threshold is an absolute curvature, the only thing that breaks the scaling), checked
+    against the T = 0.2 runs, and extrapolated in dx;
+  * a box check: T = 0.5 in the study's L_b = H = 100 cm (200 T) at dx = T/1.5;
+  * the noise (amplitude halved and doubled, two more seeds) at T = 0.1, dx = T/1.5;
+  * theta_c and theta_bifurcation against dx at T = 0.25 (each run stopped two steps past
+    theta_c).
 Results go to OUT/ (one HDF5 file per run, reused when present: the study resumes) and the
-report (table, figure) between the markers of docs/wavelength.md.
+report (tables, figure) between the markers of docs/wavelength.md.
 
-  tools/study/wavelength_study.py run      # the runs that are missing
-  tools/study/wavelength_study.py report   # the table and the figure from the runs present
-  tools/study/wavelength_study.py all      # both
+  tools/study/wavelength_study.py run [--parallel 2]   # the runs that are missing
+  tools/study/wavelength_study.py report               # tables and figure from the runs present
+  tools/study/wavelength_study.py all                  # both
 """
 import argparse
 import os
@@ -39,30 +44,28 @@ def run_name(T, c, tag=""):
 
 
 def runs(args):
-    """(file name, --set overrides) of every run of the study."""
+    """(file name, --set overrides) of the full runs of the study."""
     out = []
     common = ["output.fields_every=10",
               "observables.compute=[contour_length, curvature, thickness, spectrum, self_intersections]"]
-
-    def geometry(T, c):
-        return geometry_of(args, T, c)
-
     for T in args.thicknesses:
         for c in args.refinements:
-            out.append((run_name(T, c), common + geometry(T, c)))
+            out.append((run_name(T, c), common + geometry_of(args, T, c)))
     T, c = args.noise_thickness, args.noise_refinement
-    base = common + geometry(T, c)
+    base = common + geometry_of(args, T, c)
     for a in (0.035, 0.14):
         out.append((run_name(T, c, f"_a{a:g}"), base + [f"effects.noise.amplitude={a}"]))
     for seed in (2, 3):
         out.append((run_name(T, c, f"_seed{seed}"), base + [f"effects.noise.seed={seed}"]))
+    out.append((run_name(0.5, 1.5, "_L100"), common + [
+        "geometry.thickness.base=0.5", "geometry.width=100", "geometry.height=100", "mesh.cells_x=300"]))
     return out
 
 
 def bifurcation_runs(args):
     """theta_c and theta_bifurcation against the mesh size at T = noise_thickness: each run
     stops two steps past theta_c."""
-    T = args.noise_thickness
+    T = args.bifurcation_thickness
     sets = ["output.fields_every=0", "growth.stop_after_onset=2", "observables.compute=[curvature, bifurcation]"]
     return [(run_name(T, c, "_bif"), sets + geometry_of(args, T, c)) for c in args.bifurcation_refinements]
 
@@ -75,8 +78,8 @@ def geometry_of(args, T, c):
 
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
-    todo = [(n, s) for n, s in runs(args) + bifurcation_runs(args)
-            if not os.path.exists(os.path.join(args.out, n))]
+    todo = [(n, s) for n, s in runs(args) + ([] if args.skip_bifurcation else bifurcation_runs(args))
+            if not os.path.exists(os.path.join(args.out, n)) and not os.path.exists(os.path.join(args.out, n + ".partial"))]
     if args.only_bifurcation:
         todo = [(n, s) for n, s in todo if n.endswith("_bif.h5")]
     print(f"{len(todo)} runs to do in {args.out}, {args.parallel} at a time", flush=True)
@@ -113,6 +116,10 @@ def measure(path):
         nx = len(np.unique(np.round(f["mesh/nodes"][:, 0], 9)))
         width = float(np.max(f["mesh/nodes"][:, 0])) * nx / (nx - 1)
         final = abs(s["theta"][last] - 2.5) < 1e-9
+        peak = np.nan
+        if final and "fields/spectrum" in f and abs(f["fields/theta"][-1] - 2.5) < 1e-9:
+            sp = f["fields/spectrum"][-1]
+            peak = width / (1 + int(np.argmax(sp)))
         return dict(
             status=f["status"][()].decode(), theta_c=float(f.attrs["theta_c"]),
             lam=float(s["mean_wavelength"][i]) if i is not None else np.nan,
@@ -121,7 +128,7 @@ def measure(path):
             theta_last=float(s["theta"][last]),
             sulcal=float(s["sulcal_thickness"][last]), gyral=float(s["gyral_thickness"][last]),
             crossings=int(np.max(s["self_intersections"][()])),
-            cells=cells, dx=width / nx, width=width, seconds=float(f["timings/total"][()]),
+            cells=cells, dx=width / nx, width=width, peak=peak, seconds=float(f["timings/total"][()]),
             ranks=f.attrs["ranks"].decode() if isinstance(f.attrs["ranks"], bytes) else str(f.attrs["ranks"]))
 
 
@@ -152,19 +159,35 @@ def slope_fit(Ts, lam):
     return c_fit, r2, b_free, a_free
 
 
+def scaled_theta_c(path, T, threshold=2.0):
+    """theta_c of thickness T from a run at thickness T_run: <C^2> scales as (T_run / T)^2."""
+    with h5py.File(path, "r") as f:
+        T_run = float(re.search(r"base: ([0-9.eE+-]+)", plot_text(f["scene"][()])).group(1))
+        theta = f["steps/theta"][()]
+        c2 = f["steps/mean_sq_curvature"][()] * (T_run / T) ** 2
+    hit = np.nonzero(c2 >= threshold)[0]
+    if not hit.size:
+        return np.nan
+    i = int(hit[0])
+    if i == 0:
+        return float(theta[0])
+    return float(theta[i - 1] + (threshold - c2[i - 1]) / (c2[i] - c2[i - 1]) * (theta[i] - theta[i - 1]))
+
+
 def report(args):
-    rows, extrap = [], {}
+    rows = []
     for T in args.thicknesses:
-        ms = []
         for c in args.refinements:
             p = os.path.join(args.out, run_name(T, c))
             if os.path.exists(p):
                 m = measure(p)
-                m.update(T=T, c=c)
-                ms.append(m)
-        rows += ms
-        e = {k: extrapolate(ms, k) for k in ("lam", "lam_end", "theta_c")}
-        extrap[T] = e
+                m.update(T=T, c=c, path=p, label="")
+                rows.append(m)
+    box_path = os.path.join(args.out, run_name(0.5, 1.5, "_L100"))
+    box = None
+    if os.path.exists(box_path):
+        box = measure(box_path)
+        box.update(T=0.5, c=1.5, path=box_path, label=" (L_b = 100 cm)")
     noise = []
     T, c = args.noise_thickness, args.noise_refinement
     for tag, label in [("", "a = 0.07, seed 1"), ("_a0.035", "a = 0.035"), ("_a0.14", "a = 0.14"),
@@ -173,50 +196,70 @@ def report(args):
         if os.path.exists(p):
             noise.append((label, measure(p)))
 
-    box = f"L_b = H = {args.box:g} T" if args.box > 0 else "L_b = H = 100 cm"
     lines = [BEGIN, "",
              f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} "
-             f"from the runs in `{os.path.relpath(args.out, ROOT)}` ({box}, theta 1 to 2.5, "
-             f"self-contact on, {rows[0]['ranks'] if rows else '?'} rank(s) per run).", "",
-             "### Every run", "",
-             "| T (cm) | dx | cells | theta_c | <lambda_F> / T at the first step past theta_c | "
-             "<lambda_F> / T at theta 2.5 | sulcal / gyral thickness at the last step | "
+             f"from the runs in `{os.path.relpath(args.out, ROOT)}` (one rank per run; times on a "
+             f"2-core machine running two or more runs at once).", "",
+             "### Full runs (theta 1 to 2.5, self-contact on)", "",
+             "| T (cm) | box | dx | cells | theta_c | <lambda_F> / T at the first step past theta_c | "
+             "<lambda_F> / T at theta 2.5 | peak of the spectrum at 2.5, lambda / T | sulcal / gyral thickness at 2.5 (cm) | "
              "max crossing segment pairs | run time (s) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for m in rows:
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for m in rows + ([box] if box else []):
         lines.append(
-            f"| {m['T']:.2f} | T/{m['c']:g} | {m['cells']} | {m['theta_c']:.4f} | {m['lam'] / m['T']:.3f} "
-            f"(theta {m['theta_first']:.2f}) | {m['lam_end'] / m['T']:.3f} | {m['sulcal']:.4f} / {m['gyral']:.4f} "
-            f"(theta {m['theta_last']:.2f}) | {m['crossings']} | {m['seconds']:.0f} | {m['status']} |")
-    lines += ["", "### Extrapolated linearly in dx to dx -> 0", "",
-              "| T (cm) | runs | theta_c | <lambda_F> past theta_c (cm) | / T | <lambda_F> at theta 2.5 (cm) | / T |",
-              "|---|---|---|---|---|---|---|"]
-    for t in sorted(extrap):
-        e = extrap[t]
-        lines.append(f"| {t:.2f} | {e['lam'][1]} | {e['theta_c'][0]:.4f} | {e['lam'][0]:.4f} | "
-                     f"{e['lam'][0] / t:.3f} | {e['lam_end'][0]:.4f} | {e['lam_end'][0] / t:.3f} |")
-    fits = {}
-    for key, label in (("lam", "first step past theta_c"), ("lam_end", "theta = 2.5")):
-        Ts = np.array([t for t in sorted(extrap) if np.isfinite(extrap[t][key][0])])
-        if len(Ts) >= 2:
-            lam = np.array([extrap[t][key][0] for t in Ts])
-            c_fit, r2, b_free, a_free = slope_fit(Ts, lam)
-            fits[key] = c_fit
-            lines += ["", f"At the {label}: **<lambda_F> = {c_fit:.3f} T**, R^2 = {r2:.4f} "
-                      f"(film-on-substrate estimate {FILM_SUBSTRATE_SLOPE:.2f} T: ratio "
-                      f"{c_fit / FILM_SUBSTRATE_SLOPE:.3f}); free line {b_free:.3f} T {a_free:+.4f} cm "
-                      f"({len(Ts)} thicknesses)."]
-    if fits:
-        plot(args, rows, extrap, fits)
+            f"| {m['T']:.2f} | {m['width'] / m['T']:.0f} T | T/{m['c']:g} | {m['cells']} | {m['theta_c']:.4f} | "
+            f"{m['lam'] / m['T']:.3f} (theta {m['theta_first']:.2f}) | {m['lam_end'] / m['T']:.3f} | "
+            f"{m['peak'] / m['T']:.3f} | {m['sulcal']:.4f} / {m['gyral']:.4f} | {m['crossings']} | "
+            f"{m['seconds']:.0f} | {m['status']} |")
+
+    # Extrapolation in dx / T of the dimensionless results, per T run.
+    extrap = {}
+    for T in args.thicknesses:
+        ms = [dict(m, dx=m["dx"] / T, lam=m["lam"] / T, lam_end=m["lam_end"] / T) for m in rows if m["T"] == T]
+        if len(ms) >= 2:
+            extrap[T] = {k: extrapolate(ms, k)[0] for k in ("lam", "lam_end", "theta_c")}
+    if extrap:
+        lines += ["", "### Extrapolated linearly in dx to dx -> 0", "",
+                  "| T run (cm) | <lambda_F> / T past theta_c | <lambda_F> / T at 2.5 | theta_c |", "|---|---|---|---|"]
+        for t in sorted(extrap):
+            e = extrap[t]
+            lines.append(f"| {t:.2f} | {e['lam']:.3f} | {e['lam_end']:.3f} | {e['theta_c']:.4f} |")
+    ref_T = min(extrap) if extrap else None
+    if ref_T is not None:
+        c_end, c_first = extrap[ref_T]["lam_end"], extrap[ref_T]["lam"]
+        # theta_c of every T from the reference runs (scaling), per dx, then extrapolated.
+        ref_runs = [m for m in rows if m["T"] == ref_T]
+        lines += ["", f"### Every thickness, from the scaling of the T = {ref_T} runs", "",
+                  "<lambda_F> = c T with c the extrapolated <lambda_F> / T above (exact in the scaled "
+                  "problem: R^2 = 1 by construction); theta_c from <C^2>(theta) scaled by "
+                  f"({ref_T}/T)^2 at each dx, extrapolated in dx. Where a T was also run, its own theta_c "
+                  "is given for comparison.", "",
+                  "| T (cm) | <lambda_F> at 2.5 (cm) | <lambda_F> past theta_c (cm) | theta_c (scaled, dx -> 0) | "
+                  "theta_c measured at dx = T/1.5, T/2 |", "|---|---|---|---|---|"]
+        for t in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5):
+            pts = [(m["dx"] / ref_T, scaled_theta_c(m["path"], t)) for m in ref_runs]
+            ok = [(x, y) for x, y in pts if np.isfinite(y)]
+            tc = linear_fit(*map(np.array, zip(*ok)))[0] if len(ok) >= 2 else np.nan
+            own = [f"{m['theta_c']:.4f}" for m in rows if abs(m["T"] - t) < 1e-9]
+            lines.append(f"| {t:.2f} | {c_end * t:.4f} | {c_first * t:.4f} | {tc:.4f} | {', '.join(own) or '-'} |")
+        lines += ["", f"Slope at theta = 2.5: **c = {c_end:.3f}** (film-on-substrate estimate "
+                  f"{FILM_SUBSTRATE_SLOPE:.2f}: ratio {c_end / FILM_SUBSTRATE_SLOPE:.3f}); at the first step past "
+                  f"theta_c: c = {c_first:.3f}."]
+        if box:
+            lines += ["", f"Box check: T = 0.5 in L_b = H = 100 cm (200 T) at dx = T/1.5: <lambda_F> / T = "
+                      f"{box['lam_end'] / 0.5:.3f} at theta 2.5 (spectrum peak {box['peak'] / 0.5:.3f}), against "
+                      f"{[m for m in ref_runs if m['c'] == 1.5][0]['lam_end'] / ref_T:.3f} in the 100 T box at the same "
+                      f"dx / T; theta_c: {box['theta_c']:.4f}."]
+        plot(args, rows, box, c_end)
         lines += ["", "![wavelength against thickness](img/wavelength.png)"]
     if noise:
         ref, ref_end = noise[0][1]["lam"], noise[0][1]["lam_end"]
-        lines += ["", f"### Noise sensitivity (T = {T}, dx = T/{c:g})", "",
-                  "| perturbation | theta_c | <lambda_F> past theta_c (cm) | change | <lambda_F> at 2.5 (cm) | change |",
-                  "|---|---|---|---|---|---|"]
+        lines += ["", f"### Noise sensitivity (T = {T}, dx = T/{c:g}, 100 T box)", "",
+                  "| perturbation | theta_c | <lambda_F> / T past theta_c | change | <lambda_F> / T at 2.5 | change | peak lambda / T |",
+                  "|---|---|---|---|---|---|---|"]
         for label, m in noise:
-            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam']:.4f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
-                         f"{m['lam_end']:.4f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% |")
+            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam'] / T:.3f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
+                         f"{m['lam_end'] / T:.3f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% | {m['peak'] / T:.3f} |")
     bif = []
     for name, sets in bifurcation_runs(args):
         p = os.path.join(args.out, name)
@@ -227,16 +270,15 @@ def report(args):
                 t = f["timings"]
                 bif.append(dict(dx=width / nx, cells=f["mesh/cells"].shape[0], theta_c=float(f.attrs["theta_c"]),
                                 theta_b=float(f.attrs["theta_bifurcation"]),
-                                reason=plot_text(f.attrs["theta_bifurcation_reason"]),
                                 run=float(t["total"][()]) - float(t["bifurcation"][()]),
                                 search=float(t["bifurcation"][()])))
     if bif:
-        T = args.noise_thickness
-        lines += ["", f"### theta_c and theta_bifurcation against the mesh size (T = {T})", "",
+        Tb = args.bifurcation_thickness
+        lines += ["", f"### theta_c and theta_bifurcation against the mesh size (T = {Tb}, 100 T box)", "",
                   "| dx | cells | theta_c | theta_bifurcation | run to theta_c + 2 steps (s) | bifurcation search (s) |",
                   "|---|---|---|---|---|---|"]
         for b in bif:
-            lines.append(f"| T/{T / b['dx']:.3g} | {b['cells']} | {b['theta_c']:.4f} | {b['theta_b']:.4f} | "
+            lines.append(f"| T/{Tb / b['dx']:.3g} | {b['cells']} | {b['theta_c']:.4f} | {b['theta_b']:.4f} | "
                          f"{b['run']:.0f} | {b['search']:.0f} |")
         if len(bif) >= 2:
             dx = np.array([b["dx"] for b in bif])
@@ -254,38 +296,37 @@ def report(args):
     print("\n".join(lines))
 
 
-def plot(args, rows, extrap, fits):
+def plot(args, rows, box, c_end):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    colour = lambda t: plt.cm.viridis(t / 0.55)
-    for key, marker, ls in (("lam", "o", "-"), ("lam_end", "s", ":")):
-        for t in sorted(extrap):
-            ms = [m for m in rows if m["T"] == t and np.isfinite(m[key])]
-            if not ms:
-                continue
-            ax[0].plot([m["dx"] / t for m in ms], [m[key] / t for m in ms], marker, color=colour(t))
-            a, n = extrapolate(ms, key)
-            if n >= 2:
-                x = np.array([0.0] + [m["dx"] / t for m in ms])
-                b = linear_fit([m["dx"] for m in ms], [m[key] for m in ms])[1]
-                ax[0].plot(x, (a + b * x * t) / t, ls, color=colour(t),
-                           label=f"T = {t:.2f}" if key == "lam" else None)
-    ax[0].axhline(FILM_SUBSTRATE_SLOPE, ls="--", color="k", lw=0.8, label="5.96 (film on substrate)")
+    for T, colour in zip(sorted({m["T"] for m in rows}), ("C0", "C1", "C2")):
+        ms = [m for m in rows if m["T"] == T]
+        for key, marker, ls in (("lam", "o", "--"), ("lam_end", "s", "-")):
+            x = np.array([m["dx"] / T for m in ms])
+            y = np.array([m[key] / T for m in ms])
+            ax[0].plot(x, y, marker, color=colour, mfc="none" if T != min(m["T"] for m in rows) else colour,
+                       label=f"T = {T:.2f}, {'past theta_c' if key == 'lam' else 'theta 2.5'}")
+            if len(ms) >= 2:
+                a, b = linear_fit(x, y)
+                xx = np.array([0.0, x.max()])
+                ax[0].plot(xx, a + b * xx, ls, color=colour, lw=0.8)
+    ax[0].axhline(FILM_SUBSTRATE_SLOPE, ls=":", color="k", lw=0.8, label="5.96 (film on substrate)")
     ax[0].set_xlabel("dx / T")
-    ax[0].set_ylabel("<lambda_F> / T   (o past theta_c, s at theta 2.5)")
+    ax[0].set_ylabel("<lambda_F> / T")
     ax[0].set_xlim(left=0)
     ax[0].legend(fontsize=7)
     tt = np.linspace(0, 0.55, 10)
-    for key, marker, label in (("lam", "o", "past theta_c"), ("lam_end", "s", "theta = 2.5")):
-        Ts = [t for t in sorted(extrap) if np.isfinite(extrap[t][key][0])]
-        if key in fits:
-            ax[1].plot(Ts, [extrap[t][key][0] for t in Ts], marker, label=f"{label}, dx -> 0")
-            ax[1].plot(tt, fits[key] * tt, "-", lw=0.8, label=f"fit {fits[key]:.2f} T")
-    ax[1].plot(tt, FILM_SUBSTRATE_SLOPE * tt, "--", color="k", lw=0.8, label="5.96 T")
+    ax[1].plot(tt, c_end * tt, "-", label=f"{c_end:.2f} T (100 T box, dx -> 0)")
+    ax[1].plot(tt, FILM_SUBSTRATE_SLOPE * tt, ":", color="k", lw=0.8, label="5.96 T")
+    for m in rows:
+        if m["c"] == min(r["c"] for r in rows):
+            ax[1].plot(m["T"], m["lam_end"], "s", color="C0")
+    if box:
+        ax[1].plot(0.5, box["lam_end"], "D", color="C3", label="T = 0.5 in L_b = 100 cm, dx = T/1.5")
     ax[1].set_xlabel("T (cm)")
-    ax[1].set_ylabel("<lambda_F> (cm)")
+    ax[1].set_ylabel("<lambda_F> at theta = 2.5 (cm)")
     ax[1].legend(fontsize=8)
     fig.tight_layout()
     img = os.path.join(os.path.dirname(args.report), "img", "wavelength.png")
@@ -300,15 +341,17 @@ def main():
     p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "wavelength"))
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "wavelength.md"))
     p.add_argument("--ranks", type=int, default=1)
-    p.add_argument("--thicknesses", type=float, nargs="+", default=[0.1, 0.2, 0.25, 0.3, 0.4, 0.5])
+    p.add_argument("--thicknesses", type=float, nargs="+", default=[0.1, 0.2], help="full runs")
     p.add_argument("--refinements", type=float, nargs="+", default=[1.5, 2.0],
                    help="c in dx = T / c")
     p.add_argument("--box", type=float, default=100.0, help="L_b = H = box x T (0: 100 cm)")
     p.add_argument("--parallel", type=int, default=1, help="runs at a time")
-    p.add_argument("--noise-thickness", type=float, default=0.25)
+    p.add_argument("--noise-thickness", type=float, default=0.1)
+    p.add_argument("--bifurcation-thickness", type=float, default=0.25)
     p.add_argument("--noise-refinement", type=float, default=1.5)
     p.add_argument("--bifurcation-refinements", type=float, nargs="+", default=[1.5, 2.0, 3.0, 4.0])
     p.add_argument("--only-bifurcation", action="store_true", help="run only the theta_bifurcation runs")
+    p.add_argument("--skip-bifurcation", action="store_true", help="leave the theta_bifurcation runs out")
     args = p.parse_args()
     args.out = os.path.abspath(args.out)
     if args.what in ("run", "all"):
