@@ -3,7 +3,10 @@
 // innermost message; HDF5's automatic printing of its error stack is switched off.
 #include "engine/io/ResultFile.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -378,10 +381,27 @@ struct ResultFile::Impl {
   }
 };
 
+namespace {
+
+// True if another process holds the HDF5 lock of `path` (a run writing it). HDF5 takes an
+// flock when it opens a file, but H5Fcreate with H5F_ACC_TRUNC truncates before it tries the
+// lock, so a second run to the same output would destroy the first one's file: ask first.
+bool locked_by_another_process(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;  // absent (or unreadable: H5Fcreate reports that)
+  const bool busy = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return busy;
+}
+
+}  // namespace
+
 ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
   silence_hdf5_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
+  if (locked_by_another_process(impl_->partial))
+    reject(impl_->partial, "another run is writing this file");
   impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                         H5Fclose, impl_->partial, "create file");
 }

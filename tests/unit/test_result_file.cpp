@@ -237,6 +237,29 @@ TEST_F(ResultFileTest, SpectrumStoredWithTheFields) {
   EXPECT_THROW(without.append_field(1.1, field(1.1), {1.0}), std::runtime_error);
 }
 
+TEST_F(ResultFileTest, SecondWriterToTheSameFileIsRefusedAndTheFirstIsKept) {
+  ResultFile first(path_);
+  first.append_step({{"theta", 1.0}});
+  const pid_t child = fork();
+  if (child == 0) {  // another process: HDF5's lock is per process
+    int code = 0;
+    try {
+      ResultFile second(path_);
+      code = 1;  // must not get here
+    } catch (const std::runtime_error& e) {
+      code = std::string(e.what()).find("another run is writing this file") != std::string::npos ? 0 : 2;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  first.append_step({{"theta", 1.1}});
+  first.finish();
+  EXPECT_EQ(ResultReader(path_).step_series("theta"), (std::vector<double>{1.0, 1.1}));
+}
+
 TEST_F(ResultFileTest, RerunReplacesEarlierResult) {
   for (const std::string status : {"failed at theta = 1.2", "converged"}) {
     ResultFile out(path_);
