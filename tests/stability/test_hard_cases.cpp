@@ -44,9 +44,16 @@ void expect_invariants(const ResultReader& f, bool contact_must_hold) {
   const auto theta = f.step_series("theta");
   ASSERT_FALSE(theta.empty());
   for (const char* name : {"theta", "residual_norm", "energy", "min_det_F", "mean_sq_curvature",
-                           "contour_length", "mean_thickness", "mean_wavelength", "newton_iterations"}) {
+                           "contour_length", "mean_thickness", "newton_iterations"}) {
     for (double v : f.step_series(name)) ASSERT_TRUE(std::isfinite(v)) << name;
   }
+  // The mean wavelength of an exactly flat surface (zero spectrum) is undefined, NaN by
+  // definition; anywhere else it must be finite.
+  const auto c2 = f.step_series("mean_sq_curvature"), wavelength = f.step_series("mean_wavelength");
+  for (std::size_t s = 0; s < theta.size(); ++s)
+    if (c2[s] > 0.0) {
+      EXPECT_TRUE(std::isfinite(wavelength[s])) << "mean_wavelength at theta " << theta[s];
+    }
   for (double d : f.step_series("min_det_F")) EXPECT_GT(d, 0.0);
   for (std::size_t k = 0; k < f.field_thetas().size(); ++k)
     for (double v : f.displacement(k)) ASSERT_TRUE(std::isfinite(v)) << "stored field " << k;

@@ -51,8 +51,11 @@ def invariants(f):
     """The invariants that fail, as text (empty: all hold)."""
     bad = []
     s = f["steps"]
-    for name in s:
-        if not np.all(np.isfinite(s[name][()])) and name not in ("sulcal_thickness", "gyral_thickness"):
+    for name in s:  # NaN by definition: sulcal/gyral thickness without sulci/gyri, wavelength of a flat surface
+        values = s[name][()]
+        if name == "mean_wavelength":
+            values = values[s["mean_sq_curvature"][()] > 0]
+        if not np.all(np.isfinite(values)) and name not in ("sulcal_thickness", "gyral_thickness"):
             bad.append(f"non-finite /steps/{name}")
     if "fields" in f and not np.all(np.isfinite(f["fields/displacement"][()])):
         bad.append("non-finite displacement")
