@@ -45,6 +45,11 @@ add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
 
+# The plate stability model (SPEC.md section 7): dense LAPACK through Teuchos, no Tpetra.
+add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)
+target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_plate PUBLIC trilinos_iface)
+
 # --- Tpetra: distributed mesh, DOFs and assembly -----------------------------------------------
 add_library(gyrify_engine STATIC
   engine/mesh/DofMap.cpp engine/mesh/RootGather.cpp
@@ -71,10 +76,11 @@ add_custom_target(gyrify_version
   COMMENT "Recording the git hash")
 add_executable(gyrify
   apps/main.cpp apps/RunCommand.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
-  apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp ${GYRIFY_VERSION_CPP})
+  apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
+  ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables)
+target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables gyrify_plate)
 
 include(CTest)
 if(BUILD_TESTING)

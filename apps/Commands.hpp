@@ -16,5 +16,6 @@ enum ExitCode : int {
 
 int run_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
+int stability_command(const std::vector<std::string>& args);
 
 }  // namespace gyrify

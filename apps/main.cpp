@@ -1,5 +1,5 @@
 // gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
-// runs on one rank). Subcommands: run, check.
+// runs on one rank). Subcommands: run, check, stability.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -19,6 +19,8 @@ const char* kUsage =
     "        --from starts from the last stored field (and its growth) of an earlier result\n"
     "  check SCENE.yaml [--set key.path=value ...]\n"
     "        validate the scene, print it with all defaults and the mesh it gives\n"
+    "  stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N] [-o OUT.h5]\n"
+    "        linear stability of a plate of varying rigidity on a half-space (SPEC.md section 7)\n"
     "  --version\n";
 
 }  // namespace
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   }
   if (command == "run") return gyrify::run_command(args);
   if (command == "check") return gyrify::check_command(args);
+  if (command == "stability") return gyrify::stability_command(args);
   if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
   return gyrify::kExitUsage;
 }

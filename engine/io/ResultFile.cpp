@@ -508,13 +508,21 @@ void ResultFile::append_newton_history(int step, const std::vector<double>& resi
 }
 
 void ResultFile::write_array(const std::string& path, const std::vector<double>& values) {
+  write_matrix(path, 0, values.size(), values);
+}
+
+void ResultFile::write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
+                              const std::vector<double>& values) {
   const auto slash = path.rfind('/');
   if (slash == std::string::npos || slash == 0 || path[0] != '/')
     reject(impl_->partial, "write_array needs a path /group/name (got '" + path + "')");
+  if (values.size() != (rows == 0 ? cols : rows * cols))
+    reject(impl_->partial, "write_matrix: " + std::to_string(values.size()) + " values for " + path);
   check_name(impl_->partial, "array", path.substr(slash + 1));
   const Handle group = open_or_create_group(impl_->id(), path.substr(0, slash), impl_->partial);
-  write_dataset(group.get(), path.substr(slash + 1), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                {values.size()}, values.data(), impl_->partial);
+  const std::vector<hsize_t> dims = rows == 0 ? std::vector<hsize_t>{cols} : std::vector<hsize_t>{rows, cols};
+  write_dataset(group.get(), path.substr(slash + 1), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims,
+                values.data(), impl_->partial);
   impl_->flush();
 }
 

@@ -67,6 +67,9 @@ class ResultFile {
   void append_newton_history(int step, const std::vector<double>& residuals);
   // A whole 1-D series at `path` (e.g. "/bifurcation/theta"), its group created if needed.
   void write_array(const std::string& path, const std::vector<double>& values);
+  // A whole 2-D array [rows][cols] (row-major values) at `path`.
+  void write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
+                    const std::vector<double>& values);
   void set_status(const std::string& status);
   // Flushes, closes and renames "<path>.partial" to <path>.
   void finish();
@@ -93,7 +96,7 @@ class ResultReader {
   bool has(const std::string& dataset_path) const;
   MeshArrays mesh() const;
   std::vector<double> step_series(const std::string& name) const;
-  std::vector<double> array(const std::string& path) const;  // as written by write_array
+  std::vector<double> array(const std::string& path) const;  // write_array, write_matrix (row-major)
   std::vector<double> field_thetas() const;
   std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
   std::vector<double> spectrum(std::size_t stored_index) const;      // |h_m|^2, m = 1, 2, ...

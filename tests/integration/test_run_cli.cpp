@@ -197,3 +197,21 @@ TEST(Cli, UnwritableResultStopsWithAMessage) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("gyrify run: -o a_file/run.h5:"), std::string::npos) << r.output;
 }
+
+TEST(Cli, StabilityThresholdIsPrintedAndStored) {
+  const ProcessResult r = run("stability --kappa-ratio 0 --threshold --modes 16 -o plate.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto at = r.output.find("gamma_c = ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double printed = std::stod(r.output.substr(at + 10));
+  const double k = 4.0 * M_PI;  // homogeneous, E_hat = 2000: the n = 2 mode
+  EXPECT_NEAR(printed, -(k * k + 2000.0 / k), 1e-7 * 317.0);
+  const ResultReader f((work_dir() / "plate.h5").string());
+  EXPECT_NEAR(f.numeric_attribute("gamma_c"), printed, 1e-9 * 317.0);
+  EXPECT_EQ(f.array("/modes/eigenvalues").size(), 4u);
+  EXPECT_EQ(f.array("/modes/profiles").size(), 4u * 512u);
+  EXPECT_EQ(f.array("/convergence/gamma_c").size(), 4u);
+  EXPECT_EQ(run("stability --kappa-ratio 1.5").exit_code, 2);
+  EXPECT_EQ(run("stability --gamma -100 --threshold").exit_code, 2);
+  EXPECT_EQ(run("stability --modes x").exit_code, 2);
+}
