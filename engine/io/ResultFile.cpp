@@ -625,7 +625,14 @@ std::vector<double> ResultReader::step_series(const std::string& name) const {
 }
 
 std::vector<double> ResultReader::array(const std::string& path) const {
-  return read_table<double>(impl_->file.get(), path, H5T_NATIVE_DOUBLE, {}, impl_->path);
+  const Handle dataset = open_dataset(impl_->file.get(), path, impl_->path);
+  hsize_t size = 1;
+  for (hsize_t d : extent(dataset.get(), impl_->path, path)) size *= d;
+  std::vector<double> values(size);
+  if (size > 0)
+    check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          impl_->path, "read " + path);
+  return values;
 }
 
 std::vector<double> ResultReader::field_thetas() const {
