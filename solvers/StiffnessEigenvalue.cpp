@@ -24,12 +24,14 @@ using Node = Tpetra::Map<>::node_type;
 using MV = Thyra::MultiVectorBase<double>;
 using OP = Thyra::LinearOpBase<double>;
 
-// The search for a negative eigenvalue: a basis of 15 vectors restarted once. A negative
-// eigenvalue of T is exterior and separated from the positive accumulation at 0+, and converges
-// within it; without one, the search ends there (30 inner solves at most): K is positive
-// semi-definite.
-constexpr int kSearchBlocks = 15;
-constexpr int kSearchRestarts = 1;
+// The search for a negative eigenvalue: a basis of 20 vectors restarted twice (60 inner solves
+// at most; without a negative eigenvalue the search ends there: K is positive semi-definite).
+// A negative eigenvalue of T is exterior, but in a deep box the white matter's shear modes make
+// the positive end of T's spectrum large (1 / lambda = 685 for the 25 cm box) and the negative
+// one relatively close to the accumulation at 0+: with 15 vectors restarted once the search
+// missed negative eigenvalues of -0.04 there and reported theta_bifurcation 0.05 too late.
+constexpr int kSearchBlocks = 20;
+constexpr int kSearchRestarts = 2;
 
 // T = M^1/2 K(u)^-1 M^1/2 and a copy of the start vector.
 struct ShiftInvert {
