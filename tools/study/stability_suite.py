@@ -53,7 +53,7 @@ def invariants(f):
     s = f["steps"]
     for name in s:  # NaN by definition: sulcal/gyral thickness without sulci/gyri, wavelength of a flat surface
         values = s[name][()]
-        if name == "mean_wavelength":
+        if name in ("mean_wavelength", "mean_wavenumber"):
             values = values[s["mean_sq_curvature"][()] > 0]
         if not np.all(np.isfinite(values)) and name not in ("sulcal_thickness", "gyral_thickness"):
             bad.append(f"non-finite /steps/{name}")
