@@ -189,10 +189,10 @@ def report(args):
         box = measure(box_path)
         box.update(T=0.5, c=1.5, path=box_path, label=" (L_b = 100 cm)")
     noise = []
-    T, c = args.noise_thickness, args.noise_refinement
+    Tn, cn = args.noise_thickness, args.noise_refinement
     for tag, label in [("", "a = 0.07, seed 1"), ("_a0.035", "a = 0.035"), ("_a0.14", "a = 0.14"),
                        ("_seed2", "seed 2"), ("_seed3", "seed 3")]:
-        p = os.path.join(args.out, run_name(T, c, tag))
+        p = os.path.join(args.out, run_name(Tn, cn, tag))
         if os.path.exists(p):
             noise.append((label, measure(p)))
 
@@ -254,12 +254,12 @@ def report(args):
         lines += ["", "![wavelength against thickness](img/wavelength.png)"]
     if noise:
         ref, ref_end = noise[0][1]["lam"], noise[0][1]["lam_end"]
-        lines += ["", f"### Noise sensitivity (T = {T}, dx = T/{c:g}, 100 T box)", "",
+        lines += ["", f"### Noise sensitivity (T = {Tn}, dx = T/{cn:g}, 100 T box)", "",
                   "| perturbation | theta_c | <lambda_F> / T past theta_c | change | <lambda_F> / T at 2.5 | change | peak lambda / T |",
                   "|---|---|---|---|---|---|---|"]
         for label, m in noise:
-            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam'] / T:.3f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
-                         f"{m['lam_end'] / T:.3f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% | {m['peak'] / T:.3f} |")
+            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam'] / Tn:.3f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
+                         f"{m['lam_end'] / Tn:.3f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% | {m['peak'] / Tn:.3f} |")
     bif = []
     for name, sets in bifurcation_runs(args):
         p = os.path.join(args.out, name)
