@@ -234,14 +234,17 @@ def report(args):
                   "problem: R^2 = 1 by construction); theta_c from <C^2>(theta) scaled by "
                   f"({ref_T}/T)^2 at each dx, extrapolated in dx. Where a T was also run, its own theta_c "
                   "is given for comparison.", "",
-                  "| T (cm) | <lambda_F> at 2.5 (cm) | <lambda_F> past theta_c (cm) | theta_c (scaled, dx -> 0) | "
-                  "theta_c measured at dx = T/1.5, T/2 |", "|---|---|---|---|---|"]
+                  "| T (cm) | <lambda_F> at 2.5 (cm), dx -> 0 | <lambda_F> past theta_c (cm), dx -> 0 | "
+                  "theta_c (scaled) at " + ", ".join(f"dx = T/{m['c']:g}" for m in ref_runs) + " | dx -> 0 | "
+                  "theta_c of the runs at that T |", "|---|---|---|---|---|---|"]
         for t in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5):
             pts = [(m["dx"] / ref_T, scaled_theta_c(m["path"], t)) for m in ref_runs]
             ok = [(x, y) for x, y in pts if np.isfinite(y)]
             tc = linear_fit(*map(np.array, zip(*ok)))[0] if len(ok) >= 2 else np.nan
             own = [f"{m['theta_c']:.4f}" for m in rows if abs(m["T"] - t) < 1e-9]
-            lines.append(f"| {t:.2f} | {c_end * t:.4f} | {c_first * t:.4f} | {tc:.4f} | {', '.join(own) or '-'} |")
+            per_dx = ", ".join(f"{y:.4f}" for _, y in pts)
+            lines.append(f"| {t:.2f} | {c_end * t:.4f} | {c_first * t:.4f} | {per_dx} | {tc:.4f} | "
+                         f"{', '.join(own) or '-'} |")
         lines += ["", f"Slope at theta = 2.5: **c = {c_end:.3f}** (film-on-substrate estimate "
                   f"{FILM_SUBSTRATE_SLOPE:.2f}: ratio {c_end / FILM_SUBSTRATE_SLOPE:.3f}); at the first step past "
                   f"theta_c: c = {c_first:.3f}."]
