@@ -321,7 +321,11 @@ def plot(args, rows, box, c_end):
     ax[0].set_xlim(left=0)
     ax[0].legend(fontsize=7)
     tt = np.linspace(0, 0.55, 10)
-    ax[1].plot(tt, c_end * tt, "-", label=f"{c_end:.2f} T (100 T box, dx -> 0)")
+    ref_T = max(sorted({m["T"] for m in rows if sum(r["T"] == m["T"] for r in rows) >= 2}) or [rows[0]["T"]])
+    for m, ls in zip(sorted([m for m in rows if m["T"] == ref_T], key=lambda m: m["c"]), ("-", "-.")):
+        ax[1].plot(tt, m["lam_end"] / ref_T * tt, ls, color="C0", lw=1.0,
+                   label=f"{m['lam_end'] / ref_T:.2f} T (100 T box, dx = T/{m['c']:g})")
+    ax[1].plot(tt, c_end * tt, "--", color="0.6", lw=0.8, label=f"{c_end:.2f} T (linear in dx to 0; see text)")
     ax[1].plot(tt, FILM_SUBSTRATE_SLOPE * tt, ":", color="k", lw=0.8, label="5.96 T")
     for m in rows:
         if m["c"] == min(r["c"] for r in rows):
