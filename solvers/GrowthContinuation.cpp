@@ -9,13 +9,13 @@
 
 namespace gyrify {
 
-namespace {
-
-std::string format_theta(const char* what, double theta) {
-  char buf[96];
+std::string at_theta(const char* what, double theta) {
+  char buf[192];
   std::snprintf(buf, sizeof buf, "%s at theta = %.6g", what, theta);
   return buf;
 }
+
+namespace {
 
 void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.newton_iterations += attempt.newton_iterations;
@@ -45,7 +45,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
 
   while (first || theta < growth_.stop - eps) {
     if (should_stop && should_stop()) {
-      result.status = format_theta("interrupted", theta);
+      result.status = at_theta("interrupted", theta);
       return result;
     }
     StepRecord rec;
@@ -68,7 +68,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       ++rec.cuts;
       increment *= 0.5;
       if (first || increment < growth_.min_step * (1.0 - 1e-12)) {
-        result.status = format_theta("failed", target);
+        result.status = at_theta("failed", target);
         result.total_cuts += rec.cuts;
         assembler_.set_growth(theta, rec.index);
         return result;

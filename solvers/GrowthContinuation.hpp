@@ -16,6 +16,9 @@
 
 namespace gyrify {
 
+// "<what> at theta = <theta>" (%.6g), the form of every status and reason that names a growth.
+std::string at_theta(const char* what, double theta);
+
 struct StepRecord {
   int index = 0;             // accepted steps so far (0 = the state at theta = start)
   double theta = 1.0;

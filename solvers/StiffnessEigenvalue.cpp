@@ -128,24 +128,23 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
 
 }  // namespace
 
-double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) {
-  const ShiftInvert t = impl_->shift_invert(u);
-  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", kSearchBlocks, kSearchRestarts, impl_->iterations);
-  const double lambda = most_negative < 0.0 ? 1.0 / most_negative : 0.0;
-  return lambda < -impl_->zero_tolerance ? lambda : std::numeric_limits<double>::infinity();
-}
+double StiffnessEigenvalue::negative_eigenvalue(const Vector& u) { return negative(u, nullptr); }
 
-double StiffnessEigenvalue::negative_mode(const Vector& u, Vector& mode) {
+double StiffnessEigenvalue::negative_mode(const Vector& u, Vector& mode) { return negative(u, &mode); }
+
+double StiffnessEigenvalue::negative(const Vector& u, Vector* mode) {
   const ShiftInvert t = impl_->shift_invert(u);
   RCP<MV> y;
-  const double most_negative = extreme_eigenvalue(t.op, t.start, "SR", kSearchBlocks, kSearchRestarts, impl_->iterations, &y);
-  if (!(most_negative < 0.0) || !(1.0 / most_negative < -impl_->zero_tolerance))
-    return std::numeric_limits<double>::infinity();
-  // T y = (1/lambda) y with y = M^1/2 v: v = M^-1/2 y.
-  const RCP<const MultiVector> y_tpetra =
-      Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>::getConstTpetraMultiVector(y);
-  mode.elementWiseMultiply(1.0, *impl_->inv_sqrt_mass, *y_tpetra->getVector(0), 0.0);
-  return 1.0 / most_negative;
+  const double most_negative =
+      extreme_eigenvalue(t.op, t.start, "SR", kSearchBlocks, kSearchRestarts, impl_->iterations, mode ? &y : nullptr);
+  const double lambda = most_negative < 0.0 ? 1.0 / most_negative : 0.0;
+  if (!(lambda < -impl_->zero_tolerance)) return std::numeric_limits<double>::infinity();
+  if (mode) {  // T y = (1/lambda) y with y = M^1/2 v: v = M^-1/2 y.
+    const RCP<const MultiVector> y_tpetra =
+        Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>::getConstTpetraMultiVector(y);
+    mode->elementWiseMultiply(1.0, *impl_->inv_sqrt_mass, *y_tpetra->getVector(0), 0.0);
+  }
+  return lambda;
 }
 
 double StiffnessEigenvalue::lowest_positive(const Vector& u) {

@@ -42,6 +42,7 @@ class StiffnessEigenvalue {
   double zero_tolerance() const;  // 1e-6 E_GM / T0^2  // Krylov-Schur iterations of the last call (one solve each)
 
  private:
+  double negative(const Vector& u, Vector* mode);  // both of the above
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,7 +1,8 @@
 #include "solvers/UnfoldedBranch.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 
 #include <Tpetra_Vector.hpp>
@@ -15,10 +16,11 @@ namespace gyrify {
 
 namespace {
 
-std::string at(const char* what, double theta) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s%.6g", what, theta);
-  return buf;
+// A growth in the reasons' usual precision (as at_theta).
+std::string growth(double theta) {
+  std::ostringstream out;
+  out << std::setprecision(6) << theta;
+  return out.str();
 }
 
 }  // namespace
@@ -57,7 +59,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
   const double start = branch.growth.start;
   RCP<Vector> u = assembler.create_vector();
   if (!advance(*u, start, start)) {
-    est.reason = at("the unfolded branch did not converge at theta = ", start);
+    est.reason = at_theta("the unfolded branch did not converge", start);
     return est;
   }
   // Probe until K has a negative eigenvalue; (theta_lo, u_lo): the last state found (or taken)
@@ -68,15 +70,15 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
   for (;;) {
     theta_hi = std::min(theta_hi, search.theta_max);
     if (!advance(*u, theta_lo, theta_hi)) {
-      est.reason = at("the unfolded branch did not converge beyond theta = ", theta_lo);
+      est.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo);
       return est;
     }
     if (negative(*u, theta_hi) < 0.0) break;
     theta_lo = theta_hi;
     u_lo.update(1.0, *u, 0.0);
     if (theta_lo >= search.theta_max - 1e-12) {
-      est.reason = at("the tangent stiffness stays positive definite on the unfolded branch up to theta = ",
-                      theta_lo);
+      est.reason = "the tangent stiffness stays positive definite on the unfolded branch up to theta = " +
+                   growth(theta_lo);
       return est;
     }
     theta_hi = theta_lo + search.probe;
@@ -85,7 +87,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
     const double theta_m = 0.5 * (theta_lo + theta_hi);
     u->update(1.0, u_lo, 0.0);
     if (!advance(*u, theta_lo, theta_m)) {
-      est.reason = at("the unfolded branch did not converge at theta = ", theta_m);
+      est.reason = at_theta("the unfolded branch did not converge", theta_m);
       return est;
     }
     if (negative(*u, theta_m) < 0.0) {
@@ -96,8 +98,8 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
     }
   }
   est.theta = 0.5 * (theta_lo + theta_hi);
-  est.reason = at("the tangent stiffness of the unfolded branch turns indefinite between theta = ", theta_lo) +
-               at(" and ", theta_hi);
+  est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " +
+               growth(theta_lo) + " and " + growth(theta_hi);
   return est;
 }
 

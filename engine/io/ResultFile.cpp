@@ -217,25 +217,37 @@ std::vector<hsize_t> extent(hid_t dataset, const std::string& file, const std::s
   return dims;
 }
 
+// Row `row` of a dataset whose current extent is `dims`: the file dataspace with that row
+// selected, and the memory dataspace of one row.
+struct RowSpaces {
+  Handle file_space;
+  Handle mem_space;
+};
+
+RowSpaces select_row(hid_t dataset, std::vector<hsize_t> dims, hsize_t row, const std::string& file,
+                     const std::string& name) {
+  std::vector<hsize_t> start(dims.size(), 0);
+  start[0] = row;
+  dims[0] = 1;
+  RowSpaces r{checked(H5Dget_space(dataset), H5Sclose, file, "get dataspace of " + name),
+              simple_space(dims, dims, file)};
+  check(H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, dims.data(),
+                            nullptr),
+        file, "select row of " + name);
+  return r;
+}
+
 // Appends one row (all dimensions but the first, `values` holding all of it) to `name`.
 void append_row(hid_t loc, const std::string& name, const double* values,
                 const std::string& file) {
   const Handle dataset = checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, file,
                                  "open dataset " + name);
   std::vector<hsize_t> dims = extent(dataset.get(), file, name);
-  std::vector<hsize_t> start(dims.size(), 0);
-  std::vector<hsize_t> count = dims;
-  start[0] = dims[0];
-  count[0] = 1;
+  const hsize_t row = dims[0];
   dims[0] += 1;
   check(H5Dset_extent(dataset.get(), dims.data()), file, "extend dataset " + name);
-  const Handle file_space =
-      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                            count.data(), nullptr),
-        file, "select row of " + name);
-  const Handle mem_space = simple_space(count, count, file);
-  check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
+  const RowSpaces r = select_row(dataset.get(), dims, row, file, name);
+  check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(),
                  H5P_DEFAULT, values),
         file, "append to dataset " + name);
 }
@@ -316,19 +328,11 @@ std::vector<double> read_row(hid_t file_id, const std::string& name, std::size_t
     reject(file, name + " row " + std::to_string(index) + " out of range (" +
                      std::to_string(dims[0]) + " stored)");
   }
-  std::vector<hsize_t> start(dims.size(), 0), count = dims;
-  start[0] = index;
-  count[0] = 1;
-  const Handle file_space =
-      checked(H5Dget_space(dataset.get()), H5Sclose, file, "get dataspace of " + name);
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                            count.data(), nullptr),
-        file, "select row of " + name);
-  const Handle mem_space = simple_space(count, count, file);
+  const RowSpaces r = select_row(dataset.get(), dims, index, file, name);
   hsize_t size = 1;
   for (std::size_t d = 1; d < dims.size(); ++d) size *= dims[d];
   std::vector<double> values(size);
-  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(),
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(),
                 H5P_DEFAULT, values.data()),
         file, "read " + name);
   return values;

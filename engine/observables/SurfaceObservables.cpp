@@ -42,6 +42,15 @@ P2 node(const std::vector<double>& xy, long i, double width) {
   return {xy[2 * i] + shift, xy[2 * i + 1]};
 }
 
+// Top node i and its two neighbours (periodic images at the seam).
+struct Corner {
+  P2 prev, at, next;
+};
+
+Corner corner(const SurfaceGeometry& g, long i) {
+  return {node(g.top, i - 1, g.width), node(g.top, i, g.width), node(g.top, i + 1, g.width)};
+}
+
 double seg_len(P2 a, P2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 // Squared distance from p to the segment [a, b].
@@ -76,8 +85,7 @@ std::vector<double> surface_curvature(const SurfaceGeometry& g) {
   const long n = static_cast<long>(g.X.size());
   std::vector<double> k(n, 0.0);
   for (long i = 0; i < n; ++i) {
-    const P2 p0 = node(g.top, i - 1, g.width), p1 = node(g.top, i, g.width),
-             p2 = node(g.top, i + 1, g.width);
+    const auto [p0, p1, p2] = corner(g, i);
     const double ax = p1.x - p0.x, ay = p1.y - p0.y, bx = p2.x - p1.x, by = p2.y - p1.y;
     const double cross = ax * by - ay * bx;
     const double den =
@@ -92,8 +100,7 @@ std::vector<double> surface_node_weights(const SurfaceGeometry& g) {
   const long n = static_cast<long>(g.X.size());
   std::vector<double> w(n, 0.0);
   for (long i = 0; i < n; ++i) {
-    const P2 p0 = node(g.top, i - 1, g.width), p1 = node(g.top, i, g.width),
-             p2 = node(g.top, i + 1, g.width);
+    const auto [p0, p1, p2] = corner(g, i);
     w[i] = 0.5 * (seg_len(p0, p1) + seg_len(p1, p2));
   }
   return w;

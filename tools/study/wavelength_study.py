@@ -78,15 +78,16 @@ def geometry_of(args, T, c):
 
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
-    todo = [(n, s) for n, s in runs(args) + ([] if args.skip_bifurcation else bifurcation_runs(args))
-            if not os.path.exists(os.path.join(args.out, n)) and not os.path.exists(os.path.join(args.out, n + ".partial"))]
+    # A run whose file (or .partial file: another process may be writing it) exists is skipped.
+    pending = [(n, s) for n, s in runs(args) + ([] if args.skip_bifurcation else bifurcation_runs(args))
+               if not os.path.exists(os.path.join(args.out, n)) and not os.path.exists(os.path.join(args.out, n + ".partial"))]
     if args.only_bifurcation:
-        todo = [(n, s) for n, s in todo if n.endswith("_bif.h5")]
-    print(f"{len(todo)} runs to do in {args.out}, {args.parallel} at a time", flush=True)
+        pending = [(n, s) for n, s in pending if n.endswith("_bif.h5")]
+    print(f"{len(pending)} runs to start in {args.out}, {args.parallel} at a time", flush=True)
     running = []
-    while todo or running:
-        while todo and len(running) < args.parallel:
-            name, sets = todo.pop(0)
+    while pending or running:
+        while pending and len(running) < args.parallel:
+            name, sets = pending.pop(0)
             cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
                    args.gyrify, "run", SCENE, "--quiet", "-o", os.path.join(args.out, name)]
             for s in sets:
