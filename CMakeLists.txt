@@ -26,7 +26,7 @@ target_include_directories(trilinos_iface SYSTEM INTERFACE
 target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CXX)
 
 # --- Trilinos-free libraries (compile fast) ---------------------------------------------------
-add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp)
+add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
 
@@ -75,7 +75,7 @@ add_custom_target(gyrify_version
   BYPRODUCTS ${GYRIFY_VERSION_CPP}
   COMMENT "Recording the git hash")
 add_executable(gyrify
-  apps/main.cpp apps/RunCommand.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
+  apps/main.cpp apps/RunCommand.cpp apps/Simulation.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)

@@ -27,6 +27,8 @@ RunArguments parse_run_arguments(const std::vector<std::string>& args) {
       a.overrides.push_back(s.substr(6));
     } else if (s == "--from") {
       a.initial_state = value("--from");
+    } else if (s == "--resume") {
+      a.resume = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -38,6 +40,7 @@ RunArguments parse_run_arguments(const std::vector<std::string>& args) {
     }
   }
   if (a.scene_path.empty()) throw UsageError("no scene file given");
+  if (a.resume && !a.initial_state.empty()) throw UsageError("--resume and --from exclude each other");
   if (a.output_path.empty()) a.output_path = default_output(a.scene_path);
   return a;
 }

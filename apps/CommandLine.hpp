@@ -1,5 +1,5 @@
 // Arguments of `gyrify run` and `gyrify check`:
-//   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5] [--quiet]
+//   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5 | --resume] [--quiet]
 #pragma once
 
 #include <stdexcept>
@@ -17,6 +17,7 @@ struct RunArguments {
   std::string output_path;  // default: the scene's file name with .h5, in the current folder
   std::vector<std::string> overrides;
   std::string initial_state;  // --from RESULT.h5: start from its last stored field and growth
+  bool resume = false;        // --resume: continue from OUT.h5.checkpoint when there is one
   bool quiet = false;
 };
 

@@ -14,9 +14,11 @@ namespace {
 
 const char* kUsage =
     "usage: gyrify <command> [arguments]\n"
-    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5] [--quiet]\n"
+    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5 | --resume] [--quiet]\n"
     "        grow the slab through the scene's schedule and write the result file;\n"
-    "        --from starts from the last stored field (and its growth) of an earlier result\n"
+    "        --from starts from the last stored field (and its growth) of an earlier result;\n"
+    "        --resume continues from OUT.h5.checkpoint (written every output.checkpoint_every\n"
+    "        steps and on SIGTERM/SIGUSR1/SIGINT, after which the run exits with status 4)\n"
     "  check SCENE.yaml [--set key.path=value ...]\n"
     "        validate the scene, print it with all defaults and the mesh it gives\n"
     "  stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N] [-o OUT.h5]\n"

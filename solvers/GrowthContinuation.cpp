@@ -34,7 +34,7 @@ GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver,
     : assembler_(assembler), solver_(solver), growth_(growth) {}
 
 ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step,
-                                           const StopQuery& should_stop) {
+                                           const StopQuery& should_stop, const ContinuationStart* start) {
   using clock = std::chrono::steady_clock;
   ContinuationResult result;
   Vector trial(u, Teuchos::Copy);
@@ -42,10 +42,19 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
   double theta = growth_.start;
   double increment = growth_.step;
   bool first = true;
+  if (start) {
+    theta = start->theta;
+    increment = start->increment;
+    result.steps = start->steps;
+    result.total_cuts = start->total_cuts;
+    result.last_theta = theta;
+    first = false;
+  }
 
   while (first || theta < growth_.stop - eps) {
     if (should_stop && should_stop()) {
       result.status = at_theta("interrupted", theta);
+      result.next_increment = increment;
       return result;
     }
     StepRecord rec;
@@ -97,8 +106,11 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     ++result.steps;
     if (rec.cuts == 0) increment = std::min(growth_.step, 2.0 * increment);
     first = false;
+    rec.next_increment = increment;
+    rec.total_cuts = result.total_cuts;
     if (on_step && !on_step(rec, u)) break;
   }
+  result.next_increment = increment;
   result.converged = true;
   result.status = "converged";
   return result;

@@ -33,6 +33,19 @@ struct StepRecord {
   bool stability_tested = false;
   double negative_eigenvalue = 0.0;
   bool branch_switched = false;
+  // Where the schedule stands after this step (for a checkpoint): the increment of the next
+  // step and the cuts of the whole run so far.
+  double next_increment = 0.0;
+  int total_cuts = 0;
+};
+
+// Continue a schedule where an earlier run stopped (a checkpoint): the last accepted growth,
+// the next increment and the counts so far; u must hold the state at theta.
+struct ContinuationStart {
+  double theta = 1.0;
+  double increment = 0.0;
+  int steps = 0;
+  int total_cuts = 0;
 };
 
 struct ContinuationResult {
@@ -41,6 +54,7 @@ struct ContinuationResult {
   double last_theta = 0.0;   // last converged growth
   int steps = 0;
   int total_cuts = 0;
+  double next_increment = 0.0;  // growth increment the next step would take
 };
 
 class GrowthContinuation {
@@ -55,8 +69,10 @@ class GrowthContinuation {
   using StopQuery = std::function<bool()>;
 
   // Runs the schedule from u (usually 0); u ends at the last converged state. `on_step` is called
-  // after every accepted step; `should_stop` is asked between steps (an interruption).
-  ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop);
+  // after every accepted step; `should_stop` is asked between steps (an interruption). With
+  // `start`, continues an earlier run from its checkpoint instead of solving theta = start first.
+  ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
+                         const ContinuationStart* start = nullptr);
 
   // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
   void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }

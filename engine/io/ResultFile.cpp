@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -338,7 +339,39 @@ std::vector<double> read_row(hid_t file_id, const std::string& name, std::size_t
   return values;
 }
 
+// Names of the members of group `name` (sorted by name).
+std::vector<std::string> member_names(hid_t loc, const std::string& name, const std::string& file) {
+  const Handle group = checked(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, file, "open group " + name);
+  H5G_info_t info;
+  check(H5Gget_info(group.get(), &info), file, "get info of " + name);
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t length = H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
+                                              nullptr, 0, H5P_DEFAULT);
+    if (length < 0) fail(file, "get name of member " + std::to_string(i) + " of " + name);
+    std::string member(static_cast<std::size_t>(length) + 1, '\0');
+    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, member.data(),
+                       member.size(), H5P_DEFAULT);
+    member.resize(static_cast<std::size_t>(length));
+    names.push_back(member);
+  }
+  return names;
+}
+
+double read_attribute(hid_t loc, const std::string& name, const std::string& file) {
+  const Handle attribute = checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose, file,
+                                   "open attribute " + name);
+  double value = 0.0;
+  check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), file, "read attribute " + name);
+  return value;
+}
+
+const char* const kCheckpointAttributes[] = {"checkpoint_theta", "checkpoint_increment",
+                                             "checkpoint_steps", "checkpoint_cuts"};
+
 }  // namespace
+
+std::string checkpoint_path_for(const std::string& result_path) { return result_path + ".checkpoint"; }
 
 // ---- ResultFile ------------------------------------------------------------------------------
 
@@ -410,7 +443,71 @@ ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()
                         H5Fclose, impl_->partial, "create file");
 }
 
+ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(std::make_unique<Impl>()) {
+  silence_hdf5_errors();
+  impl_->path = path;
+  impl_->partial = path + ".partial";
+  const std::string checkpoint = checkpoint_path_for(path);
+  if (locked_by_another_process(impl_->partial))
+    reject(impl_->partial, "another run is writing this file");
+  std::error_code error;
+  std::filesystem::copy_file(checkpoint, impl_->partial, std::filesystem::copy_options::overwrite_existing,
+                             error);
+  if (error) reject(checkpoint, "cannot copy to " + impl_->partial + ": " + error.message());
+  impl_->file = checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose,
+                        impl_->partial, "open file");
+  const hid_t id = impl_->file.get();
+  const std::string& file = impl_->partial;
+  state.theta = read_attribute(id, "checkpoint_theta", file);
+  state.increment = read_attribute(id, "checkpoint_increment", file);
+  state.steps = int(read_attribute(id, "checkpoint_steps", file));
+  state.total_cuts = int(read_attribute(id, "checkpoint_cuts", file));
+  state.displacement = read_table<double>(id, "/checkpoint/displacement", H5T_NATIVE_DOUBLE, {}, file);
+  state.spectrum = read_table<double>(id, "/checkpoint/spectrum", H5T_NATIVE_DOUBLE, {}, file);
+  for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
+  check(H5Ldelete(id, "/checkpoint", H5P_DEFAULT), file, "delete /checkpoint");
+  // What the appends need to know about the file so far.
+  if (link_exists(id, "/steps", file)) impl_->step_names = member_names(id, "/steps", file);
+  if (link_exists(id, "/mesh", file)) {
+    const Handle nodes = open_dataset(id, "/mesh/nodes", file);
+    impl_->n_nodes = extent(nodes.get(), file, "/mesh/nodes")[0];
+  }
+  if (link_exists(id, "/fields", file) && link_exists(id, "/fields/spectrum", file)) {
+    const Handle spectrum = open_dataset(id, "/fields/spectrum", file);
+    impl_->n_modes = extent(spectrum.get(), file, "/fields/spectrum")[1];
+  }
+  impl_->flush();
+}
+
 ResultFile::~ResultFile() = default;
+
+void ResultFile::write_checkpoint(const RunCheckpoint& state) {
+  const std::string& file = impl_->partial;
+  const std::string checkpoint = checkpoint_path_for(impl_->path);
+  const std::string temporary = checkpoint + ".tmp";
+  // A closed file is a consistent file: close, copy, reopen.
+  check(impl_->file.close(), file, "close file");
+  std::error_code error;
+  std::filesystem::copy_file(file, temporary, std::filesystem::copy_options::overwrite_existing, error);
+  impl_->file = checked(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "reopen file");
+  if (error) reject(temporary, "cannot write the checkpoint: " + error.message());
+  {
+    const Handle copy = checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose,
+                                temporary, "open file");
+    const double values[] = {state.theta, state.increment, double(state.steps), double(state.total_cuts)};
+    for (std::size_t k = 0; k < 4; ++k)
+      write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k],
+                      temporary);
+    const Handle group = open_or_create_group(copy.get(), "/checkpoint", temporary);
+    write_dataset(group.get(), "displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                  {state.displacement.size()}, state.displacement.data(), temporary);
+    write_dataset(group.get(), "spectrum", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.spectrum.size()},
+                  state.spectrum.data(), temporary);
+    check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
+  }
+  if (std::rename(temporary.c_str(), checkpoint.c_str()) != 0)
+    reject(temporary, "rename to " + checkpoint + " failed: " + std::strerror(errno));
+}
 
 void ResultFile::write_scene(const std::string& yaml_text) {
   write_string_dataset(impl_->id(), "/scene", yaml_text, impl_->partial);
@@ -542,6 +639,7 @@ void ResultFile::finish() {
   if (std::rename(impl_->partial.c_str(), impl_->path.c_str()) != 0) {
     reject(impl_->partial, "rename to " + impl_->path + " failed: " + std::strerror(errno));
   }
+  std::remove(checkpoint_path_for(impl_->path).c_str());
 }
 
 const std::string& ResultFile::path() const { return impl_->path; }
@@ -663,18 +761,8 @@ std::map<std::string, double> ResultReader::timings() const {
   const std::string& file = impl_->path;
   const Handle group = checked(H5Gopen2(impl_->file.get(), "/timings", H5P_DEFAULT), H5Gclose,
                                file, "open group /timings");
-  H5G_info_t info;
-  check(H5Gget_info(group.get(), &info), file, "get info of /timings");
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t length = H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                                              nullptr, 0, H5P_DEFAULT);
-    if (length < 0) fail(file, "get name of timing " + std::to_string(i));
-    std::string name(static_cast<std::size_t>(length) + 1, '\0');
-    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(),
-                       name.size(), H5P_DEFAULT);
-    name.resize(static_cast<std::size_t>(length));
+  for (const std::string& name : member_names(impl_->file.get(), "/timings", file))
     seconds[name] = read_scalar(group.get(), name, file);
-  }
   return seconds;
 }
 

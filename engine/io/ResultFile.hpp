@@ -26,6 +26,16 @@
 //                           to read)
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
 // leaves only the .partial file.
+//
+// Checkpoint "<path>.checkpoint": a copy of the .partial file as it was after an accepted step,
+// plus what a run needs to continue from there (written atomically: under "<path>.checkpoint.tmp",
+// then renamed):
+//   attributes checkpoint_theta, checkpoint_increment (the next growth increment),
+//              checkpoint_steps (accepted steps so far), checkpoint_cuts (step cuts so far)
+//   /checkpoint/displacement  double [2 n_nodes]  the state at checkpoint_theta
+//   /checkpoint/spectrum      double [n_modes]    of that state (empty when not computed)
+// A resumed run copies it back to the .partial file and appends from there, so its result file
+// holds exactly what an uninterrupted run's would (docs/sweeps.md).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +45,18 @@
 #include <vector>
 
 namespace gyrify {
+
+// Where a run stands after an accepted step: enough to continue it.
+struct RunCheckpoint {
+  double theta = 0.0;      // last accepted growth
+  double increment = 0.0;  // growth increment of the next step
+  int steps = 0;           // accepted steps so far
+  int total_cuts = 0;      // step cuts so far
+  std::vector<double> displacement;  // 2 per node, global order
+  std::vector<double> spectrum;      // of that state (may be empty)
+};
+
+std::string checkpoint_path_for(const std::string& result_path);  // "<path>.checkpoint"
 
 struct MeshArrays {
   std::vector<double> nodes;         // 2 per node
@@ -46,6 +68,9 @@ class ResultFile {
  public:
   // Creates "<path>.partial" (truncating any earlier one).
   explicit ResultFile(const std::string& path);
+  // Continues a run: copies "<path>.checkpoint" to "<path>.partial", opens it for appending and
+  // returns the checkpoint's state in `state` (its checkpoint-only parts are not carried over).
+  ResultFile(const std::string& path, RunCheckpoint& state);
   ~ResultFile();  // closes; if finish() was not called, the .partial file stays as it is
   ResultFile(const ResultFile&) = delete;
   ResultFile& operator=(const ResultFile&) = delete;
@@ -71,7 +96,10 @@ class ResultFile {
   void write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
                     const std::vector<double>& values);
   void set_status(const std::string& status);
-  // Flushes, closes and renames "<path>.partial" to <path>.
+  // Writes "<path>.checkpoint": the file as it is now plus `state` (see the layout above).
+  void write_checkpoint(const RunCheckpoint& state);
+  // Flushes, closes and renames "<path>.partial" to <path>; removes "<path>.checkpoint" (the
+  // run has ended, converged or failed).
   void finish();
 
   const std::string& path() const;

@@ -112,6 +112,7 @@ struct SolverSpec {
 
 struct OutputSpec {
   int fields_every = 10;  // store displacement every N accepted growth steps (0 = last only)
+  int checkpoint_every = 20;  // write <output>.checkpoint every N accepted steps (0 = only on a signal)
 };
 
 // Observables of the deformed surface (SPEC.md section 5; engine/observables/).

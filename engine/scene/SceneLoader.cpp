@@ -118,6 +118,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
       {"solver.branch_switching", &s.solver.branch_switching, {}, {}},
       {"output.fields_every", &s.output.fields_every, at_least(0), {}},
+      {"output.checkpoint_every", &s.output.checkpoint_every, at_least(0), {}},
       {"observables.compute", &s.observables.compute, {}, ObservablesSpec::all()},
       {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
   };
