@@ -60,6 +60,12 @@ target_include_directories(gyrify_engine PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_IN
 target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trilinos_iface
   ${METIS_LIBRARY})
 
+# --- sweeps: expansion, SLURM scripts, local runner, phase maps (no Trilinos) -------------------
+add_library(gyrify_jobs STATIC jobs/SweepSpec.cpp jobs/SweepPoints.cpp jobs/PointStatus.cpp
+  jobs/SlurmScript.cpp jobs/LocalRunner.cpp jobs/PhaseMap.cpp)
+target_include_directories(gyrify_jobs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_jobs PUBLIC gyrify_scene gyrify_io)
+
 # --- NOX, Thyra, Stratimikos, Belos, MueLu, Anasazi: only here --------------------------------------------
 add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
@@ -77,10 +83,12 @@ add_custom_target(gyrify_version
 add_executable(gyrify
   apps/main.cpp apps/RunCommand.cpp apps/Simulation.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
+  apps/SweepCommand.cpp
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables gyrify_plate)
+target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables gyrify_plate
+  gyrify_jobs)
 
 include(CTest)
 if(BUILD_TESTING)

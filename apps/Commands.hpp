@@ -17,5 +17,7 @@ enum ExitCode : int {
 int run_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int stability_command(const std::vector<std::string>& args);
+// Not an MPI program except for `sweep task` (the caller sets MPI up for that one only).
+int sweep_command(const std::vector<std::string>& args);
 
 }  // namespace gyrify

@@ -23,11 +23,16 @@ const char* kUsage =
     "        validate the scene, print it with all defaults and the mesh it gives\n"
     "  stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N] [-o OUT.h5]\n"
     "        linear stability of a plate of varying rigidity on a half-space (SPEC.md section 7)\n"
+    "  sweep  expand|run|status|reduce|task SWEEP.yaml [options]\n"
+    "        a sweep over scene keys: SLURM array script, local runs, phase map (gyrify sweep)\n"
     "  --version\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
+  if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))
+    return gyrify::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
   Tpetra::ScopeGuard scope(&argc, &argv);
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
@@ -43,6 +48,7 @@ int main(int argc, char** argv) {
   if (command == "run") return gyrify::run_command(args);
   if (command == "check") return gyrify::check_command(args);
   if (command == "stability") return gyrify::stability_command(args);
+  if (command == "sweep") return gyrify::sweep_command(args);
   if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
   return gyrify::kExitUsage;
 }

@@ -433,6 +433,10 @@ bool locked_by_another_process(const std::string& path) {
 
 }  // namespace
 
+bool result_being_written(const std::string& result_path) {
+  return locked_by_another_process(result_path + ".partial");
+}
+
 ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
   silence_hdf5_errors();
   impl_->path = path;
@@ -614,16 +618,27 @@ void ResultFile::write_array(const std::string& path, const std::vector<double>&
 
 void ResultFile::write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
                               const std::vector<double>& values) {
+  write_array(path, rows == 0 ? std::vector<std::size_t>{cols} : std::vector<std::size_t>{rows, cols}, values);
+}
+
+void ResultFile::write_array(const std::string& path, const std::vector<std::size_t>& dims,
+                             const std::vector<double>& values) {
   const auto slash = path.rfind('/');
-  if (slash == std::string::npos || slash == 0 || path[0] != '/')
-    reject(impl_->partial, "write_array needs a path /group/name (got '" + path + "')");
-  if (values.size() != (rows == 0 ? cols : rows * cols))
-    reject(impl_->partial, "write_matrix: " + std::to_string(values.size()) + " values for " + path);
+  if (slash == std::string::npos || path[0] != '/')
+    reject(impl_->partial, "write_array needs a path /name or /group/name (got '" + path + "')");
+  std::size_t count = 1;
+  for (const std::size_t d : dims) count *= d;
+  if (values.size() != count)
+    reject(impl_->partial, "write_array: " + std::to_string(values.size()) + " values for " + path);
   check_name(impl_->partial, "array", path.substr(slash + 1));
-  const Handle group = open_or_create_group(impl_->id(), path.substr(0, slash), impl_->partial);
-  const std::vector<hsize_t> dims = rows == 0 ? std::vector<hsize_t>{cols} : std::vector<hsize_t>{rows, cols};
-  write_dataset(group.get(), path.substr(slash + 1), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims,
-                values.data(), impl_->partial);
+  Handle group;
+  hid_t loc = impl_->id();
+  if (slash > 0) {
+    group = open_or_create_group(impl_->id(), path.substr(0, slash), impl_->partial);
+    loc = group.get();
+  }
+  write_dataset(loc, path.substr(slash + 1), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                std::vector<hsize_t>(dims.begin(), dims.end()), values.data(), impl_->partial);
   impl_->flush();
 }
 

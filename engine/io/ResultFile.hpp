@@ -58,6 +58,10 @@ struct RunCheckpoint {
 
 std::string checkpoint_path_for(const std::string& result_path);  // "<path>.checkpoint"
 
+// True while a process has "<result_path>.partial" open for writing (HDF5's file lock; not
+// detectable when HDF5_USE_FILE_LOCKING=FALSE).
+bool result_being_written(const std::string& result_path);
+
 struct MeshArrays {
   std::vector<double> nodes;         // 2 per node
   std::vector<std::int64_t> cells;   // 4 per cell
@@ -95,6 +99,8 @@ class ResultFile {
   // A whole 2-D array [rows][cols] (row-major values) at `path`.
   void write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
                     const std::vector<double>& values);
+  // An array of any shape (row-major values).
+  void write_array(const std::string& path, const std::vector<std::size_t>& dims, const std::vector<double>& values);
   void set_status(const std::string& status);
   // Writes "<path>.checkpoint": the file as it is now plus `state` (see the layout above).
   void write_checkpoint(const RunCheckpoint& state);

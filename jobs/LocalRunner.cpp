@@ -1,0 +1,146 @@
+#include "jobs/LocalRunner.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "jobs/PointStatus.hpp"
+
+namespace gyrify {
+namespace {
+
+volatile sig_atomic_t g_stop = 0;
+extern "C" void on_stop(int) { g_stop = 1; }
+
+std::vector<std::string> launcher() {
+  const char* env = std::getenv("GYRIFY_MPIEXEC");
+  std::vector<std::string> words;
+  std::istringstream in(env && *env ? env : "mpirun");
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// Starts one point; returns the child's pid.
+pid_t start_point(const SweepPoint& p, const SweepSpec& spec, std::size_t count, const LocalRunOptions& o) {
+  std::vector<std::string> args = launcher();
+  const bool open_mpi = args.size() == 1 && (args[0] == "mpirun" || args[0] == "mpiexec");
+  args.insert(args.end(), {"-np", std::to_string(spec.resources.ranks)});
+  // Open MPI binds each job's ranks to the first cores: concurrent points would share them.
+  if (open_mpi) args.insert(args.end(), {"--bind-to", "none", "--oversubscribe"});
+  args.insert(args.end(), {o.program, "sweep", "task", o.sweep_path, "--index", std::to_string(p.index)});
+  const std::string log = point_stem(spec, p.index, count) + ".log";
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // child
+  prctl(PR_SET_PDEATHSIG, SIGUSR1);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  if (geteuid() == 0) {  // Open MPI refuses root unless told
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execvp(argv[0], argv.data());
+  std::fprintf(stderr, "gyrify sweep run: cannot start %s\n", argv[0]);
+  _exit(127);
+}
+
+std::string clock_text(double seconds) {
+  char buf[32];
+  const long s = long(seconds + 0.5);
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+
+}  // namespace
+
+int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& points, const LocalRunOptions& o) {
+  using clock = std::chrono::steady_clock;
+  const std::size_t n = points.size();
+  std::deque<std::size_t> queue;
+  std::size_t done = 0, failed = 0, elsewhere = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
+    if (s.state == PointState::done) ++done;
+    else if (s.state == PointState::running) ++elsewhere;  // another runner has it
+    else if (s.state == PointState::failed && !o.retry_failed) ++failed;
+    else queue.push_back(i);
+  }
+  const std::size_t skipped = done;
+  const bool show = !o.quiet && isatty(STDERR_FILENO);
+  if (!o.quiet)
+    std::fprintf(stderr, "sweep %s: %zu points, %zu done already, %zu to run, %d at a time%s\n", spec.name.c_str(), n,
+                 done, queue.size(), o.jobs,
+                 elsewhere ? (", " + std::to_string(elsewhere) + " running elsewhere").c_str() : "");
+  g_stop = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  std::map<pid_t, std::size_t> running;
+  const auto t0 = clock::now();
+  std::size_t finished_here = 0, interrupted = 0;
+  bool stopping = false;
+  auto last_draw = clock::now() - std::chrono::seconds(10);
+  while (!queue.empty() || !running.empty()) {
+    if (g_stop && !stopping) {
+      stopping = true;
+      for (const auto& [pid, i] : running) kill(pid, SIGUSR1);  // checkpoint and exit
+      if (!o.quiet) std::fprintf(stderr, "\nsweep %s: stopping, %zu running points checkpoint\n", spec.name.c_str(), running.size());
+    }
+    while (!stopping && !queue.empty() && running.size() < std::size_t(o.jobs)) {
+      const std::size_t i = queue.front();
+      queue.pop_front();
+      running[start_point(points[i], spec, n, o)] = i;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const std::size_t i = running[pid];
+      running.erase(pid);
+      const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
+      if (s.state == PointState::done) ++done, ++finished_here;
+      else if (s.state == PointState::failed) ++failed, ++finished_here;
+      else ++interrupted;
+      if (!o.quiet && !show && s.state == PointState::failed)
+        std::fprintf(stderr, "point %zu (%s): %s\n", i, describe_parameters(points[i]).c_str(), s.detail.c_str());
+      continue;
+    }
+    if (show && clock::now() - last_draw > std::chrono::milliseconds(500)) {
+      last_draw = clock::now();
+      const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+      const std::size_t left = queue.size() + running.size();
+      std::string eta = finished_here ? ", ~" + clock_text(elapsed / double(finished_here) * double(left)) + " left" : "";
+      std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %zu pending | %s%s", spec.name.c_str(),
+                   done, n, running.size(), failed, queue.size(), clock_text(elapsed).c_str(), eta.c_str());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+  if (show) std::fprintf(stderr, "\r\033[K");
+  if (!o.quiet)
+    std::fprintf(stderr, "sweep %s: %zu/%zu done (%zu run now, %zu skipped), %zu failed, %zu interrupted, %zu not started; %.1f s\n",
+                 spec.name.c_str(), done, n, finished_here, skipped, failed, interrupted, queue.size(), elapsed);
+  if (stopping || interrupted) return 4;
+  return failed ? 3 : 0;
+}
+
+}  // namespace gyrify

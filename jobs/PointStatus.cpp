@@ -1,0 +1,55 @@
+#include "jobs/PointStatus.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/io/ResultFile.hpp"
+
+namespace gyrify {
+
+const char* state_name(PointState state) {
+  switch (state) {
+    case PointState::pending: return "pending";
+    case PointState::running: return "running";
+    case PointState::interrupted: return "interrupted";
+    case PointState::done: return "done";
+    case PointState::failed: return "failed";
+  }
+  return "?";
+}
+
+PointStatus point_status(const std::string& result_path, const std::string& hash) {
+  namespace fs = std::filesystem;
+  if (result_being_written(result_path)) return {PointState::running, ""};
+  std::string stale;
+  if (fs::exists(result_path)) {
+    try {
+      const ResultReader r(result_path);
+      if (r.string_attribute("scene_hash") == hash) {
+        const std::string status = r.status();
+        if (status == "converged") return {PointState::done, ""};
+        return {PointState::failed, status};
+      }
+      stale = "stale result (another scene or version)";
+    } catch (const std::exception& e) {
+      stale = std::string("unreadable result: ") + e.what();
+    }
+  }
+  const std::string checkpoint = checkpoint_path_for(result_path);
+  if (fs::exists(checkpoint)) {
+    try {
+      const ResultReader c(checkpoint);
+      if (c.string_attribute("scene_hash") == hash) {
+        char detail[64];
+        std::snprintf(detail, sizeof detail, "checkpoint at theta = %.6g", c.numeric_attribute("checkpoint_theta"));
+        return {PointState::interrupted, detail};
+      }
+      stale = "stale checkpoint (another scene or version)";
+    } catch (const std::exception& e) {
+      stale = std::string("unreadable checkpoint: ") + e.what();
+    }
+  }
+  return {PointState::pending, stale};
+}
+
+}  // namespace gyrify

@@ -1,0 +1,24 @@
+// Where one sweep point stands, read off its files (jobs/SweepPoints.hpp) and nothing else, so
+// that `sweep status`, `sweep run`, a SLURM task and `sweep reduce` agree:
+//   done         the result file exists, carries the point's hash and status "converged"
+//   failed       the result file exists, carries the hash, status "failed at theta = ..."
+//   running      a process holds the lock of the .partial file
+//   interrupted  a checkpoint of this point exists (the next run resumes from it)
+//   pending      none of these (or only files of another definition of the point: stale)
+#pragma once
+
+#include <string>
+
+namespace gyrify {
+
+enum class PointState { pending, running, interrupted, done, failed };
+
+struct PointStatus {
+  PointState state = PointState::pending;
+  std::string detail;  // failure reason, checkpoint growth, "stale result", ...
+};
+
+PointStatus point_status(const std::string& result_path, const std::string& hash);
+const char* state_name(PointState state);
+
+}  // namespace gyrify

@@ -1,0 +1,321 @@
+// Sweep files: structure and types first (unknown keys, wrong kinds), then values (ranges,
+// relations between axes); the points' scenes are checked when they are expanded
+// (jobs/SweepPoints.hpp).
+#include "jobs/SweepSpec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace gyrify {
+namespace {
+
+class Problems {
+ public:
+  void add(const std::string& where, const std::string& key, const std::string& what) {
+    lines_.push_back(where + ": " + key + ": " + what);
+  }
+  void throw_if_any() const {
+    if (lines_.empty()) return;
+    std::string text;
+    for (const auto& l : lines_) text += (text.empty() ? "" : "\n") + l;
+    throw SweepError(text);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+std::string kind_of(const YAML::Node& v) {
+  if (v.IsMap()) return "a map";
+  if (v.IsSequence()) return "a list";
+  if (v.IsNull()) return "nothing";
+  return "'" + v.Scalar() + "'";
+}
+
+std::optional<double> number(const YAML::Node& v) {
+  if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;  // quoted: a string
+  const std::string s = v.Scalar();
+  double x = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+std::optional<long long> integer(const YAML::Node& v) {
+  if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;
+  const std::string s = v.Scalar();
+  long long x = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return x;
+}
+
+// Shortest decimal that reads back to the same double, after rounding away the last bits of
+// from + k * step (0.1 + 2 * 0.1 is 0.30000000000000004; the sweep means 0.3).
+std::string range_value(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+}  // namespace
+
+SweepSpec parse_sweep(const std::string& text, const std::string& path) {
+  SweepSpec spec;
+  spec.path = path;
+  spec.text = text;
+  spec.name = std::filesystem::path(path).stem().string();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SweepError(path + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  auto at = [&path](const YAML::Node& n) { return path + ":" + std::to_string(n.Mark().line + 1); };
+  Problems problems;
+  if (!root.IsMap()) throw SweepError(path + ":1: (top level): expected a map of sweep keys, got " + kind_of(root));
+
+  const std::set<std::string> top = {"scene", "set", "axes", "combine", "output", "resources"};
+  const std::set<std::string> resource_keys = {"ranks", "time",     "partition", "account",
+                                               "memory", "mpi", "throttle",  "signal_lead"};
+  std::set<std::string> seen;
+  YAML::Node scene, set, axes, resources;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>("");
+    if (!top.count(key)) {
+      problems.add(at(kv.first), key, "unknown key (expected one of scene, set, axes, combine, output, resources)");
+      continue;
+    }
+    if (!seen.insert(key).second) {
+      problems.add(at(kv.first), key, "duplicate key");
+      continue;
+    }
+    const YAML::Node& v = kv.second;
+    if (key == "scene") {
+      scene = v;
+      if (v.IsScalar()) {
+        const std::filesystem::path p = std::filesystem::path(path).parent_path() / v.Scalar();
+        std::ifstream in(p);
+        if (!in) {
+          problems.add(at(kv.first), key, "cannot open the scene file " + p.string());
+        } else {
+          std::ostringstream s;
+          s << in.rdbuf();
+          spec.scene_text = s.str();
+          spec.scene_origin = p.lexically_normal().string();
+        }
+      } else if (v.IsMap()) {
+        // The block's own lines (so that scene messages can name lines of the sweep file): the
+        // lines after `scene:` indented deeper than it; a flow map on the key's line is re-emitted.
+        std::vector<std::string> lines;
+        std::istringstream in(text);
+        for (std::string l; std::getline(in, l);) lines.push_back(l);
+        const std::size_t key_line = std::size_t(kv.first.Mark().line);
+        const std::size_t column = std::size_t(kv.first.Mark().column);
+        std::string block;
+        for (std::size_t l = key_line + 1; l < lines.size(); ++l) {
+          const auto first = lines[l].find_first_not_of(' ');
+          if (first != std::string::npos && lines[l][first] != '#' && first <= column) break;
+          block += lines[l] + "\n";
+        }
+        if (v.Mark().line == kv.first.Mark().line) {  // flow style: scene: {...}
+          YAML::Emitter out;
+          out << v;
+          spec.scene_text = std::string(out.c_str()) + "\n";
+          spec.scene_line_offset = int(key_line);
+        } else {
+          spec.scene_text = block;
+          spec.scene_line_offset = int(key_line) + 1;
+        }
+        spec.scene_origin = kInlineScene;
+      } else {
+        problems.add(at(kv.first), key, "expected a scene file name or an inline scene (a map), got " + kind_of(v));
+      }
+    } else if (key == "set") {
+      if (!v.IsMap()) {
+        problems.add(at(kv.first), key, "expected a map of key.path: value, got " + kind_of(v));
+        continue;
+      }
+      for (const auto& s : v) {
+        if (!s.second.IsScalar()) {
+          problems.add(at(s.first), "set." + s.first.Scalar(), "expected a single value, got " + kind_of(s.second));
+          continue;
+        }
+        spec.fixed.push_back(s.first.Scalar() + "=" + s.second.Scalar());
+        spec.fixed_where.push_back(at(s.first));
+      }
+    } else if (key == "axes") {
+      axes = v;
+      if (!v.IsSequence() || v.size() == 0) {
+        problems.add(at(kv.first), key, "expected a non-empty list of axes, got " + kind_of(v));
+        continue;
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const YAML::Node& a = v[i];
+        const std::string name = "axes[" + std::to_string(i) + "]";
+        if (!a.IsMap()) {
+          problems.add(at(a), name, "expected {key: ..., values: [...]} or {key: ..., range: {...}}, got " + kind_of(a));
+          continue;
+        }
+        SweepAxis axis;
+        axis.where = at(a);
+        for (const auto& f : a) {
+          const std::string fk = f.first.Scalar();
+          if (fk != "key" && fk != "values" && fk != "range")
+            problems.add(at(f.first), name + "." + fk, "unknown key (expected key, values or range)");
+        }
+        if (!a["key"] || !a["key"].IsScalar() || a["key"].Scalar().empty()) {
+          problems.add(at(a), name + ".key", "missing: the scene key path (or A_over_T0) this axis varies");
+          continue;
+        }
+        axis.key = a["key"].Scalar();
+        if (bool(a["values"]) == bool(a["range"])) {
+          problems.add(at(a), name, "give exactly one of values (a list) and range ({from, to, count} or {from, to, step})");
+          continue;
+        }
+        if (const YAML::Node vals = a["values"]) {
+          if (!vals.IsSequence() || vals.size() == 0) {
+            problems.add(at(vals), name + ".values", "expected a non-empty list, got " + kind_of(vals));
+            continue;
+          }
+          for (const auto& x : vals) {
+            if (!x.IsScalar()) problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
+            else axis.values.push_back(x.Scalar());
+          }
+        } else {
+          const YAML::Node r = a["range"];
+          if (!r.IsMap()) {
+            problems.add(at(r), name + ".range", "expected {from, to, count} or {from, to, step}, got " + kind_of(r));
+            continue;
+          }
+          for (const auto& f : r) {
+            const std::string fk = f.first.Scalar();
+            if (fk != "from" && fk != "to" && fk != "count" && fk != "step")
+              problems.add(at(f.first), name + ".range." + fk, "unknown key (expected from, to, count or step)");
+          }
+          const auto from = number(r["from"]), to = number(r["to"]);
+          if (!from || !to) {
+            problems.add(at(r), name + ".range", "from and to must be numbers");
+            continue;
+          }
+          if (bool(r["count"]) == bool(r["step"])) {
+            problems.add(at(r), name + ".range", "give exactly one of count and step");
+            continue;
+          }
+          if (r["count"]) {
+            const auto count = integer(r["count"]);
+            if (!count || *count < 1 || (*count == 1 && *from != *to)) {
+              problems.add(at(r["count"]), name + ".range.count",
+                           "must be an integer >= 2 (1 only with from = to), got " + kind_of(r["count"]));
+              continue;
+            }
+            for (long long k = 0; k < *count; ++k)
+              axis.values.push_back(range_value(*count == 1 ? *from : *from + (*to - *from) * double(k) / double(*count - 1)));
+          } else {
+            const auto step = number(r["step"]);
+            if (!step || *step <= 0 || *to < *from) {
+              problems.add(at(r["step"]), name + ".range.step", "must be a number > 0 with to >= from");
+              continue;
+            }
+            const long long n = (long long)std::floor((*to - *from) / *step + 1e-9) + 1;
+            if (n > 100000) {
+              problems.add(at(r["step"]), name + ".range.step", "gives more than 100000 values");
+              continue;
+            }
+            for (long long k = 0; k < n; ++k) axis.values.push_back(range_value(*from + double(k) * *step));
+          }
+        }
+        spec.axes.push_back(axis);
+      }
+    } else if (key == "combine") {
+      if (!v.IsScalar() || (v.Scalar() != "product" && v.Scalar() != "zip"))
+        problems.add(at(v), key, "must be product or zip, got " + kind_of(v));
+      else
+        spec.combine = v.Scalar();
+    } else if (key == "output") {
+      if (!v.IsScalar() || v.Scalar().empty()) problems.add(at(v), key, "expected a folder name, got " + kind_of(v));
+      else spec.output = v.Scalar();
+    } else if (key == "resources") {
+      resources = v;
+      if (!v.IsMap()) {
+        problems.add(at(v), key, "expected a map, got " + kind_of(v));
+        continue;
+      }
+      SweepResources& r = spec.resources;
+      for (const auto& f : v) {
+        const std::string fk = f.first.Scalar();
+        const std::string name = "resources." + fk;
+        const YAML::Node& x = f.second;
+        if (!resource_keys.count(fk)) {
+          problems.add(at(f.first), name, "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
+        } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead") {
+          const auto n = integer(x);
+          const long long lo = fk == "ranks" ? 1 : 0;
+          if (!n || *n < lo || *n > 100000)
+            problems.add(at(x), name, "must be an integer in [" + std::to_string(lo) + ", 100000], got " + kind_of(x));
+          else
+            (fk == "ranks" ? r.ranks : fk == "throttle" ? r.throttle : r.signal_lead) = int(*n);
+        } else if (!x.IsScalar()) {
+          problems.add(at(x), name, "expected a single value, got " + kind_of(x));
+        } else if (fk == "time") {
+          static const std::regex time_format(R"((\d+-)?\d{1,2}:\d{2}:\d{2})");
+          if (!std::regex_match(x.Scalar(), time_format))
+            problems.add(at(x), name, "expected [D-]HH:MM:SS, got '" + x.Scalar() + "'");
+          else
+            r.time = x.Scalar();
+        } else {
+          (fk == "partition" ? r.partition : fk == "account" ? r.account : fk == "memory" ? r.memory : r.mpi) = x.Scalar();
+        }
+      }
+    }
+  }
+  for (const char* required : {"scene", "axes", "output"})
+    if (!seen.count(required)) problems.add(path + ":1", required, "missing (a sweep needs scene, axes and output)");
+  problems.throw_if_any();
+
+  // Relations between the axes.
+  std::set<std::string> keys;
+  bool fraction = false, amplitude = false;
+  for (const SweepAxis& a : spec.axes) {
+    if (!keys.insert(a.key).second) problems.add(a.where, a.key, "two axes vary the same key");
+    fraction |= a.key == kAmplitudeFraction;
+    amplitude |= a.key == "geometry.thickness.amplitude";
+    if (a.key == kAmplitudeFraction) {
+      for (const std::string& v : a.values) {
+        double x = -1;
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+        if (ec != std::errc() || end != v.data() + v.size() || !(x >= 0.0 && x < 1.0))
+          problems.add(a.where, a.key, "values must be numbers in [0, 1) (A < T0), got " + v);
+      }
+    }
+  }
+  if (fraction && amplitude)
+    problems.add(spec.axes.front().where, "axes", "A_over_T0 and geometry.thickness.amplitude both set the amplitude");
+  if (spec.combine == "zip")
+    for (const SweepAxis& a : spec.axes)
+      if (a.values.size() != spec.axes.front().values.size())
+        problems.add(a.where, a.key, "combine: zip needs axes of equal length (" + std::to_string(a.values.size()) +
+                                         " values here, " + std::to_string(spec.axes.front().values.size()) + " in the first)");
+  problems.throw_if_any();
+  return spec;
+}
+
+SweepSpec load_sweep(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SweepError(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sweep(text.str(), path);
+}
+
+}  // namespace gyrify
