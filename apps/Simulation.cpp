@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <cstdio>
 #include <map>
@@ -20,6 +19,7 @@
 
 #include "apps/Commands.hpp"
 #include "apps/ProgressLine.hpp"
+#include "apps/StopSignal.hpp"
 #include "apps/Provenance.hpp"
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
@@ -37,8 +37,6 @@ namespace gyrify {
 
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
 
 MeshArrays mesh_arrays(const SlabMesh& mesh) {
   MeshArrays m;
@@ -152,7 +150,7 @@ int run_simulation(const SimulationRequest& request) {
                    a.output_path.c_str(), resumption ? resumption->state.theta : 0.0);
     if (resumption) initial_field = resumption->state.displacement;
   }
-  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_signal);
+  install_stop_signals();  // main did already; a library caller may not have
 
   auto total_timer = Teuchos::TimeMonitor::getNewCounter("gyrify: total");
   std::optional<Teuchos::TimeMonitor> total_tm(std::in_place, *total_timer);
@@ -302,7 +300,7 @@ int run_simulation(const SimulationRequest& request) {
     return go_on != 0;
   };
   auto should_stop = [&]() {
-    int local = g_signal != 0, any = 0;
+    int local = stop_signal() != 0, any = 0;
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
     return any != 0;
   };
@@ -322,7 +320,7 @@ int run_simulation(const SimulationRequest& request) {
   }
   const ContinuationResult result = continuation.run(*u, on_step, should_stop, start ? &*start : nullptr);
   progress.finish(result.status);
-  if (g_signal && !result.converged) {
+  if (stop_signal() && !result.converged) {
     // Interrupted between steps: keep the last accepted state for --resume. The result file
     // stays "<output>.partial" with its status, not a finished file.
     if (result.steps > 0)

@@ -9,6 +9,7 @@
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"
+#include "apps/StopSignal.hpp"
 
 namespace {
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
   if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))
     return gyrify::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
+  gyrify::install_stop_signals();  // before MPI starts: a run may be stopped at any time
   Tpetra::ScopeGuard scope(&argc, &argv);
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {

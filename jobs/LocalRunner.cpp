@@ -97,7 +97,7 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
 
   std::map<pid_t, std::size_t> running;
   const auto t0 = clock::now();
-  std::size_t finished_here = 0, interrupted = 0;
+  std::size_t finished_here = 0, interrupted = 0, broken = 0;
   bool stopping = false;
   auto last_draw = clock::now() - std::chrono::seconds(10);
   while (!queue.empty() || !running.empty()) {
@@ -117,11 +117,16 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
       const std::size_t i = running[pid];
       running.erase(pid);
       const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      std::string problem;
       if (s.state == PointState::done) ++done, ++finished_here;
-      else if (s.state == PointState::failed) ++failed, ++finished_here;
-      else ++interrupted;
-      if (!o.quiet && !show && s.state == PointState::failed)
-        std::fprintf(stderr, "point %zu (%s): %s\n", i, describe_parameters(points[i]).c_str(), s.detail.c_str());
+      else if (s.state == PointState::failed) ++failed, ++finished_here, problem = s.detail;
+      else if (code == 4) ++interrupted;  // checkpointed: the next run resumes it
+      else ++broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
+                               point_stem(spec, int(i), n) + ".log)";
+      if (!o.quiet && !problem.empty())
+        std::fprintf(stderr, "%spoint %zu (%s): %s\n", show ? "\r\033[K" : "", i, describe_parameters(points[i]).c_str(),
+                     problem.c_str());
       continue;
     }
     if (show && clock::now() - last_draw > std::chrono::milliseconds(500)) {
@@ -137,10 +142,12 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
   const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
   if (show) std::fprintf(stderr, "\r\033[K");
   if (!o.quiet)
-    std::fprintf(stderr, "sweep %s: %zu/%zu done (%zu run now, %zu skipped), %zu failed, %zu interrupted, %zu not started; %.1f s\n",
-                 spec.name.c_str(), done, n, finished_here, skipped, failed, interrupted, queue.size(), elapsed);
+    std::fprintf(stderr,
+                 "sweep %s: %zu/%zu done (%zu skipped as done before), %zu failed, %zu interrupted, %zu without result, "
+                 "%zu not started; %.1f s\n",
+                 spec.name.c_str(), done, n, skipped, failed, interrupted, broken, queue.size(), elapsed);
   if (stopping || interrupted) return 4;
-  return failed ? 3 : 0;
+  return failed || broken ? 3 : 0;
 }
 
 }  // namespace gyrify

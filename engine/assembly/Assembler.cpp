@@ -177,9 +177,12 @@ bool Assembler::update_couplings(const Vector& u) {
   }
   std::sort(extra.begin(), extra.end());
   extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
-  // Keep the graph while it covers every coupling asked for (a superset is harmless).
-  const bool covered = std::includes(couplings_.begin(), couplings_.end(), extra.begin(), extra.end());
-  int local = covered ? 0 : 1, any = 0;
+  // The graph is rebuilt whenever the couplings change, also when pairs drop out: a superset
+  // would be harmless for the solution but would make the matrix (its column order, hence the
+  // round-off of every product) depend on the history of the run, so that a run resumed from a
+  // checkpoint would not repeat the uninterrupted one bit for bit.
+  const bool same = couplings_ == extra;
+  int local = same ? 0 : 1, any = 0;
   Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
   if (!any) return false;
   couplings_ = std::move(extra);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace gyrify_test {
 
@@ -45,6 +46,30 @@ inline ProcessResult run(const std::string& args, int ranks = 1) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Starts gyrify in the scratch folder without waiting (stdout + stderr to `log` there); returns
+// its pid. For tests that signal a run or a sweep runner.
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  if (chdir(work_dir().c_str()) != 0) _exit(126);
+  FILE* out = std::freopen(log.c_str(), "a", stdout);
+  if (out) dup2(fileno(stdout), fileno(stderr));
+  std::vector<std::string> words = args;
+  words.insert(words.begin(), GYRIFY_BINARY);
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
+// Exit code of a spawned process (waits for it); -signal if a signal ended it.
+inline int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 }  // namespace gyrify_test

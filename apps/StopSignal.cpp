@@ -1,0 +1,17 @@
+#include "apps/StopSignal.hpp"
+
+#include <csignal>
+
+namespace gyrify {
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+}  // namespace
+
+void install_stop_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_signal);
+}
+
+int stop_signal() { return g_signal; }
+
+}  // namespace gyrify

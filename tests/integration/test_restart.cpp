@@ -1,0 +1,128 @@
+// Checkpoint and restart of a run (apps/Simulation.hpp): a run stopped by SIGTERM mid-schedule
+// checkpoints and exits with 4, leaving only its .partial file; a run killed by SIGKILL leaves its
+// last periodic checkpoint. Either way `gyrify run --resume` must end with the same result file
+// as the uninterrupted run: every step series, field, Newton history and result attribute equal
+// to the last bit (the continuation is deterministic for a given number of ranks).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "engine/io/ResultFile.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
+
+using gyrify::ResultReader;
+using namespace gyrify_test;
+
+namespace {
+
+const char* kScene = R"(geometry: {width: 2.0, height: 2.0, thickness: {base: 0.1, amplitude: 0.05, period: 2.0}}
+mesh: {level: 9}
+growth: {start: 1.0, stop: 1.8, step: 0.02}
+output: {fields_every: 5, checkpoint_every: 4}
+observables: {compute: [contour_length, curvature, thickness, spectrum, self_intersections]}
+)";
+
+bool wait_for(const fs::path& p, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!fs::exists(p)) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+void expect_same_vector(const std::vector<double>& a, const std::vector<double>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) {
+      ADD_FAILURE() << what << "[" << i << "]: " << a[i] << " vs " << b[i];
+      return;
+    }
+}
+
+// Everything but timings and wall-clock series.
+void expect_same_result(const std::string& reference, const std::string& resumed) {
+  const ResultReader a(reference), b(resumed);
+  EXPECT_EQ(a.status(), "converged");
+  EXPECT_EQ(b.status(), "converged");
+  for (const char* s : {"theta", "increment", "energy", "residual_norm", "newton_iterations", "linear_iterations",
+                        "cuts", "mean_sq_curvature", "contour_length", "mean_wavelength", "self_intersections",
+                        "active_contacts", "min_det_F"})
+    expect_same_vector(a.step_series(s), b.step_series(s), std::string("/steps/") + s);
+  expect_same_vector(a.field_thetas(), b.field_thetas(), "/fields/theta");
+  for (std::size_t k = 0; k < a.field_thetas().size(); ++k) {
+    expect_same_vector(a.displacement(k), b.displacement(k), "/fields/displacement[" + std::to_string(k) + "]");
+    expect_same_vector(a.spectrum(k), b.spectrum(k), "/fields/spectrum[" + std::to_string(k) + "]");
+  }
+  for (const char* n : {"/newton/step", "/newton/iteration", "/newton/residual"})
+    expect_same_vector(a.array(n), b.array(n), n);
+  for (const char* attr : {"theta_c", "accepted_steps", "step_cuts", "last_converged_theta"})
+    EXPECT_EQ(a.numeric_attribute(attr), b.numeric_attribute(attr)) << attr;
+  EXPECT_EQ(a.string_attribute("scene_hash"), b.string_attribute("scene_hash"));
+  EXPECT_NO_THROW(b.string_attribute("resumed_at"));
+}
+
+class Restart : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = write_scene("restart.yaml", kScene).string();
+    const ProcessResult r = run("run " + scene_ + " -o reference.h5 --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static std::string scene_;
+};
+std::string Restart::scene_;
+
+TEST_F(Restart, SigtermCheckpointsAndResumeEndsWithTheUninterruptedResult) {
+  const pid_t pid = spawn({"run", scene_, "-o", "term.h5", "--quiet"}, "term.log");
+  ASSERT_TRUE(wait_for(work_dir() / "term.h5.checkpoint", 60.0));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 4);  // interrupted: requeue me
+  EXPECT_FALSE(fs::exists(work_dir() / "term.h5"));  // no finished-looking file
+  {
+    const ResultReader partial((work_dir() / "term.h5.partial").string());
+    EXPECT_EQ(partial.status().rfind("interrupted at theta = ", 0), 0u) << partial.status();
+    const ResultReader checkpoint((work_dir() / "term.h5.checkpoint").string());
+    const double theta = checkpoint.numeric_attribute("checkpoint_theta");
+    EXPECT_GT(theta, 1.0);
+    EXPECT_LT(theta, 1.8);
+    // The checkpoint holds the state of the last step the partial file records.
+    EXPECT_EQ(partial.step_series("theta").back(), theta);
+  }
+  const ProcessResult r = run("run " + scene_ + " -o term.h5 --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(work_dir() / "term.h5.checkpoint"));  // removed once finished
+  expect_same_result((work_dir() / "reference.h5").string(), (work_dir() / "term.h5").string());
+}
+
+TEST_F(Restart, SigkillResumesFromTheLastPeriodicCheckpoint) {
+  const pid_t pid = spawn({"run", scene_, "-o", "kill.h5", "--quiet"}, "kill.log");
+  ASSERT_TRUE(wait_for(work_dir() / "kill.h5.checkpoint", 60.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // steps past the checkpoint
+  kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit(pid), -SIGKILL);
+  const ProcessResult r = run("run " + scene_ + " -o kill.h5 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming kill.h5 from its checkpoint at theta = "), std::string::npos) << r.output;
+  expect_same_result((work_dir() / "reference.h5").string(), (work_dir() / "kill.h5").string());
+}
+
+TEST_F(Restart, ResumeWithoutACheckpointStartsOverAndAnotherSceneIsRefused) {
+  const ProcessResult fresh = run("run " + scene_ + " -o fresh.h5 --resume --set growth.stop=1.1");
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.output;
+  EXPECT_NE(fresh.output.find("no checkpoint, starting from the beginning"), std::string::npos) << fresh.output;
+  // A checkpoint of another scene is not continued.
+  const pid_t pid = spawn({"run", scene_, "-o", "other.h5", "--quiet"}, "other.log");
+  ASSERT_TRUE(wait_for(work_dir() / "other.h5.checkpoint", 60.0));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 4);
+  const ProcessResult other = run("run " + scene_ + " -o other.h5 --resume --set mesh.level=8");
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("the checkpoint is of another scene"), std::string::npos) << other.output;
+}
+
+}  // namespace

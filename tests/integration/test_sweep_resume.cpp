@@ -1,0 +1,107 @@
+// A local sweep that is interrupted resumes where it stopped (jobs/LocalRunner.hpp): the runner
+// is killed with SIGKILL while points run; its children are told to checkpoint (the kernel sends
+// them SIGUSR1 when the runner dies); the rerun must not recompute the points already done
+// (their result files are untouched), must finish the rest, and the reduced phase map must equal
+// that of a sweep that ran without interruption, to the last bit.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <thread>
+
+#include "engine/io/ResultFile.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
+
+using gyrify::ResultReader;
+using namespace gyrify_test;
+
+namespace {
+
+std::string sweep_text(const std::string& output) {
+  return R"(scene:
+  geometry: {width: 2.0, height: 2.0, thickness: {base: 0.1, period: 2.0}}
+  mesh: {cells_x: 32, gray_cells: 3}
+  growth: {start: 1.0, stop: 1.8, step: 0.02, stop_after_onset: 2}
+  output: {fields_every: 0, checkpoint_every: 3}
+  observables: {compute: [contour_length, curvature, thickness, spectrum]}
+axes:
+  - {key: geometry.thickness.base, values: [0.1, 0.15]}
+  - {key: A_over_T0, values: [0.0, 0.6]}
+  - {key: effects.noise.seed, values: [1, 2]}
+output: )" + output + "\nresources: {ranks: 1}\n";
+}
+
+std::vector<fs::path> finished(const std::string& output) {
+  std::vector<fs::path> done;
+  for (int i = 0; i < 8; ++i) {
+    const fs::path p = work_dir() / output / "points" / ("000" + std::to_string(i) + ".h5");
+    if (fs::exists(p)) done.push_back(p);
+  }
+  return done;
+}
+
+bool any_running(const std::string& output) {
+  for (int i = 0; i < 8; ++i)
+    if (gyrify::result_being_written((work_dir() / output / "points" / ("000" + std::to_string(i) + ".h5")).string()))
+      return true;
+  return false;
+}
+
+TEST(SweepResume, KilledRunnerResumesWithoutRecomputingAndReducesToTheSameMap) {
+  const std::string reference = write_scene("reference.yaml", sweep_text("reference")).string();
+  const std::string interrupted = write_scene("interrupted.yaml", sweep_text("interrupted")).string();
+
+  const ProcessResult ref = run("sweep run " + reference + " -j 2");
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  ASSERT_EQ(finished("reference").size(), 8u);
+
+  // Kill the runner once two points are done and others are on their way.
+  const pid_t runner = spawn({"sweep", "run", interrupted, "-j", "2"}, "interrupted_1.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (finished("interrupted").size() < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(runner, SIGKILL);
+  EXPECT_EQ(wait_exit(runner), -SIGKILL);
+  const std::vector<fs::path> done_before = finished("interrupted");
+  ASSERT_GE(done_before.size(), 2u);
+  ASSERT_LT(done_before.size(), 8u) << "the sweep finished before it could be interrupted";
+  // The orphaned points checkpoint and stop on their own.
+  while (any_running("interrupted") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_FALSE(any_running("interrupted"));
+  std::map<fs::path, fs::file_time_type> stamps;
+  for (const fs::path& p : done_before) stamps[p] = fs::last_write_time(p);
+
+  const ProcessResult status = run("sweep status " + interrupted);
+  EXPECT_NE(status.output.find(std::to_string(done_before.size()) + " done"), std::string::npos) << status.output;
+
+  const ProcessResult rerun = run("sweep run " + interrupted + " -j 2");
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_NE(rerun.output.find(std::to_string(done_before.size()) + " done already"), std::string::npos) << rerun.output;
+  EXPECT_EQ(finished("interrupted").size(), 8u);
+  for (const auto& [p, t] : stamps) EXPECT_EQ(fs::last_write_time(p), t) << p << " was recomputed";
+
+  // A third run has nothing to do.
+  const ProcessResult again = run("sweep run " + interrupted);
+  EXPECT_NE(again.output.find("8 done already, 0 to run"), std::string::npos) << again.output;
+
+  ASSERT_EQ(run("sweep reduce " + reference).exit_code, 0);
+  ASSERT_EQ(run("sweep reduce " + interrupted).exit_code, 0);
+  const ResultReader a((work_dir() / "reference" / "phase_map.h5").string());
+  const ResultReader b((work_dir() / "interrupted" / "phase_map.h5").string());
+  for (const char* name : {"/T0", "/A", "/A_over_T0", "/seed", "/status", "/theta_c_per_seed", "/theta_c",
+                           "/theta_c_std", "/wavelength_per_seed", "/point_index"}) {
+    const std::vector<double> x = a.array(name), y = b.array(name);
+    ASSERT_EQ(x.size(), y.size()) << name;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      EXPECT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))) << name << "[" << i << "]";
+  }
+  EXPECT_EQ(b.numeric_attribute("points_done"), 8.0);
+  EXPECT_EQ(b.numeric_attribute("points_missing"), 0.0);
+  for (const double s : b.array("/status")) EXPECT_EQ(s, 0.0);
+  for (const double t : b.array("/theta_c_per_seed")) EXPECT_TRUE(std::isfinite(t));  // every point reached onset
+}
+
+}  // namespace
