@@ -1,6 +1,7 @@
 #include "apps/StopSignal.hpp"
 
 #include <csignal>
+#include <initializer_list>
 
 namespace gyrify {
 namespace {
