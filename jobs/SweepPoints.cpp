@@ -65,6 +65,7 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec, const std::string& v
 
   std::vector<SweepPoint> points;
   std::string problems;
+  std::size_t invalid = 0;  // points with problems (the first few are reported)
   for (std::size_t i = 0; i < count; ++i) {
     SweepPoint p;
     p.index = int(i);
@@ -86,7 +87,10 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec, const std::string& v
     const std::string label = "point " + std::to_string(i) + " (" + describe_parameters(p) + ")";
     try {
       if (!fraction.empty()) {  // A = fraction x the point's own T0
-        const Scene without = parse_scene(spec.scene_text, spec.scene_origin, overrides);
+        // T0 of the point, read with no amplitude (the base scene's may not fit this T0)
+        std::vector<std::string> flat = overrides;
+        flat.push_back("geometry.thickness.amplitude=0");
+        const Scene without = parse_scene(spec.scene_text, spec.scene_origin, flat);
         char amplitude[48];
         std::snprintf(amplitude, sizeof amplitude, "%.17g", std::stod(fraction) * without.geometry.thickness.base);
         overrides.push_back(std::string("geometry.thickness.amplitude=") + amplitude);
@@ -96,9 +100,10 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec, const std::string& v
       p.hash = scene_hash(p.scene, version);
       points.push_back(std::move(p));
     } catch (const SceneError& e) {
-      problems += (problems.empty() ? "" : "\n") + in_sweep_terms(e.what(), spec, where_of_key, label);
+      if (++invalid <= 5) problems += (problems.empty() ? "" : "\n") + in_sweep_terms(e.what(), spec, where_of_key, label);
     }
   }
+  if (invalid > 5) problems += "\n... and " + std::to_string(invalid - 5) + " more invalid points";
   if (!problems.empty()) throw SweepError(problems);
   return points;
 }

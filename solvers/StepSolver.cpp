@@ -1,5 +1,7 @@
 #include "solvers/StepSolver.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include <NOX.H>
@@ -36,6 +38,12 @@ class ResidualHistory : public NOX::StatusTest::Generic {
  private:
   std::vector<double>& out_;
 };
+
+// Pseudo-transient iterations between refreshes of the Jacobian's contact couplings: a descent
+// through a snap-through moves a closed sulcus's walls by centimetres, past the pairs the graph
+// was built for, and a Jacobian that silently drops the new pairs' entries leaves Newton linear
+// (docs/solver.md).
+constexpr int kPseudoTransientChunk = 100;
 
 }  // namespace
 
@@ -132,7 +140,12 @@ struct StepSolver::Impl {
     p->set("Nonlinear Solver", "Line Search Based");
     common_parameters(*p);
     backtracking(*p, scene.solver.newton.line_search);
-    return run(group(u), p, scene.solver.newton.max_iterations, u, out);
+    // If it fails where the contact pairs have changed since the graph was built, once more on
+    // the graph of where it ended (the Jacobian it used lacked the new pairs).
+    for (int attempt = 0;; ++attempt) {
+      if (run(group(u), p, scene.solver.newton.max_iterations, u, out)) return true;
+      if (attempt == 1 || !std::isfinite(out.residual_norm) || !assembler.update_couplings(u)) return false;
+    }
   }
 
   // Pseudo-transient continuation with the energy as merit function (see StepSolver.hpp).
@@ -150,11 +163,21 @@ struct StepSolver::Impl {
     ptc.set("deltaMax", 1.0e6 * delta0);
     ptc.set("deltaMin", 1.0e-3 * delta0);
     ptc.set("Use Transient Residual in Direction Computation", false);
-    ptc.set("Maximum Number of Pseudo-Transient Iterations", max_ptc);
-    const int before = out.newton_iterations;
-    const bool ok = run(group(u), p, max_ptc + scene.solver.newton.max_iterations, u, out);
-    out.pseudo_transient_iterations += out.newton_iterations - before;
-    return ok;
+    // In chunks, each on a Jacobian graph of the contact pairs where the chunk starts; the last
+    // chunk ends with Newton iterations (delta to infinity) as one PTC solve does.
+    for (int done = 0;;) {
+      const int chunk = std::min(kPseudoTransientChunk, max_ptc - done);
+      const bool last = done + chunk >= max_ptc;
+      ptc.set("Maximum Number of Pseudo-Transient Iterations", chunk);
+      const int before = out.newton_iterations;
+      const bool ok = run(group(u), p, chunk + (last ? scene.solver.newton.max_iterations : 0), u, out);
+      const int used = out.newton_iterations - before;
+      out.pseudo_transient_iterations += used;
+      done += used;
+      // Converged, or failed for a reason other than the chunk's end (a line search, a NaN).
+      if (ok || last || used < chunk || !std::isfinite(out.residual_norm)) return ok;
+      assembler.update_couplings(u);
+    }
   }
 };
 
@@ -180,6 +203,7 @@ StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
     return out;
   }
   if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
+  impl_->assembler.update_couplings(u);
   out.converged = impl_->newton(u, out);
   return out;
 }
@@ -192,6 +216,7 @@ StepOutcome StepSolver::descend(Vector& u) {
     out.converged = out.converged_by_pseudo_transient = true;
     return out;
   }
+  impl_->assembler.update_couplings(u);
   out.converged = impl_->newton(u, out);
   return out;
 }

@@ -90,3 +90,12 @@ gtest_discover_tests(test_hard_cases PROPERTIES LABELS stability DISCOVERY_TIMEO
 gyrify_process_executable(test_hard_cases_slow stability/test_hard_cases.cpp)
 target_compile_definitions(test_hard_cases_slow PRIVATE GYRIFY_SLOW_CASES)
 gtest_discover_tests(test_hard_cases_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+
+# A real single-node SLURM cluster on this host runs the small phase-map sweep as a job array
+# (tests/slurm/test_slurm_sweep.sh); CI runs it (label slurm).
+add_test(NAME slurm_phase_map_small
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_sweep.sh $<TARGET_FILE:gyrify>
+                 ${PROJECT_SOURCE_DIR}/configs/sweeps/phase_map_small.yaml
+                 ${PROJECT_SOURCE_DIR}/tests/slurm/check_phase_map.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+set_tests_properties(slurm_phase_map_small PROPERTIES LABELS slurm PROCESSORS 2 TIMEOUT 1800)

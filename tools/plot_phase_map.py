@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""The phase map of a sweep (gyrify sweep reduce; layout in jobs/PhaseMap.hpp):
+
+  (a) theta_c over (T0, A) as a heat map with contours: A/T0 (or A) across, T0 up; each cell
+      labelled with its mean over the seeds; failed points crossed, missing ones circled;
+  (b) cuts theta_c(A) at each T0, with the seeds' standard deviation as error bars.
+
+and a Markdown table of theta_c (mean +- std) on stdout.
+
+  tools/plot_phase_map.py phase_map.h5 [-o PREFIX] [--quantity theta_c|theta_bifurcation|wavelength]
+
+writes PREFIX_map.png and PREFIX_cuts.png (PREFIX: the file's name without .h5).
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+LABELS = {"theta_c": r"$\theta_c$", "theta_bifurcation": r"$\theta_{\rm bifurcation}$",
+          "wavelength": r"$\langle\lambda_F\rangle$ [cm]"}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("phase_map")
+    ap.add_argument("-o", "--output", help="prefix of the pictures")
+    ap.add_argument("--quantity", default="theta_c", choices=sorted(LABELS))
+    args = ap.parse_args()
+    prefix = args.output or os.path.splitext(args.phase_map)[0]
+    q = args.quantity
+    with h5py.File(args.phase_map, "r") as f:
+        T0 = f["/T0"][()]
+        a = f["/a_axis"][()]
+        a_name = f.attrs["a_axis"]
+        a_name = a_name.decode() if isinstance(a_name, bytes) else a_name
+        mean, std = f["/" + q][()], f["/" + q + "_std"][()]
+        per_seed = f["/" + q + "_per_seed"][()]
+        status = f["/status"][()]
+        counts = {k: int(f.attrs[k]) for k in ("points", "points_done", "points_failed", "points_missing")}
+    a_label = "A / T0" if a_name == "A_over_T0" else "A [cm]"
+    nT, nA, nS = per_seed.shape
+
+    # (a) the map: cells centred on the sampled values.
+    def edges(v):
+        if len(v) == 1:
+            return np.array([v[0] - 0.5, v[0] + 0.5])
+        mid = 0.5 * (v[1:] + v[:-1])
+        return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    image = ax.pcolormesh(edges(a), edges(T0), np.ma.masked_invalid(mean), cmap="viridis_r", shading="flat")
+    fig.colorbar(image, ax=ax, label=LABELS[q] + " (mean over seeds)")
+    if nT > 1 and nA > 1 and np.isfinite(mean).sum() >= 4:
+        A_grid, T_grid = np.meshgrid(a, T0)
+        contours = ax.contour(A_grid, T_grid, np.ma.masked_invalid(mean), colors="white", linewidths=0.8)
+        ax.clabel(contours, fmt="%.3g", fontsize=7)
+    for t in range(nT):
+        for k in range(nA):
+            if np.isfinite(mean[t, k]):
+                ax.text(a[k], T0[t], "%.3f" % mean[t, k], ha="center", va="center", fontsize=7, color="k",
+                        bbox=dict(boxstyle="round,pad=0.1", fc="white", alpha=0.6, lw=0))
+            failed = np.sum(status[t, k] == 1)
+            missing = np.sum((status[t, k] != 0) & (status[t, k] != 1))
+            if failed:
+                ax.plot(a[k], T0[t], "rx", ms=12, mew=2)
+            if missing:
+                ax.plot(a[k], T0[t], "o", mfc="none", mec="orange", ms=14, mew=1.5)
+    ax.set_xlabel(a_label)
+    ax.set_ylabel("T0 [cm]")
+    ax.set_title("%s: %d/%d points done, %d failed (x), %d missing (o)" % (
+        LABELS[q], counts["points_done"], counts["points"], counts["points_failed"], counts["points_missing"]),
+        fontsize=9)
+    fig.tight_layout()
+    fig.savefig(prefix + "_map.png", dpi=130)
+
+    # (b) cuts at fixed T0.
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for t in range(nT):
+        line = ax.errorbar(a, mean[t], yerr=np.nan_to_num(std[t]), marker="o", capsize=3, label="T0 = %.3g cm" % T0[t])
+        for s in range(nS):
+            ax.plot(a, per_seed[t, :, s], ".", color=line[0].get_color(), alpha=0.4)
+    ax.set_xlabel(a_label)
+    ax.set_ylabel(LABELS[q])
+    ax.legend(fontsize=8)
+    ax.set_title("cuts at fixed T0 (dots: the %d seeds, bars: their standard deviation)" % nS, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(prefix + "_cuts.png", dpi=130)
+
+    print("| T0 \\ %s | %s |" % (a_label, " | ".join("%.3g" % x for x in a)))
+    print("|---|%s" % ("---|" * nA))
+    for t in range(nT):
+        cells = ["%.4f ± %.4f" % (mean[t, k], std[t, k]) if np.isfinite(mean[t, k]) else "—" for k in range(nA)]
+        print("| %.3g | %s |" % (T0[t], " | ".join(cells)))
+    print("\nwrote %s_map.png and %s_cuts.png" % (prefix, prefix), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
