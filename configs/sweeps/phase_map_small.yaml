@@ -25,4 +25,4 @@ axes:
   - {key: effects.noise.seed, values: [1, 2, 3]}
 combine: product
 output: sweeps/phase_map_small
-resources: {ranks: 1, time: "00:15:00", throttle: 8}
+resources: {ranks: 1, time: "00:15:00", throttle: 8, mpi: pmix}

@@ -30,12 +30,16 @@ stop_daemons() {
     if [ -f "$cluster/$name.pid" ]; then
       pid=$(cat "$cluster/$name.pid")
       kill "$pid" 2>/dev/null
-      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+      for _ in $(seq 50); do
+        [ -d "/proc/$pid" ] && [ "$(awk '{print $3}' "/proc/$pid/stat" 2>/dev/null)" != Z ] || break
+        sleep 0.1
+      done
       kill -9 "$pid" 2>/dev/null
     fi
   done
 }
 trap stop_daemons EXIT
+trap 'exit 1' INT TERM  # so that the EXIT trap runs on a signal too
 
 for cmd in munged slurmctld slurmd sbatch squeue sinfo scontrol; do
   command -v "$cmd" >/dev/null ||
