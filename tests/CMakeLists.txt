@@ -99,3 +99,11 @@ add_test(NAME slurm_phase_map_small
                  ${PROJECT_SOURCE_DIR}/tests/slurm/check_phase_map.py
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
 set_tests_properties(slurm_phase_map_small PROPERTIES LABELS slurm PROCESSORS 2 TIMEOUT 1800)
+# The requeue path: a point longer than its time limit is signalled, checkpoints, requeues itself
+# and resumes (SLURM holds a requeued task about two minutes, so this takes 10 minutes or more).
+add_test(NAME slurm_requeue
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_sweep.sh $<TARGET_FILE:gyrify>
+                 ${PROJECT_SOURCE_DIR}/tests/slurm/requeue_sweep.yaml
+                 ${PROJECT_SOURCE_DIR}/tests/slurm/check_requeue.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_requeue_work)
+set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
