@@ -38,6 +38,7 @@ pid_t start_point(const SweepPoint& p, const SweepSpec& spec, std::size_t count,
   // Open MPI binds each job's ranks to the first cores: concurrent points would share them.
   if (open_mpi) args.insert(args.end(), {"--bind-to", "none", "--oversubscribe"});
   args.insert(args.end(), {o.program, "sweep", "task", o.sweep_path, "--index", std::to_string(p.index)});
+  if (o.retry_failed) args.push_back("--retry-failed");
   const std::string log = point_stem(spec, p.index, count) + ".log";
   const pid_t pid = fork();
   if (pid != 0) return pid;

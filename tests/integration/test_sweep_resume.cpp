@@ -77,6 +77,17 @@ TEST(SweepResume, KilledRunnerResumesWithoutRecomputingAndReducesToTheSameMap) {
   const ProcessResult status = run("sweep status " + interrupted);
   EXPECT_NE(status.output.find(std::to_string(done_before.size()) + " done"), std::string::npos) << status.output;
 
+  // A partial sweep reduces: NaN where a point is not done, and the counts say so.
+  ASSERT_EQ(run("sweep reduce " + interrupted + " -o partial.h5").exit_code, 0);
+  {
+    const ResultReader partial((work_dir() / "partial.h5").string());
+    EXPECT_EQ(partial.numeric_attribute("points_done"), double(done_before.size()));
+    EXPECT_EQ(partial.numeric_attribute("points_missing"), double(8 - done_before.size()));
+    const std::vector<double> st = partial.array("/status"), tc = partial.array("/theta_c_per_seed");
+    ASSERT_EQ(st.size(), 8u);
+    for (std::size_t i = 0; i < st.size(); ++i) EXPECT_EQ(std::isnan(tc[i]), st[i] != 0.0) << i;
+  }
+
   const ProcessResult rerun = run("sweep run " + interrupted + " -j 2");
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_NE(rerun.output.find(std::to_string(done_before.size()) + " done already"), std::string::npos) << rerun.output;
@@ -102,6 +113,49 @@ TEST(SweepResume, KilledRunnerResumesWithoutRecomputingAndReducesToTheSameMap) {
   EXPECT_EQ(b.numeric_attribute("points_missing"), 0.0);
   for (const double s : b.array("/status")) EXPECT_EQ(s, 0.0);
   for (const double t : b.array("/theta_c_per_seed")) EXPECT_TRUE(std::isfinite(t));  // every point reached onset
+}
+
+TEST(SweepStatus, FailedPointsAreReportedSkippedAndRetriedOnRequest) {
+  // Point 1 cannot converge (an impossible tolerance): it fails at its first step.
+  const std::string text = R"(scene:
+  geometry: {width: 2.0, height: 2.0, thickness: {base: 0.1, period: 2.0}}
+  mesh: {cells_x: 16, gray_cells: 2}
+  growth: {start: 1.0, stop: 1.1, step: 0.05}
+  observables: {compute: [curvature]}
+axes:
+  - {key: solver.newton.abs_tolerance, values: [1.0e-8, 1.0e-30]}
+  - {key: solver.newton.rel_tolerance, values: [1.0e-9, 1.0e-30]}
+  - {key: solver.newton.pseudo_transient, values: [true, false]}
+  - {key: effects.noise.seed, values: [1, 2]}
+combine: zip
+output: failing
+)";
+  const std::string sweep = write_scene("failing.yaml", text).string();
+  const ProcessResult dry = run("sweep expand " + sweep + " --dry-run");
+  EXPECT_EQ(dry.exit_code, 0) << dry.output;
+  EXPECT_NE(dry.output.find("#SBATCH --array=0-1\n"), std::string::npos) << dry.output;
+  EXPECT_FALSE(fs::exists(work_dir() / "failing")) << "--dry-run wrote files";
+
+  const ProcessResult first = run("sweep run " + sweep);
+  EXPECT_EQ(first.exit_code, 3) << first.output;  // some point failed
+  EXPECT_NE(first.output.find("point 1 ("), std::string::npos) << first.output;
+  const ProcessResult status = run("sweep status " + sweep);
+  EXPECT_NE(status.output.find("1 done, 1 failed"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("failed at theta = 1"), std::string::npos) << status.output;
+  const auto stamp = fs::last_write_time(work_dir() / "failing" / "points" / "0001.h5");
+  // Not rerun unless asked; rerun (and failed again) with --retry-failed.
+  const ProcessResult again = run("sweep run " + sweep);
+  EXPECT_NE(again.output.find("0 to run"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(work_dir() / "failing" / "points" / "0001.h5"), stamp);
+  const ProcessResult retry = run("sweep run " + sweep + " --retry-failed");
+  EXPECT_NE(retry.output.find("1 to run"), std::string::npos) << retry.output;
+  EXPECT_NE(fs::last_write_time(work_dir() / "failing" / "points" / "0001.h5"), stamp);
+  // The map records the failure with its reason.
+  ASSERT_EQ(run("sweep reduce " + sweep).exit_code, 0);
+  const ResultReader map((work_dir() / "failing" / "phase_map.h5").string());
+  EXPECT_EQ(map.numeric_attribute("points_failed"), 1.0);
+  EXPECT_NE(map.string_attribute("failures").find("point 1 (solver.newton.abs_tolerance=1.0e-30"), std::string::npos)
+      << map.string_attribute("failures");
 }
 
 }  // namespace
