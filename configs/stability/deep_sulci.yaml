@@ -9,4 +9,8 @@ growth: {start: 1.0, stop: 2.5, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
   contact: {enabled: true}
+# The closing of the deep sulcus at theta = 1.6553 is a snap-through: the pseudo-transient
+# descent needs about 5000 iterations to reach the next equilibrium (docs/solver.md).
+solver:
+  newton: {pseudo_transient_max_iterations: 5000}
 output: {fields_every: 10}
