@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The SLURM path of a sweep, for real: starts a private single-node SLURM cluster on this host
 # (its own munge key and socket, slurm.conf, ports, state and log folders under a scratch
-# folder), expands SWEEP.yaml, submits the generated array script with sbatch, waits for the
+# folder; the host is addressed as 127.0.0.1, so its name need not resolve), expands SWEEP.yaml, submits the generated array script with sbatch, waits for the
 # array, reduces the phase map and checks it (tests/slurm/check_phase_map.py). The daemons it
 # started are stopped by their pids on exit, whatever happens. If SLURM cannot start, the test
 # fails and says why; it is never skipped.
@@ -59,7 +59,7 @@ case "$node" in NodeName=*) ;; *) fail "slurmd -C gave no node line: $node" ;; e
 port=$((20000 + RANDOM % 20000))
 cat >"$cluster/slurm.conf" <<CONF
 ClusterName=gyrifytest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=$(id -un)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
@@ -83,9 +83,16 @@ AccountingStorageType=accounting_storage/none
 ReturnToService=2
 SlurmdTimeout=60
 KillWait=30
-$node State=UNKNOWN
+$node NodeAddr=127.0.0.1 State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
+# No cgroups are used (proctrack/linuxproc, task/none); naming the v1 plugin skips slurmd's
+# detection of a cgroup file system, which a container or chroot may not have mounted.
+cat >"$cluster/cgroup.conf" <<CONF
+CgroupPlugin=cgroup/v1
+CgroupMountpoint=$cluster/cgroup
+CONF
+mkdir -p "$cluster/cgroup"
 export SLURM_CONF="$cluster/slurm.conf"
 
 slurmctld -f "$SLURM_CONF" || fail "slurmctld did not start"
