@@ -42,8 +42,9 @@ class ResidualHistory : public NOX::StatusTest::Generic {
 // Pseudo-transient iterations between refreshes of the Jacobian's contact couplings: a descent
 // through a snap-through moves a closed sulcus's walls by centimetres, past the pairs the graph
 // was built for, and a Jacobian that silently drops the new pairs' entries leaves Newton linear
-// (docs/solver.md).
-constexpr int kPseudoTransientChunk = 100;
+// (docs/solver.md). Each chunk restarts the pseudo-time step at deltaInit, which costs: chunks of
+// 100 made the quickstart scene fail at theta = 2.118, so the default budget (200) is one chunk.
+constexpr int kPseudoTransientChunk = 1000;
 
 }  // namespace
 
