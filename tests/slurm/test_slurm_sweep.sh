@@ -11,7 +11,7 @@ set -uo pipefail
 gyrify=$1
 sweep=$2
 checker=$3
-work=${4:-$(mktemp -d /tmp/gyrify_slurm_XXXXXX)}
+work=${4:-/tmp/gyrify_slurm_$$}  # scratch folder (ctest passes one under build/tests)
 mkdir -p "$work"
 cluster="$work/cluster"
 rm -rf "$cluster" && mkdir -p "$cluster/state" "$cluster/spool"
