@@ -1,7 +1,6 @@
 // gyrify check SCENE.yaml: validate, print the resolved scene and the mesh it gives; no solve.
-#include <cstdio>
-
 #include <Tpetra_Core.hpp>
+#include <cstdio>
 
 #include "apps/Commands.hpp"
 #include "apps/SceneArgument.hpp"
@@ -23,15 +22,13 @@ int check_command(const std::vector<std::string>& args) {
   std::printf("# scene %s (valid), with every default filled in:\n%s\n", a.scene_path.c_str(),
               resolved_yaml(*scene).c_str());
   std::printf("# mesh\n");
-  std::printf("cells: %lld  (%d along x, %d gray + %d white rows)\n", (long long)mesh.num_cells(),
-              mesh.nx(), mesh.n_gray(), mesh.n_white());
+  std::printf("cells: %lld  (%d along x, %d gray + %d white rows)\n", (long long)mesh.num_cells(), mesh.nx(),
+              mesh.n_gray(), mesh.n_white());
   std::printf("nodes: %lld\n", (long long)mesh.num_nodes());
   std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.nx()));
-  std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(),
-              T.min(), T.max());
-  std::printf("cell width: %.4g cm, largest cell aspect ratio: %.3g (white), %.3g (gray)\n",
-              mesh.width() / mesh.nx(), mesh.max_aspect_ratio(Region::White),
-              mesh.max_aspect_ratio(Region::Gray));
+  std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(), T.min(), T.max());
+  std::printf("cell width: %.4g cm, largest cell aspect ratio: %.3g (white), %.3g (gray)\n", mesh.width() / mesh.nx(),
+              mesh.max_aspect_ratio(Region::White), mesh.max_aspect_ratio(Region::Gray));
   return 0;
 }
 

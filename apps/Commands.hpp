@@ -9,9 +9,9 @@ namespace gyrify {
 // Exit codes shared by the subcommands.
 enum ExitCode : int {
   kExitConverged = 0,
-  kExitUsage = 2,      // bad command line or invalid scene: nothing was computed
-  kExitFailed = 3,     // the growth schedule stopped at a step that would not converge
-  kExitInterrupted = 4 // a signal stopped the run; the result file says where
+  kExitUsage = 2,       // bad command line or invalid scene: nothing was computed
+  kExitFailed = 3,      // the growth schedule stopped at a step that would not converge
+  kExitInterrupted = 4  // a signal stopped the run; the result file says where
 };
 
 int run_command(const std::vector<std::string>& args);

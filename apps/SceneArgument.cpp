@@ -6,8 +6,8 @@
 
 namespace gyrify {
 
-std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args,
-                                                const char* command, bool print_errors) {
+std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args, const char* command,
+                                                bool print_errors) {
   try {
     RunArguments a = parse_run_arguments(args);
     Scene scene = load_scene(a.scene_path, a.overrides);

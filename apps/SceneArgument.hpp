@@ -16,7 +16,7 @@ struct SceneCommand {
 };
 
 // `command` names the subcommand in messages ("run", "check").
-std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args,
-                                                const char* command, bool print_errors);
+std::optional<SceneCommand> parse_scene_command(const std::vector<std::string>& args, const char* command,
+                                                bool print_errors);
 
 }  // namespace gyrify

@@ -4,23 +4,22 @@
 // continues from it and appends to the copy of the result file it holds.
 #include "apps/Simulation.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <cstdio>
-#include <map>
-#include <memory>
-#include <optional>
-
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Vector.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
 
 #include "apps/Commands.hpp"
 #include "apps/ProgressLine.hpp"
-#include "apps/StopSignal.hpp"
 #include "apps/Provenance.hpp"
+#include "apps/StopSignal.hpp"
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
 #include "engine/io/ResultFile.hpp"
@@ -36,7 +35,6 @@
 namespace gyrify {
 
 namespace {
-
 
 MeshArrays mesh_arrays(const SlabMesh& mesh) {
   MeshArrays m;
@@ -145,8 +143,9 @@ int run_simulation(const SimulationRequest& request) {
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all_ok));
     if (!all_ok) return kExitUsage;
     if (root && !a.quiet)
-      std::fprintf(stderr, resumption ? "resuming %s from its checkpoint at theta = %.6g\n"
-                                      : "%s: no checkpoint, starting from the beginning\n",
+      std::fprintf(stderr,
+                   resumption ? "resuming %s from its checkpoint at theta = %.6g\n"
+                              : "%s: no checkpoint, starting from the beginning\n",
                    a.output_path.c_str(), resumption ? resumption->state.theta : 0.0);
     if (resumption) initial_field = resumption->state.displacement;
   }
@@ -157,8 +156,9 @@ int run_simulation(const SimulationRequest& request) {
   std::optional<Teuchos::TimeMonitor> setup_tm(std::in_place, *Teuchos::TimeMonitor::getNewCounter("gyrify: setup"));
   const SlabMesh mesh(scene);
   if (!initial_field.empty() && initial_field.size() != std::size_t(2 * mesh.num_nodes())) {
-    if (root) std::fprintf(stderr, "gyrify run: %s: its mesh differs from this scene's\n",
-                           resumption ? "the checkpoint" : a.initial_state.c_str());
+    if (root)
+      std::fprintf(stderr, "gyrify run: %s: its mesh differs from this scene's\n",
+                   resumption ? "the checkpoint" : a.initial_state.c_str());
     return kExitUsage;
   }
   const DofMap dofs(mesh, comm);
@@ -198,10 +198,10 @@ int run_simulation(const SimulationRequest& request) {
   if (root && resumption) {
     const auto prov = provenance(comm->getSize());
     char entry[160];
-    std::snprintf(entry, sizeof entry, "theta = %.6g (%s, %s ranks)", resumption->state.theta,
-                  prov.at("date").c_str(), prov.at("ranks").c_str());
-    file->set_attribute("resumed_at", resumption->resumed_at.empty() ? std::string(entry)
-                                                                     : resumption->resumed_at + "; " + entry);
+    std::snprintf(entry, sizeof entry, "theta = %.6g (%s, %s ranks)", resumption->state.theta, prov.at("date").c_str(),
+                  prov.at("ranks").c_str());
+    file->set_attribute("resumed_at",
+                        resumption->resumed_at.empty() ? std::string(entry) : resumption->resumed_at + "; " + entry);
     file->set_status("running");
   } else if (root) {
     file->write_scene(resolved_yaml(scene));
@@ -237,8 +237,10 @@ int run_simulation(const SimulationRequest& request) {
   std::vector<double> thetas, curvatures;  // for theta_c (rank 0)
   int steps_past_onset = -1;               // -1 until theta_c is reached
   auto count_onset = [&]() {
-    if (steps_past_onset >= 0) ++steps_past_onset;
-    else if (curvatures.back() >= wanted.curvature_threshold) steps_past_onset = 0;
+    if (steps_past_onset >= 0)
+      ++steps_past_onset;
+    else if (curvatures.back() >= wanted.curvature_threshold)
+      steps_past_onset = 0;
   };
   if (resumption) {
     const Resumption& r = *resumption;
@@ -295,8 +297,8 @@ int run_simulation(const SimulationRequest& request) {
     const int checkpoint_every = scene.output.checkpoint_every;
     if (checkpoint_every > 0 && rec.index > 0 && rec.index % checkpoint_every == 0)
       write_checkpoint(rec.theta, rec.next_increment, rec.index + 1, rec.total_cuts, u);
-    progress.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations,
-                    rec.cuts, rec.outcome.method);
+    progress.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations, rec.cuts,
+                    rec.outcome.method);
     return go_on != 0;
   };
   auto should_stop = [&]() {
@@ -345,8 +347,8 @@ int run_simulation(const SimulationRequest& request) {
     // Probing starts a little before theta_c, on the grid (K is positive definite until then
     // in every case seen; docs/observables.md).
     if (std::isfinite(theta_c))
-      search.first_probe = scene.growth.start +
-                           search.probe * std::floor((theta_c - 0.1 - scene.growth.start) / search.probe);
+      search.first_probe =
+          scene.growth.start + search.probe * std::floor((theta_c - 0.1 - scene.growth.start) / search.probe);
     if (root && !a.quiet) std::fprintf(stderr, "following the unfolded branch for theta_bifurcation\n");
     const BifurcationEstimate b = find_bifurcation(dofs, scene, search);
     if (root) {
@@ -384,10 +386,10 @@ int run_simulation(const SimulationRequest& request) {
     file->set_attribute("newton_rel_tolerance", scene.solver.newton.rel_tolerance);
     const bool early = result.converged && scene.growth.stop_after_onset > 0 && steps_past_onset >= 0 &&
                        result.last_theta < scene.growth.stop - 1e-9 * scene.growth.step;
-    file->set_attribute("theta_c_reason",
-                        !wanted.wants("curvature") ? "curvature not in observables.compute"
-                        : std::isfinite(theta_c)  ? "<C^2> reached the threshold"
-                                                  : "<C^2> stayed below the threshold up to the last converged step");
+    file->set_attribute("theta_c_reason", !wanted.wants("curvature") ? "curvature not in observables.compute"
+                                          : std::isfinite(theta_c)
+                                              ? "<C^2> reached the threshold"
+                                              : "<C^2> stayed below the threshold up to the last converged step");
     file->set_attribute("stop_reason", !result.converged ? "the schedule did not finish (see /status)"
                                        : early           ? "growth.stop_after_onset steps past theta_c"
                                                          : "growth.stop reached");
@@ -402,9 +404,8 @@ int run_simulation(const SimulationRequest& request) {
                  {name, std::size_t(mesh.num_nodes()), std::size_t(mesh.num_cells()), stored_thetas});
     }
     if (!a.quiet)
-      std::printf("%s: %s after %d steps (%d cuts), %.1f s\n", a.output_path.c_str(),
-                  result.status.c_str(), result.steps, result.total_cuts,
-                  total_timer->totalElapsedTime());
+      std::printf("%s: %s after %d steps (%d cuts), %.1f s\n", a.output_path.c_str(), result.status.c_str(),
+                  result.steps, result.total_cuts, total_timer->totalElapsedTime());
   }
   return result.converged ? kExitConverged : kExitFailed;
 }

@@ -1,13 +1,12 @@
 // gyrify stability: the linear stability of a plate with sinusoidally varying bending rigidity
 // on an elastic half-space (SPEC.md section 7; engine/plate/PlateStability.hpp). L = 1 and
 // kappa0 = 1: --kappa-ratio is kappa1 / kappa0, --E-hat is in kappa0 / L^3, gamma in kappa0 / L^2.
+#include <Tpetra_Core.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"
@@ -51,14 +50,22 @@ int stability_command(const std::vector<std::string>& args) {
       return true;
     };
     bool ok = true;
-    if (a == "--kappa-ratio") ok = value(m.kappa1);
-    else if (a == "--E-hat") ok = value(m.E_hat);
-    else if (a == "--gamma") ok = value(m.gamma), gamma_given = true;
-    else if (a == "--threshold") threshold = true;
-    else if (a == "--modes") ok = value(modes);
-    else if (a == "--count") ok = value(count);
-    else if (a == "--points") ok = value(points);
-    else if (a == "-o" && i + 1 < args.size()) out = args[++i];
+    if (a == "--kappa-ratio")
+      ok = value(m.kappa1);
+    else if (a == "--E-hat")
+      ok = value(m.E_hat);
+    else if (a == "--gamma")
+      ok = value(m.gamma), gamma_given = true;
+    else if (a == "--threshold")
+      threshold = true;
+    else if (a == "--modes")
+      ok = value(modes);
+    else if (a == "--count")
+      ok = value(count);
+    else if (a == "--points")
+      ok = value(points);
+    else if (a == "-o" && i + 1 < args.size())
+      out = args[++i];
     else {
       if (root) std::fprintf(stderr, "gyrify stability: unknown argument '%s'\n%s", a.c_str(), kStabilityUsage);
       return kExitUsage;
@@ -109,9 +116,13 @@ int stability_command(const std::vector<std::string>& args) {
   auto prov = provenance(1);
   prov["command"] = "stability";
   file.write_provenance(prov);
-  for (const auto& [name, v] : std::vector<std::pair<const char*, double>>{
-           {"length", m.length}, {"kappa0", m.kappa0}, {"kappa1", m.kappa1}, {"kappa_ratio", m.kappa1 / m.kappa0},
-           {"E_hat", m.E_hat}, {"gamma", m.gamma}, {"modes", double(m.modes)}})
+  for (const auto& [name, v] : std::vector<std::pair<const char*, double>>{{"length", m.length},
+                                                                           {"kappa0", m.kappa0},
+                                                                           {"kappa1", m.kappa1},
+                                                                           {"kappa_ratio", m.kappa1 / m.kappa0},
+                                                                           {"E_hat", m.E_hat},
+                                                                           {"gamma", m.gamma},
+                                                                           {"modes", double(m.modes)}})
     file.set_attribute(name, v);
   if (threshold) {
     file.set_attribute("gamma_c", m.gamma);

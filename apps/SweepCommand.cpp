@@ -4,15 +4,14 @@
 #include <limits.h>
 #include <unistd.h>
 
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Core.hpp>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
-
-#include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"
@@ -57,16 +56,26 @@ std::optional<SweepArguments> parse(const std::vector<std::string>& args) {
       if (k + 1 >= args.size()) throw std::runtime_error(s + " needs a value");
       return args[++k];
     };
-    if (s == "-j" || s == "--jobs") a.jobs = std::stoi(value());
-    else if (s == "--index") a.index = std::stoi(value());
-    else if (s == "-o" || s == "--output") a.output = value();
-    else if (s == "--dry-run") a.dry_run = true;
-    else if (s == "--retry-failed") a.retry_failed = true;
-    else if (s == "--quiet" || s == "-q") a.quiet = true;
-    else if (s == "--all") a.all = true;
-    else if (!s.empty() && s[0] == '-') throw std::runtime_error("unknown option " + s);
-    else if (a.sweep_path.empty()) a.sweep_path = s;
-    else throw std::runtime_error("more than one sweep given");
+    if (s == "-j" || s == "--jobs")
+      a.jobs = std::stoi(value());
+    else if (s == "--index")
+      a.index = std::stoi(value());
+    else if (s == "-o" || s == "--output")
+      a.output = value();
+    else if (s == "--dry-run")
+      a.dry_run = true;
+    else if (s == "--retry-failed")
+      a.retry_failed = true;
+    else if (s == "--quiet" || s == "-q")
+      a.quiet = true;
+    else if (s == "--all")
+      a.all = true;
+    else if (!s.empty() && s[0] == '-')
+      throw std::runtime_error("unknown option " + s);
+    else if (a.sweep_path.empty())
+      a.sweep_path = s;
+    else
+      throw std::runtime_error("more than one sweep given");
   }
   if (a.sweep_path.empty()) throw std::runtime_error("no sweep file given");
   if (a.jobs < 1) throw std::runtime_error("-j must be at least 1");
@@ -87,16 +96,18 @@ std::string now_utc() {
 }
 
 int expand(const SweepArguments& a, const SweepSpec& spec, const std::vector<SweepPoint>& points) {
-  const std::string script = slurm_array_script(spec, points.size(), this_program(),
-                                                fs::absolute(a.sweep_path).lexically_normal().string(),
-                                                fs::current_path().string());
+  const std::string script =
+      slurm_array_script(spec, points.size(), this_program(), fs::absolute(a.sweep_path).lexically_normal().string(),
+                         fs::current_path().string());
   const fs::path script_path = fs::path(spec.output) / "sweep.sbatch";
   if (a.dry_run) {
-    std::printf("%zu points (%s of %zu axes); would write %s/manifest.yaml, %s/points/*.yaml and %s:\n\n", points.size(),
-                spec.combine.c_str(), spec.axes.size(), spec.output.c_str(), spec.output.c_str(), script_path.c_str());
+    std::printf("%zu points (%s of %zu axes); would write %s/manifest.yaml, %s/points/*.yaml and %s:\n\n",
+                points.size(), spec.combine.c_str(), spec.axes.size(), spec.output.c_str(), spec.output.c_str(),
+                script_path.c_str());
     std::fputs(script.c_str(), stdout);
     std::printf("\n");
-    for (const SweepPoint& p : points) std::printf("%6d  %s  %s\n", p.index, p.hash.c_str(), describe_parameters(p).c_str());
+    for (const SweepPoint& p : points)
+      std::printf("%6d  %s  %s\n", p.index, p.hash.c_str(), describe_parameters(p).c_str());
     std::printf("\nsubmit with: sbatch %s\n", script_path.c_str());
     return 0;
   }
@@ -104,8 +115,8 @@ int expand(const SweepArguments& a, const SweepSpec& spec, const std::vector<Swe
   std::ofstream(script_path.string() + ".tmp") << script;
   fs::rename(script_path.string() + ".tmp", script_path);
   fs::permissions(script_path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
-  std::printf("%zu points: %s/manifest.yaml, %s/points/, %s\nsubmit with: sbatch %s\n", points.size(), spec.output.c_str(),
-              spec.output.c_str(), script_path.c_str(), script_path.c_str());
+  std::printf("%zu points: %s/manifest.yaml, %s/points/, %s\nsubmit with: sbatch %s\n", points.size(),
+              spec.output.c_str(), spec.output.c_str(), script_path.c_str(), script_path.c_str());
   return 0;
 }
 
@@ -117,8 +128,8 @@ int status(const SweepArguments& a, const SweepSpec& spec, const std::vector<Swe
     ++counts[s.state];
     if (a.all || s.state != PointState::done) {
       char line[512];
-      std::snprintf(line, sizeof line, "%6d  %-11s  %s%s%s\n", p.index, state_name(s.state), describe_parameters(p).c_str(),
-                    s.detail.empty() ? "" : "  | ", s.detail.c_str());
+      std::snprintf(line, sizeof line, "%6d  %-11s  %s%s%s\n", p.index, state_name(s.state),
+                    describe_parameters(p).c_str(), s.detail.empty() ? "" : "  | ", s.detail.c_str());
       lines += line;
     }
   }
@@ -132,7 +143,8 @@ int status(const SweepArguments& a, const SweepSpec& spec, const std::vector<Swe
 int reduce(const SweepArguments& a, const SweepSpec& spec, const std::vector<SweepPoint>& points) {
   const std::string out = a.output.empty() ? (fs::path(spec.output) / "phase_map.h5").string() : a.output;
   const PhaseMapSummary s = reduce_phase_map(spec, points, out, git_hash(), now_utc());
-  std::printf("%s: %zu points, %zu done, %zu failed, %zu missing\n", out.c_str(), s.points, s.done, s.failed, s.missing);
+  std::printf("%s: %zu points, %zu done, %zu failed, %zu missing\n", out.c_str(), s.points, s.done, s.failed,
+              s.missing);
   return 0;
 }
 
@@ -141,7 +153,9 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   const auto comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
   if (a.index < 0 || std::size_t(a.index) >= points.size()) {
-    if (root) std::fprintf(stderr, "gyrify sweep task: --index %d: the sweep has points 0 to %zu\n", a.index, points.size() - 1);
+    if (root)
+      std::fprintf(stderr, "gyrify sweep task: --index %d: the sweep has points 0 to %zu\n", a.index,
+                   points.size() - 1);
     return kExitUsage;
   }
   const SweepPoint& p = points[std::size_t(a.index)];
@@ -149,13 +163,17 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   int decision = 0;  // 0 run, 1 already done, 2 failed before (no retry), 3 running elsewhere
   if (root) {
     const PointStatus s = point_status(result, p.hash);
-    if (s.state == PointState::done) decision = 1;
-    else if (s.state == PointState::failed && !a.retry_failed) decision = 2;
-    else if (s.state == PointState::running) decision = 3;
+    if (s.state == PointState::done)
+      decision = 1;
+    else if (s.state == PointState::failed && !a.retry_failed)
+      decision = 2;
+    else if (s.state == PointState::running)
+      decision = 3;
     else if (s.state == PointState::pending && fs::exists(checkpoint_path_for(result)))
       fs::remove(checkpoint_path_for(result));  // of an earlier definition of the point
-    if (decision) std::fprintf(stderr, "point %d (%s): %s%s%s\n", p.index, describe_parameters(p).c_str(), state_name(s.state),
-                               s.detail.empty() ? "" : ": ", s.detail.c_str());
+    if (decision)
+      std::fprintf(stderr, "point %d (%s): %s%s%s\n", p.index, describe_parameters(p).c_str(), state_name(s.state),
+                   s.detail.empty() ? "" : ": ", s.detail.c_str());
   }
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(decision));
   if (decision == 1) return kExitConverged;

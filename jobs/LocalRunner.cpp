@@ -65,8 +65,10 @@ pid_t start_point(const SweepPoint& p, const SweepSpec& spec, std::size_t count,
 std::string clock_text(double seconds) {
   char buf[32];
   const long s = long(seconds + 0.5);
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
   return buf;
 }
 
@@ -79,10 +81,14 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
   std::size_t done = 0, failed = 0, elsewhere = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
-    if (s.state == PointState::done) ++done;
-    else if (s.state == PointState::running) ++elsewhere;  // another runner has it
-    else if (s.state == PointState::failed && !o.retry_failed) ++failed;
-    else queue.push_back(i);
+    if (s.state == PointState::done)
+      ++done;
+    else if (s.state == PointState::running)
+      ++elsewhere;  // another runner has it
+    else if (s.state == PointState::failed && !o.retry_failed)
+      ++failed;
+    else
+      queue.push_back(i);
   }
   const std::size_t skipped = done;
   const bool show = !o.quiet && isatty(STDERR_FILENO);
@@ -105,7 +111,9 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
     if (g_stop && !stopping) {
       stopping = true;
       for (const auto& [pid, i] : running) kill(pid, SIGUSR1);  // checkpoint and exit
-      if (!o.quiet) std::fprintf(stderr, "\nsweep %s: stopping, %zu running points checkpoint\n", spec.name.c_str(), running.size());
+      if (!o.quiet)
+        std::fprintf(stderr, "\nsweep %s: stopping, %zu running points checkpoint\n", spec.name.c_str(),
+                     running.size());
     }
     while (!stopping && !queue.empty() && running.size() < std::size_t(o.jobs)) {
       const std::size_t i = queue.front();
@@ -120,33 +128,40 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
       const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       std::string problem;
-      if (s.state == PointState::done) ++done, ++finished_here;
-      else if (s.state == PointState::failed) ++failed, ++finished_here, problem = s.detail;
-      else if (code == 4) ++interrupted;  // checkpointed: the next run resumes it
-      else ++broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
-                               point_stem(spec, int(i), n) + ".log)";
+      if (s.state == PointState::done)
+        ++done, ++finished_here;
+      else if (s.state == PointState::failed)
+        ++failed, ++finished_here, problem = s.detail;
+      else if (code == 4)
+        ++interrupted;  // checkpointed: the next run resumes it
+      else
+        ++broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
+                            point_stem(spec, int(i), n) + ".log)";
       if (!o.quiet && !problem.empty())
-        std::fprintf(stderr, "%spoint %zu (%s): %s\n", show ? "\r\033[K" : "", i, describe_parameters(points[i]).c_str(),
-                     problem.c_str());
+        std::fprintf(stderr, "%spoint %zu (%s): %s\n", show ? "\r\033[K" : "", i,
+                     describe_parameters(points[i]).c_str(), problem.c_str());
       continue;
     }
     if (show && clock::now() - last_draw > std::chrono::milliseconds(500)) {
       last_draw = clock::now();
       const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
       const std::size_t left = queue.size() + running.size();
-      std::string eta = finished_here ? ", ~" + clock_text(elapsed / double(finished_here) * double(left)) + " left" : "";
-      std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %zu pending | %s%s", spec.name.c_str(),
-                   done, n, running.size(), failed, queue.size(), clock_text(elapsed).c_str(), eta.c_str());
+      std::string eta =
+          finished_here ? ", ~" + clock_text(elapsed / double(finished_here) * double(left)) + " left" : "";
+      std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %zu pending | %s%s",
+                   spec.name.c_str(), done, n, running.size(), failed, queue.size(), clock_text(elapsed).c_str(),
+                   eta.c_str());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
   if (show) std::fprintf(stderr, "\r\033[K");
   if (!o.quiet)
-    std::fprintf(stderr,
-                 "sweep %s: %zu/%zu done (%zu skipped as done before), %zu failed, %zu interrupted, %zu without result, "
-                 "%zu not started; %.1f s\n",
-                 spec.name.c_str(), done, n, skipped, failed, interrupted, broken, queue.size(), elapsed);
+    std::fprintf(
+        stderr,
+        "sweep %s: %zu/%zu done (%zu skipped as done before), %zu failed, %zu interrupted, %zu without result, "
+        "%zu not started; %.1f s\n",
+        spec.name.c_str(), done, n, skipped, failed, interrupted, broken, queue.size(), elapsed);
   if (stopping || interrupted) return 4;
   return failed || broken ? 3 : 0;
 }

@@ -59,8 +59,7 @@ void seed_statistics(const std::vector<double>& per_seed, std::size_t seeds, std
 }  // namespace
 
 PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepPoint>& points,
-                                 const std::string& output_path, const std::string& version,
-                                 const std::string& date) {
+                                 const std::string& output_path, const std::string& version, const std::string& date) {
   const bool by_fraction =
       std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == kAmplitudeFraction; });
   auto a_value = [&](const SweepPoint& p) {
@@ -102,11 +101,21 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
     const std::string result = point_result(spec, p.index, points.size());
     const PointStatus st = point_status(result, p.hash);
     switch (st.state) {
-      case PointState::done: status[slot] = 0; break;
-      case PointState::failed: status[slot] = 1; break;
-      case PointState::pending: status[slot] = 2; break;
-      case PointState::running: status[slot] = 3; break;
-      case PointState::interrupted: status[slot] = 4; break;
+      case PointState::done:
+        status[slot] = 0;
+        break;
+      case PointState::failed:
+        status[slot] = 1;
+        break;
+      case PointState::pending:
+        status[slot] = 2;
+        break;
+      case PointState::running:
+        status[slot] = 3;
+        break;
+      case PointState::interrupted:
+        status[slot] = 4;
+        break;
     }
     if (st.state == PointState::failed) {
       ++summary.failed;

@@ -34,7 +34,6 @@ struct PhaseMapSummary {
 
 // Throws SweepError if the points do not form a T0 x A x seed grid (another key varies).
 PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepPoint>& points,
-                                 const std::string& output_path, const std::string& version,
-                                 const std::string& date);
+                                 const std::string& output_path, const std::string& version, const std::string& date);
 
 }  // namespace gyrify

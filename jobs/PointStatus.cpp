@@ -9,11 +9,16 @@ namespace gyrify {
 
 const char* state_name(PointState state) {
   switch (state) {
-    case PointState::pending: return "pending";
-    case PointState::running: return "running";
-    case PointState::interrupted: return "interrupted";
-    case PointState::done: return "done";
-    case PointState::failed: return "failed";
+    case PointState::pending:
+      return "pending";
+    case PointState::running:
+      return "running";
+    case PointState::interrupted:
+      return "interrupted";
+    case PointState::done:
+      return "done";
+    case PointState::failed:
+      return "failed";
   }
   return "?";
 }

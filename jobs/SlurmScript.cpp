@@ -23,7 +23,8 @@ std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const 
   s += "# Written by gyrify sweep expand; submit with: sbatch " +
        (std::filesystem::path(spec.output) / "sweep.sbatch").string() + "\n";
   s += "#SBATCH --job-name=gyrify-" + spec.name + "\n";
-  s += "#SBATCH --array=0-" + std::to_string(points - 1) + (r.throttle > 0 ? "%" + std::to_string(r.throttle) : "") + "\n";
+  s += "#SBATCH --array=0-" + std::to_string(points - 1) + (r.throttle > 0 ? "%" + std::to_string(r.throttle) : "") +
+       "\n";
   s += "#SBATCH --ntasks=" + std::to_string(r.ranks) + "\n";
   s += "#SBATCH --time=" + r.time + "\n";
   if (!r.partition.empty()) s += "#SBATCH --partition=" + r.partition + "\n";

@@ -18,8 +18,7 @@ namespace {
 // becomes the line of the axis (or set: entry) that gave the value, "<inline scene>:N" the line
 // of the sweep file.
 std::string in_sweep_terms(const std::string& message, const SweepSpec& spec,
-                           const std::map<std::string, std::string>& where_of_key,
-                           const std::string& point) {
+                           const std::map<std::string, std::string>& where_of_key, const std::string& point) {
   std::istringstream in(message);
   std::string out;
   for (std::string line; std::getline(in, line);) {
@@ -81,8 +80,10 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec, const std::string& v
     for (std::size_t k = 0; k < spec.axes.size(); ++k) {
       const SweepAxis& a = spec.axes[k];
       p.parameters.emplace_back(a.key, a.values[pick[k]]);
-      if (a.key == kAmplitudeFraction) fraction = a.values[pick[k]];
-      else overrides.push_back(a.key + "=" + a.values[pick[k]]);
+      if (a.key == kAmplitudeFraction)
+        fraction = a.values[pick[k]];
+      else
+        overrides.push_back(a.key + "=" + a.values[pick[k]]);
     }
     const std::string label = "point " + std::to_string(i) + " (" + describe_parameters(p) + ")";
     try {
@@ -100,7 +101,8 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec, const std::string& v
       p.hash = scene_hash(p.scene, version);
       points.push_back(std::move(p));
     } catch (const SceneError& e) {
-      if (++invalid <= 5) problems += (problems.empty() ? "" : "\n") + in_sweep_terms(e.what(), spec, where_of_key, label);
+      if (++invalid <= 5)
+        problems += (problems.empty() ? "" : "\n") + in_sweep_terms(e.what(), spec, where_of_key, label);
     }
   }
   if (invalid > 5) problems += "\n... and " + std::to_string(invalid - 5) + " more invalid points";

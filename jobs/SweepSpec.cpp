@@ -86,8 +86,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
   if (!root.IsMap()) throw SweepError(path + ":1: (top level): expected a map of sweep keys, got " + kind_of(root));
 
   const std::set<std::string> top = {"scene", "set", "axes", "combine", "output", "resources"};
-  const std::set<std::string> resource_keys = {"ranks", "time",     "partition", "account",
-                                               "memory", "mpi", "throttle",  "signal_lead"};
+  const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
+                                               "memory", "mpi",  "throttle",  "signal_lead"};
   std::set<std::string> seen;
   YAML::Node scene, set, axes, resources;
   for (const auto& kv : root) {
@@ -164,7 +164,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
         const YAML::Node& a = v[i];
         const std::string name = "axes[" + std::to_string(i) + "]";
         if (!a.IsMap()) {
-          problems.add(at(a), name, "expected {key: ..., values: [...]} or {key: ..., range: {...}}, got " + kind_of(a));
+          problems.add(at(a), name,
+                       "expected {key: ..., values: [...]} or {key: ..., range: {...}}, got " + kind_of(a));
           continue;
         }
         SweepAxis axis;
@@ -180,7 +181,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
         }
         axis.key = a["key"].Scalar();
         if (bool(a["values"]) == bool(a["range"])) {
-          problems.add(at(a), name, "give exactly one of values (a list) and range ({from, to, count} or {from, to, step})");
+          problems.add(at(a), name,
+                       "give exactly one of values (a list) and range ({from, to, count} or {from, to, step})");
           continue;
         }
         if (const YAML::Node vals = a["values"]) {
@@ -189,8 +191,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
             continue;
           }
           for (const auto& x : vals) {
-            if (!x.IsScalar()) problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
-            else axis.values.push_back(x.Scalar());
+            if (!x.IsScalar())
+              problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
+            else
+              axis.values.push_back(x.Scalar());
           }
         } else {
           const YAML::Node r = a["range"];
@@ -220,7 +224,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
               continue;
             }
             for (long long k = 0; k < *count; ++k)
-              axis.values.push_back(range_value(*count == 1 ? *from : *from + (*to - *from) * double(k) / double(*count - 1)));
+              axis.values.push_back(
+                  range_value(*count == 1 ? *from : *from + (*to - *from) * double(k) / double(*count - 1)));
           } else {
             const auto step = number(r["step"]);
             if (!step || *step <= 0 || *to < *from) {
@@ -243,8 +248,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
       else
         spec.combine = v.Scalar();
     } else if (key == "output") {
-      if (!v.IsScalar() || v.Scalar().empty()) problems.add(at(v), key, "expected a folder name, got " + kind_of(v));
-      else spec.output = v.Scalar();
+      if (!v.IsScalar() || v.Scalar().empty())
+        problems.add(at(v), key, "expected a folder name, got " + kind_of(v));
+      else
+        spec.output = v.Scalar();
     } else if (key == "resources") {
       resources = v;
       if (!v.IsMap()) {
@@ -257,7 +264,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
         const std::string name = "resources." + fk;
         const YAML::Node& x = f.second;
         if (!resource_keys.count(fk)) {
-          problems.add(at(f.first), name, "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
+          problems.add(at(f.first), name,
+                       "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
         } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead") {
           const auto n = integer(x);
           const long long lo = fk == "ranks" ? 1 : 0;
@@ -274,7 +282,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
           else
             r.time = x.Scalar();
         } else {
-          (fk == "partition" ? r.partition : fk == "account" ? r.account : fk == "memory" ? r.memory : r.mpi) = x.Scalar();
+          (fk == "partition" ? r.partition
+           : fk == "account" ? r.account
+           : fk == "memory"  ? r.memory
+                             : r.mpi) = x.Scalar();
         }
       }
     }
@@ -304,8 +315,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
   if (spec.combine == "zip")
     for (const SweepAxis& a : spec.axes)
       if (a.values.size() != spec.axes.front().values.size())
-        problems.add(a.where, a.key, "combine: zip needs axes of equal length (" + std::to_string(a.values.size()) +
-                                         " values here, " + std::to_string(spec.axes.front().values.size()) + " in the first)");
+        problems.add(a.where, a.key,
+                     "combine: zip needs axes of equal length (" + std::to_string(a.values.size()) + " values here, " +
+                         std::to_string(spec.axes.front().values.size()) + " in the first)");
   problems.throw_if_any();
   return spec;
 }

@@ -26,28 +26,28 @@ struct SweepAxis {
 };
 
 struct SweepResources {
-  int ranks = 1;              // MPI ranks per point
+  int ranks = 1;                  // MPI ranks per point
   std::string time = "01:00:00";  // SLURM time limit per point ([D-]HH:MM:SS)
-  std::string partition;      // empty: the cluster's default
+  std::string partition;          // empty: the cluster's default
   std::string account;
-  std::string memory;         // e.g. "4G" (empty: the cluster's default)
-  std::string mpi;            // srun --mpi= plugin (e.g. pmix; empty: the cluster's default)
-  int throttle = 0;           // at most this many array tasks at once (0: no limit)
-  int signal_lead = 120;      // seconds before the time limit at which SLURM sends SIGUSR1
+  std::string memory;     // e.g. "4G" (empty: the cluster's default)
+  std::string mpi;        // srun --mpi= plugin (e.g. pmix; empty: the cluster's default)
+  int throttle = 0;       // at most this many array tasks at once (0: no limit)
+  int signal_lead = 120;  // seconds before the time limit at which SLURM sends SIGUSR1
 };
 
 struct SweepSpec {
-  std::string path;       // the sweep file
-  std::string text;       // as read
-  std::string name;       // file name without .yaml
-  std::string scene_text; // base scene (the file's text, or the inline block as YAML)
-  std::string scene_origin;  // its file path, or kInlineScene
-  int scene_line_offset = -1;  // inline scene: line k of scene_text is line k + offset of the sweep
+  std::string path;                // the sweep file
+  std::string text;                // as read
+  std::string name;                // file name without .yaml
+  std::string scene_text;          // base scene (the file's text, or the inline block as YAML)
+  std::string scene_origin;        // its file path, or kInlineScene
+  int scene_line_offset = -1;      // inline scene: line k of scene_text is line k + offset of the sweep
   std::vector<std::string> fixed;  // "key.path=value" applied to every point (set:)
   std::vector<std::string> fixed_where;
-  std::vector<SweepAxis> axes;     // the first varies slowest
+  std::vector<SweepAxis> axes;      // the first varies slowest
   std::string combine = "product";  // product | zip
-  std::string output;              // folder for the points' files (relative to the working folder)
+  std::string output;               // folder for the points' files (relative to the working folder)
   SweepResources resources;
 };
 

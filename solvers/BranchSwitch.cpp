@@ -1,8 +1,7 @@
 #include "solvers/BranchSwitch.hpp"
 
-#include <cmath>
-
 #include <Tpetra_Vector.hpp>
+#include <cmath>
 
 #include "solvers/StiffnessEigenvalue.hpp"
 
@@ -14,7 +13,7 @@ struct BranchSwitch::Impl {
   Assembler& assembler;
   StepSolver& solver;
   StiffnessEigenvalue eigen;
-  double amplitude;  // largest displacement of the push, in cm
+  double amplitude;       // largest displacement of the push, in cm
   bool switched = false;  // at least once
   int stable_since = 0;   // consecutive positive-definite tests since the last switch
   bool done = false;

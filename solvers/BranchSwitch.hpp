@@ -19,12 +19,12 @@
 namespace gyrify {
 
 struct BranchSwitchRecord {
-  bool tested = false;        // this step's state was tested
-  bool switched = false;      // and moved to another branch
-  double eigenvalue = 0.0;    // the negative eigenvalue found (E / cm^2); +inf if none
-  double energy_drop = 0.0;   // W(before) - W(after) of a switch
+  bool tested = false;       // this step's state was tested
+  bool switched = false;     // and moved to another branch
+  double eigenvalue = 0.0;   // the negative eigenvalue found (E / cm^2); +inf if none
+  double energy_drop = 0.0;  // W(before) - W(after) of a switch
   int eigen_iterations = 0;
-  StepOutcome descent;        // the solve that found the new equilibrium
+  StepOutcome descent;  // the solve that found the new equilibrium
 };
 
 class BranchSwitch {

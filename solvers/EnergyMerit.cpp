@@ -2,6 +2,7 @@
 
 #include <NOX_Abstract_Group.H>
 #include <NOX_Thyra_Vector.H>
+
 #include <Tpetra_Vector.hpp>
 
 #include "solvers/SlabModelEvaluator.hpp"
@@ -26,15 +27,13 @@ double EnergyMerit::computeSlope(const NOX::Abstract::Vector& dir, const NOX::Ab
   return grp.getF().innerProduct(dir);
 }
 
-double EnergyMerit::computeQuadraticModel(const NOX::Abstract::Vector& dir,
-                                          const NOX::Abstract::Group& grp) const {
+double EnergyMerit::computeQuadraticModel(const NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const {
   Teuchos::RCP<NOX::Abstract::Vector> Kd = dir.clone(NOX::ShapeCopy);
   grp.applyJacobian(dir, *Kd);
   return computef(grp) + grp.getF().innerProduct(dir) + 0.5 * dir.innerProduct(*Kd);
 }
 
-void EnergyMerit::computeQuadraticMinimizer(const NOX::Abstract::Group& grp,
-                                            NOX::Abstract::Vector& result) const {
+void EnergyMerit::computeQuadraticMinimizer(const NOX::Abstract::Group& grp, NOX::Abstract::Vector& result) const {
   const NOX::Abstract::Vector& g = grp.getF();
   Teuchos::RCP<NOX::Abstract::Vector> Kg = g.clone(NOX::ShapeCopy);
   grp.applyJacobian(g, *Kg);

@@ -16,10 +16,8 @@ class EnergyMerit : public NOX::MeritFunction::Generic {
   double computef(const NOX::Abstract::Group& grp) const override;
   void computeGradient(const NOX::Abstract::Group& grp, NOX::Abstract::Vector& result) const override;
   double computeSlope(const NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const override;
-  double computeQuadraticModel(const NOX::Abstract::Vector& dir,
-                               const NOX::Abstract::Group& grp) const override;
-  void computeQuadraticMinimizer(const NOX::Abstract::Group& grp,
-                                 NOX::Abstract::Vector& result) const override;
+  double computeQuadraticModel(const NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const override;
+  void computeQuadraticMinimizer(const NOX::Abstract::Group& grp, NOX::Abstract::Vector& result) const override;
   const std::string& name() const override { return name_; }
 
  private:

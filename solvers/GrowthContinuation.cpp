@@ -1,11 +1,10 @@
 #include "solvers/GrowthContinuation.hpp"
 
+#include <Tpetra_Vector.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
-#include <Tpetra_Vector.hpp>
 
 namespace gyrify {
 
@@ -33,8 +32,8 @@ void accumulate(StepOutcome& total, const StepOutcome& attempt) {
 GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth)
     : assembler_(assembler), solver_(solver), growth_(growth) {}
 
-ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step,
-                                           const StopQuery& should_stop, const ContinuationStart* start) {
+ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
+                                           const ContinuationStart* start) {
   using clock = std::chrono::steady_clock;
   ContinuationResult result;
   Vector trial(u, Teuchos::Copy);

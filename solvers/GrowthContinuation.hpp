@@ -20,14 +20,14 @@ namespace gyrify {
 std::string at_theta(const char* what, double theta);
 
 struct StepRecord {
-  int index = 0;             // accepted steps so far (0 = the state at theta = start)
+  int index = 0;  // accepted steps so far (0 = the state at theta = start)
   double theta = 1.0;
-  double increment = 0.0;    // theta - previous theta
-  int cuts = 0;              // failed attempts before this step was accepted
-  StepOutcome outcome;       // counts summed over all attempts of this step
+  double increment = 0.0;  // theta - previous theta
+  int cuts = 0;            // failed attempts before this step was accepted
+  StepOutcome outcome;     // counts summed over all attempts of this step
   double energy = 0.0;
   double min_det_F = 0.0;
-  double wall_seconds = 0.0; // time spent on this step, all attempts
+  double wall_seconds = 0.0;  // time spent on this step, all attempts
   // With branch switching (solver.branch_switching): the state was tested, the negative
   // stiffness eigenvalue found (+inf: none), and whether it was moved to another branch.
   bool stability_tested = false;
@@ -49,9 +49,9 @@ struct ContinuationStart {
 };
 
 struct ContinuationResult {
-  std::string status;        // "converged" | "failed at theta = ..." | "interrupted at theta = ..."
+  std::string status;  // "converged" | "failed at theta = ..." | "interrupted at theta = ..."
   bool converged = false;
-  double last_theta = 0.0;   // last converged growth
+  double last_theta = 0.0;  // last converged growth
   int steps = 0;
   int total_cuts = 0;
   double next_increment = 0.0;  // growth increment the next step would take

@@ -1,11 +1,10 @@
 #include "solvers/LinearSolverSetup.hpp"
 
-#include <cmath>
-
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
+#include <cmath>
 
 namespace gyrify {
 
@@ -99,8 +98,7 @@ RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Ass
   return p;
 }
 
-RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene,
-                                                                    const Assembler& assembler) {
+RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene, const Assembler& assembler) {
   Stratimikos::DefaultLinearSolverBuilder builder;
   Stratimikos::enableMueLu<LO, GO, Tpetra::Map<>::node_type>(builder);
   builder.setParameterList(stratimikos_parameters(scene, assembler));

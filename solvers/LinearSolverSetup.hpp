@@ -15,7 +15,6 @@ namespace gyrify {
 // The Stratimikos parameter list (also written into the result file as provenance).
 RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Assembler& assembler);
 
-RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene,
-                                                                    const Assembler& assembler);
+RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene, const Assembler& assembler);
 
 }  // namespace gyrify

@@ -14,8 +14,7 @@ SlabModelEvaluator::SlabModelEvaluator(const Assembler& assembler,
                                        RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory)
     : assembler_(assembler),
       W_factory_(std::move(W_factory)),
-      x_space_(Thyra::createVectorSpace<double, LO, GO, Tpetra::Map<>::node_type>(
-          assembler.dofs().owned_map())),
+      x_space_(Thyra::createVectorSpace<double, LO, GO, Tpetra::Map<>::node_type>(assembler.dofs().owned_map())),
       mass_(assembler.lumped_area()) {
   ModelEvaluatorBase::InArgsSetup<double> in;
   in.setModelEvalDescription(description());
@@ -70,12 +69,10 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
   if (const auto f_thyra = out.get_f(); !f_thyra.is_null()) {
     const RCP<Vector> f = TOVE::getTpetraVector(f_thyra);
     assembler_.residual(*x, *f);
-    if (!x_dot_thyra.is_null())
-      f->elementWiseMultiply(1.0, *mass_, *TOVE::getConstTpetraVector(x_dot_thyra), 1.0);
+    if (!x_dot_thyra.is_null()) f->elementWiseMultiply(1.0, *mass_, *TOVE::getConstTpetraVector(x_dot_thyra), 1.0);
   }
   if (const auto W_thyra = out.get_W_op(); !W_thyra.is_null()) {
-    const RCP<CrsMatrix> K =
-        Teuchos::rcp_dynamic_cast<CrsMatrix>(TOVE::getTpetraOperator(W_thyra), true);
+    const RCP<CrsMatrix> K = Teuchos::rcp_dynamic_cast<CrsMatrix>(TOVE::getTpetraOperator(W_thyra), true);
     assembler_.jacobian(*x, *K);
     if (beta != 1.0 || alpha != 0.0) {
       K->resumeFill();
@@ -87,8 +84,7 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
         for (LO r = 0; r < LO(rows.getNodeNumElements()); ++r) {
           const LO c = cols.getLocalElement(rows.getGlobalElement(r));
           const double v = alpha * m[r];
-          K->sumIntoLocalValues(r, Teuchos::ArrayView<const LO>(&c, 1),
-                                Teuchos::ArrayView<const double>(&v, 1));
+          K->sumIntoLocalValues(r, Teuchos::ArrayView<const LO>(&c, 1), Teuchos::ArrayView<const double>(&v, 1));
         }
       }
       K->fillComplete();

@@ -15,8 +15,7 @@ namespace gyrify {
 
 class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
-  SlabModelEvaluator(const Assembler& assembler,
-                     RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory);
+  SlabModelEvaluator(const Assembler& assembler, RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory);
 
   void set_nominal_x(const Vector& x);
   const Assembler& assembler() const { return assembler_; }
@@ -28,9 +27,7 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override { return nominal_; }
   Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
   RCP<Thyra::LinearOpBase<double>> create_W_op() const override;
-  RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> get_W_factory() const override {
-    return W_factory_;
-  }
+  RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> get_W_factory() const override { return W_factory_; }
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;

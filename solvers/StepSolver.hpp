@@ -17,11 +17,11 @@ namespace gyrify {
 
 struct StepOutcome {
   bool converged = false;
-  int newton_iterations = 0;        // all nonlinear iterations, both stages
-  int linear_iterations = 0;        // all Krylov iterations
+  int newton_iterations = 0;  // all nonlinear iterations, both stages
+  int linear_iterations = 0;  // all Krylov iterations
   int pseudo_transient_iterations = 0;
-  double residual_norm = 0.0;       // ||R||_2 at the end
-  std::string method = "newton";    // "newton" | "pseudo-transient" (the stage was used)
+  double residual_norm = 0.0;                  // ||R||_2 at the end
+  std::string method = "newton";               // "newton" | "pseudo-transient" (the stage was used)
   bool converged_by_pseudo_transient = false;  // the solve that converged was the PTC stage
   // ||R||_2 of every iterate of the last NOX solve (for a converged step: the one that
   // converged), the starting iterate first.

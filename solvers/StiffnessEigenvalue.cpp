@@ -1,8 +1,5 @@
 #include "solvers/StiffnessEigenvalue.hpp"
 
-#include <cmath>
-#include <limits>
-
 #include <AnasaziBasicEigenproblem.hpp>
 #include <AnasaziBlockKrylovSchurSolMgr.hpp>
 #include <AnasaziThyraAdapter.hpp>
@@ -14,6 +11,8 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Vector.hpp>
+#include <cmath>
+#include <limits>
 
 #include "engine/assembly/CounterRandom.hpp"
 #include "solvers/LinearSolverSetup.hpp"
@@ -78,10 +77,9 @@ struct StiffnessEigenvalue::Impl {
     iterations = 0;
     const RCP<CrsMatrix> K = assembler.create_matrix();
     assembler.jacobian(u, *K);
-    const RCP<const OP> K_op = Thyra::createConstLinearOp<double, LO, GO, Node>(
-        Teuchos::rcp_implicit_cast<const Tpetra::Operator<>>(K));
-    const RCP<const Thyra::LinearOpWithSolveBase<double>> lows =
-        Thyra::linearOpWithSolve<double>(*factory, K_op);
+    const RCP<const OP> K_op =
+        Thyra::createConstLinearOp<double, LO, GO, Node>(Teuchos::rcp_implicit_cast<const Tpetra::Operator<>>(K));
+    const RCP<const Thyra::LinearOpWithSolveBase<double>> lows = Thyra::linearOpWithSolve<double>(*factory, K_op);
     const RCP<const OP> K_inv = Thyra::inverse<double>(lows, Teuchos::null, Thyra::IGNORE_SOLVE_FAILURE);
     const RCP<MultiVector> x0 = Teuchos::rcp(new MultiVector(*start, Teuchos::Copy));
     return {Thyra::multiply<double>(sqrt_mass, K_inv, sqrt_mass),
@@ -103,8 +101,8 @@ namespace {
 // The extreme eigenvalue `which` ("SR" or "LR") of the symmetric operator `op`; NaN if not
 // converged. Adds the Krylov-Schur iterations to `iterations`; its eigenvector in `vector`
 // when asked.
-double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which, int blocks,
-                          int max_restarts, int& iterations, RCP<MV>* vector = nullptr) {
+double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char* which, int blocks, int max_restarts,
+                          int& iterations, RCP<MV>* vector = nullptr) {
   auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, x0));
   problem->setHermitian(true);
   problem->setNEV(1);

@@ -1,11 +1,10 @@
 #include "solvers/UnfoldedBranch.hpp"
 
+#include <Tpetra_Vector.hpp>
 #include <cmath>
 #include <iomanip>
-#include <sstream>
 #include <limits>
-
-#include <Tpetra_Vector.hpp>
+#include <sstream>
 
 #include "engine/assembly/Assembler.hpp"
 #include "solvers/GrowthContinuation.hpp"
@@ -25,8 +24,7 @@ std::string growth(double theta) {
 
 }  // namespace
 
-BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
-                                     const BifurcationSearch& search) {
+BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search) {
   Scene branch = scene;
   branch.effects.noise.enabled = false;
   branch.effects.contact.enabled = false;
@@ -77,8 +75,8 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
     theta_lo = theta_hi;
     u_lo.update(1.0, *u, 0.0);
     if (theta_lo >= search.theta_max - 1e-12) {
-      est.reason = "the tangent stiffness stays positive definite on the unfolded branch up to theta = " +
-                   growth(theta_lo);
+      est.reason =
+          "the tangent stiffness stays positive definite on the unfolded branch up to theta = " + growth(theta_lo);
       return est;
     }
     theta_hi = theta_lo + search.probe;
@@ -98,8 +96,8 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
     }
   }
   est.theta = 0.5 * (theta_lo + theta_hi);
-  est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " +
-               growth(theta_lo) + " and " + growth(theta_hi);
+  est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo) +
+               " and " + growth(theta_hi);
   return est;
 }
 

@@ -21,23 +21,22 @@
 namespace gyrify {
 
 struct BifurcationEstimate {
-  double theta = 0.0;                // theta_bifurcation (NaN when not found; see reason)
-  std::string reason;                // how it was found, or why it was not
-  std::vector<double> thetas;        // every growth at which lambda was computed, in order
-  std::vector<double> eigenvalues;   // the negative eigenvalue of (K, M) nearest zero there
-                                     // (E / cm^2); NaN where K was positive definite
-  int eigen_iterations = 0;          // Krylov-Schur iterations in all (one inner solve each)
+  double theta = 0.0;               // theta_bifurcation (NaN when not found; see reason)
+  std::string reason;               // how it was found, or why it was not
+  std::vector<double> thetas;       // every growth at which lambda was computed, in order
+  std::vector<double> eigenvalues;  // the negative eigenvalue of (K, M) nearest zero there
+                                    // (E / cm^2); NaN where K was positive definite
+  int eigen_iterations = 0;         // Krylov-Schur iterations in all (one inner solve each)
 };
 
 struct BifurcationSearch {
-  double first_probe = 0.0;    // growth of the first probe (<= growth.start: start + probe)
-  double theta_max = 2.5;      // follow the branch up to here at most
-  double probe = 0.05;         // growth between probes
-  double tolerance = 1e-3;     // width of the final bracket in theta
+  double first_probe = 0.0;  // growth of the first probe (<= growth.start: start + probe)
+  double theta_max = 2.5;    // follow the branch up to here at most
+  double probe = 0.05;       // growth between probes
+  double tolerance = 1e-3;   // width of the final bracket in theta
 };
 
 // Collective over the DofMap's communicator.
-BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene,
-                                     const BifurcationSearch& search);
+BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search);
 
 }  // namespace gyrify

@@ -1,10 +1,5 @@
 #include "engine/assembly/Assembler.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <set>
-#include <stdexcept>
-
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <Tpetra_CrsGraph.hpp>
@@ -13,6 +8,10 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Vector.hpp>
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <stdexcept>
 
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 #include "engine/assembly/PerturbationTerm.hpp"
@@ -25,8 +24,7 @@ namespace {
 
 // Graph of the stiffness: owned DOF rows, columns = every free DOF of every cell sharing the node,
 // plus the node couplings given by non-local terms (contact pairs).
-RCP<const CrsGraph> make_graph(const DofMap& dofs,
-                               const std::vector<std::pair<std::int64_t, std::int64_t>>& extra) {
+RCP<const CrsGraph> make_graph(const DofMap& dofs, const std::vector<std::pair<std::int64_t, std::int64_t>>& extra) {
   const SlabMesh& mesh = dofs.mesh();
   const Map& owned = *dofs.owned_map();
   std::vector<std::set<GO>> cols(owned.getNodeNumElements());
@@ -67,9 +65,7 @@ RCP<const CrsGraph> make_graph(const DofMap& dofs,
 class ScopeClock {
  public:
   explicit ScopeClock(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
-  ~ScopeClock() {
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  ~ScopeClock() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   ScopeClock(const ScopeClock&) = delete;
   ScopeClock& operator=(const ScopeClock&) = delete;
 
@@ -80,14 +76,12 @@ class ScopeClock {
 
 }  // namespace
 
-Assembler::Assembler(const DofMap& dofs, const Scene& scene)
-    : dofs_(dofs), graph_(make_graph(dofs, {})) {
+Assembler::Assembler(const DofMap& dofs, const Scene& scene) : dofs_(dofs), graph_(make_graph(dofs, {})) {
   elastic_ = std::make_unique<ElasticGrowthTerm>(dofs, scene);
   elastic_->bind(*graph_->getColMap());
   if (scene.effects.noise.enabled && scene.effects.noise.amplitude > 0.0)
     extra_terms_.push_back(std::make_unique<PerturbationTerm>(dofs, scene));
-  if (scene.effects.contact.enabled)
-    extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
+  if (scene.effects.contact.enabled) extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
   term_seconds_.assign(1 + extra_terms_.size(), 0.0);
   u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
 }

@@ -62,7 +62,8 @@ class Assembler {
   std::unique_ptr<ElasticGrowthTerm> elastic_;
   std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;
   RCP<Vector> u_overlap_;
-  mutable std::vector<double> term_seconds_;  // [0] elastic, then extra_terms_  // scratch: u imported to the overlap map
+  mutable std::vector<double>
+      term_seconds_;  // [0] elastic, then extra_terms_  // scratch: u imported to the overlap map
   double theta_ = 1.0;
   int step_ = 0;
 };

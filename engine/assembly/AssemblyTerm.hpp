@@ -13,10 +13,10 @@
 namespace gyrify {
 
 struct AssemblyState {
-  const double* u = nullptr;  // displacement on the overlap map (owned DOFs first, then ghosts)
+  const double* u = nullptr;        // displacement on the overlap map (owned DOFs first, then ghosts)
   const Vector* owned_u = nullptr;  // the same state on the owned map (for non-local terms)
-  double theta = 1.0;         // growth of the gray matter
-  int step = 0;               // growth-step counter (for fields redrawn at every step)
+  double theta = 1.0;               // growth of the gray matter
+  int step = 0;                     // growth-step counter (for fields redrawn at every step)
 };
 
 class AssemblyTerm {
@@ -33,8 +33,7 @@ class AssemblyTerm {
   virtual void add_jacobian(const AssemblyState& s, CrsMatrix& K) const = 0;
   // Node pairs (global mesh ids) this term may couple beyond the cells' own couplings, for the
   // Jacobian's graph at state s. Terms that couple only within cells add nothing.
-  virtual void add_couplings(const AssemblyState& s,
-                             std::vector<std::pair<std::int64_t, std::int64_t>>& out) const {
+  virtual void add_couplings(const AssemblyState& s, std::vector<std::pair<std::int64_t, std::int64_t>>& out) const {
     (void)s;
     (void)out;
   }

@@ -1,10 +1,9 @@
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 
-#include <algorithm>
-#include <limits>
-
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
+#include <algorithm>
+#include <limits>
 
 namespace gyrify {
 

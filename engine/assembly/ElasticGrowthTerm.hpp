@@ -33,7 +33,7 @@ class ElasticGrowthTerm : public AssemblyTerm {
     std::array<GO, 8> gid;       // global DOF id, -1 for clamped nodes
     std::array<int, 8> col;      // Jacobian column LID, -1 for clamped nodes
     bool gray = false;
-    bool counted = false;        // this rank counts its energy
+    bool counted = false;  // this rank counts its energy
   };
   CellVector gather(const Cell& c, const double* u) const;
   void evaluate(const Cell& c, const AssemblyState& s, unsigned request, QuadElementResult& out) const;

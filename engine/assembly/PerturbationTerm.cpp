@@ -1,8 +1,7 @@
 #include "engine/assembly/PerturbationTerm.hpp"
 
-#include <map>
-
 #include <Tpetra_Map.hpp>
+#include <map>
 
 #include "engine/assembly/CounterRandom.hpp"
 #include "engine/assembly/QuadElement.hpp"

@@ -11,10 +11,10 @@
 // NeoHookean.cpp. No heap allocation; only what `request` asks for is computed.
 #include "engine/assembly/QuadElement.hpp"
 
-#include "engine/material/LogSeries.hpp"
-
 #include <cmath>
 #include <limits>
+
+#include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
 
@@ -73,8 +73,8 @@ double quad_area(const CellCoords& X) {
   return area;
 }
 
-void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law,
-                   const GrowthTensor& growth, unsigned request, QuadElementResult& out) {
+void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth,
+                   unsigned request, QuadElementResult& out) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
 
   // Pass 1: geometry, displacement gradients H = grad u and det F at the 4 Gauss points.
@@ -183,10 +183,10 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& l
         for (int c = a; c < 4; ++c) {  // upper block triangle; mirrored below
           const double gab = G[a][0] * G[c][0] + G[a][1] * G[c][1];
           double* Ka = K + (2 * a) * 8 + 2 * c;
-          Ka[0] += smu * gab + sdiag * b[a][0] * b[c][0];             // (a,x),(c,x)
+          Ka[0] += smu * gab + sdiag * b[a][0] * b[c][0];               // (a,x),(c,x)
           Ka[1] += sc1 * b[a][1] * b[c][0] + slam * b[a][0] * b[c][1];  // (a,x),(c,y)
           Ka[8] += sc1 * b[a][0] * b[c][1] + slam * b[a][1] * b[c][0];  // (a,y),(c,x)
-          Ka[9] += smu * gab + sdiag * b[a][1] * b[c][1];             // (a,y),(c,y)
+          Ka[9] += smu * gab + sdiag * b[a][1] * b[c][1];               // (a,y),(c,y)
         }
       }
     }

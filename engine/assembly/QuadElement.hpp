@@ -24,15 +24,15 @@ struct QuadElementResult {
   double energy = 0.0;
   CellVector residual{};
   CellMatrix tangent{};
-  double min_J = 0.0;   // smallest det F over the Gauss points
-  bool valid = true;    // false if det F <= 0 at any Gauss point (energy = +inf, residual/tangent unset)
+  double min_J = 0.0;  // smallest det F over the Gauss points
+  bool valid = true;   // false if det F <= 0 at any Gauss point (energy = +inf, residual/tangent unset)
 };
 
 enum QuadElementRequest : unsigned { kEnergy = 1u, kResidual = 2u, kTangent = 4u };
 
 // Evaluates what `request` asks for (a bitwise OR of QuadElementRequest).
-void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law,
-                   const GrowthTensor& growth, unsigned request, QuadElementResult& out);
+void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth,
+                   unsigned request, QuadElementResult& out);
 
 // Reference area of the cell (2x2 Gauss sum of j_q), used to lump body forces on nodes.
 double quad_area(const CellCoords& X);

@@ -34,9 +34,9 @@ double side_of_segment(const Coords6& q);
 struct Barrier {
   double kappa = 0.0;
   double s_hat = 0.0;
-  double value(double s) const;        // b(s) (without kappa)
-  double first(double s) const;        // b'(s)
-  double second(double s) const;       // b''(s)
+  double value(double s) const;   // b(s) (without kappa)
+  double first(double s) const;   // b'(s)
+  double second(double s) const;  // b''(s)
 };
 
 }  // namespace gyrify

@@ -1,13 +1,12 @@
 #include "engine/contact/SurfaceContactTerm.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace gyrify {
 
@@ -60,12 +59,12 @@ std::array<int, 3> SurfaceContactTerm::nodes_of(const Pair& p) const {
 Coords6 SurfaceContactTerm::coords(const std::vector<double>& x, const Pair& p) const {
   const int a = p.segment, b = (p.segment + 1) % n_;
   const double b_shift = (b == 0) ? width_ : 0.0;  // the segment across the seam ends at x_0 + L
-  return {x[2 * p.node] + p.shift * width_, x[2 * p.node + 1], x[2 * a], x[2 * a + 1],
-          x[2 * b] + b_shift, x[2 * b + 1]};
+  return {
+      x[2 * p.node] + p.shift * width_, x[2 * p.node + 1], x[2 * a], x[2 * a + 1], x[2 * b] + b_shift, x[2 * b + 1]};
 }
 
 std::vector<SurfaceContactTerm::Pair> SurfaceContactTerm::pairs_within(const std::vector<double>& x,
-                                                                        double radius) const {
+                                                                       double radius) const {
   // Node images sorted by x: each node at shifts -1, 0, +1 periods.
   struct Image {
     double x, y;
@@ -82,8 +81,7 @@ std::vector<SurfaceContactTerm::Pair> SurfaceContactTerm::pairs_within(const std
     const Coords6 seg = coords(x, {0, 0, k});
     const double x0 = std::min(seg[2], seg[4]) - radius, x1 = std::max(seg[2], seg[4]) + radius;
     const double y0 = std::min(seg[3], seg[5]) - radius, y1 = std::max(seg[3], seg[5]) + radius;
-    auto it = std::lower_bound(images.begin(), images.end(), x0,
-                               [](const Image& im, double v) { return im.x < v; });
+    auto it = std::lower_bound(images.begin(), images.end(), x0, [](const Image& im, double v) { return im.x < v; });
     for (; it != images.end() && it->x <= x1; ++it) {
       if (it->y < y0 || it->y > y1) continue;
       if (it->node == k || it->node == (k + 1) % n_) continue;  // incident to the segment
@@ -112,7 +110,8 @@ double SurfaceContactTerm::energy(const AssemblyState& s) const {
   if (!admissible(x, pairs)) return std::numeric_limits<double>::infinity();
   if (dofs_.comm()->getRank() != 0) return 0.0;  // replicated pairs: counted once
   double W = 0.0;
-  for (const Pair& p : pairs) W += barrier_.kappa * barrier_.value(point_segment_squared_distance(coords(x, p), false).s);
+  for (const Pair& p : pairs)
+    W += barrier_.kappa * barrier_.value(point_segment_squared_distance(coords(x, p), false).s);
   return W;
 }
 
@@ -146,7 +145,8 @@ void SurfaceContactTerm::add_jacobian(const AssemblyState& s, CrsMatrix& K) cons
     const auto nodes = nodes_of(p);
     std::array<LO, 6> col;
     for (int b = 0; b < 3; ++b)
-      for (int k = 0; k < 2; ++k) col[2 * b + k] = cols.getLocalElement(dofs_.dof(mesh_node_[std::size_t(nodes[b])], k));
+      for (int k = 0; k < 2; ++k)
+        col[2 * b + k] = cols.getLocalElement(dofs_.dof(mesh_node_[std::size_t(nodes[b])], k));
     for (int a = 0; a < 3; ++a)
       for (int i = 0; i < 2; ++i) {
         const int row = owned_[std::size_t(nodes[a])][i];

@@ -50,14 +50,14 @@ class SurfaceContactTerm : public AssemblyTerm {
   std::array<int, 3> nodes_of(const Pair& p) const;
 
   const DofMap& dofs_;
-  int n_ = 0;             // surface nodes (= nx)
+  int n_ = 0;  // surface nodes (= nx)
   double width_ = 0.0;
   double d_hat_ = 0.0;
   Barrier barrier_;
-  std::vector<double> X_;                 // reference positions of the surface nodes
-  std::vector<std::int64_t> mesh_node_;   // surface index -> mesh node id
-  std::vector<std::array<int, 2>> owned_; // owned-map LIDs; -1 if not owned
-  RCP<const Map> surface_map_;            // every surface DOF on every rank
+  std::vector<double> X_;                  // reference positions of the surface nodes
+  std::vector<std::int64_t> mesh_node_;    // surface index -> mesh node id
+  std::vector<std::array<int, 2>> owned_;  // owned-map LIDs; -1 if not owned
+  RCP<const Map> surface_map_;             // every surface DOF on every rank
   RCP<const Import> surface_import_;
   mutable RCP<Vector> surface_u_;
   mutable int active_ = 0;

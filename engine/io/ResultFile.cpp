@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <filesystem>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -31,8 +31,7 @@ class Handle {
   Handle() = default;
   Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
   ~Handle() { close(); }
-  Handle(Handle&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
+  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
   Handle& operator=(Handle&& other) noexcept {
     if (this != &other) {
       close();
@@ -88,8 +87,7 @@ void check(herr_t status, const std::string& file, const std::string& operation)
   if (status < 0) fail(file, operation);
 }
 
-Handle checked(hid_t id, Handle::Closer closer, const std::string& file,
-               const std::string& operation) {
+Handle checked(hid_t id, Handle::Closer closer, const std::string& file, const std::string& operation) {
   if (id < 0) fail(file, operation);
   return Handle(id, closer);
 }
@@ -108,10 +106,9 @@ void check_name(const std::string& file, const std::string& kind, const std::str
 
 // ---- creation helpers ----------------------------------------------------------------------
 
-Handle simple_space(const std::vector<hsize_t>& dims, const std::vector<hsize_t>& max_dims,
-                    const std::string& file) {
-  return checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
-                 H5Sclose, file, "create dataspace");
+Handle simple_space(const std::vector<hsize_t>& dims, const std::vector<hsize_t>& max_dims, const std::string& file) {
+  return checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), H5Sclose, file,
+                 "create dataspace");
 }
 
 Handle scalar_space(const std::string& file) {
@@ -132,11 +129,10 @@ std::string padded(const std::string& text) { return text.empty() ? std::string(
 
 Handle open_or_create_group(hid_t file_id, const std::string& name, const std::string& file) {
   if (link_exists(file_id, name, file)) {
-    return checked(H5Gopen2(file_id, name.c_str(), H5P_DEFAULT), H5Gclose, file,
-                   "open group " + name);
+    return checked(H5Gopen2(file_id, name.c_str(), H5P_DEFAULT), H5Gclose, file, "open group " + name);
   }
-  return checked(H5Gcreate2(file_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                 H5Gclose, file, "create group " + name);
+  return checked(H5Gcreate2(file_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, file,
+                 "create group " + name);
 }
 
 void delete_if_exists(hid_t loc, const std::string& name, const std::string& file) {
@@ -145,11 +141,10 @@ void delete_if_exists(hid_t loc, const std::string& name, const std::string& fil
   }
 }
 
-Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t space,
-                      hid_t create_plist, const std::string& file) {
-  return checked(
-      H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, create_plist, H5P_DEFAULT),
-      H5Dclose, file, "create dataset " + name);
+Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t space, hid_t create_plist,
+                      const std::string& file) {
+  return checked(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, create_plist, H5P_DEFAULT), H5Dclose, file,
+                 "create dataset " + name);
 }
 
 // (Re)writes a fixed-size dataset; an existing dataset of that name is replaced.
@@ -159,26 +154,23 @@ void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
   const Handle space = dims.empty() ? scalar_space(file) : simple_space(dims, dims, file);
   const Handle dataset = create_dataset(loc, name, file_type, space.get(), H5P_DEFAULT, file);
   if (H5Sget_simple_extent_npoints(space.get()) == 0) return;
-  check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file,
-        "write dataset " + name);
+  check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file, "write dataset " + name);
 }
 
-void write_string_dataset(hid_t loc, const std::string& name, const std::string& text,
-                          const std::string& file) {
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& text, const std::string& file) {
   const std::string bytes = padded(text);
   const Handle type = string_type(bytes.size(), file);
   write_dataset(loc, name, type.get(), type.get(), {}, bytes.data(), file);
 }
 
-void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
-                     const void* data, const std::string& file) {
+void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+                     const std::string& file) {
   const htri_t exists = H5Aexists(loc, name.c_str());
   if (exists < 0) fail(file, "look up attribute " + name);
   if (exists > 0) check(H5Adelete(loc, name.c_str()), file, "delete attribute " + name);
   const Handle space = scalar_space(file);
-  const Handle attribute =
-      checked(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, file, "create attribute " + name);
+  const Handle attribute = checked(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                                   H5Aclose, file, "create attribute " + name);
   check(H5Awrite(attribute.get(), mem_type, data), file, "write attribute " + name);
 }
 
@@ -190,17 +182,15 @@ bool deflate_available() {
 }
 
 // Empty dataset of `chunk`'s rank whose first dimension grows by append_row.
-Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> chunk,
-                         bool compress, const std::string& file) {
+Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> chunk, bool compress,
+                         const std::string& file) {
   std::vector<hsize_t> dims = chunk;
   std::vector<hsize_t> max_dims = chunk;
   dims[0] = 0;
   max_dims[0] = H5S_UNLIMITED;
   const Handle space = simple_space(dims, max_dims, file);
-  const Handle plist =
-      checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
-  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file,
-        "set chunk size of " + name);
+  const Handle plist = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
+  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file, "set chunk size of " + name);
   if (compress && deflate_available()) {
     check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "set compression of " + name);
   }
@@ -232,32 +222,27 @@ RowSpaces select_row(hid_t dataset, std::vector<hsize_t> dims, hsize_t row, cons
   dims[0] = 1;
   RowSpaces r{checked(H5Dget_space(dataset), H5Sclose, file, "get dataspace of " + name),
               simple_space(dims, dims, file)};
-  check(H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, dims.data(),
-                            nullptr),
-        file, "select row of " + name);
+  check(H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr), file,
+        "select row of " + name);
   return r;
 }
 
 // Appends one row (all dimensions but the first, `values` holding all of it) to `name`.
-void append_row(hid_t loc, const std::string& name, const double* values,
-                const std::string& file) {
-  const Handle dataset = checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, file,
-                                 "open dataset " + name);
+void append_row(hid_t loc, const std::string& name, const double* values, const std::string& file) {
+  const Handle dataset = checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, file, "open dataset " + name);
   std::vector<hsize_t> dims = extent(dataset.get(), file, name);
   const hsize_t row = dims[0];
   dims[0] += 1;
   check(H5Dset_extent(dataset.get(), dims.data()), file, "extend dataset " + name);
   const RowSpaces r = select_row(dataset.get(), dims, row, file, name);
-  check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(),
-                 H5P_DEFAULT, values),
-        file, "append to dataset " + name);
+  check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(), H5P_DEFAULT, values), file,
+        "append to dataset " + name);
 }
 
 // ---- reading helpers -----------------------------------------------------------------------
 
 Handle open_dataset(hid_t file_id, const std::string& name, const std::string& file) {
-  return checked(H5Dopen2(file_id, name.c_str(), H5P_DEFAULT), H5Dclose, file,
-                 "open dataset " + name);
+  return checked(H5Dopen2(file_id, name.c_str(), H5P_DEFAULT), H5Dclose, file, "open dataset " + name);
 }
 
 std::string strip_padding(std::string bytes) {
@@ -274,40 +259,34 @@ void check_fixed_string(hid_t type, const std::string& file, const std::string& 
   }
 }
 
-std::string read_string_dataset(hid_t file_id, const std::string& name,
-                                const std::string& file) {
+std::string read_string_dataset(hid_t file_id, const std::string& name, const std::string& file) {
   const Handle dataset = open_dataset(file_id, name, file);
-  const Handle type =
-      checked(H5Dget_type(dataset.get()), H5Tclose, file, "get type of " + name);
+  const Handle type = checked(H5Dget_type(dataset.get()), H5Tclose, file, "get type of " + name);
   check_fixed_string(type.get(), file, name);
   std::string bytes(H5Tget_size(type.get()), '\0');
-  check(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), file,
-        "read dataset " + name);
+  check(H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), file, "read dataset " + name);
   return strip_padding(bytes);
 }
 
 Handle open_attribute(hid_t file_id, const std::string& name, const std::string& file) {
-  return checked(H5Aopen(file_id, name.c_str(), H5P_DEFAULT), H5Aclose, file,
-                 "open attribute " + name);
+  return checked(H5Aopen(file_id, name.c_str(), H5P_DEFAULT), H5Aclose, file, "open attribute " + name);
 }
 
 // Reads all of `name` (any numeric element type, converted to `mem_type`) after checking that
 // its dimensions after the first are `trailing`.
 template <typename T>
-std::vector<T> read_table(hid_t file_id, const std::string& name, hid_t mem_type,
-                          const std::vector<hsize_t>& trailing, const std::string& file) {
+std::vector<T> read_table(hid_t file_id, const std::string& name, hid_t mem_type, const std::vector<hsize_t>& trailing,
+                          const std::string& file) {
   const Handle dataset = open_dataset(file_id, name, file);
   const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
-  if (dims.size() != trailing.size() + 1 || !std::equal(trailing.begin(), trailing.end(),
-                                                        dims.begin() + 1)) {
+  if (dims.size() != trailing.size() + 1 || !std::equal(trailing.begin(), trailing.end(), dims.begin() + 1)) {
     reject(file, name + " has an unexpected shape");
   }
   hsize_t count = 1;
   for (const hsize_t d : dims) count *= d;
   std::vector<T> values(count);
   if (count == 0) return values;
-  check(H5Dread(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), file,
-        "read dataset " + name);
+  check(H5Dread(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), file, "read dataset " + name);
   return values;
 }
 
@@ -315,26 +294,22 @@ double read_scalar(hid_t loc, const std::string& name, const std::string& file) 
   const Handle dataset = open_dataset(loc, name, file);
   if (!extent(dataset.get(), file, name).empty()) reject(file, name + " is not a scalar");
   double value = 0.0;
-  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), file,
-        "read dataset " + name);
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), file, "read dataset " + name);
   return value;
 }
 
 // Row `index` of an extendible dataset (all dimensions but the first).
-std::vector<double> read_row(hid_t file_id, const std::string& name, std::size_t index,
-                             const std::string& file) {
+std::vector<double> read_row(hid_t file_id, const std::string& name, std::size_t index, const std::string& file) {
   const Handle dataset = open_dataset(file_id, name, file);
   const std::vector<hsize_t> dims = extent(dataset.get(), file, name);
   if (index >= dims[0]) {
-    reject(file, name + " row " + std::to_string(index) + " out of range (" +
-                     std::to_string(dims[0]) + " stored)");
+    reject(file, name + " row " + std::to_string(index) + " out of range (" + std::to_string(dims[0]) + " stored)");
   }
   const RowSpaces r = select_row(dataset.get(), dims, index, file, name);
   hsize_t size = 1;
   for (std::size_t d = 1; d < dims.size(); ++d) size *= dims[d];
   std::vector<double> values(size);
-  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(),
-                H5P_DEFAULT, values.data()),
+  check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, r.mem_space.get(), r.file_space.get(), H5P_DEFAULT, values.data()),
         file, "read " + name);
   return values;
 }
@@ -346,12 +321,10 @@ std::vector<std::string> member_names(hid_t loc, const std::string& name, const 
   check(H5Gget_info(group.get(), &info), file, "get info of " + name);
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t length = H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                                              nullptr, 0, H5P_DEFAULT);
+    const ssize_t length = H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (length < 0) fail(file, "get name of member " + std::to_string(i) + " of " + name);
     std::string member(static_cast<std::size_t>(length) + 1, '\0');
-    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, member.data(),
-                       member.size(), H5P_DEFAULT);
+    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, member.data(), member.size(), H5P_DEFAULT);
     member.resize(static_cast<std::size_t>(length));
     names.push_back(member);
   }
@@ -359,15 +332,14 @@ std::vector<std::string> member_names(hid_t loc, const std::string& name, const 
 }
 
 double read_attribute(hid_t loc, const std::string& name, const std::string& file) {
-  const Handle attribute = checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose, file,
-                                   "open attribute " + name);
+  const Handle attribute = checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose, file, "open attribute " + name);
   double value = 0.0;
   check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), file, "read attribute " + name);
   return value;
 }
 
-const char* const kCheckpointAttributes[] = {"checkpoint_theta", "checkpoint_increment",
-                                             "checkpoint_steps", "checkpoint_cuts"};
+const char* const kCheckpointAttributes[] = {"checkpoint_theta", "checkpoint_increment", "checkpoint_steps",
+                                             "checkpoint_cuts"};
 
 }  // namespace
 
@@ -390,8 +362,7 @@ struct ResultFile::Impl {
   void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
   void fix_node_count(std::size_t n) {
     if (n_nodes != 0 && n != n_nodes) {
-      reject(partial, std::to_string(n) + " nodes given, the file has " +
-                          std::to_string(n_nodes));
+      reject(partial, std::to_string(n) + " nodes given, the file has " + std::to_string(n_nodes));
     }
     n_nodes = n;
   }
@@ -441,10 +412,9 @@ ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()
   silence_hdf5_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
-  if (locked_by_another_process(impl_->partial))
-    reject(impl_->partial, "another run is writing this file");
-  impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                        H5Fclose, impl_->partial, "create file");
+  if (locked_by_another_process(impl_->partial)) reject(impl_->partial, "another run is writing this file");
+  impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                        impl_->partial, "create file");
 }
 
 ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(std::make_unique<Impl>()) {
@@ -452,14 +422,12 @@ ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(st
   impl_->path = path;
   impl_->partial = path + ".partial";
   const std::string checkpoint = checkpoint_path_for(path);
-  if (locked_by_another_process(impl_->partial))
-    reject(impl_->partial, "another run is writing this file");
+  if (locked_by_another_process(impl_->partial)) reject(impl_->partial, "another run is writing this file");
   std::error_code error;
-  std::filesystem::copy_file(checkpoint, impl_->partial, std::filesystem::copy_options::overwrite_existing,
-                             error);
+  std::filesystem::copy_file(checkpoint, impl_->partial, std::filesystem::copy_options::overwrite_existing, error);
   if (error) reject(checkpoint, "cannot copy to " + impl_->partial + ": " + error.message());
-  impl_->file = checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose,
-                        impl_->partial, "open file");
+  impl_->file =
+      checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, impl_->partial, "open file");
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->partial;
   state.theta = read_attribute(id, "checkpoint_theta", file);
@@ -496,15 +464,14 @@ void ResultFile::write_checkpoint(const RunCheckpoint& state) {
   impl_->file = checked(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "reopen file");
   if (error) reject(temporary, "cannot write the checkpoint: " + error.message());
   {
-    const Handle copy = checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose,
-                                temporary, "open file");
+    const Handle copy =
+        checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary, "open file");
     const double values[] = {state.theta, state.increment, double(state.steps), double(state.total_cuts)};
     for (std::size_t k = 0; k < 4; ++k)
-      write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k],
-                      temporary);
+      write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k], temporary);
     const Handle group = open_or_create_group(copy.get(), "/checkpoint", temporary);
-    write_dataset(group.get(), "displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                  {state.displacement.size()}, state.displacement.data(), temporary);
+    write_dataset(group.get(), "displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.displacement.size()},
+                  state.displacement.data(), temporary);
     write_dataset(group.get(), "spectrum", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.spectrum.size()},
                   state.spectrum.data(), temporary);
     check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
@@ -526,9 +493,7 @@ void ResultFile::write_provenance(const std::map<std::string, std::string>& attr
   }
 }
 
-void ResultFile::set_attribute(const std::string& name, const std::string& text) {
-  write_provenance({{name, text}});
-}
+void ResultFile::set_attribute(const std::string& name, const std::string& text) { write_provenance({{name, text}}); }
 
 void ResultFile::set_attribute(const std::string& name, double value) {
   check_name(impl_->partial, "attribute", name);
@@ -538,18 +503,15 @@ void ResultFile::set_attribute(const std::string& name, double value) {
 void ResultFile::write_mesh(const MeshArrays& mesh) {
   const std::string& file = impl_->partial;
   const std::size_t n_cells = mesh.cells.size() / 4;
-  if (mesh.nodes.empty() || mesh.nodes.size() % 2 != 0 || mesh.cells.size() % 4 != 0 ||
-      mesh.region.size() != n_cells) {
+  if (mesh.nodes.empty() || mesh.nodes.size() % 2 != 0 || mesh.cells.size() % 4 != 0 || mesh.region.size() != n_cells) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
   const Handle group = open_or_create_group(impl_->id(), "/mesh", file);
-  write_dataset(group.get(), "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                {mesh.nodes.size() / 2, 2}, mesh.nodes.data(), file);
-  write_dataset(group.get(), "cells", H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4},
-                mesh.cells.data(), file);
-  write_dataset(group.get(), "region", H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells},
-                mesh.region.data(), file);
+  write_dataset(group.get(), "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2}, mesh.nodes.data(),
+                file);
+  write_dataset(group.get(), "cells", H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4}, mesh.cells.data(), file);
+  write_dataset(group.get(), "region", H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells}, mesh.region.data(), file);
   impl_->flush();
 }
 
@@ -560,8 +522,8 @@ void ResultFile::append_step(const std::map<std::string, double>& values) {
   } else {
     impl_->check_step_names(values);
   }
-  const Handle group = checked(H5Gopen2(impl_->id(), "/steps", H5P_DEFAULT), H5Gclose,
-                               impl_->partial, "open group /steps");
+  const Handle group =
+      checked(H5Gopen2(impl_->id(), "/steps", H5P_DEFAULT), H5Gclose, impl_->partial, "open group /steps");
   for (const auto& [name, value] : values) {
     append_row(group.get(), name, &value, impl_->partial);
   }
@@ -578,8 +540,8 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
     impl_->n_modes = spectrum.size();
     impl_->create_fields();
   } else if (spectrum.size() != impl_->n_modes) {
-    reject(impl_->partial, "append_field with " + std::to_string(spectrum.size()) +
-                               " spectrum values, the file has " + std::to_string(impl_->n_modes));
+    reject(impl_->partial, "append_field with " + std::to_string(spectrum.size()) + " spectrum values, the file has " +
+                               std::to_string(impl_->n_modes));
   }
   append_row(impl_->id(), "/fields/theta", &theta, impl_->partial);
   append_row(impl_->id(), "/fields/displacement", displacement.data(), impl_->partial);
@@ -591,8 +553,7 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
   const Handle group = open_or_create_group(impl_->id(), "/timings", impl_->partial);
   for (const auto& [phase, value] : seconds) {
     check_name(impl_->partial, "timing phase", phase);
-    write_dataset(group.get(), phase, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value,
-                  impl_->partial);
+    write_dataset(group.get(), phase, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value, impl_->partial);
   }
   impl_->flush();
 }
@@ -669,25 +630,19 @@ struct ResultReader::Impl {
 ResultReader::ResultReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   silence_hdf5_errors();
   impl_->path = path;
-  impl_->file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path,
-                        "open file");
+  impl_->file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path, "open file");
 }
 
 ResultReader::~ResultReader() = default;
 
-std::string ResultReader::scene() const {
-  return read_string_dataset(impl_->file.get(), "/scene", impl_->path);
-}
+std::string ResultReader::scene() const { return read_string_dataset(impl_->file.get(), "/scene", impl_->path); }
 
-std::string ResultReader::status() const {
-  return read_string_dataset(impl_->file.get(), "/status", impl_->path);
-}
+std::string ResultReader::status() const { return read_string_dataset(impl_->file.get(), "/status", impl_->path); }
 
 std::string ResultReader::string_attribute(const std::string& name) const {
   const std::string& file = impl_->path;
   const Handle attribute = open_attribute(impl_->file.get(), name, file);
-  const Handle type =
-      checked(H5Aget_type(attribute.get()), H5Tclose, file, "get type of attribute " + name);
+  const Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, file, "get type of attribute " + name);
   check_fixed_string(type.get(), file, "attribute " + name);
   std::string bytes(H5Tget_size(type.get()), '\0');
   check(H5Aread(attribute.get(), type.get(), bytes.data()), file, "read attribute " + name);
@@ -697,8 +652,7 @@ std::string ResultReader::string_attribute(const std::string& name) const {
 double ResultReader::numeric_attribute(const std::string& name) const {
   const std::string& file = impl_->path;
   const Handle attribute = open_attribute(impl_->file.get(), name, file);
-  const Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, file,
-                               "get dataspace of attribute " + name);
+  const Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, file, "get dataspace of attribute " + name);
   if (H5Sget_simple_extent_npoints(space.get()) != 1) {
     reject(file, "attribute " + name + " is not a single value");
   }
@@ -737,8 +691,7 @@ MeshArrays ResultReader::mesh() const {
 }
 
 std::vector<double> ResultReader::step_series(const std::string& name) const {
-  return read_table<double>(impl_->file.get(), "/steps/" + name, H5T_NATIVE_DOUBLE, {},
-                            impl_->path);
+  return read_table<double>(impl_->file.get(), "/steps/" + name, H5T_NATIVE_DOUBLE, {}, impl_->path);
 }
 
 std::vector<double> ResultReader::array(const std::string& path) const {
@@ -747,15 +700,14 @@ std::vector<double> ResultReader::array(const std::string& path) const {
   for (hsize_t d : extent(dataset.get(), impl_->path, path)) size *= d;
   std::vector<double> values(size);
   if (size > 0)
-    check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          impl_->path, "read " + path);
+    check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), impl_->path,
+          "read " + path);
   return values;
 }
 
 std::vector<double> ResultReader::field_thetas() const {
   if (!has("/fields/theta")) return {};
-  return read_table<double>(impl_->file.get(), "/fields/theta", H5T_NATIVE_DOUBLE, {},
-                            impl_->path);
+  return read_table<double>(impl_->file.get(), "/fields/theta", H5T_NATIVE_DOUBLE, {}, impl_->path);
 }
 
 std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
@@ -774,8 +726,8 @@ std::map<std::string, double> ResultReader::timings() const {
   std::map<std::string, double> seconds;
   if (!has("/timings")) return seconds;
   const std::string& file = impl_->path;
-  const Handle group = checked(H5Gopen2(impl_->file.get(), "/timings", H5P_DEFAULT), H5Gclose,
-                               file, "open group /timings");
+  const Handle group =
+      checked(H5Gopen2(impl_->file.get(), "/timings", H5P_DEFAULT), H5Gclose, file, "open group /timings");
   for (const std::string& name : member_names(impl_->file.get(), "/timings", file))
     seconds[name] = read_scalar(group.get(), name, file);
   return seconds;

@@ -48,10 +48,10 @@ namespace gyrify {
 
 // Where a run stands after an accepted step: enough to continue it.
 struct RunCheckpoint {
-  double theta = 0.0;      // last accepted growth
-  double increment = 0.0;  // growth increment of the next step
-  int steps = 0;           // accepted steps so far
-  int total_cuts = 0;      // step cuts so far
+  double theta = 0.0;                // last accepted growth
+  double increment = 0.0;            // growth increment of the next step
+  int steps = 0;                     // accepted steps so far
+  int total_cuts = 0;                // step cuts so far
   std::vector<double> displacement;  // 2 per node, global order
   std::vector<double> spectrum;      // of that state (may be empty)
 };
@@ -89,16 +89,14 @@ class ResultFile {
   void append_step(const std::map<std::string, double>& values);
   // Appends a displacement field (2 values per node, global order) under /fields/, and the
   // spectrum at that step when given (the same length at every call; empty = none).
-  void append_field(double theta, const std::vector<double>& displacement,
-                    const std::vector<double>& spectrum = {});
+  void append_field(double theta, const std::vector<double>& displacement, const std::vector<double>& spectrum = {});
   void write_timings(const std::map<std::string, double>& seconds);
   // Appends the residual norms of the solve that ended accepted step `step` under /newton/.
   void append_newton_history(int step, const std::vector<double>& residuals);
   // A whole 1-D series at `path` (e.g. "/bifurcation/theta"), its group created if needed.
   void write_array(const std::string& path, const std::vector<double>& values);
   // A whole 2-D array [rows][cols] (row-major values) at `path`.
-  void write_matrix(const std::string& path, std::size_t rows, std::size_t cols,
-                    const std::vector<double>& values);
+  void write_matrix(const std::string& path, std::size_t rows, std::size_t cols, const std::vector<double>& values);
   // An array of any shape (row-major values).
   void write_array(const std::string& path, const std::vector<std::size_t>& dims, const std::vector<double>& values);
   void set_status(const std::string& status);

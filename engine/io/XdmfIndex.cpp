@@ -9,11 +9,11 @@ namespace gyrify {
 
 namespace {
 
-std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::string& dims,
-                const char* type, int precision) {
+std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::string& dims, const char* type,
+                int precision) {
   std::ostringstream s;
-  s << "<DataItem Format=\"HDF\" Dimensions=\"" << dims << "\" NumberType=\"" << type
-    << "\" Precision=\"" << precision << "\">" << l.h5_name << ":" << dataset << "</DataItem>";
+  s << "<DataItem Format=\"HDF\" Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
+    << "\">" << l.h5_name << ":" << dataset << "</DataItem>";
   return s.str();
 }
 
@@ -25,9 +25,8 @@ std::string displacement_slab(const XdmfLayout& l, std::size_t step, int compone
   const std::size_t count = component < 0 ? 2 : 1;
   std::ostringstream s;
   s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << " " << count << "\">"
-    << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << step << " 0 " << first << " 1 1 1 1 " << n
-    << " " << count << "</DataItem>"
-    << hdf(l, "/fields/displacement", std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
+    << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << step << " 0 " << first << " 1 1 1 1 " << n << " " << count
+    << "</DataItem>" << hdf(l, "/fields/displacement", std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
     << "</DataItem>";
   return s.str();
 }
@@ -49,12 +48,10 @@ std::string xdmf_text(const XdmfLayout& l) {
       << hdf(l, "/mesh/cells", nc + " 4", "Int", 8) << "</Topology>\n"
       << "    <Geometry GeometryType=\"XY\">"
       << "<DataItem ItemType=\"Function\" Function=\"$0 + $1\" Dimensions=\"" << nn << " 2\">"
-      << hdf(l, "/mesh/nodes", nn + " 2", "Float", 8) << displacement_slab(l, k, -1)
-      << "</DataItem></Geometry>\n";
+      << hdf(l, "/mesh/nodes", nn + " 2", "Float", 8) << displacement_slab(l, k, -1) << "</DataItem></Geometry>\n";
     for (int c = 0; c < 2; ++c)
-      x << "    <Attribute Name=\"u_" << (c == 0 ? 'x' : 'y')
-        << "\" AttributeType=\"Scalar\" Center=\"Node\">" << displacement_slab(l, k, c)
-        << "</Attribute>\n";
+      x << "    <Attribute Name=\"u_" << (c == 0 ? 'x' : 'y') << "\" AttributeType=\"Scalar\" Center=\"Node\">"
+        << displacement_slab(l, k, c) << "</Attribute>\n";
     x << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
       << hdf(l, "/mesh/region", nc, "Int", 4) << "</Attribute>\n"
       << "   </Grid>\n";
@@ -77,8 +74,7 @@ void write_xdmf(const std::string& path, const XdmfLayout& layout) {
     out << xdmf_text(layout);
     if (!out) throw std::runtime_error(tmp + ": cannot write the XDMF index");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(tmp + ": cannot rename to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(tmp + ": cannot rename to " + path);
 }
 
 }  // namespace gyrify

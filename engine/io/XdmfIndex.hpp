@@ -13,10 +13,10 @@
 namespace gyrify {
 
 struct XdmfLayout {
-  std::string h5_name;          // the result file, as the index refers to it (same directory)
+  std::string h5_name;  // the result file, as the index refers to it (same directory)
   std::size_t n_nodes = 0;
   std::size_t n_cells = 0;
-  std::vector<double> thetas;   // growth of each stored field, in order
+  std::vector<double> thetas;  // growth of each stored field, in order
 };
 
 // The XML text of the index.

@@ -11,8 +11,7 @@ inline double x_minus_log1p(double x, double lnJ) {
   if (std::fabs(x) > 0.1) return x - lnJ;
   const double u = x / (2.0 + x);
   const double u2 = u * u;
-  const double series =
-      1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 * (1.0 / 9 + u2 * (1.0 / 11 + u2 * (1.0 / 13)))));
+  const double series = 1.0 / 3 + u2 * (1.0 / 5 + u2 * (1.0 / 7 + u2 * (1.0 / 9 + u2 * (1.0 / 11 + u2 * (1.0 / 13)))));
   return x * u - 2.0 * u * u2 * series;
 }
 

@@ -11,17 +11,15 @@
 // The element kernel (engine/assembly/QuadElement.cpp) uses the same formulas inline.
 #include "engine/material/NeoHookean.hpp"
 
-#include "engine/material/LogSeries.hpp"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "engine/material/LogSeries.hpp"
+
 namespace gyrify {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 NeoHookean NeoHookean::from_E_nu(double E, double nu) {
   if (!(E > 0.0) || !(nu >= 0.0) || !(nu < 0.5)) {
@@ -55,10 +53,8 @@ Mat2 NeoHookean::stress(const Mat2& F_e) const {
   const double lnJ = std::log1p(x);
   const double ll = lambda * lnJ;
   // P = (mu M + lambda lnJ cof(F)) / J, cof(F) = J F^-T = [[F_yy, -F_yx], [-F_xy, F_xx]].
-  return {(mu * (2.0 * hxx + dh + x * hxx) + ll * F_e[3]) * invJ,
-          (mu * ((1.0 + x) * hxy + hyx) - ll * F_e[2]) * invJ,
-          (mu * ((1.0 + x) * hyx + hxy) - ll * F_e[1]) * invJ,
-          (mu * (2.0 * hyy + dh + x * hyy) + ll * F_e[0]) * invJ};
+  return {(mu * (2.0 * hxx + dh + x * hxx) + ll * F_e[3]) * invJ, (mu * ((1.0 + x) * hxy + hyx) - ll * F_e[2]) * invJ,
+          (mu * ((1.0 + x) * hyx + hxy) - ll * F_e[1]) * invJ, (mu * (2.0 * hyy + dh + x * hyy) + ll * F_e[0]) * invJ};
 }
 
 Tangent2 NeoHookean::tangent(const Mat2& F_e) const {

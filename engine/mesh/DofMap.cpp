@@ -2,14 +2,13 @@
 
 #include <metis.h>
 
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
 #include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <string>
-
-#include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Import.hpp>
-#include <Tpetra_Map.hpp>
 
 namespace gyrify {
 
@@ -52,8 +51,8 @@ std::vector<int> partition_nodes(const SlabMesh& mesh, const Comm& comm) {
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_SEED] = 1;
-    const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), nullptr, nullptr,
-                                       nullptr, &np, nullptr, nullptr, options, &objval, part.data());
+    const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), nullptr, nullptr, nullptr, &np,
+                                       nullptr, nullptr, options, &objval, part.data());
     if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed: " + std::to_string(rc));
   }
   static_assert(sizeof(idx_t) == sizeof(int), "METIS idx_t is 32-bit on Debian");

@@ -30,10 +30,10 @@ class DofMap {
   int owner(std::int64_t node) const { return node_owner_[std::size_t(node)]; }
   bool owns(std::int64_t node) const { return is_free(node) && owner(node) == comm_->getRank(); }
 
-  RCP<const Map> owned_map() const { return owned_; }          // owned DOFs
-  RCP<const Map> overlap_map() const { return overlap_; }      // owned DOFs, then ghosts
+  RCP<const Map> owned_map() const { return owned_; }             // owned DOFs
+  RCP<const Map> overlap_map() const { return overlap_; }         // owned DOFs, then ghosts
   RCP<const Map> owned_node_map() const { return owned_nodes_; }  // owned free nodes (ids f)
-  RCP<const Import> importer() const { return importer_; }     // owned -> overlap
+  RCP<const Import> importer() const { return importer_; }        // owned -> overlap
 
   // Cells touching at least one owned node, and the subset whose energy this rank counts
   // (those whose node (i, j+1), always free, it owns): every cell counted once over all ranks.

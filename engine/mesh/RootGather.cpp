@@ -13,8 +13,7 @@ RootGather::RootGather(const DofMap& dofs) : dofs_(dofs), all_nodes_(true) {
   import_ = Teuchos::rcp(new Import(dofs.owned_map(), root_map_));
 }
 
-RootGather::RootGather(const DofMap& dofs, const std::vector<std::int64_t>& nodes)
-    : dofs_(dofs), all_nodes_(false) {
+RootGather::RootGather(const DofMap& dofs, const std::vector<std::int64_t>& nodes) : dofs_(dofs), all_nodes_(false) {
   std::vector<GO> gids;
   if (dofs.comm()->getRank() == 0)
     for (auto n : nodes) gids.insert(gids.end(), {dofs.dof(n, 0), dofs.dof(n, 1)});

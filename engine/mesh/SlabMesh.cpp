@@ -59,8 +59,7 @@ int columns_for_level(const Scene& scene, int level) {
   return best;
 }
 
-SlabMesh::SlabMesh(const Scene& scene)
-    : width_(scene.geometry.width), height_(scene.geometry.height) {
+SlabMesh::SlabMesh(const Scene& scene) : width_(scene.geometry.width), height_(scene.geometry.height) {
   nx_ = scene.mesh.cells_x > 0 ? scene.mesh.cells_x : columns_for_level(scene, scene.mesh.level);
   const ColumnLayout lay = column_layout(scene, nx_);
   n_gray_ = lay.n_gray;
@@ -79,8 +78,7 @@ SlabMesh::SlabMesh(const Scene& scene)
       y_[std::size_t(n_white_ - 1 - k) * nx_ + i] = std::max(y, 0.0);
     }
     y_[i] = 0.0;
-    for (int k = 1; k <= n_gray_; ++k)
-      y_[std::size_t(n_white_ + k) * nx_ + i] = depth + t * k / n_gray_;
+    for (int k = 1; k <= n_gray_; ++k) y_[std::size_t(n_white_ + k) * nx_ + i] = depth + t * k / n_gray_;
     y_[std::size_t(ny()) * nx_ + i] = height_;
   }
 }

@@ -43,9 +43,7 @@ class SlabMesh {
   std::array<std::int64_t, 4> cell_nodes(std::int64_t cell) const;
   // Reference positions of the cell's nodes, unwrapped across the periodic seam (x may equal L_b).
   std::array<double, 8> cell_coords(std::int64_t cell) const;
-  Region cell_region(std::int64_t cell) const {
-    return (cell / nx_) >= n_white_ ? Region::Gray : Region::White;
-  }
+  Region cell_region(std::int64_t cell) const { return (cell / nx_) >= n_white_ ? Region::Gray : Region::White; }
 
   // Largest height/width (or width/height) ratio over the cells of one layer. The white
   // matter's is bounded by mesh.max_aspect; the gray matter's follows from the gray cell count

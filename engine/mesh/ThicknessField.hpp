@@ -13,9 +13,7 @@ class ThicknessField {
  public:
   explicit ThicknessField(const ThicknessSpec& spec) : spec_(spec) {}
 
-  double operator()(double x) const {
-    return spec_.base + spec_.amplitude * std::sin(2.0 * M_PI * x / spec_.period);
-  }
+  double operator()(double x) const { return spec_.base + spec_.amplitude * std::sin(2.0 * M_PI * x / spec_.period); }
   double min() const { return spec_.base - spec_.amplitude; }
   double max() const { return spec_.base + spec_.amplitude; }
   double base() const { return spec_.base; }

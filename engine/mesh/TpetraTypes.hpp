@@ -3,8 +3,8 @@
 // Include the full Tpetra headers only in .cpp files that touch the objects.
 #pragma once
 
-#include <Teuchos_RCP.hpp>
 #include <Teuchos_Comm.hpp>
+#include <Teuchos_RCP.hpp>
 #include <Tpetra_CrsGraph_fwd.hpp>
 #include <Tpetra_CrsMatrix_fwd.hpp>
 #include <Tpetra_Import_fwd.hpp>

@@ -23,8 +23,7 @@ int orientation(double px, double py, double qx, double qy, double rx, double ry
 
 bool on_segment(double px, double py, double qx, double qy, double rx, double ry) {
   // r collinear with p, q: is it within their bounding box?
-  return std::min(px, qx) <= rx && rx <= std::max(px, qx) && std::min(py, qy) <= ry &&
-         ry <= std::max(py, qy);
+  return std::min(px, qx) <= rx && rx <= std::max(px, qx) && std::min(py, qy) <= ry && ry <= std::max(py, qy);
 }
 
 bool intersect(const Segment& s, const Segment& t) {
@@ -56,11 +55,9 @@ long count_self_intersections(const std::vector<double>& top, double width) {
       const long j = (i + 1) % n;
       const double wrap = j == 0 ? width : 0.0;  // the last segment ends at node 0's image
       const double shift = image * width;
-      segs.push_back({top[2 * i] + shift, top[2 * i + 1], top[2 * j] + wrap + shift,
-                      top[2 * j + 1], i, image});
+      segs.push_back({top[2 * i] + shift, top[2 * i + 1], top[2 * j] + wrap + shift, top[2 * j + 1], i, image});
     }
-  std::sort(segs.begin(), segs.end(),
-            [](const Segment& a, const Segment& b) { return a.xmin() < b.xmin(); });
+  std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) { return a.xmin() < b.xmin(); });
 
   long count = 0;
   for (std::size_t a = 0; a < segs.size(); ++a) {
@@ -79,8 +76,7 @@ long count_self_intersections(const std::vector<double>& top, double width) {
         const Segment& other = s.image == 0 ? t : s;
         if (base.index > other.index) continue;
       }
-      if (std::max(std::min(s.ay, s.by), std::min(t.ay, t.by)) >
-          std::min(std::max(s.ay, s.by), std::max(t.ay, t.by)))
+      if (std::max(std::min(s.ay, s.by), std::min(t.ay, t.by)) > std::min(std::max(s.ay, s.by), std::max(t.ay, t.by)))
         continue;  // y-ranges apart
       if (intersect(s, t)) ++count;
     }

@@ -54,8 +54,7 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
       obs.spectrum = std::move(o.spectrum);
     }
   }
-  if (spec.wants("self_intersections"))
-    v["self_intersections"] = double(count_self_intersections(g.top, g.width));
+  if (spec.wants("self_intersections")) v["self_intersections"] = double(count_self_intersections(g.top, g.width));
   return obs;
 }
 

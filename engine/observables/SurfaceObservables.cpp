@@ -19,10 +19,8 @@ void validate(const SurfaceGeometry& g) {
   const std::size_t n = g.X.size();
   if (!(g.width > 0.0)) throw std::invalid_argument("measure_surface: width must be > 0");
   if (n < 3) throw std::invalid_argument("measure_surface: need at least 3 top-surface nodes");
-  if (g.top.size() != 2 * n)
-    throw std::invalid_argument("measure_surface: top must hold 2 values per node of X");
-  if (g.top_uy.size() != n)
-    throw std::invalid_argument("measure_surface: top_uy must hold 1 value per node of X");
+  if (g.top.size() != 2 * n) throw std::invalid_argument("measure_surface: top must hold 2 values per node of X");
+  if (g.top_uy.size() != n) throw std::invalid_argument("measure_surface: top_uy must hold 1 value per node of X");
   if (g.interface.size() < 4 || g.interface.size() % 2 != 0)
     throw std::invalid_argument("measure_surface: interface must hold >= 2 nodes (x, y)");
   const double h = g.width / static_cast<double>(n);
@@ -37,8 +35,14 @@ void validate(const SurfaceGeometry& g) {
 P2 node(const std::vector<double>& xy, long i, double width) {
   const long n = static_cast<long>(xy.size() / 2);
   double shift = 0.0;
-  while (i < 0) { i += n; shift -= width; }
-  while (i >= n) { i -= n; shift += width; }
+  while (i < 0) {
+    i += n;
+    shift -= width;
+  }
+  while (i >= n) {
+    i -= n;
+    shift += width;
+  }
   return {xy[2 * i] + shift, xy[2 * i + 1]};
 }
 
@@ -67,7 +71,10 @@ double point_segment_sq(P2 p, P2 a, P2 b) {
 // sum v_i w_i / sum w_i; NaN when there are no nodes.
 double weighted_mean(const std::vector<double>& v, const std::vector<double>& w) {
   double s = 0.0, sw = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) { s += v[i] * w[i]; sw += w[i]; }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    s += v[i] * w[i];
+    sw += w[i];
+  }
   return sw > 0.0 ? s / sw : kNaN;
 }
 
@@ -88,8 +95,7 @@ std::vector<double> surface_curvature(const SurfaceGeometry& g) {
     const auto [p0, p1, p2] = corner(g, i);
     const double ax = p1.x - p0.x, ay = p1.y - p0.y, bx = p2.x - p1.x, by = p2.y - p1.y;
     const double cross = ax * by - ay * bx;
-    const double den =
-        std::hypot(ax, ay) * std::hypot(bx, by) * std::hypot(p2.x - p0.x, p2.y - p0.y);
+    const double den = std::hypot(ax, ay) * std::hypot(bx, by) * std::hypot(p2.x - p0.x, p2.y - p0.y);
     k[i] = den > 0.0 ? 2.0 * cross / den : 0.0;
   }
   return k;
@@ -130,8 +136,7 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
   return t;
 }
 
-SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what,
-                                   const SurfaceShare& share) {
+SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what, const SurfaceShare& share) {
   if (share.parts == 0 || share.part >= share.parts || (share.parts > 1 && !share.sum))
     throw std::invalid_argument("measure_surface: need part < parts, and a sum for parts > 1");
   auto combine = [&](std::vector<double>& v) {
@@ -146,8 +151,8 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
   if (what.contour_length) {
     o.contour_length = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      o.contour_length += seg_len(node(g.top, static_cast<long>(i), g.width),
-                                  node(g.top, static_cast<long>(i) + 1, g.width));
+      o.contour_length +=
+          seg_len(node(g.top, static_cast<long>(i), g.width), node(g.top, static_cast<long>(i) + 1, g.width));
   }
 
   if (what.curvature || what.thickness) {
@@ -155,7 +160,10 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
     const std::vector<double> w = surface_node_weights(g);
     if (what.curvature) {
       double sk = 0.0, sw = 0.0;
-      for (std::size_t i = 0; i < n; ++i) { sk += k[i] * k[i] * w[i]; sw += w[i]; }
+      for (std::size_t i = 0; i < n; ++i) {
+        sk += k[i] * k[i] * w[i];
+        sw += w[i];
+      }
       o.mean_sq_curvature = sw > 0.0 ? sk / sw : kNaN;
     }
     if (what.thickness) {
@@ -164,8 +172,14 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
       o.mean_thickness = weighted_mean(t, w);
       std::vector<double> ts, ws, tg, wg;
       for (std::size_t i = 0; i < n; ++i) {
-        if (k[i] > 0.0) { ts.push_back(t[i]); ws.push_back(w[i]); }
-        if (k[i] < 0.0) { tg.push_back(t[i]); wg.push_back(w[i]); }
+        if (k[i] > 0.0) {
+          ts.push_back(t[i]);
+          ws.push_back(w[i]);
+        }
+        if (k[i] < 0.0) {
+          tg.push_back(t[i]);
+          wg.push_back(w[i]);
+        }
       }
       o.sulcal_thickness = weighted_mean(ts, ws);
       o.gyral_thickness = weighted_mean(tg, wg);
@@ -208,10 +222,8 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
   return o;
 }
 
-double first_crossing(const std::vector<double>& theta, const std::vector<double>& series,
-                      double threshold) {
-  if (theta.size() != series.size())
-    throw std::invalid_argument("first_crossing: theta and series differ in size");
+double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold) {
+  if (theta.size() != series.size()) throw std::invalid_argument("first_crossing: theta and series differ in size");
   for (std::size_t i = 0; i < series.size(); ++i) {
     if (!(series[i] >= threshold)) continue;  // also skips NaN
     if (i == 0 || series[i] == threshold || !std::isfinite(series[i - 1])) return theta[i];

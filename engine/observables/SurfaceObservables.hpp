@@ -14,13 +14,13 @@
 namespace gyrify {
 
 struct SurfaceGeometry {
-  double width = 0.0;              // L_b, the period in x (reference)
-  std::vector<double> X;           // reference x of the n top-surface nodes, increasing, in
-                                   // [0, L_b), uniformly spaced (X[j] = X[0] + j L_b / n)
-  std::vector<double> top;         // deformed top-surface positions, 2 per node (x, y)
-  std::vector<double> interface;   // deformed gray/white interface positions, 2 per node, same
-                                   // columns (any count >= 2 is accepted)
-  std::vector<double> top_uy;      // u_y of the top-surface nodes (spectrum, material coordinate)
+  double width = 0.0;             // L_b, the period in x (reference)
+  std::vector<double> X;          // reference x of the n top-surface nodes, increasing, in
+                                  // [0, L_b), uniformly spaced (X[j] = X[0] + j L_b / n)
+  std::vector<double> top;        // deformed top-surface positions, 2 per node (x, y)
+  std::vector<double> interface;  // deformed gray/white interface positions, 2 per node, same
+                                  // columns (any count >= 2 is accepted)
+  std::vector<double> top_uy;     // u_y of the top-surface nodes (spectrum, material coordinate)
 };
 
 struct SurfaceObservables {
@@ -38,9 +38,9 @@ struct SurfaceObservables {
 // thickness in sulci and gyri needs the curvature's sign, which is then computed either way.
 struct SurfaceSelection {
   bool contour_length = true;
-  bool curvature = true;   // mean_sq_curvature
-  bool thickness = true;   // mean, sulcal and gyral thickness (the costliest: O(n m))
-  bool spectrum = true;    // spectrum, mean_wavenumber, mean_wavelength (O(n^2))
+  bool curvature = true;  // mean_sq_curvature
+  bool thickness = true;  // mean, sulcal and gyral thickness (the costliest: O(n m))
+  bool spectrum = true;   // spectrum, mean_wavenumber, mean_wavelength (O(n^2))
 };
 
 // A share of the two costly loops (the thickness search over top nodes, the Fourier modes) for
@@ -71,7 +71,6 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
 // already does; NaN if never (or empty). Non-finite samples never count as reaching it; if the
 // sample before the crossing is not finite, the crossing step's theta is returned.
 // Throws std::invalid_argument if the sizes differ.
-double first_crossing(const std::vector<double>& theta, const std::vector<double>& series,
-                      double threshold);
+double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold);
 
 }  // namespace gyrify

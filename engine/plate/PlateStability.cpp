@@ -1,9 +1,8 @@
 #include "engine/plate/PlateStability.hpp"
 
+#include <Teuchos_LAPACK.hpp>
 #include <cmath>
 #include <stdexcept>
-
-#include <Teuchos_LAPACK.hpp>
 
 namespace gyrify {
 
@@ -14,8 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 double wavenumber(const PlateModel& m, int n) { return 2.0 * kPi * n / m.length; }
 
 void validate(const PlateModel& m) {
-  if (!(m.length > 0.0) || !(m.kappa0 > 0.0) || !(std::abs(m.kappa1) < m.kappa0) || !(m.E_hat >= 0.0) ||
-      m.modes < 1)
+  if (!(m.length > 0.0) || !(m.kappa0 > 0.0) || !(std::abs(m.kappa1) < m.kappa0) || !(m.E_hat >= 0.0) || m.modes < 1)
     throw std::invalid_argument(
         "plate model: need L > 0, kappa0 > 0, |kappa1| < kappa0 (kappa > 0), E_hat >= 0, modes >= 1");
 }
@@ -24,8 +22,8 @@ void validate(const PlateModel& m) {
 std::vector<double> symmetric_eigen(std::vector<double> a, int n, bool vectors, std::vector<double>* out) {
   std::vector<double> w(std::size_t(n), 0.0), work(std::size_t(std::max(1, 8 * n)));
   int info = 0;
-  Teuchos::LAPACK<int, double>().SYEV(vectors ? 'V' : 'N', 'U', n, a.data(), n, w.data(), work.data(),
-                                      int(work.size()), &info);
+  Teuchos::LAPACK<int, double>().SYEV(vectors ? 'V' : 'N', 'U', n, a.data(), n, w.data(), work.data(), int(work.size()),
+                                      &info);
   if (info != 0) throw std::runtime_error("plate model: LAPACK dsyev failed (info " + std::to_string(info) + ")");
   if (out) *out = std::move(a);
   return w;
@@ -73,8 +71,7 @@ PlateModes lowest_plate_modes(const PlateModel& m, int count) {
   return out;
 }
 
-std::vector<double> plate_profile(const PlateModel& m, const std::vector<double>& c,
-                                  const std::vector<double>& x) {
+std::vector<double> plate_profile(const PlateModel& m, const std::vector<double>& c, const std::vector<double>& x) {
   if (c.size() != std::size_t(2 * m.modes)) throw std::invalid_argument("plate_profile: need 2N coefficients");
   std::vector<double> h(x.size(), 0.0);
   for (std::size_t p = 0; p < x.size(); ++p)

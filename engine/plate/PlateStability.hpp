@@ -17,12 +17,12 @@
 namespace gyrify {
 
 struct PlateModel {
-  double length = 1.0;   // L
+  double length = 1.0;  // L
   double kappa0 = 1.0;
-  double kappa1 = 0.0;   // |kappa1| < kappa0 so that kappa > 0
-  double E_hat = 2000.0; // substrate modulus (E_hat |k| per mode)
-  double gamma = 0.0;    // surface tension, negative = compression
-  int modes = 64;        // N: wavenumbers 2 pi n / L, n = 1 .. N (2N unknowns)
+  double kappa1 = 0.0;    // |kappa1| < kappa0 so that kappa > 0
+  double E_hat = 2000.0;  // substrate modulus (E_hat |k| per mode)
+  double gamma = 0.0;     // surface tension, negative = compression
+  int modes = 64;         // N: wavenumbers 2 pi n / L, n = 1 .. N (2N unknowns)
 };
 
 // The Hessian, dense, column-major, 2N x 2N, unknowns ordered a_1, b_1, a_2, b_2, ...
@@ -37,8 +37,7 @@ struct PlateModes {
 PlateModes lowest_plate_modes(const PlateModel& m, int count);
 
 // Deflection profile of coefficient vector c at the points x.
-std::vector<double> plate_profile(const PlateModel& m, const std::vector<double>& c,
-                                  const std::vector<double>& x);
+std::vector<double> plate_profile(const PlateModel& m, const std::vector<double>& c, const std::vector<double>& x);
 
 // gamma_c: the largest gamma at which the lowest eigenvalue of the Hessian is zero (the plate is
 // stable above it), found by bracketing from gamma = 0 downwards and bisection to `rel_tol`

@@ -12,14 +12,14 @@ namespace gyrify {
 
 // T(x) = base + amplitude * sin(2 pi x / period)   (SPEC.md section 1)
 struct ThicknessSpec {
-  double base = 0.45;       // T0 [cm]
-  double amplitude = 0.0;   // A [cm], 0 <= A < T0
-  double period = 10.0;     // L_t [cm]; must divide the width
+  double base = 0.45;      // T0 [cm]
+  double amplitude = 0.0;  // A [cm], 0 <= A < T0
+  double period = 10.0;    // L_t [cm]; must divide the width
 };
 
 struct GeometrySpec {
-  double width = 10.0;      // L_b [cm], periodic in x
-  double height = 10.0;     // H [cm]
+  double width = 10.0;   // L_b [cm], periodic in x
+  double height = 10.0;  // H [cm]
   ThicknessSpec thickness;
 };
 
@@ -88,13 +88,13 @@ struct LinearSpec {
   std::string method = "gmres";  // gmres | cg
   double tolerance = 1.0e-6;     // relative Krylov tolerance (NOX forcing term)
   int max_iterations = 300;
-  int restart = 100;             // GMRES Krylov subspace size
+  int restart = 100;  // GMRES Krylov subspace size
 };
 
 struct MultigridSpec {
-  std::string smoother = "sgs";        // chebyshev | sgs | jacobi (docs/multigrid.md)
-  int smoother_sweeps = 2;             // relaxation sweeps or Chebyshev degree
-  double drop_tolerance = 0.02;        // aggregation drop tolerance (distance Laplacian)
+  std::string smoother = "sgs";                    // chebyshev | sgs | jacobi (docs/multigrid.md)
+  int smoother_sweeps = 2;                         // relaxation sweeps or Chebyshev degree
+  double drop_tolerance = 0.02;                    // aggregation drop tolerance (distance Laplacian)
   std::string drop_scheme = "distance laplacian";  // distance laplacian | classical
   int coarse_max_size = 500;
   int max_levels = 10;
@@ -111,7 +111,7 @@ struct SolverSpec {
 };
 
 struct OutputSpec {
-  int fields_every = 10;  // store displacement every N accepted growth steps (0 = last only)
+  int fields_every = 10;      // store displacement every N accepted growth steps (0 = last only)
   int checkpoint_every = 20;  // write <output>.checkpoint every N accepted steps (0 = only on a signal)
 };
 

@@ -38,9 +38,7 @@ struct Interval {
   bool lo_open = false;
   bool hi_open = false;
 
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 };
 
 Interval above(double lo) { return {lo, kInf, true, false}; }
@@ -104,8 +102,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.newton.max_iterations", &nw.max_iterations, at_least(1), {}},
       {"solver.newton.line_search", &nw.line_search, {}, {"backtrack", "polynomial", "full_step"}},
       {"solver.newton.pseudo_transient", &nw.pseudo_transient, {}, {}},
-      {"solver.newton.pseudo_transient_max_iterations", &nw.pseudo_transient_max_iterations,
-       at_least(1), {}},
+      {"solver.newton.pseudo_transient_max_iterations", &nw.pseudo_transient_max_iterations, at_least(1), {}},
       {"solver.linear.method", &li.method, {}, {"gmres", "cg"}},
       {"solver.linear.tolerance", &li.tolerance, open_open(0, 1), {}},
       {"solver.linear.max_iterations", &li.max_iterations, at_least(1), {}},
@@ -199,15 +196,14 @@ std::string format_number(double v) {
 // for a string and "10" for an integer.
 std::string yaml_number(double v) {
   std::string text = format_number(v);
-  if (std::isfinite(v) && text.find('.') == std::string::npos)
-    text.insert(std::min(text.find('e'), text.size()), ".0");
+  if (std::isfinite(v) && text.find('.') == std::string::npos) text.insert(std::min(text.find('e'), text.size()), ".0");
   return text;
 }
 
 std::string describe(const Interval& r) {
   if (r.hi == kInf) return std::string(r.lo_open ? "> " : ">= ") + format_number(r.lo);
-  return "in " + std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " +
-         format_number(r.hi) + (r.hi_open ? ")" : "]");
+  return "in " + std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) +
+         (r.hi_open ? ")" : "]");
 }
 
 // Edit distance with adjacent transpositions counted as one edit (optimal string alignment),
@@ -282,12 +278,12 @@ std::string kind_of(const YAML::Node& v) {
   return "'" + v.Scalar() + "'";
 }
 
-void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value,
-              const Locate& locate, FlatScene& flat, Problems& problems);
+void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
+              FlatScene& flat, Problems& problems);
 
 // Adds the keys of a block (a YAML map; empty or null = all defaults).
-void add_block(const std::string& block, const YAML::Node& key, const YAML::Node& value,
-               const Locate& locate, FlatScene& flat, Problems& problems) {
+void add_block(const std::string& block, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
+               FlatScene& flat, Problems& problems) {
   if (value.IsNull()) return;
   if (!value.IsMap()) {
     problems.add(locate(key), block.empty() ? "(top level)" : block,
@@ -310,8 +306,8 @@ void add_block(const std::string& block, const YAML::Node& key, const YAML::Node
 }
 
 // Adds the value at `path`: a leaf as it is (its type is checked in stage 2), a block key by key.
-void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value,
-              const Locate& locate, FlatScene& flat, Problems& problems) {
+void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
+              FlatScene& flat, Problems& problems) {
   const Schema& s = schema();
   if (s.leaves.count(path)) {
     const auto [it, inserted] = flat.emplace(path, Entry{value, locate(key)});
@@ -374,8 +370,7 @@ void apply_override(const std::string& text, FlatScene& flat, Problems& problems
 std::string scalar_problem(const YAML::Node& v, const std::string& expected, bool quoted_ok) {
   if (v.IsNull()) return "missing value (expected " + expected + ")";
   if (!v.IsScalar()) return "expected " + expected + ", got " + kind_of(v);
-  if (!quoted_ok && v.Tag() == "!")
-    return "expected " + expected + ", got the quoted string \"" + v.Scalar() + "\"";
+  if (!quoted_ok && v.Tag() == "!") return "expected " + expected + ", got the quoted string \"" + v.Scalar() + "\"";
   return "";
 }
 
@@ -423,8 +418,7 @@ std::string read_value(const YAML::Node& v, std::uint64_t& out) {
 // take as strings, so they are refused rather than guessed.
 std::string read_value(const YAML::Node& v, bool& out) {
   if (auto bad = scalar_problem(v, "true or false", false); !bad.empty()) return bad;
-  if (v.Scalar() != "true" && v.Scalar() != "false")
-    return "expected true or false (got " + kind_of(v) + ")";
+  if (v.Scalar() != "true" && v.Scalar() != "false") return "expected true or false (got " + kind_of(v) + ")";
   out = v.Scalar() == "true";
   return "";
 }
@@ -451,8 +445,7 @@ void read_values(const FlatScene& flat, Scene& scene, Problems& problems) {
   for (const Key& key : keys_of(scene)) {
     const auto it = flat.find(key.path);
     if (it == flat.end()) continue;  // default stays
-    const std::string bad =
-        std::visit([&](auto* member) { return read_value(it->second.value, *member); }, key.slot);
+    const std::string bad = std::visit([&](auto* member) { return read_value(it->second.value, *member); }, key.slot);
     if (!bad.empty()) problems.add(it->second.where, key.path, bad);
   }
 }
@@ -475,15 +468,13 @@ std::string range_problem(const Key& key, Number* value) {
 std::string range_problem(const Key&, std::uint64_t*) { return ""; }
 std::string range_problem(const Key&, bool*) { return ""; }
 
-
 std::string range_problem(const Key& key, std::string* value) {
   const auto& names = key.choices;
   if (names.empty() || std::find(names.begin(), names.end(), *value) != names.end()) return "";
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   const auto near = nearest(*value, names);
-  return "must be one of " + list + " (got '" + *value + "')" +
-         (near ? "; did you mean '" + *near + "'?" : "");
+  return "must be one of " + list + " (got '" + *value + "')" + (near ? "; did you mean '" + *near + "'?" : "");
 }
 
 std::string range_problem(const Key& key, Names* value) {
@@ -523,18 +514,17 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
            "amplitude (" + n(t.amplitude) + ") must be < base (" + n(t.base) + ") so that T(x) > 0");
   if (t.base + t.amplitude >= s.geometry.height)
     report({"geometry.thickness.base", "geometry.thickness.amplitude", "geometry.height"},
-           "base (" + n(t.base) + ") + amplitude (" + n(t.amplitude) + ") must be < height (" +
-               n(s.geometry.height) + ") so that the cortex fits in the slab (T(x) < H)");
+           "base (" + n(t.base) + ") + amplitude (" + n(t.amplitude) + ") must be < height (" + n(s.geometry.height) +
+               ") so that the cortex fits in the slab (T(x) < H)");
   // The slab is periodic in x, so T must be too; irrelevant (not checked) when amplitude = 0.
   const double periods = s.geometry.width / t.period;
-  if (t.amplitude > 0 && (std::round(periods) < 1 ||
-                          std::abs(periods - std::round(periods)) > 1e-9 * periods))
+  if (t.amplitude > 0 && (std::round(periods) < 1 || std::abs(periods - std::round(periods)) > 1e-9 * periods))
     report({"geometry.thickness.period", "geometry.width"},
            "period (" + n(t.period) + ") must divide width (" + n(s.geometry.width) +
                "): width / period = " + n(periods) + " is not an integer");
   if (s.mesh.cells_x != 0 && s.mesh.cells_x < 4)
-    report({"mesh.cells_x"}, "must be 0 (resolution from mesh.level) or >= 4 (got " +
-                                 std::to_string(s.mesh.cells_x) + ")");
+    report({"mesh.cells_x"},
+           "must be 0 (resolution from mesh.level) or >= 4 (got " + std::to_string(s.mesh.cells_x) + ")");
   if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");
@@ -565,8 +555,7 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& yaml_text, const std::string& origin,
-                  const std::vector<std::string>& overrides) {
+Scene parse_scene(const std::string& yaml_text, const std::string& origin, const std::vector<std::string>& overrides) {
   const YAML::Node root = parse_yaml(yaml_text, origin);
   Problems problems;
   FlatScene flat = flatten_file(root, origin, problems);
@@ -601,8 +590,7 @@ std::string resolved_yaml(const Scene& scene) {
     parts.pop_back();
     // Close the blocks this key is not in, open the ones it is in.
     std::size_t common = 0;
-    while (common < open_blocks.size() && common < parts.size() && open_blocks[common] == parts[common])
-      ++common;
+    while (common < open_blocks.size() && common < parts.size() && open_blocks[common] == parts[common]) ++common;
     for (std::size_t i = open_blocks.size(); i > common; --i) out << YAML::EndMap;
     open_blocks.resize(common);
     for (std::size_t i = common; i < parts.size(); ++i) {

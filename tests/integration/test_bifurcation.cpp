@@ -6,18 +6,17 @@
 // found by find_bifurcation straddles the dense sign change of the lowest eigenvalue.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-#include <vector>
-
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_LAPACK.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
 
 #include "engine/assembly/Assembler.hpp"
 #include "solvers/GrowthContinuation.hpp"
@@ -95,8 +94,8 @@ struct Fixture {
       }
     std::vector<double> w(n), work(std::size_t(8) * n);
     int info = 0;
-    Teuchos::LAPACK<int, double>().SYGV(1, 'N', 'U', n, A.data(), n, M.data(), n, w.data(),
-                                        work.data(), int(work.size()), &info);
+    Teuchos::LAPACK<int, double>().SYGV(1, 'N', 'U', n, A.data(), n, M.data(), n, w.data(), work.data(),
+                                        int(work.size()), &info);
     EXPECT_EQ(info, 0);
     return w;
   }
@@ -131,8 +130,8 @@ TEST(StiffnessEigenvalue, MatchesTheDenseGeneralisedEigenvalues) {
   const double negative = eigen.negative_eigenvalue(*after);
   EXPECT_NEAR(negative, expected, 1e-4 * std::abs(expected));
   if (Tpetra::getDefaultComm()->getRank() == 0)
-    std::printf("theta 1.2: lowest %.8g (dense %.8g); theta 1.45: negative %.8g (dense %.8g, lowest %.8g)\n",
-                lowest, w1.front(), negative, expected, w2.front());
+    std::printf("theta 1.2: lowest %.8g (dense %.8g); theta 1.45: negative %.8g (dense %.8g, lowest %.8g)\n", lowest,
+                w1.front(), negative, expected, w2.front());
 }
 
 TEST(UnfoldedBranch, BifurcationBracketStraddlesTheDenseSignChange) {

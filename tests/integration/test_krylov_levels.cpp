@@ -19,9 +19,8 @@ namespace {
 // Largest Krylov iterations per Newton iteration over the steps past theta = start.
 double worst_krylov_per_newton(int level) {
   const std::string out = "krylov_level" + std::to_string(level) + ".h5";
-  const ProcessResult r = run(std::string("run ") + GYRIFY_SOURCE_DIR + "/configs/scenes/quickstart.yaml -o " +
-                              out + " --quiet --set mesh.level=" + std::to_string(level) +
-                              " --set growth.stop=1.03");
+  const ProcessResult r = run(std::string("run ") + GYRIFY_SOURCE_DIR + "/configs/scenes/quickstart.yaml -o " + out +
+                              " --quiet --set mesh.level=" + std::to_string(level) + " --set growth.stop=1.03");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const ResultReader f((work_dir() / out).string());
   const auto newton = f.step_series("newton_iterations");

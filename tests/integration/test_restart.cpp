@@ -49,9 +49,9 @@ void expect_same_result(const std::string& reference, const std::string& resumed
   const ResultReader a(reference), b(resumed);
   EXPECT_EQ(a.status(), "converged");
   EXPECT_EQ(b.status(), "converged");
-  for (const char* s : {"theta", "increment", "energy", "residual_norm", "newton_iterations", "linear_iterations",
-                        "cuts", "mean_sq_curvature", "contour_length", "mean_wavelength", "self_intersections",
-                        "active_contacts", "min_det_F"})
+  for (const char* s :
+       {"theta", "increment", "energy", "residual_norm", "newton_iterations", "linear_iterations", "cuts",
+        "mean_sq_curvature", "contour_length", "mean_wavelength", "self_intersections", "active_contacts", "min_det_F"})
     expect_same_vector(a.step_series(s), b.step_series(s), std::string("/steps/") + s);
   expect_same_vector(a.field_thetas(), b.field_thetas(), "/fields/theta");
   for (std::size_t k = 0; k < a.field_thetas().size(); ++k) {
@@ -81,7 +81,7 @@ TEST_F(Restart, SigtermCheckpointsAndResumeEndsWithTheUninterruptedResult) {
   const pid_t pid = spawn({"run", scene_, "-o", "term.h5", "--quiet"}, "term.log");
   ASSERT_TRUE(wait_for(work_dir() / "term.h5.checkpoint", 60.0));
   kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid), 4);  // interrupted: requeue me
+  EXPECT_EQ(wait_exit(pid), 4);                      // interrupted: requeue me
   EXPECT_FALSE(fs::exists(work_dir() / "term.h5"));  // no finished-looking file
   {
     const ResultReader partial((work_dir() / "term.h5.partial").string());

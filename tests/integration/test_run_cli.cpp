@@ -2,7 +2,6 @@
 // naming file:line and key and leave no result file; a run writes the documented layout; the same
 // scene on 1 and 2 MPI ranks gives the same displacement to 1e-8 relative before folding.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -129,9 +128,9 @@ TEST(Cli, ResultFileHasTheDocumentedLayout) {
   EXPECT_NE(f.scene().find("thickness"), std::string::npos);
   EXPECT_FALSE(f.string_attribute("git_hash").empty());
   EXPECT_EQ(f.string_attribute("seed"), "3");
-  for (const char* d : {"/mesh/nodes", "/mesh/cells", "/mesh/region", "/steps/theta",
-                        "/steps/newton_iterations", "/steps/linear_iterations", "/steps/wall_seconds",
-                        "/steps/residual_norm", "/steps/energy", "/fields/displacement", "/fields/theta"})
+  for (const char* d : {"/mesh/nodes", "/mesh/cells", "/mesh/region", "/steps/theta", "/steps/newton_iterations",
+                        "/steps/linear_iterations", "/steps/wall_seconds", "/steps/residual_norm", "/steps/energy",
+                        "/fields/displacement", "/fields/theta"})
     EXPECT_TRUE(f.has(d)) << d;
   const auto theta = f.step_series("theta");
   ASSERT_EQ(theta.size(), 6u);  // 1.00 (initial equilibrium), 1.02, ..., 1.10
@@ -185,8 +184,7 @@ TEST(Cli, ObservablesNotAskedForAreNotComputed) {
                         "/steps/self_intersections", "/fields/spectrum", "/bifurcation"})
     EXPECT_FALSE(f.has(d)) << d;
   EXPECT_TRUE(std::isnan(f.numeric_attribute("theta_c")));  // <C^2> stays small up to 1.1
-  EXPECT_EQ(f.string_attribute("theta_c_reason"),
-            "<C^2> stayed below the threshold up to the last converged step");
+  EXPECT_EQ(f.string_attribute("theta_c_reason"), "<C^2> stayed below the threshold up to the last converged step");
   EXPECT_EQ(f.timings().at("bifurcation"), 0.0);
 }
 

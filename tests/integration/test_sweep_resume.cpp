@@ -30,7 +30,8 @@ axes:
   - {key: geometry.thickness.base, values: [0.1, 0.15]}
   - {key: A_over_T0, values: [0.0, 0.6]}
   - {key: effects.noise.seed, values: [1, 2]}
-output: )" + output + "\nresources: {ranks: 1}\n";
+output: )" +
+         output + "\nresources: {ranks: 1}\n";
 }
 
 std::vector<fs::path> finished(const std::string& output) {

@@ -3,13 +3,12 @@
 // and residual on a surface whose nodes crowd together (1 and 2 ranks); inadmissible states.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
-
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
+#include <cmath>
+#include <random>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceBarrier.hpp"
@@ -85,8 +84,8 @@ void crowded_surface(const SlabMesh& mesh, Vector& u) {
     const std::int64_t node = g / 2 + mesh.nx();
     if (mesh.node_row(node) != mesh.ny()) continue;
     const double x = mesh.node_position(node)[0], phase = 2.0 * M_PI * x / mesh.width();
-    u.replaceLocalValue(k, g % 2 == 0 ? -0.45 * dx * std::sin(2.0 * phase) / (2.0 * M_PI * 2.0 / mesh.nx())
-                                          * (2.0 * M_PI * 2.0 / mesh.nx())
+    u.replaceLocalValue(k, g % 2 == 0 ? -0.45 * dx * std::sin(2.0 * phase) / (2.0 * M_PI * 2.0 / mesh.nx()) *
+                                            (2.0 * M_PI * 2.0 / mesh.nx())
                                       : 0.05 * dx * std::cos(3.0 * phase));
   }
 }

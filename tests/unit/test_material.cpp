@@ -1,8 +1,6 @@
 // Unit tests of the plane-strain neo-Hookean law (engine/material), SPEC.md section 2.
 #include <gtest/gtest.h>
 
-#include "tests/unit/ArrayNorms.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +12,7 @@
 
 #include "engine/material/GrowthTensor.hpp"
 #include "engine/material/NeoHookean.hpp"
+#include "tests/unit/ArrayNorms.hpp"
 
 namespace gyrify {
 namespace {
@@ -22,8 +21,7 @@ const NeoHookean kGray = NeoHookean::from_E_nu(3.0, 0.35);
 const NeoHookean kWhite = NeoHookean::from_E_nu(1.0, 0.35);
 
 Mat2 mul(const Mat2& A, const Mat2& B) {
-  return {A[0] * B[0] + A[1] * B[2], A[0] * B[1] + A[1] * B[3],
-          A[2] * B[0] + A[3] * B[2], A[2] * B[1] + A[3] * B[3]};
+  return {A[0] * B[0] + A[1] * B[2], A[0] * B[1] + A[1] * B[3], A[2] * B[0] + A[3] * B[2], A[2] * B[1] + A[3] * B[3]};
 }
 
 Mat2 rotation(double phi) { return {std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi)}; }
@@ -123,8 +121,7 @@ TEST(NeoHookean, TangentAtIdentityIsIsotropicElasticity) {
     for (int J = 0; J < 2; ++J)
       for (int k = 0; k < 2; ++k)
         for (int L = 0; L < 2; ++L) {
-          const double ref = kGray.mu * (d(i, k) * d(J, L) + d(i, L) * d(J, k)) +
-                             kGray.lambda * d(i, J) * d(k, L);
+          const double ref = kGray.mu * (d(i, k) * d(J, L) + d(i, L) * d(J, k)) + kGray.lambda * d(i, J) * d(k, L);
           EXPECT_NEAR(A[(2 * i + J) * 4 + 2 * k + L], ref, 1e-15);
         }
 }
@@ -157,8 +154,8 @@ TEST(NeoHookean, EnergyAccurateForSmallStrain) {
   const Mat2 F = {1.0 + eps * Bxx, eps * Bxy, eps * Byx, 1.0 + eps * Byy};
   const double hxx = F[0] - 1.0, hxy = F[1], hyx = F[2], hyy = F[3] - 1.0;
   const double exy = 0.5 * (hxy + hyx);
-  const double quad = kGray.mu * (hxx * hxx + hyy * hyy + 2.0 * exy * exy) +
-                      0.5 * kGray.lambda * (hxx + hyy) * (hxx + hyy);
+  const double quad =
+      kGray.mu * (hxx * hxx + hyy * hyy + 2.0 * exy * exy) + 0.5 * kGray.lambda * (hxx + hyy) * (hxx + hyy);
   EXPECT_NEAR(kGray.energy(F), quad, 1e-5 * quad);
 }
 

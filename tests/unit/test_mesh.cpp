@@ -48,8 +48,8 @@ TEST(SlabMesh, InterfaceIsAMeshLineAndAspectIsBounded) {
     const double dx = mesh.width() / mesh.nx();
     for (int j = 0; j < mesh.n_white(); ++j)
       for (int i = 0; i < mesh.nx(); ++i)
-        tallest = std::max(tallest, (mesh.node_position(mesh.node_id(i, j + 1))[1] -
-                                     mesh.node_position(mesh.node_id(i, j))[1]) / dx);
+        tallest = std::max(
+            tallest, (mesh.node_position(mesh.node_id(i, j + 1))[1] - mesh.node_position(mesh.node_id(i, j))[1]) / dx);
     EXPECT_LE(tallest, max_aspect * (1 + 1e-9)) << max_aspect;
     EXPECT_GT(tallest, 0.5 * max_aspect) << "the bound is reached in the deep white matter";
     EXPECT_GE(mesh.max_aspect_ratio(Region::White), tallest);

@@ -185,9 +185,7 @@ TEST(SurfaceObservables, RigidTranslationAcrossTheSeamChangesNothing) {
   const int n = 128;
   const double L = 10.0, q = 2 * kPi * 3 / L;
   // Phase 0.3 keeps every node off an inflection point, where the sign of k is round-off.
-  SurfaceGeometry g = graph_surface(n, L, 10.0, 0.3, [&](double X, int) {
-    return 0.2 * std::sin(q * X + 0.3);
-  });
+  SurfaceGeometry g = graph_surface(n, L, 10.0, 0.3, [&](double X, int) { return 0.2 * std::sin(q * X + 0.3); });
   for (int j = 0; j < n; ++j) g.interface[2 * j + 1] += 0.1 * std::cos(q * g.X[j]);
   const SurfaceObservables o0 = measure_surface(g);
   for (double c : {0.37 * L, -0.81 * L, 1.5 * L}) {
@@ -241,9 +239,7 @@ TEST(FirstCrossing, NeverCrossingIsNaN) {
   EXPECT_TRUE(std::isnan(first_crossing({}, {}, 2.0)));
 }
 
-TEST(FirstCrossing, AlreadyAboveAtFirstStep) {
-  EXPECT_EQ(first_crossing({1.3, 1.4}, {2.5, 3.0}, 2.0), 1.3);
-}
+TEST(FirstCrossing, AlreadyAboveAtFirstStep) { EXPECT_EQ(first_crossing({1.3, 1.4}, {2.5, 3.0}, 2.0), 1.3); }
 
 TEST(FirstCrossing, FirstOfSeveralCrossingsAndSizeMismatch) {
   const std::vector<double> theta{1.0, 2.0, 3.0, 4.0, 5.0};

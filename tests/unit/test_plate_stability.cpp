@@ -135,7 +135,7 @@ TEST(PlateStability, ThresholdConvergesInTheTruncation) {
   }
   for (std::size_t i = 2; i < g.size(); ++i)
     EXPECT_LE(std::abs(g[i] - g[i - 1]), std::abs(g[i - 1] - g[i - 2]) + 1e-12 * std::abs(g[i]));
-  EXPECT_NEAR(g[3], g[4], 1e-10 * std::abs(g[4]));  // N = 64 (the default) is converged
+  EXPECT_NEAR(g[3], g[4], 1e-10 * std::abs(g[4]));          // N = 64 (the default) is converged
   EXPECT_GT(std::abs(g[0] - g[4]), 1e-6 * std::abs(g[4]));  // and N = 8 is not
 }
 

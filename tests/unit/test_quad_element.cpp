@@ -1,8 +1,6 @@
 // Unit tests of the Q1 element kernel (engine/assembly/QuadElement), SPEC.md section 2.
 #include <gtest/gtest.h>
 
-#include "tests/unit/ArrayNorms.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "engine/assembly/QuadElement.hpp"
+#include "tests/unit/ArrayNorms.hpp"
 
 namespace gyrify {
 namespace {
@@ -31,16 +30,15 @@ using gyrify_test::rel_err;
 
 double cell_size(const CellCoords& X) { return std::sqrt(quad_area(X)); }
 
-QuadElementResult eval(const CellCoords& X, const CellVector& u, const NeoHookean& law,
-                       double theta, unsigned request = kAll) {
+QuadElementResult eval(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta,
+                       unsigned request = kAll) {
   QuadElementResult r;
   evaluate_quad(X, u, law, GrowthTensor{theta}, request, r);
   return r;
 }
 
 Mat2 mul(const Mat2& A, const Mat2& B) {
-  return {A[0] * B[0] + A[1] * B[2], A[0] * B[1] + A[1] * B[3],
-          A[2] * B[0] + A[3] * B[2], A[2] * B[1] + A[3] * B[3]};
+  return {A[0] * B[0] + A[1] * B[2], A[0] * B[1] + A[1] * B[3], A[2] * B[0] + A[3] * B[2], A[2] * B[1] + A[3] * B[3]};
 }
 
 // u_a = (F0 - I) X_a + c, a homogeneous deformation.
@@ -123,9 +121,8 @@ TEST(QuadElement, ResidualIsDerivativeOfEnergy) {
           CellVector up = u, um = u;
           up[d] += h;
           um[d] -= h;
-          fd[d] = (eval(X, up, *c.law, c.theta, kEnergy).energy -
-                   eval(X, um, *c.law, c.theta, kEnergy).energy) /
-                  (2.0 * h);
+          fd[d] =
+              (eval(X, up, *c.law, c.theta, kEnergy).energy - eval(X, um, *c.law, c.theta, kEnergy).energy) / (2.0 * h);
         }
         const double e = rel_err(r.residual, fd);
         max_err = std::max(max_err, e);
@@ -165,8 +162,8 @@ TEST(QuadElement, TangentIsDerivativeOfResidual) {
 // Straightforward evaluation through NeoHookean::stress/tangent and the header's formulas
 // P = J_g P_e F_g^-T, dP_iJ/dF_kL = J_g sum_{M,N} A_e_iMkN Finv_g_JM Finv_g_LN; checks the
 // kernel's simplified inline forms against the material class.
-void reference_element(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta,
-                       double& W, CellVector& r, CellMatrix& K) {
+void reference_element(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta, double& W,
+                       CellVector& r, CellMatrix& K) {
   const GrowthTensor g{theta};
   const Mat2 Fgi = g.inverse();
   const double gp = 1.0 / std::sqrt(3.0);
@@ -251,8 +248,7 @@ TEST(QuadElement, TangentIsSymmetric) {
       const QuadElementResult r = eval(kQuadA, u, *c.law, c.theta);
       const double scale = norm(r.tangent);
       for (int i = 0; i < 8; ++i)
-        for (int k = 0; k < 8; ++k)
-          EXPECT_LE(std::fabs(r.tangent[i * 8 + k] - r.tangent[k * 8 + i]), 1e-14 * scale);
+        for (int k = 0; k < 8; ++k) EXPECT_LE(std::fabs(r.tangent[i * 8 + k] - r.tangent[k * 8 + i]), 1e-14 * scale);
     }
   }
 }

@@ -1,9 +1,6 @@
 // ResultFile / ResultReader: everything written is read back exactly, the .partial file is
 // renamed only by finish(), and a run that stops early (destroyed or killed) leaves a readable
 // .partial file.
-#include "engine/io/ResultFile.hpp"
-#include "engine/io/XdmfIndex.hpp"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +9,9 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+
+#include "engine/io/ResultFile.hpp"
+#include "engine/io/XdmfIndex.hpp"
 
 namespace gyrify {
 namespace {
@@ -29,9 +29,7 @@ MeshArrays small_mesh() {
 }
 
 std::map<std::string, double> step_values(int step) {
-  return {{"theta", 1.0 + 0.1 * step},
-          {"newton_iterations", 3.0 + step},
-          {"residual_norm", 1e-10 / (step + 1)}};
+  return {{"theta", 1.0 + 0.1 * step}, {"newton_iterations", 3.0 + step}, {"residual_norm", 1e-10 / (step + 1)}};
 }
 
 std::vector<double> field(double scale) {
@@ -44,8 +42,7 @@ class ResultFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("gyrify_result_file_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() / ("gyrify_result_file_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     path_ = (dir_ / "run.h5").string();
@@ -65,8 +62,7 @@ TEST_F(ResultFileTest, RoundTripsEverything) {
     EXPECT_EQ(out.path(), path_);
     EXPECT_TRUE(fs::exists(partial_));
     out.write_scene(kScene);
-    out.write_provenance({{"git_hash", "0123abc"}, {"ranks", "4"}, {"build_type", "Release"},
-                          {"empty", ""}});
+    out.write_provenance({{"git_hash", "0123abc"}, {"ranks", "4"}, {"build_type", "Release"}, {"empty", ""}});
     out.set_attribute("mu", 1.25);
     out.set_attribute("mu", 2.5);  // overwrite
     out.write_mesh(mesh);
@@ -108,8 +104,7 @@ TEST_F(ResultFileTest, RoundTripsEverything) {
   EXPECT_EQ(in.displacement(1), field(-2.0));
   EXPECT_THROW(in.displacement(2), std::runtime_error);
 
-  EXPECT_EQ(in.timings(),
-            (std::map<std::string, double>{{"assembly", 1.5}, {"output", 0.125}, {"solve", 0.75}}));
+  EXPECT_EQ(in.timings(), (std::map<std::string, double>{{"assembly", 1.5}, {"output", 0.125}, {"solve", 0.75}}));
 
   EXPECT_TRUE(in.has("/mesh/nodes"));
   EXPECT_TRUE(in.has("steps/theta"));

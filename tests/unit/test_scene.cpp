@@ -1,11 +1,11 @@
 // Scene loader: defaults, full parse, round trip through resolved_yaml, overrides, and the
 // file:line + key of every kind of rejected scene (engine/scene/SceneLoader.hpp).
-#include "engine/scene/SceneLoader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
+
+#include "engine/scene/SceneLoader.hpp"
 
 #ifndef GYRIFY_SOURCE_DIR
 #error "GYRIFY_SOURCE_DIR must name the repository root (compile definition)"
@@ -45,8 +45,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.solver.newton.max_iterations, b.solver.newton.max_iterations);
   EXPECT_EQ(a.solver.newton.line_search, b.solver.newton.line_search);
   EXPECT_EQ(a.solver.newton.pseudo_transient, b.solver.newton.pseudo_transient);
-  EXPECT_EQ(a.solver.newton.pseudo_transient_max_iterations,
-            b.solver.newton.pseudo_transient_max_iterations);
+  EXPECT_EQ(a.solver.newton.pseudo_transient_max_iterations, b.solver.newton.pseudo_transient_max_iterations);
   EXPECT_EQ(a.solver.linear.method, b.solver.linear.method);
   EXPECT_EQ(a.solver.linear.tolerance, b.solver.linear.tolerance);
   EXPECT_EQ(a.solver.linear.max_iterations, b.solver.linear.max_iterations);
@@ -136,9 +135,7 @@ std::string error_of(const std::string& yaml, const std::vector<std::string>& ov
   return "";
 }
 
-std::string source_file(const std::string& relative) {
-  return std::string(GYRIFY_SOURCE_DIR) + "/" + relative;
-}
+std::string source_file(const std::string& relative) { return std::string(GYRIFY_SOURCE_DIR) + "/" + relative; }
 
 TEST(SceneDefaults, EmptyTextGivesTheDefaultsOfSceneHpp) {
   const Scene s = parse_scene("", "<string>");
@@ -216,8 +213,8 @@ TEST(SceneParse, AllKeys) {
 }
 
 TEST(SceneParse, FlowMapsAndNumberForms) {
-  const Scene s = parse_scene(
-      "materials: {gray: {E: +4, nu: .25}}\nsolver: {newton: {abs_tolerance: 2e-9}}\n", "<string>");
+  const Scene s =
+      parse_scene("materials: {gray: {E: +4, nu: .25}}\nsolver: {newton: {abs_tolerance: 2e-9}}\n", "<string>");
   EXPECT_EQ(s.materials.gray.E, 4.0);
   EXPECT_EQ(s.materials.gray.nu, 0.25);
   EXPECT_EQ(s.solver.newton.abs_tolerance, 2e-9);
@@ -246,8 +243,7 @@ TEST(SceneRoundTrip, DoublesNeedingAllDigits) {
 TEST(SceneRoundTrip, WritesEveryKeyOnce) {
   const std::string yaml = resolved_yaml(Scene{});
   for (const char* key : {"width:", "base:", "level:", "nu:", "min_step:", "redraw_each_step:",
-                          "pseudo_transient_max_iterations:", "drop_scheme: distance laplacian",
-                          "fields_every:"})
+                          "pseudo_transient_max_iterations:", "drop_scheme: distance laplacian", "fields_every:"})
     EXPECT_NE(yaml.find(key), std::string::npos) << key << "\n" << yaml;
   // Real numbers always have a '.' so that YAML 1.1 readers (PyYAML) see floats.
   EXPECT_NE(yaml.find("width: 10.0"), std::string::npos) << yaml;
@@ -256,16 +252,16 @@ TEST(SceneRoundTrip, WritesEveryKeyOnce) {
 }
 
 TEST(SceneOverrides, ChangeValues) {
-  const Scene s = parse_scene(kFullScene, "full.yaml",
-                              {"mesh.level=16", "effects.noise.enabled=true",
-                               "solver.multigrid.drop_scheme=distance laplacian",
-                               " geometry.height = 9.5", "growth.stop=2.0", "growth.stop=2.25"});
+  const Scene s =
+      parse_scene(kFullScene, "full.yaml",
+                  {"mesh.level=16", "effects.noise.enabled=true", "solver.multigrid.drop_scheme=distance laplacian",
+                   " geometry.height = 9.5", "growth.stop=2.0", "growth.stop=2.25"});
   EXPECT_EQ(s.mesh.level, 16);
   EXPECT_TRUE(s.effects.noise.enabled);
   EXPECT_EQ(s.solver.multigrid.drop_scheme, "distance laplacian");
   EXPECT_EQ(s.geometry.height, 9.5);
-  EXPECT_EQ(s.growth.stop, 2.25);  // the last override wins
-  EXPECT_EQ(s.mesh.cells_x, 256);  // untouched keys keep the file's values
+  EXPECT_EQ(s.growth.stop, 2.25);        // the last override wins
+  EXPECT_EQ(s.mesh.cells_x, 256);        // untouched keys keep the file's values
   EXPECT_EQ(s.source_text, kFullScene);  // the text as read, before overrides
 }
 
@@ -279,8 +275,7 @@ TEST(SceneOverrides, AddKeysAbsentFromTheFileAndWholeBlocks) {
 TEST(SceneOverrides, AreValidated) {
   EXPECT_EQ(error_of("mesh:\n  level: 12\n", {"mesh.level=30"}),
             "--set mesh.level: mesh.level: must be in [4, 24] (got 30)");
-  EXPECT_EQ(error_of("", {"mesh.levl=14"}),
-            "--set mesh.levl: mesh.levl: unknown key (did you mean 'level'?)");
+  EXPECT_EQ(error_of("", {"mesh.levl=14"}), "--set mesh.levl: mesh.levl: unknown key (did you mean 'level'?)");
   EXPECT_EQ(error_of("", {"effects.noise.enabled=yes"}),
             "--set effects.noise.enabled: effects.noise.enabled: expected true or false (got 'yes')");
   EXPECT_EQ(error_of("", {"geometry.width=wide"}),
@@ -297,8 +292,7 @@ TEST(SceneOverrides, AreValidated) {
 TEST(SceneErrors, UnknownKeySuggestsTheClosest) {
   const std::string e = error_of("geometry:\n  width: 10\n  thicknes:\n    base: 0.4\n");
   EXPECT_EQ(e, "bad.yaml:3: geometry.thicknes: unknown key (did you mean 'thickness'?)");
-  EXPECT_EQ(error_of("geometry:\n  widht: 10\n"),
-            "bad.yaml:2: geometry.widht: unknown key (did you mean 'width'?)");
+  EXPECT_EQ(error_of("geometry:\n  widht: 10\n"), "bad.yaml:2: geometry.widht: unknown key (did you mean 'width'?)");
   EXPECT_EQ(error_of("geometry:\n  level: 10\n"),
             "bad.yaml:2: geometry.level: unknown key (did you mean 'mesh.level'?)");
   EXPECT_EQ(error_of("meshes:\n  level: 10\n"), "bad.yaml:1: meshes: unknown key (did you mean 'mesh'?)");
@@ -308,12 +302,10 @@ TEST(SceneErrors, UnknownKeySuggestsTheClosest) {
 }
 
 TEST(SceneErrors, WrongType) {
-  EXPECT_EQ(error_of("geometry:\n  width: ten\n"),
-            "bad.yaml:2: geometry.width: expected a finite number (got 'ten')");
+  EXPECT_EQ(error_of("geometry:\n  width: ten\n"), "bad.yaml:2: geometry.width: expected a finite number (got 'ten')");
   EXPECT_EQ(error_of("geometry:\n  width:\n    value: 10\n"),
             "bad.yaml:2: geometry.width: expected a number, got a map");
-  EXPECT_EQ(error_of("geometry:\n  width: [10, 20]\n"),
-            "bad.yaml:2: geometry.width: expected a number, got a list");
+  EXPECT_EQ(error_of("geometry:\n  width: [10, 20]\n"), "bad.yaml:2: geometry.width: expected a number, got a list");
   EXPECT_EQ(error_of("geometry:\n  width: \"10\"\n"),
             "bad.yaml:2: geometry.width: expected a number, got the quoted string \"10\"");
   EXPECT_EQ(error_of("geometry:\n  width:\n"), "bad.yaml:2: geometry.width: missing value (expected a number)");
@@ -361,8 +353,7 @@ TEST(SceneErrors, GrowthStepMustBePositive) {
   EXPECT_EQ(error_of("growth:\n  step: -0.01\n"), "bad.yaml:2: growth.step: must be > 0 (got -0.01)");
   EXPECT_EQ(error_of("growth:\n  step: 0.01\n  min_step: 0.02\n"),
             "bad.yaml:3: growth.min_step: min_step (0.02) must be <= step (0.01)");
-  EXPECT_EQ(error_of("growth:\n  start: 2\n  stop: 1.5\n"),
-            "bad.yaml:3: growth.stop: stop (1.5) must be >= start (2)");
+  EXPECT_EQ(error_of("growth:\n  start: 2\n  stop: 1.5\n"), "bad.yaml:3: growth.stop: stop (1.5) must be >= start (2)");
 }
 
 TEST(SceneErrors, PeriodMustDivideWidth) {
@@ -425,8 +416,7 @@ TEST(SceneErrors, DuplicateKey) {
 }
 
 TEST(SceneErrors, YamlSyntax) {
-  EXPECT_EQ(error_of("geometry:\n  width: 10\n   height: 10\n"),
-            "bad.yaml:3: YAML syntax error: illegal map value");
+  EXPECT_EQ(error_of("geometry:\n  width: 10\n   height: 10\n"), "bad.yaml:3: YAML syntax error: illegal map value");
   const std::string e = error_of("geometry:\n  width: [10,\nmesh: 1\n");
   EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
   EXPECT_NE(e.find(": YAML syntax error: "), std::string::npos) << e;

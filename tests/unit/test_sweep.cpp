@@ -139,15 +139,19 @@ TEST(Sweep, InvalidSweepsNameFileLineAndKey) {
                 .find("sweep.yaml:3: axes[0]: give exactly one of values"),
             std::string::npos);
   // an axis value the scene refuses: the axis line, the point and the scene's message
-  const std::string bad_value = error_of(base + "axes:\n  - {key: geometry.thickness.base, values: [0.2, -0.1]}\noutput: o\n");
-  EXPECT_NE(bad_value.find("sweep.yaml:3: point 1 (geometry.thickness.base=-0.1): geometry.thickness.base: must be > 0"), std::string::npos)
+  const std::string bad_value =
+      error_of(base + "axes:\n  - {key: geometry.thickness.base, values: [0.2, -0.1]}\noutput: o\n");
+  EXPECT_NE(
+      bad_value.find("sweep.yaml:3: point 1 (geometry.thickness.base=-0.1): geometry.thickness.base: must be > 0"),
+      std::string::npos)
       << bad_value;
   // an axis key the scene does not have
   const std::string bad_key = error_of(base + "axes:\n  - {key: mesh.levels, values: [8]}\noutput: o\n");
-  EXPECT_NE(bad_key.find("sweep.yaml:3: point 0 (mesh.levels=8): mesh.levels: unknown key"), std::string::npos) << bad_key;
+  EXPECT_NE(bad_key.find("sweep.yaml:3: point 0 (mesh.levels=8): mesh.levels: unknown key"), std::string::npos)
+      << bad_key;
   // an error inside an inline scene block: the line of the sweep file
-  const std::string inline_error =
-      error_of("scene:\n  geometry:\n    width: 4.0\n    height: -4.0\naxes:\n  - {key: mesh.level, values: [8]}\noutput: o\n");
+  const std::string inline_error = error_of(
+      "scene:\n  geometry:\n    width: 4.0\n    height: -4.0\naxes:\n  - {key: mesh.level, values: [8]}\noutput: o\n");
   EXPECT_NE(inline_error.find("sweep.yaml:4 (scene): geometry.height: must be > 0"), std::string::npos) << inline_error;
   // a missing scene file
   EXPECT_NE(error_of("scene: nowhere.yaml\naxes:\n  - {key: mesh.level, values: [8]}\noutput: o\n")
@@ -158,11 +162,12 @@ TEST(Sweep, InvalidSweepsNameFileLineAndKey) {
 TEST(Sweep, SlurmScriptRunsEveryPointAsAnArrayTask) {
   const SweepSpec spec = parse_sweep(kProduct, "/data/sweeps/product.yaml");
   const std::string s = slurm_array_script(spec, 24, "/opt/gyrify", "/data/sweeps/product.yaml", "/scratch/me");
-  for (const char* line : {"#SBATCH --array=0-23%5\n", "#SBATCH --ntasks=2\n", "#SBATCH --time=00:20:00\n",
-                           "#SBATCH --partition=short\n", "#SBATCH --account=lab\n", "#SBATCH --chdir=/scratch/me\n",
-                           "#SBATCH --requeue\n", "#SBATCH --signal=USR1@120\n",
-                           "srun --ntasks=2 '/opt/gyrify' sweep task '/data/sweeps/product.yaml' --index \"$SLURM_ARRAY_TASK_ID\"\n",
-                           "scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\""})
+  for (const char* line :
+       {"#SBATCH --array=0-23%5\n", "#SBATCH --ntasks=2\n", "#SBATCH --time=00:20:00\n", "#SBATCH --partition=short\n",
+        "#SBATCH --account=lab\n", "#SBATCH --chdir=/scratch/me\n", "#SBATCH --requeue\n",
+        "#SBATCH --signal=USR1@120\n",
+        "srun --ntasks=2 '/opt/gyrify' sweep task '/data/sweeps/product.yaml' --index \"$SLURM_ARRAY_TASK_ID\"\n",
+        "scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\""})
     EXPECT_NE(s.find(line), std::string::npos) << line;
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
 }

@@ -50,6 +50,17 @@
 #include <mpi.h>
 #include <sys/resource.h>
 
+#include <MatrixMarket_Tpetra.hpp>
+#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
+#include <Stratimikos_MueLuHelpers.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -66,18 +77,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
-#include <Stratimikos_MueLuHelpers.hpp>
-#include <Teuchos_CommHelpers.hpp>
-#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
-#include <Thyra_TpetraThyraWrappers.hpp>
-#include <MatrixMarket_Tpetra.hpp>
-#include <Tpetra_Core.hpp>
-#include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Map.hpp>
-#include <Tpetra_MultiVector.hpp>
-#include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/mesh/DofMap.hpp"
@@ -100,7 +99,8 @@ using clock_type = std::chrono::steady_clock;
 template <class A, class = void>
 struct has_update_couplings : std::false_type {};
 template <class A>
-struct has_update_couplings<A, std::void_t<decltype(std::declval<A&>().update_couplings(std::declval<const Vector&>()))>>
+struct has_update_couplings<A,
+                            std::void_t<decltype(std::declval<A&>().update_couplings(std::declval<const Vector&>()))>>
     : std::true_type {};
 template <class A>
 void update_couplings_if_any(A& assembler, const Vector& u) {
@@ -134,15 +134,18 @@ struct Options {
   bool print_params = false;
   std::string dump;
   double shift = 0.0;
-  std::string coords = "engine";  // diagnostic: measure K + shift * diag(K) instead of K  // write K and b of each state as Matrix Market files with this prefix
+  std::string coords = "engine";  // diagnostic: measure K + shift * diag(K) instead of K  // write K and b of each
+                                  // state as Matrix Market files with this prefix
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  throw std::invalid_argument(why + "\nusage: bench_linear SCENE.yaml [--set key=value]... "
-                                    "[--states zero,grown] [--theta T] [--state-step S] [--dtheta D] "
-                                    "[--source-level N] [--state-dir DIR] [--repeat N] [--rhs newton|ones] "
-                                    "[--muelu key=value]... [--coords engine|plain|circle] [--nullspace engine|2|current] [--label TEXT] "
-                                    "[--no-header] [--print-params]");
+  throw std::invalid_argument(
+      why +
+      "\nusage: bench_linear SCENE.yaml [--set key=value]... "
+      "[--states zero,grown] [--theta T] [--state-step S] [--dtheta D] "
+      "[--source-level N] [--state-dir DIR] [--repeat N] [--rhs newton|ones] "
+      "[--muelu key=value]... [--coords engine|plain|circle] [--nullspace engine|2|current] [--label TEXT] "
+      "[--no-header] [--print-params]");
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -161,27 +164,48 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--set") o.overrides.push_back(value());
-    else if (a == "--states") o.states = split(value(), ',');
-    else if (a == "--theta") o.theta = std::stod(value());
-    else if (a == "--state-step") o.state_step = std::stod(value());
-    else if (a == "--dtheta") o.dtheta = std::stod(value());
-    else if (a == "--source-level") o.source_level = std::stoi(value());
-    else if (a == "--state-dir") o.state_dir = value();
-    else if (a == "--repeat") o.repeat = std::stoi(value());
-    else if (a == "--rhs") o.rhs = value();
-    else if (a == "--muelu") o.muelu.push_back(value());
-    else if (a == "--nullspace") o.nullspace = value();
-    else if (a == "--label") o.label = value();
-    else if (a == "--no-header") o.header = false;
-    else if (a == "--header") o.header = true;
-    else if (a == "--print-params") o.print_params = true;
-    else if (a == "--dump") o.dump = value();
-    else if (a == "--shift") o.shift = std::stod(value());
-    else if (a == "--coords") o.coords = value();
-    else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
-    else if (o.scene_path.empty()) o.scene_path = a;
-    else usage("more than one scene file");
+    if (a == "--set")
+      o.overrides.push_back(value());
+    else if (a == "--states")
+      o.states = split(value(), ',');
+    else if (a == "--theta")
+      o.theta = std::stod(value());
+    else if (a == "--state-step")
+      o.state_step = std::stod(value());
+    else if (a == "--dtheta")
+      o.dtheta = std::stod(value());
+    else if (a == "--source-level")
+      o.source_level = std::stoi(value());
+    else if (a == "--state-dir")
+      o.state_dir = value();
+    else if (a == "--repeat")
+      o.repeat = std::stoi(value());
+    else if (a == "--rhs")
+      o.rhs = value();
+    else if (a == "--muelu")
+      o.muelu.push_back(value());
+    else if (a == "--nullspace")
+      o.nullspace = value();
+    else if (a == "--label")
+      o.label = value();
+    else if (a == "--no-header")
+      o.header = false;
+    else if (a == "--header")
+      o.header = true;
+    else if (a == "--print-params")
+      o.print_params = true;
+    else if (a == "--dump")
+      o.dump = value();
+    else if (a == "--shift")
+      o.shift = std::stod(value());
+    else if (a == "--coords")
+      o.coords = value();
+    else if (!a.empty() && a[0] == '-')
+      usage("unknown option " + a);
+    else if (o.scene_path.empty())
+      o.scene_path = a;
+    else
+      usage("more than one scene file");
   }
   if (o.scene_path.empty()) usage("no scene file");
   for (const auto& s : o.states)
@@ -265,10 +289,10 @@ std::string problem_key(const Scene& s) {
   const auto& m = s.mesh;
   const auto& n = s.effects.noise;
   k << g.width << ' ' << g.height << ' ' << g.thickness.base << ' ' << g.thickness.amplitude << ' '
-    << g.thickness.period << " | " << m.level << ' ' << m.cells_x << ' ' << m.gray_cells << ' '
-    << m.grading << ' ' << m.max_aspect << " | " << s.materials.gray.E << ' ' << s.materials.gray.nu
-    << ' ' << s.materials.white.E << ' ' << s.materials.white.nu << " | " << n.enabled << ' '
-    << n.amplitude << ' ' << n.seed << ' ' << n.redraw_each_step << " | " << s.growth.start;
+    << g.thickness.period << " | " << m.level << ' ' << m.cells_x << ' ' << m.gray_cells << ' ' << m.grading << ' '
+    << m.max_aspect << " | " << s.materials.gray.E << ' ' << s.materials.gray.nu << ' ' << s.materials.white.E << ' '
+    << s.materials.white.nu << " | " << n.enabled << ' ' << n.amplitude << ' ' << n.seed << ' ' << n.redraw_each_step
+    << " | " << s.growth.start;
   return k.str();
 }
 
@@ -279,8 +303,7 @@ std::string state_path(const Options& o, const std::string& key) {
 }
 
 // Displacement file: "GYRSTATE", int64 node count, double theta, 2 doubles per mesh node.
-bool read_state(const std::string& path, const SlabMesh& mesh, const DofMap& dofs, Vector& u,
-                double& theta) {
+bool read_state(const std::string& path, const SlabMesh& mesh, const DofMap& dofs, Vector& u, double& theta) {
   std::ifstream f(path, std::ios::binary);
   if (!f) return false;
   char magic[8];
@@ -342,8 +365,8 @@ double relative_residual(Assembler& assembler, const Vector& u, double theta) {
 
 // A cached state is used only while it is an equilibrium of the engine as now compiled (the
 // assembly terms may have changed since it was written): ||R(u*)|| <= 1e-6 ||R(0)|| at theta*.
-bool load_cached(const std::string& path, const SlabMesh& mesh, const DofMap& dofs,
-                 Assembler& assembler, Vector& u, double& theta) {
+bool load_cached(const std::string& path, const SlabMesh& mesh, const DofMap& dofs, Assembler& assembler, Vector& u,
+                 double& theta) {
   const Comm& comm = *dofs.comm();
   int ok = read_state(path, mesh, dofs, u, theta) ? 1 : 0, all = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all));
@@ -360,8 +383,8 @@ bool load_cached(const std::string& path, const SlabMesh& mesh, const DofMap& do
 
 // Equilibrium at theta* of the scene's own mesh by the engine's GrowthContinuation + StepSolver
 // from u = 0 (or the cache). Returns the theta reached (smaller than asked if it failed).
-double continuation_state(const Options& o, const Scene& scene, const SlabMesh& mesh,
-                          const DofMap& dofs, Assembler& assembler, Vector& u) {
+double continuation_state(const Options& o, const Scene& scene, const SlabMesh& mesh, const DofMap& dofs,
+                          Assembler& assembler, Vector& u) {
   const bool root = dofs.comm()->getRank() == 0;
   std::ostringstream key;
   key << problem_key(scene) << " | continuation " << o.theta << ' ' << o.state_step;
@@ -379,17 +402,16 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
   auto on_step = [&](const StepRecord& r, const Vector&) {
     if (root)
       std::printf("# level %d step %2d: theta %.4f  newton %3d  krylov %5d  ptc %3d  cuts %d  %.1f s\n",
-                  scene.mesh.level, r.index, r.theta, r.outcome.newton_iterations,
-                  r.outcome.linear_iterations, r.outcome.pseudo_transient_iterations, r.cuts,
-                  r.wall_seconds);
+                  scene.mesh.level, r.index, r.theta, r.outcome.newton_iterations, r.outcome.linear_iterations,
+                  r.outcome.pseudo_transient_iterations, r.cuts, r.wall_seconds);
     std::fflush(stdout);
     return true;
   };
   const ContinuationResult res = continuation.run(u, on_step, [] { return false; });
   theta = res.last_theta;
   if (root)
-    std::printf("# level %d continuation: %s, theta* = %.4g, %d steps, %.1f s\n", scene.mesh.level,
-                res.status.c_str(), theta, res.steps, seconds_since(t0));
+    std::printf("# level %d continuation: %s, theta* = %.4g, %d steps, %.1f s\n", scene.mesh.level, res.status.c_str(),
+                theta, res.steps, seconds_since(t0));
   write_state(path, dofs, u, theta);
   return theta;
 }
@@ -410,8 +432,7 @@ std::array<double, 2> sample(const SlabMesh& m, const std::vector<double>& full,
     (bottom(mid) <= y ? lo : hi) = mid;
   }
   const double eta = std::clamp((y - bottom(lo)) / (bottom(lo + 1) - bottom(lo)), 0.0, 1.0);
-  const std::int64_t n[4] = {m.node_id(i, lo), m.node_id(i + 1, lo), m.node_id(i + 1, lo + 1),
-                             m.node_id(i, lo + 1)};
+  const std::int64_t n[4] = {m.node_id(i, lo), m.node_id(i + 1, lo), m.node_id(i + 1, lo + 1), m.node_id(i, lo + 1)};
   const double w[4] = {(1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta};
   std::array<double, 2> v{0.0, 0.0};
   for (int a = 0; a < 4; ++a)
@@ -426,15 +447,14 @@ std::array<double, 2> sample(const SlabMesh& m, const std::vector<double>& full,
 // directly), so that every level measures the same folded state: a continuation on each mesh
 // separately can end on different branches (past the onset the unfolded branch is a saddle with
 // many negative eigenvalues near zero, the folded one has few).
-double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, const DofMap& dofs,
-                   Assembler& assembler, Vector& u) {
+double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, const DofMap& dofs, Assembler& assembler,
+                   Vector& u) {
   const int level = scene.mesh.level;
   if (o.source_level == 0 || (scene.mesh.cells_x == 0 && level == o.source_level))
     return continuation_state(o, scene, mesh, dofs, assembler, u);
   const bool root = dofs.comm()->getRank() == 0;
   std::ostringstream key;
-  key << problem_key(scene) << " | from level " << o.source_level << ' ' << o.theta << ' '
-      << o.state_step;
+  key << problem_key(scene) << " | from level " << o.source_level << ' ' << o.theta << ' ' << o.state_step;
   const std::string path = state_path(o, key.str());
   double theta = 0.0;
   if (load_cached(path, mesh, dofs, assembler, u, theta)) return theta;
@@ -447,16 +467,17 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
       const double rel = relative_residual(assembler, u, theta);
       if (std::isfinite(rel)) {
         if (root)
-          std::printf("# WARNING: state %s is approximate (Newton polish did not converge): "
-                      "||R(u*)|| / ||R(0)|| = %.2g at theta* = %.4g\n", approx.c_str(), rel, theta);
+          std::printf(
+              "# WARNING: state %s is approximate (Newton polish did not converge): "
+              "||R(u*)|| / ||R(0)|| = %.2g at theta* = %.4g\n",
+              approx.c_str(), rel, theta);
         return theta;
       }
     }
   }
 
-  const int previous = (scene.mesh.cells_x == 0 && level > o.source_level)
-                           ? std::max(o.source_level, level - 2)
-                           : o.source_level;
+  const int previous =
+      (scene.mesh.cells_x == 0 && level > o.source_level) ? std::max(o.source_level, level - 2) : o.source_level;
   {
     Scene src = scene;
     src.mesh.level = previous;
@@ -484,10 +505,11 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
   const StepOutcome out = solver.solve(u, false);
   const double after = relative_residual(assembler, u, theta);
   if (root)
-    std::printf("# level %d state interpolated from level %d (||R|| / ||R(0)|| = %.2g), Newton at "
-                "theta* = %.4g: %s, %d iterations, %d Krylov, %.1f s, ||R|| / ||R(0)|| = %.2g\n",
-                level, previous, before, theta, out.converged ? "converged" : "NOT converged",
-                out.newton_iterations, out.linear_iterations, seconds_since(t0), after);
+    std::printf(
+        "# level %d state interpolated from level %d (||R|| / ||R(0)|| = %.2g), Newton at "
+        "theta* = %.4g: %s, %d iterations, %d Krylov, %.1f s, ||R|| / ||R(0)|| = %.2g\n",
+        level, previous, before, theta, out.converged ? "converged" : "NOT converged", out.newton_iterations,
+        out.linear_iterations, seconds_since(t0), after);
   if (out.converged && after <= 1e-6) {
     write_state(path, dofs, u, theta);
   } else {
@@ -532,8 +554,8 @@ RCP<MultiVector> current_rigid_modes(const Assembler& assembler, const Vector& u
   return Z;
 }
 
-Row measure(const Options& o, const Scene& scene, const Assembler& assembler,
-            const RCP<const CrsMatrix>& K, const Vector& b, const Vector& u) {
+Row measure(const Options& o, const Scene& scene, const Assembler& assembler, const RCP<const CrsMatrix>& K,
+            const Vector& b, const Vector& u) {
   const Comm& comm = *assembler.dofs().comm();
   // The engine's list (stratimikos_parameters) and factory (make_linear_solver); with
   // exploration overrides the same list is modified and built the same way.
@@ -626,11 +648,12 @@ int run(int argc, char** argv) {
   const double build_s = seconds_since(t0);
   const double aspect = mesh.max_aspect_ratio(gyrify::Region::White);
   if (root) {
-    std::printf("# %s %s: nx %d, ny %d (gray %d, white %d), %lld cells, %lld DOFs, max aspect %.2f, "
-                "%d ranks, mesh+assembler %.2f s\n",
-                o.scene_path.c_str(), o.overrides.empty() ? "" : "(with --set)", mesh.nx(), mesh.ny(),
-                mesh.n_gray(), mesh.n_white(), static_cast<long long>(mesh.num_cells()),
-                static_cast<long long>(dofs.num_global_dofs()), aspect, comm->getSize(), build_s);
+    std::printf(
+        "# %s %s: nx %d, ny %d (gray %d, white %d), %lld cells, %lld DOFs, max aspect %.2f, "
+        "%d ranks, mesh+assembler %.2f s\n",
+        o.scene_path.c_str(), o.overrides.empty() ? "" : "(with --set)", mesh.nx(), mesh.ny(), mesh.n_gray(),
+        mesh.n_white(), static_cast<long long>(mesh.num_cells()), static_cast<long long>(dofs.num_global_dofs()),
+        aspect, comm->getSize(), build_s);
     std::fflush(stdout);
   }
   if (o.print_params && root) {
@@ -644,9 +667,8 @@ int run(int argc, char** argv) {
 
   const bool custom = !o.muelu.empty() || o.nullspace != "engine" || o.coords != "engine";
   if (root && o.header)
-    std::printf("%-5s %5s %8s %6s %-5s %6s %6s %9s %9s %9s %8s %4s  %s\n", "level", "ranks", "dofs",
-                "aspect", "state", "theta", "iters", "setup_s", "solve_s", "relres", "rss_MB", "conv",
-                "config");
+    std::printf("%-5s %5s %8s %6s %-5s %6s %6s %9s %9s %9s %8s %4s  %s\n", "level", "ranks", "dofs", "aspect", "state",
+                "theta", "iters", "setup_s", "solve_s", "relres", "rss_MB", "conv", "config");
 
   for (const std::string& state : o.states) {
     RCP<Vector> u = assembler.create_vector();
@@ -686,9 +708,10 @@ int run(int argc, char** argv) {
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, dmin, Teuchos::outArg(gmin));
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, dmax, Teuchos::outArg(gmax));
     if (root) {
-      std::printf("# state %s: theta %.4g, max|u| %.4g, min det F %.4g, diag(K) in [%.4g, %.4g], "
-                  "||b|| %.4g\n",
-                  state.c_str(), theta, umax, detF, gmin, gmax, b->norm2());
+      std::printf(
+          "# state %s: theta %.4g, max|u| %.4g, min det F %.4g, diag(K) in [%.4g, %.4g], "
+          "||b|| %.4g\n",
+          state.c_str(), theta, umax, detF, gmin, gmax, b->norm2());
       std::fflush(stdout);
     } else {
       b->norm2();  // collective, as on rank 0
@@ -721,9 +744,8 @@ int run(int argc, char** argv) {
         if (!o.label.empty()) config += " " + o.label;
         std::printf("%-5d %5d %8lld %6.2f %-5s %6.3f %6d %9.3f %9.3f %9.2e %8.1f %4s  %s\n",
                     scene.mesh.cells_x > 0 ? -1 : scene.mesh.level, comm->getSize(),
-                    static_cast<long long>(dofs.num_global_dofs()), aspect, state.c_str(), theta,
-                    row.iterations, row.setup_s, row.solve_s, row.relres, row.rss_mb,
-                    row.converged ? "yes" : "NO", config.c_str());
+                    static_cast<long long>(dofs.num_global_dofs()), aspect, state.c_str(), theta, row.iterations,
+                    row.setup_s, row.solve_s, row.relres, row.rss_mb, row.converged ? "yes" : "NO", config.c_str());
         std::fflush(stdout);
       }
     }
