@@ -38,8 +38,8 @@ class StiffnessEigenvalue {
   double negative_mode(const Vector& u, Vector& mode);
   // The lowest eigenvalue of (K(u), M), for K positive definite (else meaningless).
   double lowest_positive(const Vector& u);
-  int last_iterations() const;
-  double zero_tolerance() const;  // 1e-6 E_GM / T0^2  // Krylov-Schur iterations of the last call (one solve each)
+  int last_iterations() const;    // Krylov-Schur iterations of the last call (one solve each)
+  double zero_tolerance() const;  // 1e-6 E_GM / T0^2
 
  private:
   double negative(const Vector& u, Vector* mode);  // both of the above

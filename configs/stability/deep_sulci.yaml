@@ -9,8 +9,9 @@ growth: {start: 1.0, stop: 2.5, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
   contact: {enabled: true}
-# The closing of the deep sulcus at theta = 1.6553 is a snap-through: the pseudo-transient
-# descent needs about 5000 iterations to reach the next equilibrium (docs/solver.md).
+# The run is a chain of snap-throughs (docs/solver.md): the longest pseudo-transient descent
+# took 477 iterations (the closing of the deep sulcus at theta = 1.6575), more than the default
+# budget of 200.
 solver:
-  newton: {pseudo_transient_max_iterations: 5000}
+  newton: {pseudo_transient_max_iterations: 2000}
 output: {fields_every: 10}

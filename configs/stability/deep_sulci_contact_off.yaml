@@ -11,6 +11,6 @@ effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
   contact: {enabled: false}
 solver:
-  newton: {pseudo_transient_max_iterations: 5000}
+  newton: {pseudo_transient_max_iterations: 2000}
 observables: {compute: [contour_length, curvature, thickness, spectrum, self_intersections]}
 output: {fields_every: 10}
