@@ -1,6 +1,7 @@
 // gyrify check SCENE.yaml: validate, print the resolved scene and the mesh it gives; no solve.
-#include <Tpetra_Core.hpp>
 #include <cstdio>
+
+#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/SceneArgument.hpp"

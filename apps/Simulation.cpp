@@ -4,10 +4,6 @@
 // continues from it and appends to the copy of the result file it holds.
 #include "apps/Simulation.hpp"
 
-#include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_TimeMonitor.hpp>
-#include <Tpetra_Core.hpp>
-#include <Tpetra_Vector.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +11,11 @@
 #include <map>
 #include <memory>
 #include <optional>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_Vector.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/ProgressLine.hpp"

@@ -1,12 +1,13 @@
 // gyrify stability: the linear stability of a plate with sinusoidally varying bending rigidity
 // on an elastic half-space (SPEC.md section 7; engine/plate/PlateStability.hpp). L = 1 and
 // kappa0 = 1: --kappa-ratio is kappa1 / kappa0, --E-hat is in kappa0 / L^3, gamma in kappa0 / L^2.
-#include <Tpetra_Core.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"

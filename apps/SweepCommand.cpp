@@ -4,14 +4,15 @@
 #include <limits.h>
 #include <unistd.h>
 
-#include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Core.hpp>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"

@@ -1,10 +1,11 @@
 // gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
 // runs on one rank). Subcommands: run, check, stability.
-#include <Tpetra_Core.hpp>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"

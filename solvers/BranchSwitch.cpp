@@ -1,7 +1,8 @@
 #include "solvers/BranchSwitch.hpp"
 
-#include <Tpetra_Vector.hpp>
 #include <cmath>
+
+#include <Tpetra_Vector.hpp>
 
 #include "solvers/StiffnessEigenvalue.hpp"
 

@@ -2,7 +2,6 @@
 
 #include <NOX_Abstract_Group.H>
 #include <NOX_Thyra_Vector.H>
-
 #include <Tpetra_Vector.hpp>
 
 #include "solvers/SlabModelEvaluator.hpp"

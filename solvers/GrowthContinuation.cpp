@@ -1,10 +1,11 @@
 #include "solvers/GrowthContinuation.hpp"
 
-#include <Tpetra_Vector.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+
+#include <Tpetra_Vector.hpp>
 
 namespace gyrify {
 

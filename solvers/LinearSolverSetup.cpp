@@ -1,10 +1,11 @@
 #include "solvers/LinearSolverSetup.hpp"
 
+#include <cmath>
+
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
-#include <cmath>
 
 namespace gyrify {
 

@@ -1,5 +1,8 @@
 #include "solvers/StiffnessEigenvalue.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <AnasaziBasicEigenproblem.hpp>
 #include <AnasaziBlockKrylovSchurSolMgr.hpp>
 #include <AnasaziThyraAdapter.hpp>
@@ -11,8 +14,6 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Vector.hpp>
-#include <cmath>
-#include <limits>
 
 #include "engine/assembly/CounterRandom.hpp"
 #include "solvers/LinearSolverSetup.hpp"

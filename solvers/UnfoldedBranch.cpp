@@ -1,10 +1,11 @@
 #include "solvers/UnfoldedBranch.hpp"
 
-#include <Tpetra_Vector.hpp>
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+
+#include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
 #include "solvers/GrowthContinuation.hpp"

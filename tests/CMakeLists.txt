@@ -89,7 +89,8 @@ gyrify_process_executable(test_hard_cases stability/test_hard_cases.cpp)
 gtest_discover_tests(test_hard_cases PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)
 gyrify_process_executable(test_hard_cases_slow stability/test_hard_cases.cpp)
 target_compile_definitions(test_hard_cases_slow PRIVATE GYRIFY_SLOW_CASES)
-gtest_discover_tests(test_hard_cases_slow PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+# thin_uneven takes about 25 min of steps on a shared core, then its theta_bifurcation search.
+gtest_discover_tests(test_hard_cases_slow PROPERTIES LABELS slow TIMEOUT 5400 DISCOVERY_TIMEOUT 60)
 
 # A real single-node SLURM cluster on this host runs the small phase-map sweep as a job array
 # (tests/slurm/test_slurm_sweep.sh); CI runs it (label slurm).

@@ -1,5 +1,10 @@
 #include "engine/assembly/Assembler.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <Tpetra_CrsGraph.hpp>
@@ -8,10 +13,6 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Vector.hpp>
-#include <algorithm>
-#include <chrono>
-#include <set>
-#include <stdexcept>
 
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 #include "engine/assembly/PerturbationTerm.hpp"

@@ -1,9 +1,10 @@
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 
-#include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Map.hpp>
 #include <algorithm>
 #include <limits>
+
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
 
 namespace gyrify {
 

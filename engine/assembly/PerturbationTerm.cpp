@@ -1,7 +1,8 @@
 #include "engine/assembly/PerturbationTerm.hpp"
 
-#include <Tpetra_Map.hpp>
 #include <map>
+
+#include <Tpetra_Map.hpp>
 
 #include "engine/assembly/CounterRandom.hpp"
 #include "engine/assembly/QuadElement.hpp"

@@ -11,10 +11,10 @@
 // NeoHookean.cpp. No heap allocation; only what `request` asks for is computed.
 #include "engine/assembly/QuadElement.hpp"
 
+#include "engine/material/LogSeries.hpp"
+
 #include <cmath>
 #include <limits>
-
-#include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
 

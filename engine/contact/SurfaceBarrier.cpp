@@ -1,8 +1,9 @@
 #include "engine/contact/SurfaceBarrier.hpp"
 
-#include <Sacado_Fad_SFad.hpp>
 #include <algorithm>
 #include <cmath>
+
+#include <Sacado_Fad_SFad.hpp>
 
 namespace gyrify {
 

@@ -1,12 +1,13 @@
 #include "engine/contact/SurfaceContactTerm.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
-#include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace gyrify {
 

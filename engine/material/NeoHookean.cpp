@@ -11,11 +11,11 @@
 // The element kernel (engine/assembly/QuadElement.cpp) uses the same formulas inline.
 #include "engine/material/NeoHookean.hpp"
 
+#include "engine/material/LogSeries.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
 

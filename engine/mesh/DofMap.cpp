@@ -2,13 +2,14 @@
 
 #include <metis.h>
 
-#include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Import.hpp>
-#include <Tpetra_Map.hpp>
 #include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <string>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
 
 namespace gyrify {
 

@@ -1,8 +1,9 @@
 #include "engine/plate/PlateStability.hpp"
 
-#include <Teuchos_LAPACK.hpp>
 #include <cmath>
 #include <stdexcept>
+
+#include <Teuchos_LAPACK.hpp>
 
 namespace gyrify {
 

@@ -6,17 +6,18 @@
 // found by find_bifurcation straddles the dense sign change of the lowest eigenvalue.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_LAPACK.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-#include <vector>
 
 #include "engine/assembly/Assembler.hpp"
 #include "solvers/GrowthContinuation.hpp"

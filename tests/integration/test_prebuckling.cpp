@@ -4,11 +4,12 @@
 // (P_yy = 0 for F = diag(1, s), F_e = diag(1/theta, s)): u_y = (s - 1)(Y - (H - T)) in the cortex.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
-#include <cmath>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/material/NeoHookean.hpp"

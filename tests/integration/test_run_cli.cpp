@@ -2,6 +2,7 @@
 // naming file:line and key and leave no result file; a run writes the documented layout; the same
 // scene on 1 and 2 MPI ranks gives the same displacement to 1e-8 relative before folding.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -1,11 +1,9 @@
-// The hard cases of configs/stability/ (docs/stability.md): each runs its whole
-// growth schedule (step cutting allowed) and must satisfy at every accepted
-// step: residual below the Newton tolerance, nothing NaN or Inf, det F > 0 at
-// every quadrature point, every Newton iterate of a line-search solve lowering
-// ||R|| (the merit its backtracking works on), and with contact on no
-// self-intersection of the top surface (the independent segment check of
-// engine/observables/SelfIntersection). Cases that must end otherwise say so
-// below.
+// The hard cases of configs/stability/ (docs/stability.md): each runs its whole growth schedule
+// (step cutting allowed) and must satisfy at every accepted step: residual below the Newton
+// tolerance, nothing NaN or Inf, det F > 0 at every quadrature point, every Newton iterate of a
+// line-search solve lowering ||R|| (the merit its backtracking works on), and with contact on
+// no self-intersection of the top surface (the independent segment check of
+// engine/observables/SelfIntersection). Cases that must end otherwise say so below.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,16 +21,16 @@ using namespace gyrify_test;
 namespace {
 
 struct HardCase {
-  const char *name;       // configs/stability/<name>.yaml
+  const char* name;       // configs/stability/<name>.yaml
   bool converges = true;  // false: must stop with "failed at theta = ..."
   bool crosses = false;   // true: contact off, the surface must cross itself
   bool switches = false;  // true: no perturbation; branch switching must make it fold
 };
 
 // gtest prints a parameter with this (ctest's test list too).
-void PrintTo(const HardCase &c, std::ostream *os) { *os << c.name; }
+void PrintTo(const HardCase& c, std::ostream* os) { *os << c.name; }
 
-void print_summary(const std::string &name, const ResultReader &f) {
+void print_summary(const std::string& name, const ResultReader& f) {
   const auto n = f.step_series("newton_iterations"), k = f.step_series("linear_iterations"), c = f.step_series("cuts");
   double newton = 0, krylov = 0, cuts = 0;
   for (std::size_t i = 0; i < n.size(); ++i) newton += n[i], krylov += k[i], cuts += c[i];
@@ -41,15 +39,15 @@ void print_summary(const std::string &name, const ResultReader &f) {
 }
 
 // The invariants of every accepted step (see the file comment).
-void expect_invariants(const ResultReader &f, bool contact_must_hold) {
+void expect_invariants(const ResultReader& f, bool contact_must_hold) {
   const auto theta = f.step_series("theta");
   ASSERT_FALSE(theta.empty());
-  for (const char *name : {"theta", "residual_norm", "energy", "min_det_F", "mean_sq_curvature", "contour_length",
+  for (const char* name : {"theta", "residual_norm", "energy", "min_det_F", "mean_sq_curvature", "contour_length",
                            "mean_thickness", "newton_iterations"}) {
     for (double v : f.step_series(name)) ASSERT_TRUE(std::isfinite(v)) << name;
   }
-  // The mean wavelength of an exactly flat surface (zero spectrum) is
-  // undefined, NaN by definition; anywhere else it must be finite.
+  // The mean wavelength of an exactly flat surface (zero spectrum) is undefined, NaN by
+  // definition; anywhere else it must be finite.
   const auto c2 = f.step_series("mean_sq_curvature"), wavelength = f.step_series("mean_wavelength");
   for (std::size_t s = 0; s < theta.size(); ++s)
     if (c2[s] > 0.0) {
@@ -82,7 +80,7 @@ void expect_invariants(const ResultReader &f, bool contact_must_hold) {
 class HardCases : public ::testing::TestWithParam<HardCase> {};
 
 TEST_P(HardCases, StayNumericallyStable) {
-  const HardCase &c = GetParam();
+  const HardCase& c = GetParam();
   const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/stability/" + c.name + ".yaml";
   const std::string out = std::string(c.name) + ".h5";
   const ProcessResult r = run("run " + scene + " -o " + out + " --quiet");
@@ -92,8 +90,8 @@ TEST_P(HardCases, StayNumericallyStable) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     ASSERT_EQ(f.status(), "converged");
   } else {
-    // A clean failure: exit 3, the status names the growth, the file is
-    // complete (renamed from .partial) and holds the last converged state.
+    // A clean failure: exit 3, the status names the growth, the file is complete (renamed
+    // from .partial) and holds the last converged state.
     ASSERT_EQ(r.exit_code, 3) << r.output;
     ASSERT_EQ(f.status().rfind("failed at theta = ", 0), 0u) << f.status();
     EXPECT_FALSE(fs::exists(work_dir() / (out + ".partial")));
@@ -118,7 +116,7 @@ TEST_P(HardCases, StayNumericallyStable) {
   }
 }
 
-std::string case_name(const ::testing::TestParamInfo<HardCase> &info) { return info.param.name; }
+std::string case_name(const ::testing::TestParamInfo<HardCase>& info) { return info.param.name; }
 
 }  // namespace
 

@@ -4,13 +4,14 @@
 // noise, symmetry of K, and the perturbation force total.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
-#include <cmath>
-#include <random>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/mesh/DofMap.hpp"

@@ -3,12 +3,13 @@
 // and residual on a surface whose nodes crowd together (1 and 2 ranks); inadmissible states.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
-#include <cmath>
-#include <random>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceBarrier.hpp"

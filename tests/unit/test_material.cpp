@@ -1,6 +1,8 @@
 // Unit tests of the plane-strain neo-Hookean law (engine/material), SPEC.md section 2.
 #include <gtest/gtest.h>
 
+#include "tests/unit/ArrayNorms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +14,6 @@
 
 #include "engine/material/GrowthTensor.hpp"
 #include "engine/material/NeoHookean.hpp"
-#include "tests/unit/ArrayNorms.hpp"
 
 namespace gyrify {
 namespace {

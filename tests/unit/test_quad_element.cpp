@@ -1,6 +1,8 @@
 // Unit tests of the Q1 element kernel (engine/assembly/QuadElement), SPEC.md section 2.
 #include <gtest/gtest.h>
 
+#include "tests/unit/ArrayNorms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "engine/assembly/QuadElement.hpp"
-#include "tests/unit/ArrayNorms.hpp"
 
 namespace gyrify {
 namespace {

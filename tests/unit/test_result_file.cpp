@@ -1,6 +1,9 @@
 // ResultFile / ResultReader: everything written is read back exactly, the .partial file is
 // renamed only by finish(), and a run that stops early (destroyed or killed) leaves a readable
 // .partial file.
+#include "engine/io/ResultFile.hpp"
+#include "engine/io/XdmfIndex.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,9 +12,6 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-
-#include "engine/io/ResultFile.hpp"
-#include "engine/io/XdmfIndex.hpp"
 
 namespace gyrify {
 namespace {

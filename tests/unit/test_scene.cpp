@@ -1,11 +1,11 @@
 // Scene loader: defaults, full parse, round trip through resolved_yaml, overrides, and the
 // file:line + key of every kind of rejected scene (engine/scene/SceneLoader.hpp).
+#include "engine/scene/SceneLoader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
-
-#include "engine/scene/SceneLoader.hpp"
 
 #ifndef GYRIFY_SOURCE_DIR
 #error "GYRIFY_SOURCE_DIR must name the repository root (compile definition)"

@@ -50,17 +50,6 @@
 #include <mpi.h>
 #include <sys/resource.h>
 
-#include <MatrixMarket_Tpetra.hpp>
-#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
-#include <Stratimikos_MueLuHelpers.hpp>
-#include <Teuchos_CommHelpers.hpp>
-#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
-#include <Thyra_TpetraThyraWrappers.hpp>
-#include <Tpetra_Core.hpp>
-#include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Map.hpp>
-#include <Tpetra_MultiVector.hpp>
-#include <Tpetra_Vector.hpp>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -77,6 +66,18 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <MatrixMarket_Tpetra.hpp>
+#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
+#include <Stratimikos_MueLuHelpers.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/mesh/DofMap.hpp"
