@@ -3,7 +3,9 @@
 //  2. if that fails and the caller allows it: pseudo-transient continuation
 //     (M/delta + K) du = -R with delta grown by switched evolution relaxation and a backtracking
 //     line search on the energy W, which follows the energy downhill where the tangent is
-//     indefinite (past the folding onset), then line-search Newton again from where it stopped.
+//     indefinite (past the folding onset, across a snap-through), in chunks that re-choose delta
+//     (larger after a chunk that ran out, smaller after a failed line search), then line-search
+//     Newton again from where it stopped.
 // See docs/solver.md for why and for measured behaviour.
 #pragma once
 
