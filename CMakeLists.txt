@@ -18,6 +18,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# MUMPS (libmumps-dev): the direct route's L D L^T factorisation, through its own C interface.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(DMUMPS_LIBRARY dmumps REQUIRED)
+find_library(MUMPS_COMMON_LIBRARY mumps_common REQUIRED)
 
 # Trilinos 13.2 targets carry no include directories: add them once, as SYSTEM (no warnings).
 add_library(trilinos_iface INTERFACE)
@@ -70,8 +74,10 @@ target_link_libraries(gyrify_jobs PUBLIC gyrify_scene gyrify_io)
 add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
-  solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp)
-target_link_libraries(gyrify_solvers PUBLIC gyrify_engine)
+  solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
+  solvers/DirectLinearSolver.cpp)
+target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(gyrify_solvers PUBLIC gyrify_engine ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # --- the program ---------------------------------------------------------------------------------
 set(GYRIFY_VERSION_CPP ${PROJECT_BINARY_DIR}/generated/Version.cpp)

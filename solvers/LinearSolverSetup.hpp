@@ -1,9 +1,14 @@
-// Builds the Krylov solver and its algebraic multigrid preconditioner (Belos + MueLu through
+// Builds the linear solver of the Newton iterations from solver.linear.method:
+//  * gmres | cg: the Krylov solver and its algebraic multigrid preconditioner (Belos + MueLu through
 // Stratimikos) from the scene's solver.linear and solver.multigrid settings. MueLu gets the
 // rigid-body modes as near-null space and the node coordinates (distance-Laplacian dropping
 // for the graded, anisotropic white-matter cells; repartitioning on more than one rank, which
-// also keeps Amesos2's KLU2 coarse solve on one rank — see docs/solver.md).
+// also keeps Amesos2's KLU2 coarse solve on one rank — see docs/solver.md);
+//  * direct: the MUMPS L D L^T factorisation (DirectSolveFactory), which also gives the inertia;
+//  * auto: direct up to kDirectMaxDofs unknowns, gmres above (docs/performance.md: the crossover).
 #pragma once
+
+#include <string>
 
 #include <Teuchos_ParameterList.hpp>
 #include <Thyra_LinearOpWithSolveFactoryBase.hpp>
@@ -11,6 +16,12 @@
 #include "engine/assembly/Assembler.hpp"
 
 namespace gyrify {
+
+// Unknowns up to which `auto` picks the direct route (the measured crossover).
+constexpr long long kDirectMaxDofs = 300000;
+
+// The route in force for this scene on this mesh: gmres | cg | direct (`auto` resolved).
+std::string linear_method(const Scene& scene, long long num_dofs);
 
 // The Stratimikos parameter list (also written into the result file as provenance).
 RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Assembler& assembler);

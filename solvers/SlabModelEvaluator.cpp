@@ -58,6 +58,24 @@ RCP<Thyra::LinearOpBase<double>> SlabModelEvaluator::create_W_op() const {
   return Thyra::createLinearOp<double, LO, GO, Tpetra::Map<>::node_type>(K);
 }
 
+void SlabModelEvaluator::shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& K) const {
+  assembler_.jacobian(u, K);
+  if (beta == 1.0 && alpha == 0.0) return;
+  K.resumeFill();
+  if (beta != 1.0) K.scale(beta);
+  if (alpha != 0.0) {
+    const Map& rows = *K.getRowMap();
+    const Map& cols = *K.getColMap();
+    const auto m = mass_->getData(0);
+    for (LO r = 0; r < LO(rows.getNodeNumElements()); ++r) {
+      const LO c = cols.getLocalElement(rows.getGlobalElement(r));
+      const double v = alpha * m[r];
+      K.sumIntoLocalValues(r, Teuchos::ArrayView<const LO>(&c, 1), Teuchos::ArrayView<const double>(&v, 1));
+    }
+  }
+  K.fillComplete();
+}
+
 void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>& in,
                                        const ModelEvaluatorBase::OutArgs<double>& out) const {
   const RCP<const Vector> x = TOVE::getConstTpetraVector(in.get_x());
@@ -73,22 +91,7 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
   }
   if (const auto W_thyra = out.get_W_op(); !W_thyra.is_null()) {
     const RCP<CrsMatrix> K = Teuchos::rcp_dynamic_cast<CrsMatrix>(TOVE::getTpetraOperator(W_thyra), true);
-    assembler_.jacobian(*x, *K);
-    if (beta != 1.0 || alpha != 0.0) {
-      K->resumeFill();
-      if (beta != 1.0) K->scale(beta);
-      if (alpha != 0.0) {
-        const Map& rows = *K->getRowMap();
-        const Map& cols = *K->getColMap();
-        const auto m = mass_->getData(0);
-        for (LO r = 0; r < LO(rows.getNodeNumElements()); ++r) {
-          const LO c = cols.getLocalElement(rows.getGlobalElement(r));
-          const double v = alpha * m[r];
-          K->sumIntoLocalValues(r, Teuchos::ArrayView<const LO>(&c, 1), Teuchos::ArrayView<const double>(&v, 1));
-        }
-      }
-      K->fillComplete();
-    }
+    shifted_tangent(*x, alpha, beta, *K);
   }
 }
 

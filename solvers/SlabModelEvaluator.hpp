@@ -18,6 +18,8 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   SlabModelEvaluator(const Assembler& assembler, RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory);
 
   void set_nominal_x(const Vector& x);
+  // W = beta K(u) + alpha M (collective).
+  void shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& W) const;
   const Assembler& assembler() const { return assembler_; }
   // Tpetra view of a NOX/Thyra vector of this model's space.
   static RCP<const Vector> tpetra(const Thyra::VectorBase<double>& v);

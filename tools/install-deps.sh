@@ -15,7 +15,8 @@ trilinos=(trilinos-dev libtrilinos-amesos-dev libtrilinos-amesos2-dev libtrilino
   libtrilinos-teuchos-dev libtrilinos-thyra-dev libtrilinos-tpetra-dev libtrilinos-trilinosss-dev
   libtrilinos-triutils-dev libtrilinos-xpetra-dev libtrilinos-zoltan-dev libtrilinos-zoltan2-dev
   libptscotch-dev)
-libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-dev)
+libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-dev
+  libmumps-dev)  # the direct route (solvers/SymmetricFactorization.cpp)
 tests=(libgtest-dev  # tests/CMakeLists.txt: find_package(GTest REQUIRED)
   slurmctld slurmd slurm-client munge)  # tests/slurm: a single-node SLURM cluster runs a sweep
 python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)

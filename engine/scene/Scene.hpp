@@ -85,8 +85,10 @@ struct NewtonSpec {
 };
 
 struct LinearSpec {
-  std::string method = "gmres";  // gmres | cg
-  double tolerance = 1.0e-6;     // relative Krylov tolerance (NOX forcing term)
+  // auto: direct up to a size, gmres above (solvers/LinearSolverSetup.hpp) | gmres | cg |
+  // direct (MUMPS L D L^T; it also counts the tangent's negative eigenvalues)
+  std::string method = "auto";
+  double tolerance = 1.0e-6;  // relative Krylov tolerance (NOX forcing term)
   int max_iterations = 300;
   int restart = 100;  // GMRES Krylov subspace size
 };

@@ -103,7 +103,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.newton.line_search", &nw.line_search, {}, {"backtrack", "polynomial", "full_step"}},
       {"solver.newton.pseudo_transient", &nw.pseudo_transient, {}, {}},
       {"solver.newton.pseudo_transient_max_iterations", &nw.pseudo_transient_max_iterations, at_least(1), {}},
-      {"solver.linear.method", &li.method, {}, {"gmres", "cg"}},
+      {"solver.linear.method", &li.method, {}, {"auto", "gmres", "cg", "direct"}},
       {"solver.linear.tolerance", &li.tolerance, open_open(0, 1), {}},
       {"solver.linear.max_iterations", &li.max_iterations, at_least(1), {}},
       {"solver.linear.restart", &li.restart, at_least(1), {}},

@@ -1,0 +1,192 @@
+#include "solvers/SymmetricFactorization.hpp"
+
+#include <dmumps_c.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+namespace gyrify {
+
+namespace {
+
+// MUMPS' control and information arrays are documented 1-based: ICNTL(k) is icntl[k - 1].
+constexpr int icntl(int k) { return k - 1; }
+constexpr int kHostSolvesOnly = -1;  // ICNTL(1..3): no MUMPS output
+constexpr int kMaxMemoryRetries = 4;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+MPI_Comm raw_comm(const Comm& comm) {
+  const auto& mpi = dynamic_cast<const Teuchos::MpiComm<int>&>(comm);
+  return (*mpi.getRawMpiComm())();
+}
+
+}  // namespace
+
+struct SymmetricFactorization::Impl {
+  RCP<const Comm> comm;
+  DMUMPS_STRUC_C id{};
+  std::vector<MUMPS_INT> rows, cols;  // 1-based global indices of the lower-triangle entries
+  std::vector<double> values;
+  bool analysed = false, factored = false;
+  std::uint64_t generation = 0;
+  long long negative = 0;
+  std::string error;
+  FactorizationCounts counts;
+  RCP<const Map> owned, root;
+  RCP<const Import> to_root;
+
+  explicit Impl(const RCP<const Comm>& c) : comm(c) {
+    id.comm_fortran = static_cast<MUMPS_INT>(MPI_Comm_c2f(raw_comm(*comm)));
+    id.par = 1;  // the host works too
+    id.sym = 2;  // symmetric, possibly indefinite: L D L^T
+    id.job = -1;
+    dmumps_c(&id);
+    id.icntl[icntl(1)] = id.icntl[icntl(2)] = id.icntl[icntl(3)] = kHostSolvesOnly;
+    id.icntl[icntl(4)] = 0;
+    id.icntl[icntl(5)] = 0;   // assembled matrix
+    id.icntl[icntl(7)] = 7;   // sequential ordering: automatic choice
+    id.icntl[icntl(13)] = 1;  // no ScaLAPACK on the root front: exact inertia on every rank count
+    id.icntl[icntl(18)] = 3;  // distributed assembled input
+    id.icntl[icntl(20)] = 0;  // dense right-hand side on the host
+    id.icntl[icntl(21)] = 0;  // solution on the host
+  }
+  ~Impl() {
+    id.job = -2;
+    dmumps_c(&id);
+  }
+
+  // The lower triangle of K's owned rows as 1-based global (row, column) pairs; true if the
+  // pattern differs from the one analysed.
+  bool gather_entries(const CrsMatrix& K) {
+    const Map& row_map = *K.getRowMap();
+    const Map& col_map = *K.getColMap();
+    std::vector<MUMPS_INT> r, c;
+    r.reserve(K.getNodeNumEntries());
+    c.reserve(K.getNodeNumEntries());
+    values.clear();
+    for (LO lr = 0; lr < LO(row_map.getNodeNumElements()); ++lr) {
+      const GO gr = row_map.getGlobalElement(lr);
+      typename CrsMatrix::local_inds_host_view_type idx;
+      typename CrsMatrix::values_host_view_type val;
+      K.getLocalRowView(lr, idx, val);
+      for (std::size_t k = 0; k < idx.extent(0); ++k) {
+        const GO gc = col_map.getGlobalElement(idx(k));
+        if (gc > gr) continue;
+        r.push_back(MUMPS_INT(gr + 1));
+        c.push_back(MUMPS_INT(gc + 1));
+        values.push_back(val(k));
+      }
+    }
+    int changed = !analysed || r != rows || c != cols;
+    int any = 0;
+    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, raw_comm(*comm));
+    if (any) {
+      rows.swap(r);
+      cols.swap(c);
+    }
+    return any != 0;
+  }
+
+  void point_at_entries(const CrsMatrix& K) {
+    id.n = MUMPS_INT(K.getGlobalNumRows());
+    id.nz_loc = MUMPS_INT(rows.size());
+    id.nnz_loc = MUMPS_INT8(rows.size());
+    id.irn_loc = rows.data();
+    id.jcn_loc = cols.data();
+    id.a_loc = values.data();
+  }
+
+  // Runs one MUMPS phase; on "not enough workspace" (INFOG(1) = -8, -9) raises the memory
+  // relaxation ICNTL(14) and runs it again.
+  bool run(int job) {
+    for (int attempt = 0;; ++attempt) {
+      id.job = job;
+      dmumps_c(&id);
+      const int info = id.infog[0];
+      if (info >= 0) return true;
+      if ((info == -8 || info == -9) && attempt < kMaxMemoryRetries) {
+        id.icntl[icntl(14)] = id.icntl[icntl(14)] * 2 + 20;
+        continue;
+      }
+      error = "MUMPS phase " + std::to_string(job) + " failed: INFOG(1) = " + std::to_string(info) +
+              ", INFOG(2) = " + std::to_string(id.infog[1]) +
+              (info == -10 ? " (numerically singular matrix)" : "");
+      return false;
+    }
+  }
+
+  void maps_for(const CrsMatrix& K) {
+    if (!owned.is_null() && owned->isSameAs(*K.getRowMap())) return;
+    owned = K.getRowMap();
+    const Tpetra::global_size_t n = owned->getGlobalNumElements();
+    const std::size_t here = comm->getRank() == 0 ? std::size_t(n) : 0;
+    root = Teuchos::rcp(new Map(n, here, 0, comm));
+    to_root = Teuchos::rcp(new Import(owned, root));
+  }
+};
+
+SymmetricFactorization::SymmetricFactorization(const RCP<const Comm>& comm) : impl_(std::make_unique<Impl>(comm)) {}
+
+SymmetricFactorization::~SymmetricFactorization() = default;
+
+bool SymmetricFactorization::factor(const CrsMatrix& K) {
+  Impl& m = *impl_;
+  m.factored = false;
+  m.maps_for(K);
+  const bool new_pattern = m.gather_entries(K);
+  m.point_at_entries(K);
+  if (new_pattern) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m.analysed = m.run(1);
+    m.counts.analysis_seconds += seconds_since(t0);
+    ++m.counts.analyses;
+    if (!m.analysed) return false;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool ok = m.run(2);
+  m.counts.factor_seconds += seconds_since(t0);
+  ++m.counts.factorizations;
+  if (!ok) return false;
+  m.factored = true;
+  m.negative = m.id.infog[11];
+  ++m.generation;
+  return true;
+}
+
+void SymmetricFactorization::solve(const MultiVector& B, MultiVector& X) const {
+  Impl& m = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  MultiVector on_root(m.root, B.getNumVectors());
+  on_root.doImport(B, *m.to_root, Tpetra::INSERT);
+  {
+    auto view = on_root.getLocalViewHost(Tpetra::Access::ReadWrite);
+    m.id.rhs = view.data();
+    m.id.nrhs = MUMPS_INT(B.getNumVectors());
+    const std::size_t leading = view.extent(1) > 1 ? view.stride(1) : view.extent(0);
+    m.id.lrhs = MUMPS_INT(std::max<std::size_t>(1, leading));
+    m.id.job = 3;
+    dmumps_c(&m.id);
+  }
+  X.doExport(on_root, *m.to_root, Tpetra::INSERT);
+  ++m.counts.solves;
+  m.counts.solve_seconds += seconds_since(t0);
+}
+
+bool SymmetricFactorization::factored() const { return impl_->factored; }
+long long SymmetricFactorization::negative_eigenvalues() const { return impl_->negative; }
+std::uint64_t SymmetricFactorization::generation() const { return impl_->generation; }
+const std::string& SymmetricFactorization::error() const { return impl_->error; }
+FactorizationCounts SymmetricFactorization::counts() const { return impl_->counts; }
+
+}  // namespace gyrify

@@ -1,0 +1,57 @@
+// A sparse symmetric-indefinite factorisation K = L D L^T of the tangent with MUMPS (its own C
+// interface, SYM = 2: pivoting with 1x1 and 2x2 blocks), on any number of ranks: every rank hands
+// MUMPS the lower triangle of its owned rows (distributed assembled input, ICNTL(18) = 3); the
+// right-hand side is gathered to rank 0 and the solution spread back.
+//
+// The symbolic analysis (fill-reducing ordering, elimination tree) depends only on the sparsity
+// pattern, so it is kept while the pattern is unchanged (it changes only when contact pairs come
+// or go) and each new matrix costs a numerical factorisation only.
+//
+// Inertia for free: by Sylvester's law of inertia the number of negative pivots of D is the
+// number of negative eigenvalues of K (MUMPS INFOG(12)); the root front is factored without
+// ScaLAPACK (ICNTL(13) = 1) so that the count is exact on more than one rank.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/mesh/TpetraTypes.hpp"
+
+namespace gyrify {
+
+struct FactorizationCounts {
+  int analyses = 0;        // symbolic analyses (a new sparsity pattern)
+  int factorizations = 0;  // numerical factorisations
+  int solves = 0;          // right-hand sides solved
+  double analysis_seconds = 0.0, factor_seconds = 0.0, solve_seconds = 0.0;
+};
+
+class SymmetricFactorization {
+ public:
+  explicit SymmetricFactorization(const RCP<const Comm>& comm);
+  ~SymmetricFactorization();
+  SymmetricFactorization(const SymmetricFactorization&) = delete;
+  SymmetricFactorization& operator=(const SymmetricFactorization&) = delete;
+
+  // Collective. Factors K (symmetric, square, rows = the owned DOFs; only entries with
+  // column <= row are read). False if MUMPS fails (numerically singular, out of memory): then
+  // error() tells why and nothing is factored.
+  bool factor(const CrsMatrix& K);
+  // Collective. X = K^-1 B for the K of the last successful factor(); B and X on K's row map.
+  void solve(const MultiVector& B, MultiVector& X) const;
+
+  bool factored() const;
+  // Of the last successful factor(): the number of negative eigenvalues of K.
+  long long negative_eigenvalues() const;
+  // Identifies the factored matrix: increases with every successful factor().
+  std::uint64_t generation() const;
+  const std::string& error() const;
+  FactorizationCounts counts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gyrify
