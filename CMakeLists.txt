@@ -75,7 +75,7 @@ add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
-  solvers/DirectLinearSolver.cpp)
+  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 target_link_libraries(gyrify_solvers PUBLIC gyrify_engine ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 

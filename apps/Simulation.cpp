@@ -63,7 +63,8 @@ std::map<std::string, double> step_values(const StepRecord& r) {
           {"wall_seconds", r.wall_seconds},
           {"residual_norm", r.outcome.residual_norm},
           {"energy", r.energy},
-          {"min_det_F", r.min_det_F}};
+          {"min_det_F", r.min_det_F},
+          {"negative_eigenvalues", double(r.outcome.negative_eigenvalues)}};
 }
 
 std::map<std::string, double> timer_totals() {
@@ -99,6 +100,8 @@ std::optional<Resumption> read_checkpoint(const std::string& output, const Scene
   r.state.total_cuts = int(ck.numeric_attribute("checkpoint_cuts"));
   r.state.displacement = ck.array("/checkpoint/displacement");
   r.state.spectrum = ck.array("/checkpoint/spectrum");
+  r.state.previous_theta = ck.numeric_attribute("checkpoint_previous_theta");
+  r.state.previous_displacement = ck.array("/checkpoint/previous_displacement");
   if (scene.observables.wants("curvature") && ck.has("/steps/mean_sq_curvature")) {
     r.thetas = ck.step_series("theta");
     r.curvatures = ck.step_series("mean_sq_curvature");
@@ -257,8 +260,13 @@ int run_simulation(const SimulationRequest& request) {
     }
   }
   // Collective: the state after an accepted step, for a later resumption.
+  const GrowthContinuation* continuing = nullptr;  // the one below, for its previous state
   auto write_checkpoint = [&](double theta, double increment, int steps, int cuts, const Vector& u) {
-    RunCheckpoint state{theta, increment, steps, cuts, gather.displacement(u), spectrum};
+    RunCheckpoint state{theta, increment, steps, cuts, gather.displacement(u), spectrum, 0.0, {}};
+    if (const Vector* previous = continuing ? continuing->previous() : nullptr) {
+      state.previous_theta = continuing->previous_theta();
+      state.previous_displacement = gather.displacement(*previous);
+    }
     if (root) file->write_checkpoint(state);
   };
   const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
@@ -309,6 +317,7 @@ int run_simulation(const SimulationRequest& request) {
   };
 
   GrowthContinuation continuation(assembler, solver, scene.growth);
+  continuing = &continuation;
   std::unique_ptr<BranchSwitch> branch_switch;
   if (scene.solver.branch_switching) {
     branch_switch = std::make_unique<BranchSwitch>(assembler, solver, scene);
@@ -317,9 +326,16 @@ int run_simulation(const SimulationRequest& request) {
   RCP<Vector> u = assembler.create_vector();
   if (!initial_field.empty()) gather.scatter(initial_field, *u);
   std::optional<ContinuationStart> start;
+  RCP<Vector> previous;
   if (resumption) {
     const RunCheckpoint& c = resumption->state;
     start = ContinuationStart{c.theta, c.increment, c.steps, c.total_cuts};
+    if (!c.previous_displacement.empty()) {
+      previous = assembler.create_vector();
+      gather.scatter(c.previous_displacement, *previous);
+      start->previous = previous.get();
+      start->previous_theta = c.previous_theta;
+    }
   }
   const ContinuationResult result = continuation.run(*u, on_step, should_stop, start ? &*start : nullptr);
   progress.finish(result.status);
@@ -358,6 +374,9 @@ int run_simulation(const SimulationRequest& request) {
       file->set_attribute("bifurcation_eigen_iterations", b.eigen_iterations);
       file->write_array("/bifurcation/theta", b.thetas);
       file->write_array("/bifurcation/negative_eigenvalue", b.eigenvalues);
+      file->write_array("/bifurcation/negative_eigenvalue_count", b.negative_counts);
+      file->set_attribute("bifurcation_factorizations", b.factorizations);
+      file->set_attribute("bifurcation_method", b.method);
     }
   }
 

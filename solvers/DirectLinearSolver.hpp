@@ -19,7 +19,7 @@ class DirectSolveFactory : public Thyra::LinearOpWithSolveFactoryBase<double> {
  public:
   explicit DirectSolveFactory(const RCP<const Comm>& comm);
 
-  const SymmetricFactorization& factorization() const { return *factorization_; }
+  SymmetricFactorization& factorization() const { return *factorization_; }
 
   bool isCompatible(const Thyra::LinearOpSourceBase<double>& source) const override;
   RCP<Thyra::LinearOpWithSolveBase<double>> createOp() const override;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <Tpetra_Vector.hpp>
 
@@ -26,12 +27,36 @@ void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.method = attempt.method;
   total.residual_history = attempt.residual_history;
   total.converged_by_pseudo_transient = attempt.converged_by_pseudo_transient;
+  total.negative_eigenvalues = attempt.negative_eigenvalues;
 }
 
 }  // namespace
 
 GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth)
-    : assembler_(assembler), solver_(solver), growth_(growth) {}
+    : previous_(assembler.create_vector()),
+      scratch_(assembler.create_vector()),
+      assembler_(assembler),
+      solver_(solver),
+      growth_(growth) {}
+
+void GrowthContinuation::remember(const Vector& u, double theta) {
+  previous_->update(1.0, u, 0.0);
+  previous_theta_ = theta;
+  has_previous_ = true;
+}
+
+bool GrowthContinuation::predict(Vector& trial, const Vector& u, double theta, double target) {
+  trial.update(1.0, u, 0.0);
+  if (growth_.predictor != "secant" || !has_previous_ || !(theta > previous_theta_)) return false;
+  const bool finite_last = assembler_.residual(u, *scratch_);
+  const double last = finite_last ? scratch_->norm2() : std::numeric_limits<double>::infinity();
+  const double s = (target - theta) / (theta - previous_theta_);
+  trial.update(-s, *previous_, 1.0 + s);
+  const bool finite = assembler_.residual(trial, *scratch_);
+  if (finite && scratch_->norm2() < last) return true;
+  trial.update(1.0, u, 0.0);
+  return false;
+}
 
 ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
                                            const ContinuationStart* start) {
@@ -49,6 +74,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     result.total_cuts = start->total_cuts;
     result.last_theta = theta;
     first = false;
+    if (start->previous) remember(*start->previous, start->previous_theta);
   }
 
   while (first || theta < growth_.stop - eps) {
@@ -69,7 +95,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
         target = std::min({theta + increment, next_grid, growth_.stop});
       }
       assembler_.set_growth(target, rec.index);
-      trial.update(1.0, u, 0.0);
+      predict(trial, u, theta, target);
       const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
       const StepOutcome attempt = solver_.solve(trial, allow_ptc);
       accumulate(rec.outcome, attempt);
@@ -83,6 +109,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
         return result;
       }
     }
+    if (!first) remember(u, theta);
     u.update(1.0, trial, 0.0);
     if (branch_switch_ && !branch_switch_->done()) {
       const BranchSwitchRecord b = branch_switch_->after_step(u);
@@ -90,6 +117,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       rec.negative_eigenvalue = b.eigenvalue;
       rec.branch_switched = b.switched;
       if (b.switched) {
+        has_previous_ = false;  // the secant through the old branch points nowhere useful
         const std::string method = rec.outcome.method;
         accumulate(rec.outcome, b.descent);
         rec.outcome.method = method;

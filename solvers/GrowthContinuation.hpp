@@ -46,6 +46,8 @@ struct ContinuationStart {
   double increment = 0.0;
   int steps = 0;
   int total_cuts = 0;
+  const Vector* previous = nullptr;  // the accepted state before theta (nullptr: none)
+  double previous_theta = 0.0;
 };
 
 struct ContinuationResult {
@@ -77,7 +79,21 @@ class GrowthContinuation {
   // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
   void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }
 
+  // The accepted state before the last one and its growth (for a checkpoint); nullptr when there
+  // is none (at the start, after a branch switch).
+  const Vector* previous() const { return has_previous_ ? previous_.get() : nullptr; }
+  double previous_theta() const { return previous_theta_; }
+
  private:
+  // The secant predictor (growth.predictor): sets `trial` to u + s (u - previous) with
+  // s = (target - theta) / (theta - previous_theta) if that lowers ||R|| at the target growth
+  // (already set), else to u. True if it predicted.
+  bool predict(Vector& trial, const Vector& u, double theta, double target);
+  void remember(const Vector& u, double theta);
+
+  RCP<Vector> previous_, scratch_;
+  double previous_theta_ = 0.0;
+  bool has_previous_ = false;
   BranchSwitch* branch_switch_ = nullptr;
   Assembler& assembler_;
   StepSolver& solver_;

@@ -60,6 +60,7 @@ RCP<Thyra::LinearOpBase<double>> SlabModelEvaluator::create_W_op() const {
 
 void SlabModelEvaluator::shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& K) const {
   assembler_.jacobian(u, K);
+  last_W_shift_ = alpha / beta;
   if (beta == 1.0 && alpha == 0.0) return;
   K.resumeFill();
   if (beta != 1.0) K.scale(beta);

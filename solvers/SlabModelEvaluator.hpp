@@ -20,6 +20,9 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   void set_nominal_x(const Vector& x);
   // W = beta K(u) + alpha M (collective).
   void shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& W) const;
+  // alpha / beta of the last W assembled (0: the plain tangent; NOX's pseudo-transient steps
+  // shift it by M / delta).
+  double last_W_shift() const { return last_W_shift_; }
   const Assembler& assembler() const { return assembler_; }
   // Tpetra view of a NOX/Thyra vector of this model's space.
   static RCP<const Vector> tpetra(const Thyra::VectorBase<double>& v);
@@ -41,6 +44,7 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   RCP<const Thyra::VectorSpaceBase<double>> x_space_;
   RCP<Vector> mass_;
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
+  mutable double last_W_shift_ = 0.0;
 };
 
 }  // namespace gyrify

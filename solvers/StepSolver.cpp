@@ -13,7 +13,9 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "solvers/DirectLinearSolver.hpp"
 #include "solvers/EnergyMerit.hpp"
+#include "solvers/InertiaDescent.hpp"
 #include "solvers/LinearSolverSetup.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 
@@ -37,6 +39,30 @@ class ResidualHistory : public NOX::StatusTest::Generic {
 
  private:
   std::vector<double>& out_;
+};
+
+// Stops line-search Newton as soon as a tangent it factored has a negative eigenvalue (the
+// inertia of the direct route): the iterate is then outside the basin of a stable state, and
+// Newton on ||R|| heads for a saddle or stalls at a limit point; the energy descent takes over
+// at once instead of after failed attempts and step cuts.
+class IndefiniteTangent : public NOX::StatusTest::Generic {
+ public:
+  IndefiniteTangent(const SymmetricFactorization& f, const SlabModelEvaluator& model)
+      : f_(f), model_(model), start_(f.generation()) {}
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic&, NOX::StatusTest::CheckType) override {
+    const bool indefinite = f_.generation() != start_ && f_.factored() && model_.last_W_shift() == 0.0 &&
+                            f_.negative_eigenvalues() > 0;
+    status_ = indefinite ? NOX::StatusTest::Failed : NOX::StatusTest::Unconverged;
+    return status_;
+  }
+  NOX::StatusTest::StatusType getStatus() const override { return status_; }
+  std::ostream& print(std::ostream& stream, int) const override { return stream; }
+
+ private:
+  const SymmetricFactorization& f_;
+  const SlabModelEvaluator& model_;
+  std::uint64_t start_;
+  NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unconverged;
 };
 
 // The pseudo-transient descent in chunks: between two chunks the Jacobian's contact couplings
@@ -66,6 +92,7 @@ struct StepSolver::Impl {
   const Scene& scene;
   RCP<SlabModelEvaluator> model;
   RCP<EnergyMerit> merit;
+  RCP<const DirectSolveFactory> direct;  // null off the direct route
   double tolerance;
 
   Impl(Assembler& a, const Scene& s)
@@ -73,7 +100,29 @@ struct StepSolver::Impl {
         scene(s),
         model(rcp(new SlabModelEvaluator(a, make_linear_solver(s, a)))),
         merit(rcp(new EnergyMerit(a))),
+        direct(Teuchos::rcp_dynamic_cast<const DirectSolveFactory>(model->get_W_factory())),
         tolerance(s.solver.newton.abs_tolerance * s.materials.gray.E * s.geometry.thickness.base) {}
+
+  long long negative_eigenvalues(const Vector& u, double shift) const {
+    if (direct.is_null()) return -1;
+    const RCP<CrsMatrix> K = assembler.create_matrix();
+    model->shifted_tangent(u, shift, 1.0, *K);
+    SymmetricFactorization& f = direct->factorization();
+    return f.factor(*K) ? f.negative_eigenvalues() : -1;
+  }
+
+  // The inertia at the converged u: the last factorisation's when it was the plain tangent at
+  // the last Newton iterate of this solve (within the step's tolerance of u, so the count is the
+  // same unless an eigenvalue is within that distance of zero), otherwise a new one at u.
+  long long converged_inertia(const Vector& u, std::uint64_t generation_at_start) const {
+    if (direct.is_null()) return -1;
+    const SymmetricFactorization& f = direct->factorization();
+    if (f.factored() && f.generation() != generation_at_start && model->last_W_shift() == 0.0)
+      return f.negative_eigenvalues();
+    return negative_eigenvalues(u, 0.0);
+  }
+
+  std::uint64_t generation() const { return direct.is_null() ? 0 : direct->factorization().generation(); }
 
   void common_parameters(ParameterList& p) const {
     auto& print = p.sublist("Printing");
@@ -114,7 +163,8 @@ struct StepSolver::Impl {
   }
 
   RCP<NOX::StatusTest::Generic> status_tests(const NOX::Abstract::Group& start, int max_iters,
-                                             std::vector<double>& history) const {
+                                             std::vector<double>& history,
+                                             const RCP<IndefiniteTangent>& indefinite = Teuchos::null) const {
     auto converged = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     converged->addStatusTest(rcp(new NOX::StatusTest::NormF(tolerance, NOX::StatusTest::NormF::Unscaled)));
     converged->addStatusTest(
@@ -125,6 +175,7 @@ struct StepSolver::Impl {
     all->addStatusTest(rcp(new NOX::StatusTest::FiniteValue));
     all->addStatusTest(converged);
     all->addStatusTest(rcp(new NOX::StatusTest::MaxIters(max_iters)));
+    if (!indefinite.is_null()) all->addStatusTest(indefinite);
     return all;
   }
 
@@ -138,9 +189,9 @@ struct StepSolver::Impl {
   // Runs a NOX solver (the pseudo-transient one when `delta_end` is given: it receives the
   // pseudo-time step it ended at), copies its final iterate into u and adds its counts to `out`.
   bool run(const RCP<NOX::Thyra::Group>& g, const RCP<ParameterList>& params, int max_iters, Vector& u,
-           StepOutcome& out, double* delta_end = nullptr) const {
+           StepOutcome& out, double* delta_end = nullptr, const RCP<IndefiniteTangent>& indefinite = Teuchos::null) const {
     out.residual_history.clear();  // of the last solve only
-    const auto tests = status_tests(*g, max_iters, out.residual_history);
+    const auto tests = status_tests(*g, max_iters, out.residual_history, indefinite);
     RCP<PseudoTransientSolver> ptc;
     RCP<NOX::Solver::Generic> solver;
     if (delta_end)
@@ -159,7 +210,9 @@ struct StepSolver::Impl {
     return status == NOX::StatusTest::Converged;
   }
 
-  bool newton(Vector& u, StepOutcome& out) const {
+  // Line-search Newton. With `indefinite` (the direct route, a descent to fall back on): stops
+  // as soon as a factored tangent is indefinite and says so there.
+  bool newton(Vector& u, StepOutcome& out, bool* indefinite = nullptr) const {
     auto p = rcp(new ParameterList("NOX"));
     p->set("Nonlinear Solver", "Line Search Based");
     common_parameters(*p);
@@ -167,7 +220,13 @@ struct StepSolver::Impl {
     // If it fails where the contact pairs have changed since the graph was built, once more on
     // the graph of where it ended (the Jacobian it used lacked the new pairs).
     for (int attempt = 0;; ++attempt) {
-      if (run(group(u), p, scene.solver.newton.max_iterations, u, out)) return true;
+      RCP<IndefiniteTangent> test;
+      if (indefinite && !direct.is_null()) test = rcp(new IndefiniteTangent(direct->factorization(), *model));
+      if (run(group(u), p, scene.solver.newton.max_iterations, u, out, nullptr, test)) return true;
+      if (!test.is_null() && test->getStatus() == NOX::StatusTest::Failed) {
+        *indefinite = true;
+        return false;
+      }
       if (attempt == 1 || !std::isfinite(out.residual_norm) || !assembler.update_couplings(u)) return false;
     }
   }
@@ -210,6 +269,53 @@ struct StepSolver::Impl {
       assembler.update_couplings(u);
     }
   }
+
+  // The energy descent across a snap-through: the inertia-shifted Newton descent on the direct
+  // route, the pseudo-transient continuation otherwise.
+  bool descent(Vector& u, StepOutcome& out) const {
+    if (direct.is_null()) return pseudo_transient(u, out);
+    const DescentOutcome d = inertia_descent(assembler, *model, direct->factorization(), scene, tolerance, u);
+    out.newton_iterations += d.iterations;
+    out.pseudo_transient_iterations += d.iterations;
+    out.residual_norm = d.residual_norm;
+    out.residual_history = d.residual_history;
+    return d.converged;
+  }
+
+  StepOutcome solve(Vector& u, bool allow_pseudo_transient) const {
+    StepOutcome out;
+    assembler.update_couplings(u);
+    const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
+    const bool may_descend = scene.solver.newton.pseudo_transient;
+    bool indefinite = false;
+    out.converged = newton(u, out, may_descend ? &indefinite : nullptr);
+    if (out.converged || !may_descend || !(allow_pseudo_transient || indefinite)) return out;
+    out.method = "pseudo-transient";
+    u.update(1.0, *start, 0.0);
+    // Descend in energy; whatever its own status, finish with Newton from where it ended.
+    if (descent(u, out)) {
+      out.converged = true;
+      out.converged_by_pseudo_transient = true;
+      return out;
+    }
+    if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
+    assembler.update_couplings(u);
+    out.converged = newton(u, out);
+    return out;
+  }
+
+  StepOutcome descend(Vector& u) const {
+    StepOutcome out;
+    out.method = "pseudo-transient";
+    assembler.update_couplings(u);
+    if (descent(u, out)) {
+      out.converged = out.converged_by_pseudo_transient = true;
+      return out;
+    }
+    assembler.update_couplings(u);
+    out.converged = newton(u, out);
+    return out;
+  }
 };
 
 StepSolver::StepSolver(Assembler& assembler, const Scene& scene) : impl_(std::make_unique<Impl>(assembler, scene)) {}
@@ -219,36 +325,23 @@ StepSolver::~StepSolver() = default;
 double StepSolver::tolerance() const { return impl_->tolerance; }
 
 StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
-  StepOutcome out;
-  impl_->assembler.update_couplings(u);
-  const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
-  out.converged = impl_->newton(u, out);
-  if (out.converged || !allow_pseudo_transient || !impl_->scene.solver.newton.pseudo_transient) return out;
-  out.method = "pseudo-transient";
-  u.update(1.0, *start, 0.0);
-  // Descend in energy; whatever its own status, finish with Newton from where it ended.
-  if (impl_->pseudo_transient(u, out)) {
-    out.converged = true;
-    out.converged_by_pseudo_transient = true;
-    return out;
-  }
-  if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
-  impl_->assembler.update_couplings(u);
-  out.converged = impl_->newton(u, out);
+  const std::uint64_t before = impl_->generation();
+  StepOutcome out = impl_->solve(u, allow_pseudo_transient);
+  if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;
 }
 
 StepOutcome StepSolver::descend(Vector& u) {
-  StepOutcome out;
-  out.method = "pseudo-transient";
-  impl_->assembler.update_couplings(u);
-  if (impl_->pseudo_transient(u, out)) {
-    out.converged = out.converged_by_pseudo_transient = true;
-    return out;
-  }
-  impl_->assembler.update_couplings(u);
-  out.converged = impl_->newton(u, out);
+  const std::uint64_t before = impl_->generation();
+  StepOutcome out = impl_->descend(u);
+  if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;
 }
+
+long long StepSolver::negative_eigenvalues(const Vector& u, double shift) {
+  return impl_->negative_eigenvalues(u, shift);
+}
+
+bool StepSolver::direct() const { return !impl_->direct.is_null(); }
 
 }  // namespace gyrify

@@ -25,6 +25,9 @@ struct StepOutcome {
   double residual_norm = 0.0;                  // ||R||_2 at the end
   std::string method = "newton";               // "newton" | "pseudo-transient" (the stage was used)
   bool converged_by_pseudo_transient = false;  // the solve that converged was the PTC stage
+  // Negative eigenvalues of the tangent at the converged state (the inertia of its L D L^T
+  // factorisation); -1 off the direct route or when not converged.
+  long long negative_eigenvalues = -1;
   // ||R||_2 of every iterate of the last NOX solve (for a converged step: the one that
   // converged), the starting iterate first.
   std::vector<double> residual_history;
@@ -41,6 +44,12 @@ class StepSolver {
   // Descends the energy from u first (the pseudo-transient stage), then converges with Newton
   // from where it ended: for leaving an unstable equilibrium (BranchSwitch).
   StepOutcome descend(Vector& u);
+
+  // Collective. The number of eigenvalues of (K(u), M) below -shift, counted as the negative
+  // pivots of the factorisation of K(u) + shift M; -1 off the direct route or if the
+  // factorisation fails.
+  long long negative_eigenvalues(const Vector& u, double shift = 0.0);
+  bool direct() const;
 
   // Convergence threshold on ||R||_2 in force units.
   double tolerance() const;

@@ -51,8 +51,7 @@ struct StiffnessEigenvalue::Impl {
 
   Impl(const Assembler& a, const Scene& scene)
       : assembler(a),
-        zero_tolerance(1e-6 * scene.materials.gray.E /
-                       (scene.geometry.thickness.base * scene.geometry.thickness.base)) {
+        zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
     inner.solver.linear.method = "gmres";
     inner.solver.linear.tolerance = 1e-7;
@@ -96,6 +95,10 @@ StiffnessEigenvalue::~StiffnessEigenvalue() = default;
 int StiffnessEigenvalue::last_iterations() const { return impl_->iterations; }
 
 double StiffnessEigenvalue::zero_tolerance() const { return impl_->zero_tolerance; }
+
+double StiffnessEigenvalue::zero_tolerance(const Scene& scene) {
+  return 1e-6 * scene.materials.gray.E / (scene.geometry.thickness.base * scene.geometry.thickness.base);
+}
 
 namespace {
 

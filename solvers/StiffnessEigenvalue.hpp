@@ -40,6 +40,7 @@ class StiffnessEigenvalue {
   double lowest_positive(const Vector& u);
   int last_iterations() const;    // Krylov-Schur iterations of the last call (one solve each)
   double zero_tolerance() const;  // 1e-6 E_GM / T0^2
+  static double zero_tolerance(const Scene& scene);
 
  private:
   double negative(const Vector& u, Vector* mode);  // both of the above

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include <Tpetra_Vector.hpp>
@@ -32,9 +33,12 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   branch.solver.newton.pseudo_transient = false;
   Assembler assembler(dofs, branch);
   StepSolver solver(assembler, branch);
-  StiffnessEigenvalue eigen(assembler, branch);
+  std::unique_ptr<StiffnessEigenvalue> eigen;  // made only when the inertia is not available
+  const double zero = StiffnessEigenvalue::zero_tolerance(branch);
   BifurcationEstimate est;
-  est.theta = std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  est.theta = nan;
+  est.method = solver.direct() ? "inertia" : "eigensolver";
 
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
   auto advance = [&](Vector& u, double from, double to) {
@@ -45,14 +49,24 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     const ContinuationResult r = continuation.run(u, {}, {});
     return r.converged;
   };
-  // The negative eigenvalue nearest zero at (u, theta), +inf when K is positive definite.
-  auto negative = [&](const Vector& u, double theta) {
+  // Whether K at (u, theta) has an eigenvalue below -zero.
+  auto indefinite = [&](const Vector& u, double theta) {
     assembler.set_growth(theta, 0);
-    const double l = eigen.negative_eigenvalue(u);
-    est.eigen_iterations += eigen.last_iterations();
     est.thetas.push_back(theta);
-    est.eigenvalues.push_back(std::isfinite(l) ? l : std::numeric_limits<double>::quiet_NaN());
-    return l;
+    const long long count = solver.direct() ? solver.negative_eigenvalues(u, zero) : -1;
+    if (count >= 0) {
+      ++est.factorizations;
+      est.negative_counts.push_back(double(count));
+      est.eigenvalues.push_back(nan);
+      return count > 0;
+    }
+    if (!eigen) eigen = std::make_unique<StiffnessEigenvalue>(assembler, branch);
+    est.method = "eigensolver";
+    const double l = eigen->negative_eigenvalue(u);
+    est.eigen_iterations += eigen->last_iterations();
+    est.negative_counts.push_back(nan);
+    est.eigenvalues.push_back(std::isfinite(l) ? l : nan);
+    return l < 0.0;
   };
 
   const double start = branch.growth.start;
@@ -72,7 +86,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
       est.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo);
       return est;
     }
-    if (negative(*u, theta_hi) < 0.0) break;
+    if (indefinite(*u, theta_hi)) break;
     theta_lo = theta_hi;
     u_lo.update(1.0, *u, 0.0);
     if (theta_lo >= search.theta_max - 1e-12) {
@@ -89,7 +103,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
       est.reason = at_theta("the unfolded branch did not converge", theta_m);
       return est;
     }
-    if (negative(*u, theta_m) < 0.0) {
+    if (indefinite(*u, theta_m)) {
       theta_hi = theta_m;
     } else {
       theta_lo = theta_m;

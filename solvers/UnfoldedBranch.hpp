@@ -5,7 +5,7 @@
 // The unfolded branch is the scene's state without the perturbation forces and without
 // contact, followed by line-search Newton only (pseudo-transient steps would descend the energy
 // off the branch once it is unstable). With A = 0 it stays exactly flat past the bifurcation.
-// Along it K is probed for a negative eigenvalue (StiffnessEigenvalue) every `probe` of growth
+// Along it K is probed for a negative eigenvalue every `probe` of growth
 // from `first_probe` on (K is taken as positive definite at growth.start, the ungrown body);
 // the first probe that finds one brackets the loss of positive definiteness with the last that
 // did not, and the bracket is bisected down to `tolerance`, each trial state solved again from
@@ -26,7 +26,11 @@ struct BifurcationEstimate {
   std::vector<double> thetas;       // every growth at which lambda was computed, in order
   std::vector<double> eigenvalues;  // the negative eigenvalue of (K, M) nearest zero there
                                     // (E / cm^2); NaN where K was positive definite
-  int eigen_iterations = 0;         // Krylov-Schur iterations in all (one inner solve each)
+  std::vector<double> negative_counts;  // eigenvalues below zero there (the inertia; NaN off
+                                        // the direct route)
+  int eigen_iterations = 0;             // Krylov-Schur iterations in all (one inner solve each)
+  int factorizations = 0;               // inertia probes (one factorisation each)
+  std::string method;                   // "inertia" | "eigensolver"
 };
 
 struct BifurcationSearch {

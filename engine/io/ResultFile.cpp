@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
@@ -339,7 +340,7 @@ double read_attribute(hid_t loc, const std::string& name, const std::string& fil
 }
 
 const char* const kCheckpointAttributes[] = {"checkpoint_theta", "checkpoint_increment", "checkpoint_steps",
-                                             "checkpoint_cuts"};
+                                             "checkpoint_cuts", "checkpoint_previous_theta"};
 
 }  // namespace
 
@@ -436,6 +437,9 @@ ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(st
   state.total_cuts = int(read_attribute(id, "checkpoint_cuts", file));
   state.displacement = read_table<double>(id, "/checkpoint/displacement", H5T_NATIVE_DOUBLE, {}, file);
   state.spectrum = read_table<double>(id, "/checkpoint/spectrum", H5T_NATIVE_DOUBLE, {}, file);
+  state.previous_theta = read_attribute(id, "checkpoint_previous_theta", file);
+  state.previous_displacement =
+      read_table<double>(id, "/checkpoint/previous_displacement", H5T_NATIVE_DOUBLE, {}, file);
   for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
   check(H5Ldelete(id, "/checkpoint", H5P_DEFAULT), file, "delete /checkpoint");
   // What the appends need to know about the file so far.
@@ -466,14 +470,17 @@ void ResultFile::write_checkpoint(const RunCheckpoint& state) {
   {
     const Handle copy =
         checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary, "open file");
-    const double values[] = {state.theta, state.increment, double(state.steps), double(state.total_cuts)};
-    for (std::size_t k = 0; k < 4; ++k)
+    const double values[] = {state.theta, state.increment, double(state.steps), double(state.total_cuts),
+                             state.previous_theta};
+    for (std::size_t k = 0; k < std::size(values); ++k)
       write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k], temporary);
     const Handle group = open_or_create_group(copy.get(), "/checkpoint", temporary);
     write_dataset(group.get(), "displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.displacement.size()},
                   state.displacement.data(), temporary);
     write_dataset(group.get(), "spectrum", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.spectrum.size()},
                   state.spectrum.data(), temporary);
+    write_dataset(group.get(), "previous_displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                  {state.previous_displacement.size()}, state.previous_displacement.data(), temporary);
     check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
   }
   if (std::rename(temporary.c_str(), checkpoint.c_str()) != 0)

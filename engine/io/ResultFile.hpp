@@ -34,6 +34,8 @@
 //              checkpoint_steps (accepted steps so far), checkpoint_cuts (step cuts so far)
 //   /checkpoint/displacement  double [2 n_nodes]  the state at checkpoint_theta
 //   /checkpoint/spectrum      double [n_modes]    of that state (empty when not computed)
+//   checkpoint_previous_theta, /checkpoint/previous_displacement: the accepted state before it
+//                             (the secant predictor's; empty when there is none)
 // A resumed run copies it back to the .partial file and appends from there, so its result file
 // holds exactly what an uninterrupted run's would (docs/sweeps.md).
 #pragma once
@@ -54,6 +56,9 @@ struct RunCheckpoint {
   int total_cuts = 0;                // step cuts so far
   std::vector<double> displacement;  // 2 per node, global order
   std::vector<double> spectrum;      // of that state (may be empty)
+  // The accepted state before it, for the secant predictor (empty: none).
+  double previous_theta = 0.0;
+  std::vector<double> previous_displacement;
 };
 
 std::string checkpoint_path_for(const std::string& result_path);  // "<path>.checkpoint"

@@ -51,6 +51,9 @@ struct GrowthSpec {
   // End the run this many accepted steps after theta_c is reached (0: run to `stop`); the run
   // still ends at `stop` if theta_c is never reached. Needs the curvature observable.
   int stop_after_onset = 0;
+  // Start of each step's Newton iterations: "secant" extrapolates the last two accepted states
+  // to the new growth (kept only where it lowers the residual), "none" takes the last state.
+  std::string predictor = "secant";
 };
 
 struct NoiseSpec {

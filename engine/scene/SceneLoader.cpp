@@ -90,6 +90,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"growth.step", &gr.step, above(0), {}},
       {"growth.min_step", &gr.min_step, above(0), {}},
       {"growth.stop_after_onset", &gr.stop_after_onset, at_least(0), {}},
+      {"growth.predictor", &gr.predictor, {}, {"secant", "none"}},
       {"effects.noise.enabled", &no.enabled, {}, {}},
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
       {"effects.noise.seed", &no.seed, {}, {}},

@@ -1,0 +1,94 @@
+#include "solvers/InertiaDescent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "solvers/SlabModelEvaluator.hpp"
+
+namespace gyrify {
+
+namespace {
+
+constexpr double kShiftFactor = 8.0;     // mu up after an indefinite factorisation, down after a full step
+constexpr double kArmijo = 1e-4;         // sufficient decrease of W
+constexpr int kMaxHalvings = 30;         // line-search steps 1, 1/2, ... 2^-29
+constexpr double kEnergyResolution = 1e-12;  // |dW| / |W| below which W cannot tell two iterates apart
+
+double residual_norm(const Assembler& a, const Vector& u, Vector& r) {
+  return a.residual(u, r) ? r.norm2() : std::numeric_limits<double>::infinity();
+}
+
+// Factors K(u) + mu M, raising mu until the factorisation has no negative pivot; false if the
+// factorisation fails or mu runs past mu_max.
+bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactorization& f, const Vector& u,
+                             CrsMatrix& K, double mu_min, double& mu, int& factorizations) {
+  const double mu_max = 1e12 * mu_min;
+  for (;;) {
+    model.shifted_tangent(u, mu, 1.0, K);
+    ++factorizations;
+    if (!f.factor(K)) return false;
+    if (f.negative_eigenvalues() == 0) return true;
+    mu = mu == 0.0 ? mu_min : kShiftFactor * mu;
+    if (mu > mu_max) return false;
+  }
+}
+
+}  // namespace
+
+DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& model,
+                               SymmetricFactorization& factorization, const Scene& scene, double tolerance,
+                               Vector& u) {
+  const double T0 = scene.geometry.thickness.base;
+  const double mu_min = 1e-4 * scene.materials.gray.E / (T0 * T0);
+  DescentOutcome out;
+  RCP<Vector> r = assembler.create_vector(), du = assembler.create_vector(), trial = assembler.create_vector();
+  RCP<Vector> r_trial = assembler.create_vector();
+  double norm = residual_norm(assembler, u, *r);
+  const double target = std::max(tolerance, scene.solver.newton.rel_tolerance * norm);
+  double energy = assembler.energy(u);
+  double mu = 0.0;
+  out.residual_history.push_back(norm);
+  for (; out.iterations < scene.solver.newton.pseudo_transient_max_iterations && std::isfinite(norm);) {
+    if (norm <= target) break;
+    if (assembler.update_couplings(u)) norm = residual_norm(assembler, u, *r);
+    RCP<CrsMatrix> K = assembler.create_matrix();
+    if (!positive_definite_shift(model, factorization, u, *K, mu_min, mu, out.factorizations)) break;
+    factorization.solve(*r, *du);
+    du->scale(-1.0);
+    const double slope = r->dot(*du);  // < 0: K + mu M is positive definite
+    bool accepted = false;
+    double alpha = 1.0;
+    for (int k = 0; k < kMaxHalvings && !accepted; ++k, alpha *= 0.5) {
+      trial->update(1.0, u, alpha, *du, 0.0);
+      const double e = assembler.energy(*trial);
+      if (!std::isfinite(e)) continue;
+      if (e <= energy + kArmijo * alpha * slope) {
+        accepted = true;
+      } else if (std::abs(e - energy) <= kEnergyResolution * std::max(1.0, std::abs(energy))) {
+        accepted = residual_norm(assembler, *trial, *r_trial) < norm;
+      }
+      if (accepted) {
+        u.update(1.0, *trial, 0.0);
+        energy = e;
+        if (k == 0) mu = mu / kShiftFactor < mu_min ? 0.0 : mu / kShiftFactor;
+      }
+    }
+    if (!accepted) {
+      mu = std::max(mu_min, kShiftFactor * mu);
+      if (mu > 1e12 * mu_min) break;
+      continue;  // the same iterate, a larger shift (counted in factorizations, not iterations)
+    }
+    ++out.iterations;
+    norm = residual_norm(assembler, u, *r);
+    out.residual_history.push_back(norm);
+  }
+  out.residual_norm = norm;
+  out.converged = norm <= target;
+  return out;
+}
+
+}  // namespace gyrify
