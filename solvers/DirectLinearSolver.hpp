@@ -27,8 +27,7 @@ class DirectSolveFactory : public Thyra::LinearOpWithSolveFactoryBase<double> {
                     Thyra::LinearOpWithSolveBase<double>* op, Thyra::ESupportSolveUse use) const override;
   void initializePreconditionedOp(const RCP<const Thyra::LinearOpSourceBase<double>>& source,
                                   const RCP<const Thyra::PreconditionerBase<double>>& prec,
-                                  Thyra::LinearOpWithSolveBase<double>* op,
-                                  Thyra::ESupportSolveUse use) const override;
+                                  Thyra::LinearOpWithSolveBase<double>* op, Thyra::ESupportSolveUse use) const override;
   void uninitializeOp(Thyra::LinearOpWithSolveBase<double>* op, RCP<const Thyra::LinearOpSourceBase<double>>* source,
                       RCP<const Thyra::PreconditionerBase<double>>* prec,
                       RCP<const Thyra::LinearOpSourceBase<double>>* approx_source,

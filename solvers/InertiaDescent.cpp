@@ -13,9 +13,9 @@ namespace gyrify {
 
 namespace {
 
-constexpr double kShiftFactor = 8.0;     // mu up after an indefinite factorisation, down after a full step
-constexpr double kArmijo = 1e-4;         // sufficient decrease of W
-constexpr int kMaxHalvings = 30;         // line-search steps 1, 1/2, ... 2^-29
+constexpr double kShiftFactor = 8.0;         // mu up after an indefinite factorisation, down after a full step
+constexpr double kArmijo = 1e-4;             // sufficient decrease of W
+constexpr int kMaxHalvings = 30;             // line-search steps 1, 1/2, ... 2^-29
 constexpr double kEnergyResolution = 1e-12;  // |dW| / |W| below which W cannot tell two iterates apart
 
 double residual_norm(const Assembler& a, const Vector& u, Vector& r) {
@@ -24,8 +24,8 @@ double residual_norm(const Assembler& a, const Vector& u, Vector& r) {
 
 // Factors K(u) + mu M, raising mu until the factorisation has no negative pivot; false if the
 // factorisation fails or mu runs past mu_max.
-bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactorization& f, const Vector& u,
-                             CrsMatrix& K, double mu_min, double& mu, int& factorizations) {
+bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactorization& f, const Vector& u, CrsMatrix& K,
+                             double mu_min, double& mu, int& factorizations) {
   const double mu_max = 1e12 * mu_min;
   for (;;) {
     model.shifted_tangent(u, mu, 1.0, K);
@@ -40,8 +40,7 @@ bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactoriza
 }  // namespace
 
 DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& model,
-                               SymmetricFactorization& factorization, const Scene& scene, double tolerance,
-                               Vector& u) {
+                               SymmetricFactorization& factorization, const Scene& scene, double tolerance, Vector& u) {
   const double T0 = scene.geometry.thickness.base;
   const double mu_min = 1e-4 * scene.materials.gray.E / (T0 * T0);
   DescentOutcome out;

@@ -23,8 +23,8 @@ class SlabModelEvaluator;
 
 struct DescentOutcome {
   bool converged = false;
-  int iterations = 0;       // accepted steps
-  int factorizations = 0;   // including those rejected for their inertia
+  int iterations = 0;      // accepted steps
+  int factorizations = 0;  // including those rejected for their inertia
   double residual_norm = 0.0;
   std::vector<double> residual_history;  // ||R|| of every accepted iterate, the start first
 };
@@ -32,7 +32,6 @@ struct DescentOutcome {
 // Collective. Descends from u (left at the last iterate) until ||R|| <= max(tolerance,
 // rel_tolerance ||R(u0)||) or max_iterations steps.
 DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& model,
-                               SymmetricFactorization& factorization, const Scene& scene, double tolerance,
-                               Vector& u);
+                               SymmetricFactorization& factorization, const Scene& scene, double tolerance, Vector& u);
 
 }  // namespace gyrify

@@ -50,8 +50,8 @@ class IndefiniteTangent : public NOX::StatusTest::Generic {
   IndefiniteTangent(const SymmetricFactorization& f, const SlabModelEvaluator& model)
       : f_(f), model_(model), start_(f.generation()) {}
   NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic&, NOX::StatusTest::CheckType) override {
-    const bool indefinite = f_.generation() != start_ && f_.factored() && model_.last_W_shift() == 0.0 &&
-                            f_.negative_eigenvalues() > 0;
+    const bool indefinite =
+        f_.generation() != start_ && f_.factored() && model_.last_W_shift() == 0.0 && f_.negative_eigenvalues() > 0;
     status_ = indefinite ? NOX::StatusTest::Failed : NOX::StatusTest::Unconverged;
     return status_;
   }
@@ -189,7 +189,8 @@ struct StepSolver::Impl {
   // Runs a NOX solver (the pseudo-transient one when `delta_end` is given: it receives the
   // pseudo-time step it ended at), copies its final iterate into u and adds its counts to `out`.
   bool run(const RCP<NOX::Thyra::Group>& g, const RCP<ParameterList>& params, int max_iters, Vector& u,
-           StepOutcome& out, double* delta_end = nullptr, const RCP<IndefiniteTangent>& indefinite = Teuchos::null) const {
+           StepOutcome& out, double* delta_end = nullptr,
+           const RCP<IndefiniteTangent>& indefinite = Teuchos::null) const {
     out.residual_history.clear();  // of the last solve only
     const auto tests = status_tests(*g, max_iters, out.residual_history, indefinite);
     RCP<PseudoTransientSolver> ptc;

@@ -50,8 +50,7 @@ struct StiffnessEigenvalue::Impl {
   double zero_tolerance = 0.0;
 
   Impl(const Assembler& a, const Scene& scene)
-      : assembler(a),
-        zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
+      : assembler(a), zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
     inner.solver.linear.method = "gmres";
     inner.solver.linear.tolerance = 1e-7;

@@ -120,8 +120,7 @@ struct SymmetricFactorization::Impl {
         continue;
       }
       error = "MUMPS phase " + std::to_string(job) + " failed: INFOG(1) = " + std::to_string(info) +
-              ", INFOG(2) = " + std::to_string(id.infog[1]) +
-              (info == -10 ? " (numerically singular matrix)" : "");
+              ", INFOG(2) = " + std::to_string(id.infog[1]) + (info == -10 ? " (numerically singular matrix)" : "");
       return false;
     }
   }

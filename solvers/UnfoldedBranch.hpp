@@ -21,11 +21,11 @@
 namespace gyrify {
 
 struct BifurcationEstimate {
-  double theta = 0.0;               // theta_bifurcation (NaN when not found; see reason)
-  std::string reason;               // how it was found, or why it was not
-  std::vector<double> thetas;       // every growth at which lambda was computed, in order
-  std::vector<double> eigenvalues;  // the negative eigenvalue of (K, M) nearest zero there
-                                    // (E / cm^2); NaN where K was positive definite
+  double theta = 0.0;                   // theta_bifurcation (NaN when not found; see reason)
+  std::string reason;                   // how it was found, or why it was not
+  std::vector<double> thetas;           // every growth at which lambda was computed, in order
+  std::vector<double> eigenvalues;      // the negative eigenvalue of (K, M) nearest zero there
+                                        // (E / cm^2); NaN where K was positive definite
   std::vector<double> negative_counts;  // eigenvalues below zero there (the inertia; NaN off
                                         // the direct route)
   int eigen_iterations = 0;             // Krylov-Schur iterations in all (one inner solve each)

@@ -157,3 +157,68 @@ TEST(UnfoldedBranch, BifurcationBracketStraddlesTheDenseSignChange) {
     std::printf("theta_bifurcation = %.5f (%s), %d Krylov-Schur iterations\n", b.theta, b.reason.c_str(),
                 b.eigen_iterations);
 }
+
+namespace {
+
+// The inertia of the L D L^T factorisation of K + s M counts the eigenvalues of (K, M) below -s:
+// checked for shifts s halfway between consecutive dense eigenvalues, from the lowest up (the
+// expected count is then known exactly), and at s = 0.
+void expect_inertia_counts(Fixture& f, const Vector& u, const std::vector<double>& w) {
+  ASSERT_TRUE(f.solver.direct());
+  int checked = 0;
+  for (std::size_t k = 0; k + 1 < w.size() && checked < 12; ++k) {
+    if (w[k + 1] - w[k] < 1e-6 * (std::abs(w[k]) + std::abs(w[k + 1]))) continue;  // no clean gap
+    const double s = -0.5 * (w[k] + w[k + 1]);
+    EXPECT_EQ(f.solver.negative_eigenvalues(u, s), (long long)(k + 1)) << "shift " << s;
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
+  const long long below_zero = std::count_if(w.begin(), w.end(), [](double l) { return l < 0.0; });
+  EXPECT_EQ(f.solver.negative_eigenvalues(u), below_zero);
+}
+
+}  // namespace
+
+TEST(Inertia, CountsTheDenseEigenvaluesAtASaddle) {
+  Fixture f;
+  const RCP<Vector> saddle = f.state(1.6);  // the flat state well past its bifurcation
+  const std::vector<double> w = f.dense_eigenvalues(*saddle);
+  ASSERT_LT(w[1], 0.0) << "a saddle with more than one unstable mode";
+  expect_inertia_counts(f, *saddle, w);
+}
+
+TEST(Inertia, CountsTheDenseEigenvaluesOfAFoldedState) {
+  Fixture f;
+  f.scene.effects.noise.enabled = true;
+  f.scene.solver.newton.pseudo_transient = true;
+  Assembler assembler(f.dofs, f.scene);
+  StepSolver solver(assembler, f.scene);
+  GrowthSpec g = f.scene.growth;
+  g.stop = 1.6;
+  GrowthContinuation continuation(assembler, solver, g);
+  RCP<Vector> u = assembler.create_vector();
+  ASSERT_TRUE(continuation.run(*u, nullptr, nullptr).converged);
+  // The perturbation forces are constant: K is the fixture's (noise-free) tangent at u.
+  f.assembler.set_growth(1.6, 0);
+  const std::vector<double> w = f.dense_eigenvalues(*u);
+  EXPECT_GT(w.front(), -1e-6) << "a folded state reached by the descent is stable";
+  expect_inertia_counts(f, *u, w);
+}
+
+TEST(UnfoldedBranch, InertiaAndEigensolverFindTheSameBifurcation) {
+  Fixture f;
+  BifurcationSearch search;
+  search.theta_max = 1.6;
+  Scene krylov = f.scene;
+  krylov.solver.linear.method = "gmres";
+  const BifurcationEstimate by_eigensolver = find_bifurcation(f.dofs, krylov, search);
+  const BifurcationEstimate by_inertia = find_bifurcation(f.dofs, f.scene, search);
+  EXPECT_EQ(by_eigensolver.method, "eigensolver");
+  EXPECT_EQ(by_inertia.method, "inertia");
+  EXPECT_EQ(by_inertia.eigen_iterations, 0);
+  EXPECT_GT(by_inertia.factorizations, 0);
+  EXPECT_NEAR(by_inertia.theta, by_eigensolver.theta, search.tolerance);
+  if (Tpetra::getDefaultComm()->getRank() == 0)
+    std::printf("theta_bifurcation: inertia %.5f (%d factorisations), eigensolver %.5f (%d Krylov-Schur its)\n",
+                by_inertia.theta, by_inertia.factorizations, by_eigensolver.theta, by_eigensolver.eigen_iterations);
+}

@@ -1,7 +1,8 @@
 // Krylov iterations per Newton step stay bounded as the mesh is refined (issue: at most 30 at
 // every level is the goal, nearly flat). The quickstart scene is grown for three steps at
 // levels 10, 12 and 14 (and 16 under the `slow` label); the Krylov/Newton ratio of every step is
-// read from the result file.
+// read from the result file. The Krylov route is asked for by name (`auto` is direct at these
+// sizes).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +21,8 @@ namespace {
 double worst_krylov_per_newton(int level) {
   const std::string out = "krylov_level" + std::to_string(level) + ".h5";
   const ProcessResult r = run(std::string("run ") + GYRIFY_SOURCE_DIR + "/configs/scenes/quickstart.yaml -o " + out +
-                              " --quiet --set mesh.level=" + std::to_string(level) + " --set growth.stop=1.03");
+                              " --quiet --set mesh.level=" + std::to_string(level) +
+                              " --set growth.stop=1.03 --set solver.linear.method=gmres");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const ResultReader f((work_dir() / out).string());
   const auto newton = f.step_series("newton_iterations");

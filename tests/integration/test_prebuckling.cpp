@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>
@@ -30,10 +31,9 @@ double thickness_stretch(double mu, double lambda, double theta) {
   return s;
 }
 
-}  // namespace
-
-TEST(PreBuckling, HomogeneousSlabMatchesTheExactUniformThickening) {
+void expect_exact_uniform_thickening(const std::string& linear_method) {
   Scene scene;
+  scene.solver.linear.method = linear_method;
   scene.geometry.width = 2.0;
   scene.geometry.height = 2.0;
   scene.geometry.thickness = {0.25, 0.0, 2.0};
@@ -83,4 +83,15 @@ TEST(PreBuckling, HomogeneousSlabMatchesTheExactUniformThickening) {
   EXPECT_LT(gw[0], 1e-8 * top_uy) << "u_x must vanish";
   EXPECT_LT(gw[1], 1e-8 * top_uy) << "the white matter must stay undeformed";
   EXPECT_LT(gw[2], 1e-8 * top_uy) << "gray matter thickening by s = " << s;
+}
+
+}  // namespace
+
+// Both linear routes: the Krylov + multigrid one and the direct L D L^T one.
+TEST(PreBuckling, HomogeneousSlabMatchesTheExactUniformThickeningWithKrylov) {
+  expect_exact_uniform_thickening("gmres");
+}
+
+TEST(PreBuckling, HomogeneousSlabMatchesTheExactUniformThickeningWithDirect) {
+  expect_exact_uniform_thickening("direct");
 }

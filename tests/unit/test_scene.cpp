@@ -375,7 +375,7 @@ TEST(SceneErrors, OtherRangesAndNames) {
   EXPECT_EQ(error_of("solver:\n  linear:\n    tolerance: 1\n"),
             "bad.yaml:3: solver.linear.tolerance: must be in (0, 1) (got 1)");
   EXPECT_EQ(error_of("solver:\n  linear:\n    method: gmress\n"),
-            "bad.yaml:3: solver.linear.method: must be one of gmres, cg (got 'gmress'); did you mean "
+            "bad.yaml:3: solver.linear.method: must be one of auto, gmres, cg, direct (got 'gmress'); did you mean "
             "'gmres'?");
   EXPECT_EQ(error_of("solver:\n  multigrid:\n    drop_scheme: laplacian\n"),
             "bad.yaml:3: solver.multigrid.drop_scheme: must be one of distance laplacian, classical "

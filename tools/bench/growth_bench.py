@@ -1,14 +1,16 @@
 #!/usr/bin/python3
-"""Cost of the growth continuation against mesh level and MPI ranks.
+"""Cost of the growth continuation against mesh level, MPI ranks and linear route.
 
-Runs `gyrify run` on a scene for a short, pre-onset part of the schedule (default theta 1.0 to
-1.1) at each level and rank count, and prints a Markdown table: Newton iterations per step,
-Krylov iterations per Newton step, wall time per Newton step, total wall time and peak memory
-(resident set of the largest process, from GNU time). Results go to stdout; the result files to
---work.
+Runs `gyrify run` on a scene for part of the schedule (default theta 1.0 to 1.1, before the
+onset; --stop 2.5 for the whole run) at each level, rank count and linear route
+(solver.linear.method), and prints a Markdown table: Newton iterations per step, Krylov
+iterations per Newton step, descent (pseudo-transient) iterations, wall time per step, total
+wall time of the steps and of the process, CPU time and peak memory (resident set of the
+largest process, from GNU time). Results go to stdout; the result files to --work.
 
 usage: tools/bench/growth_bench.py [--scene configs/scenes/quickstart.yaml] [--levels 12 14 16]
-                                   [--ranks 1 2] [--stop 1.1] [--work /tmp/gyrify-bench]
+                                   [--ranks 1 2] [--methods direct gmres] [--stop 1.1]
+                                   [--set key=value ...] [--work /tmp/gyrify-bench]
 """
 import argparse
 import os
@@ -22,26 +24,36 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run_one(args, level, ranks):
-    out = os.path.join(args.work, f"level{level}_np{ranks}.h5")
+def run_one(args, level, ranks, method):
+    out = os.path.join(args.work, f"level{level}_np{ranks}_{method}.h5")
     cmd = ["/usr/bin/time", "-v"]
     if ranks > 1:
         cmd += ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
     cmd += [os.path.join(ROOT, "build", "gyrify"), "run", args.scene, "-o", out, "--quiet",
-            "--set", f"mesh.level={level}", "--set", f"growth.stop={args.stop}"]
+            "--set", f"mesh.level={level}", "--set", f"growth.stop={args.stop}",
+            "--set", f"solver.linear.method={method}"]
     for s in args.set:
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True)
     rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr)
+    elapsed = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", p.stderr)
+    user = re.search(r"User time \(seconds\): ([\d.]+)", p.stderr)
+    sys_time = re.search(r"System time \(seconds\): ([\d.]+)", p.stderr)
+    process_wall = (float(elapsed.group(1) or 0) * 3600 + float(elapsed.group(2)) * 60 +
+                    float(elapsed.group(3))) if elapsed else float("nan")
+    cpu = float(user.group(1)) + float(sys_time.group(1)) if user and sys_time else float("nan")
     with h5py.File(out, "r") as f:
         s = f["steps"]
         newton = s["newton_iterations"][1:]  # step 0 is the equilibrium at theta = start
         krylov = s["linear_iterations"][1:]
+        descent = s["pseudo_transient_iterations"][1:]
         wall = s["wall_seconds"][1:]
         dofs = 2 * (f["mesh/nodes"].shape[0] - int(np.sum(f["mesh/nodes"][:, 1] == 0.0)))
         status = f["status"][()].decode()
     return {
-        "level": level, "ranks": ranks, "dofs": dofs, "status": status,
+        "level": level, "ranks": ranks, "method": method, "dofs": dofs, "status": status,
+        "steps": len(newton), "descent": int(descent.sum()), "process_wall": process_wall, "cpu": cpu,
+        "s_per_step": wall.sum() / max(len(wall), 1),
         "newton_per_step": newton.mean(), "krylov_per_newton": krylov.sum() / max(newton.sum(), 1),
         "krylov_max_per_newton": (krylov / np.maximum(newton, 1)).max(),
         "s_per_newton": wall.sum() / max(newton.sum(), 1), "wall": wall.sum(),
@@ -54,20 +66,24 @@ def main():
     ap.add_argument("--scene", default=os.path.join(ROOT, "configs", "scenes", "quickstart.yaml"))
     ap.add_argument("--levels", type=int, nargs="+", default=[12, 14, 16])
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--methods", nargs="+", default=["direct", "gmres"], help="solver.linear.method values")
     ap.add_argument("--stop", type=float, default=1.1)
     ap.add_argument("--set", action="append", default=[], help="extra scene override")
     ap.add_argument("--work", default="/tmp/gyrify-bench")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
-    print("| level | ranks | DOFs | Newton/step | Krylov/Newton (max) | s/Newton | wall s | peak RSS MB | status |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| level | ranks | route | DOFs | steps | Newton/step | Krylov/Newton (max) | descent its | s/step | "
+          "steps wall s | process wall s | CPU s | peak RSS MB | status |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for level in args.levels:
         for ranks in args.ranks:
-            r = run_one(args, level, ranks)
-            print(f"| {r['level']} | {r['ranks']} | {r['dofs']} | {r['newton_per_step']:.1f} | "
-                  f"{r['krylov_per_newton']:.1f} ({r['krylov_max_per_newton']:.0f}) | {r['s_per_newton']:.3f} | "
-                  f"{r['wall']:.1f} | {r['rss_mb']:.0f} | {r['status']} |")
-            sys.stdout.flush()
+            for method in args.methods:
+                r = run_one(args, level, ranks, method)
+                print(f"| {r['level']} | {r['ranks']} | {r['method']} | {r['dofs']} | {r['steps']} | "
+                      f"{r['newton_per_step']:.2f} | {r['krylov_per_newton']:.1f} ({r['krylov_max_per_newton']:.0f}) | "
+                      f"{r['descent']} | {r['s_per_step']:.3f} | {r['wall']:.1f} | {r['process_wall']:.1f} | "
+                      f"{r['cpu']:.1f} | {r['rss_mb']:.0f} | {r['status']} |")
+                sys.stdout.flush()
 
 
 if __name__ == "__main__":
