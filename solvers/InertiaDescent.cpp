@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include <Tpetra_CrsMatrix.hpp>
@@ -22,17 +24,16 @@ double residual_norm(const Assembler& a, const Vector& u, Vector& r) {
   return a.residual(u, r) ? r.norm2() : std::numeric_limits<double>::infinity();
 }
 
-// Factors K(u) + mu M, raising mu until the factorisation has no negative pivot; false if the
-// factorisation fails or mu runs past mu_max.
+// Factors K(u) + mu M with the smallest mu of `from`, then `first` * 8^k (k = 0, 1, ...) that
+// leaves no negative pivot; false if the factorisation fails or mu runs past mu_max.
 bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactorization& f, const Vector& u, CrsMatrix& K,
-                             double mu_min, double& mu, int& factorizations) {
-  const double mu_max = 1e12 * mu_min;
-  for (;;) {
+                             double from, double first, double mu_max, double& mu, int& factorizations) {
+  for (mu = from;;) {
     model.shifted_tangent(u, mu, 1.0, K);
     ++factorizations;
     if (!f.factor(K)) return false;
     if (f.negative_eigenvalues() == 0) return true;
-    mu = mu == 0.0 ? mu_min : kShiftFactor * mu;
+    mu = mu < first ? first : kShiftFactor * mu;
     if (mu > mu_max) return false;
   }
 }
@@ -49,13 +50,18 @@ DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& m
   double norm = residual_norm(assembler, u, *r);
   const double target = std::max(tolerance, scene.solver.newton.rel_tolerance * norm);
   double energy = assembler.energy(u);
-  double mu = 0.0;
+  // Each iteration tries the plain tangent first (mu = 0: Newton's step wherever K is positive
+  // definite), then shifts from where the last shifted iteration left off: an eighth of its
+  // shift after a full step, the same after a shortened one. After a failed line search the
+  // same iterate is tried with 8 times the shift.
+  const double mu_max = 1e12 * mu_min;
+  double mu = 0.0, from = 0.0, first = mu_min;
   out.residual_history.push_back(norm);
   for (; out.iterations < scene.solver.newton.pseudo_transient_max_iterations && std::isfinite(norm);) {
     if (norm <= target) break;
     if (assembler.update_couplings(u)) norm = residual_norm(assembler, u, *r);
     RCP<CrsMatrix> K = assembler.create_matrix();
-    if (!positive_definite_shift(model, factorization, u, *K, mu_min, mu, out.factorizations)) break;
+    if (!positive_definite_shift(model, factorization, u, *K, from, first, mu_max, mu, out.factorizations)) break;
     factorization.solve(*r, *du);
     du->scale(-1.0);
     const double slope = r->dot(*du);  // < 0: K + mu M is positive definite
@@ -73,16 +79,20 @@ DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& m
       if (accepted) {
         u.update(1.0, *trial, 0.0);
         energy = e;
-        if (k == 0) mu = mu / kShiftFactor < mu_min ? 0.0 : mu / kShiftFactor;
+        if (mu > 0.0) first = std::max(mu_min, k == 0 ? mu / kShiftFactor : mu);
+        from = 0.0;
       }
     }
     if (!accepted) {
-      mu = std::max(mu_min, kShiftFactor * mu);
-      if (mu > 1e12 * mu_min) break;
+      from = first = std::max(mu_min, kShiftFactor * mu);
+      if (from > mu_max) break;
       continue;  // the same iterate, a larger shift (counted in factorizations, not iterations)
     }
     ++out.iterations;
     norm = residual_norm(assembler, u, *r);
+    if (std::getenv("GYRIFY_DESCENT_VERBOSE") && assembler.dofs().comm()->getRank() == 0)
+      std::fprintf(stderr, "descent %d: mu %.3g alpha %.3g |R| %.3e W %.10g\n", out.iterations, mu, 2 * alpha, norm,
+                   energy);
     out.residual_history.push_back(norm);
   }
   out.residual_norm = norm;

@@ -16,7 +16,9 @@ trilinos=(trilinos-dev libtrilinos-amesos-dev libtrilinos-amesos2-dev libtrilino
   libtrilinos-triutils-dev libtrilinos-xpetra-dev libtrilinos-zoltan-dev libtrilinos-zoltan2-dev
   libptscotch-dev)
 libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-dev
-  libmumps-dev)  # the direct route (solvers/SymmetricFactorization.cpp)
+  libmumps-dev  # the direct route (solvers/SymmetricFactorization.cpp)
+  libopenblas0-serial)  # optimised BLAS for MUMPS' dense fronts (2x faster factorisations than
+                        # the reference BLAS; serial: all parallelism is MPI)
 tests=(libgtest-dev  # tests/CMakeLists.txt: find_package(GTest REQUIRED)
   slurmctld slurmd slurm-client munge)  # tests/slurm: a single-node SLURM cluster runs a sweep
 python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
