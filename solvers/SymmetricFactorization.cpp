@@ -55,7 +55,9 @@ struct SymmetricFactorization::Impl {
     id.icntl[icntl(1)] = id.icntl[icntl(2)] = id.icntl[icntl(3)] = kHostSolvesOnly;
     id.icntl[icntl(4)] = 0;
     id.icntl[icntl(5)] = 0;   // assembled matrix
-    id.icntl[icntl(7)] = 7;   // sequential ordering: automatic choice
+    // Sequential ordering, automatic: Debian's MUMPS has PORD (METIS and SCOTCH are absent); METIS
+    // nested dissection of the node graph given as PERM_IN was no faster (docs/performance.md).
+    id.icntl[icntl(7)] = 7;
     id.icntl[icntl(13)] = 1;  // no ScaLAPACK on the root front: exact inertia on every rank count
     id.icntl[icntl(18)] = 3;  // distributed assembled input
     id.icntl[icntl(20)] = 0;  // dense right-hand side on the host

@@ -9,9 +9,6 @@ growth: {start: 1.0, stop: 2.5, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
   contact: {enabled: true}
-# The run is a chain of snap-throughs (docs/solver.md): the longest pseudo-transient descent
-# took 477 iterations (the closing of the deep sulcus at theta = 1.6575), more than the default
-# budget of 200.
-solver:
-  newton: {pseudo_transient_max_iterations: 2000}
+# The run is a chain of snap-throughs (docs/solver.md); the default solver settings carry it
+# through them (the inertia-shifted descent of the direct route).
 output: {fields_every: 10}

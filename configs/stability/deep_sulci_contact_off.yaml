@@ -10,7 +10,5 @@ growth: {start: 1.0, stop: 1.45, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
   contact: {enabled: false}
-solver:
-  newton: {pseudo_transient_max_iterations: 2000}
 observables: {compute: [contour_length, curvature, thickness, spectrum, self_intersections]}
 output: {fields_every: 10}
