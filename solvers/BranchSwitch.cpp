@@ -1,6 +1,7 @@
 #include "solvers/BranchSwitch.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <Tpetra_Vector.hpp>
 
@@ -36,8 +37,14 @@ BranchSwitchRecord BranchSwitch::after_step(Vector& u) {
   if (m.done) return rec;
   rec.tested = true;
   Vector mode(u.getMap());
-  rec.eigenvalue = m.eigen.negative_mode(u, mode);
-  rec.eigen_iterations = m.eigen.last_iterations();
+  // On the direct route the inertia tells at the cost of one factorisation whether there is a
+  // mode to follow; the eigensolver is asked for it only then.
+  if (m.solver.negative_eigenvalues(u, m.eigen.zero_tolerance()) == 0) {
+    rec.eigenvalue = std::numeric_limits<double>::infinity();
+  } else {
+    rec.eigenvalue = m.eigen.negative_mode(u, mode);
+    rec.eigen_iterations = m.eigen.last_iterations();
+  }
   if (!(rec.eigenvalue < 0.0)) {
     // Near the bifurcation the folds are shallow and the next step's Newton may fall back to
     // the unstable symmetric state; stop testing once the state has stayed stable a while.

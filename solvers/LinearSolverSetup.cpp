@@ -76,6 +76,11 @@ Teuchos::ParameterList muelu_parameters(const Scene& scene, const Assembler& ass
     p.set("repartition: max imbalance", 1.2);
     p.set("repartition: remap parts", false);
   }
+  // Keeps the aggregates and tentative prolongator of the first Newton system of a solve for the
+  // later ones (MueLu's "tP" reuse: the prolongator smoothing and the coarse operators are
+  // recomputed); "RP" (also keep the smoothed prolongator) breaks once the contact couplings
+  // change the coarse operators' pattern (docs/performance.md).
+  p.set("reuse: type", mg.reuse);
   p.set("Coordinates", periodic_coordinates(assembler));
   p.set("Nullspace", Teuchos::RCP<Tpetra::MultiVector<>>(assembler.rigid_body_modes()));
   return p;

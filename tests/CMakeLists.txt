@@ -92,6 +92,16 @@ target_compile_definitions(test_hard_cases_slow PRIVATE GYRIFY_SLOW_CASES)
 # thin_uneven takes about 25 min of steps on a shared core, then its theta_bifurcation search.
 gtest_discover_tests(test_hard_cases_slow PROPERTIES LABELS slow TIMEOUT 5400 DISCOVERY_TIMEOUT 60)
 
+# The default solver settings on every shipped scene (tests/stability/test_default_settings.cpp):
+# the shipped resolutions in CI, the finer ones slow.
+gyrify_process_executable(test_default_settings stability/test_default_settings.cpp)
+target_link_libraries(test_default_settings PRIVATE gyrify_scene)
+gtest_discover_tests(test_default_settings PROPERTIES LABELS stability TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+gyrify_process_executable(test_default_settings_slow stability/test_default_settings.cpp)
+target_link_libraries(test_default_settings_slow PRIVATE gyrify_scene)
+target_compile_definitions(test_default_settings_slow PRIVATE GYRIFY_SLOW_CASES)
+gtest_discover_tests(test_default_settings_slow PROPERTIES LABELS slow TIMEOUT 5400 DISCOVERY_TIMEOUT 60)
+
 # A real single-node SLURM cluster on this host runs the small phase-map sweep as a job array
 # (tests/slurm/test_slurm_sweep.sh); CI runs it (label slurm).
 add_test(NAME slurm_phase_map_small

@@ -103,6 +103,7 @@ struct MultigridSpec {
   std::string drop_scheme = "distance laplacian";  // distance laplacian | classical
   int coarse_max_size = 500;
   int max_levels = 10;
+  std::string reuse = "tP";  // tP | none: keep the aggregation across the Newton systems of a solve
 };
 
 struct SolverSpec {

@@ -114,6 +114,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"solver.multigrid.drop_scheme", &mg.drop_scheme, {}, {"distance laplacian", "classical"}},
       {"solver.multigrid.coarse_max_size", &mg.coarse_max_size, at_least(1), {}},
       {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
+      {"solver.multigrid.reuse", &mg.reuse, {}, {"tP", "none"}},
       {"solver.branch_switching", &s.solver.branch_switching, {}, {}},
       {"output.fields_every", &s.output.fields_every, at_least(0), {}},
       {"output.checkpoint_every", &s.output.checkpoint_every, at_least(0), {}},

@@ -8,7 +8,11 @@ iterations per Newton step, descent (pseudo-transient) iterations, wall time per
 wall time of the steps and of the process, CPU time and peak memory (resident set of the
 largest process, from GNU time). Results go to stdout; the result files to --work.
 
-usage: tools/bench/growth_bench.py [--scene configs/scenes/quickstart.yaml] [--levels 12 14 16]
+The resolution is a list of mesh levels (--levels) or of column counts (--cells-x, for scenes
+given by mesh.cells_x such as tools/bench/w12_slab.yaml).
+
+usage: tools/bench/growth_bench.py [--scene configs/scenes/quickstart.yaml] [--levels 12 14 16 |
+                                   --cells-x 360 560 1000]
                                    [--ranks 1 2] [--methods direct gmres] [--stop 1.1]
                                    [--set key=value ...] [--work /tmp/gyrify-bench]
 """
@@ -25,12 +29,14 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def run_one(args, level, ranks, method):
-    out = os.path.join(args.work, f"level{level}_np{ranks}_{method}.h5")
+    """`level`: ("level" | "cells_x", value)."""
+    key, value = level
+    out = os.path.join(args.work, f"{key}{value}_np{ranks}_{method}.h5")
     cmd = ["/usr/bin/time", "-v"]
     if ranks > 1:
         cmd += ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
     cmd += [os.path.join(ROOT, "build", "gyrify"), "run", args.scene, "-o", out, "--quiet",
-            "--set", f"mesh.level={level}", "--set", f"growth.stop={args.stop}",
+            "--set", f"mesh.{key}={value}", "--set", f"growth.stop={args.stop}",
             "--set", f"solver.linear.method={method}"]
     for s in args.set:
         cmd += ["--set", s]
@@ -51,7 +57,7 @@ def run_one(args, level, ranks, method):
         dofs = 2 * (f["mesh/nodes"].shape[0] - int(np.sum(f["mesh/nodes"][:, 1] == 0.0)))
         status = f["status"][()].decode()
     return {
-        "level": level, "ranks": ranks, "method": method, "dofs": dofs, "status": status,
+        "level": value, "ranks": ranks, "method": method, "dofs": dofs, "status": status,
         "steps": len(newton), "descent": int(descent.sum()), "process_wall": process_wall, "cpu": cpu,
         "s_per_step": wall.sum() / max(len(wall), 1),
         "newton_per_step": newton.mean(), "krylov_per_newton": krylov.sum() / max(newton.sum(), 1),
@@ -65,6 +71,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scene", default=os.path.join(ROOT, "configs", "scenes", "quickstart.yaml"))
     ap.add_argument("--levels", type=int, nargs="+", default=[12, 14, 16])
+    ap.add_argument("--cells-x", type=int, nargs="+", help="column counts instead of levels")
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--methods", nargs="+", default=["direct", "gmres"], help="solver.linear.method values")
     ap.add_argument("--stop", type=float, default=1.1)
@@ -72,10 +79,11 @@ def main():
     ap.add_argument("--work", default="/tmp/gyrify-bench")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
-    print("| level | ranks | route | DOFs | steps | Newton/step | Krylov/Newton (max) | descent its | s/step | "
+    resolutions = [("cells_x", c) for c in args.cells_x] if args.cells_x else [("level", l) for l in args.levels]
+    print(f"| {resolutions[0][0]} | ranks | route | DOFs | steps | Newton/step | Krylov/Newton (max) | descent its | s/step | "
           "steps wall s | process wall s | CPU s | peak RSS MB | status |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for level in args.levels:
+    for level in resolutions:
         for ranks in args.ranks:
             for method in args.methods:
                 r = run_one(args, level, ranks, method)
