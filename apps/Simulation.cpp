@@ -69,7 +69,8 @@ std::map<std::string, double> step_values(const StepRecord& r) {
 
 std::map<std::string, double> timer_totals() {
   std::map<std::string, double> t;
-  for (const char* phase : {"total", "setup", "energy", "assemble residual", "assemble jacobian", "bifurcation"}) {
+  for (const char* phase : {"total", "setup", "energy", "assemble residual", "assemble jacobian", "bifurcation",
+                            "direct analysis", "direct factorization", "direct solve"}) {
     const auto timer = Teuchos::TimeMonitor::lookupCounter(std::string("gyrify: ") + phase);
     std::string key = phase;
     for (char& ch : key) ch = ch == ' ' ? '_' : ch;

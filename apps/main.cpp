@@ -1,5 +1,7 @@
 // gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
 // runs on one rank). Subcommands: run, check, stability.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -30,11 +32,20 @@ const char* kUsage =
 
 }  // namespace
 
+// Free heap memory is returned to the system only above this much (bytes).
+constexpr int kMallocTrimThreshold = 1 << 30;
+
 int main(int argc, char** argv) {
   // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
   if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))
     return gyrify::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
   gyrify::install_stop_signals();  // before MPI starts: a run may be stopped at any time
+  // Large blocks from the heap, never mmap'd and unmapped: the direct route's factorisation
+  // allocates and frees its workspace (hundreds of MB at 200k unknowns) at every Newton iteration,
+  // and fresh mappings cost a page fault per page each time (a third of the factorisation time;
+  // docs/performance.md).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, kMallocTrimThreshold);
   Tpetra::ScopeGuard scope(&argc, &argv);
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {

@@ -83,8 +83,12 @@ const char* const kScenes[] = {"paper/brain_section_1",
                                "stability/stiffness_ratio_10",
                                "stability/thin_uneven"};
 
-// The corners left to the slow label although at the shipped resolution (minutes each).
-bool costly(const Corner& c) { return std::string(c.scene) == "stability/thin_uneven"; }
+// The scenes left to the slow label although at the shipped resolution (2 to 5 minutes each).
+bool costly(const Corner& c) {
+  for (const char* scene : {"stability/thin_uneven", "paper/homogeneous", "paper/brain_section_3"})
+    if (std::string(c.scene) == scene) return true;
+  return false;
+}
 
 bool covered_by_hard_cases(const Corner& c) {
   return c.finer == 0 && c.ranks == 1 && std::string(c.scene).rfind("stability/", 0) == 0;
