@@ -42,6 +42,8 @@ function(gyrify_mpi_test name dir label ranks)
   set_tests_properties(${name}_np${ranks} PROPERTIES LABELS ${label} PROCESSORS ${ranks})
 endfunction()
 
+gyrify_mpi_test(test_direct_solver unit unit 1 gyrify_solvers)
+gyrify_mpi_test(test_direct_solver unit unit 2 gyrify_solvers)
 gyrify_mpi_test(test_assembler unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_assembler unit unit 2 gyrify_engine)
 
