@@ -53,7 +53,6 @@ struct SymmetricFactorization::Impl {
   DMUMPS_STRUC_C id{};
   std::vector<MUMPS_INT> rows, cols;  // 1-based global indices of the lower-triangle entries
   std::vector<double> values;
-  std::vector<std::size_t> start;  // row k of the analysed pattern: [start[k], start[k + 1])
   bool analysed = false, factored = false;
   std::uint64_t generation = 0;
   long long negative = 0;
@@ -74,6 +73,12 @@ struct SymmetricFactorization::Impl {
     // Sequential ordering, automatic: Debian's MUMPS has PORD (METIS and SCOTCH are absent); METIS
     // nested dissection of the node graph given as PERM_IN was no faster (docs/performance.md).
     id.icntl[icntl(7)] = 7;
+    // An analysis that reads the pattern only, not the values (no compressed ordering, no column
+    // permutation): the pivot order is then a function of the pattern, and a run resumed from a
+    // checkpoint, analysed at another state of the same pattern, repeats the uninterrupted run
+    // bit for bit. Scaling is computed with each factorisation.
+    id.icntl[icntl(6)] = 0;
+    id.icntl[icntl(12)] = 1;
     id.icntl[icntl(13)] = 1;  // no ScaLAPACK on the root front: exact inertia on every rank count
     id.icntl[icntl(18)] = 3;  // distributed assembled input
     id.icntl[icntl(20)] = 0;  // dense right-hand side on the host
@@ -84,83 +89,36 @@ struct SymmetricFactorization::Impl {
     dmumps_c(&id);
   }
 
-  // The lower triangle of K's owned rows, on the analysed pattern: `rows`, `cols` (1-based
-  // global indices, row by row, columns ascending) and `values` aligned with them, with explicit
-  // zeros where K has no entry. The pattern analysed is the union of every pattern seen since the
-  // last analysis, so contact pairs that come and go (a handful of entries out of millions) do
-  // not cost a new analysis each time; it grows only when K has an entry outside it. True if it
-  // grew (on any rank): then it must be analysed again.
+  // The lower triangle of K's owned rows as 1-based global (row, column) pairs; true if the
+  // pattern differs from the one analysed.
   bool gather_entries(const CrsMatrix& K) {
     const Map& row_map = *K.getRowMap();
     const Map& col_map = *K.getColMap();
-    const LO n_rows = LO(row_map.getNodeNumElements());
-    std::vector<std::pair<MUMPS_INT, double>> row;  // (1-based column, value), ascending
-    std::vector<MUMPS_INT> grown_rows, grown_cols;
-    grown_rows.reserve(rows.size());
-    grown_cols.reserve(rows.size());
-    values.assign(rows.size(), 0.0);
-    const bool have = analysed && start.size() == std::size_t(n_rows) + 1;  // a pattern to merge with
-    bool grown = !have;
-    for (LO lr = 0; lr < n_rows; ++lr) {
+    std::vector<MUMPS_INT> r, c;
+    r.reserve(K.getNodeNumEntries());
+    c.reserve(K.getNodeNumEntries());
+    values.clear();
+    for (LO lr = 0; lr < LO(row_map.getNodeNumElements()); ++lr) {
       const GO gr = row_map.getGlobalElement(lr);
       typename CrsMatrix::local_inds_host_view_type idx;
       typename CrsMatrix::values_host_view_type val;
       K.getLocalRowView(lr, idx, val);
-      row.clear();
       for (std::size_t k = 0; k < idx.extent(0); ++k) {
         const GO gc = col_map.getGlobalElement(idx(k));
-        if (gc <= gr) row.emplace_back(MUMPS_INT(gc + 1), val(k));
-      }
-      std::sort(row.begin(), row.end());
-      // Merge with the analysed row [start[lr], start[lr + 1]).
-      std::size_t p = have ? start[std::size_t(lr)] : 0;
-      const std::size_t end = have ? start[std::size_t(lr) + 1] : 0;
-      for (const auto& [col, v] : row) {
-        while (p < end && cols[p] < col) {
-          grown_rows.push_back(MUMPS_INT(gr + 1));
-          grown_cols.push_back(cols[p++]);
-        }
-        if (p < end && cols[p] == col) {
-          values[p++] = v;
-        } else {
-          grown = true;
-        }
-        grown_rows.push_back(MUMPS_INT(gr + 1));
-        grown_cols.push_back(col);
-      }
-      for (; p < end; ++p) {
-        grown_rows.push_back(MUMPS_INT(gr + 1));
-        grown_cols.push_back(cols[p]);
+        if (gc > gr) continue;
+        r.push_back(MUMPS_INT(gr + 1));
+        c.push_back(MUMPS_INT(gc + 1));
+        values.push_back(val(k));
       }
     }
-    int any = grown ? 1 : 0, all = 0;
-    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, raw_comm(*comm));
-    if (all) adopt(K, grown_rows, grown_cols);
-    return all != 0;
-  }
-
-  // Makes (r, c) the analysed pattern and refills `values` from K on it.
-  void adopt(const CrsMatrix& K, std::vector<MUMPS_INT>& r, std::vector<MUMPS_INT>& c) {
-    rows.swap(r);
-    cols.swap(c);
-    const Map& row_map = *K.getRowMap();
-    const Map& col_map = *K.getColMap();
-    start.assign(row_map.getNodeNumElements() + 1, 0);
-    for (std::size_t k = 0; k < rows.size(); ++k) ++start[std::size_t(row_map.getLocalElement(rows[k] - 1)) + 1];
-    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    values.assign(rows.size(), 0.0);
-    for (LO lr = 0; lr < LO(row_map.getNodeNumElements()); ++lr) {
-      typename CrsMatrix::local_inds_host_view_type idx;
-      typename CrsMatrix::values_host_view_type val;
-      K.getLocalRowView(lr, idx, val);
-      const auto first = cols.begin() + std::ptrdiff_t(start[std::size_t(lr)]);
-      const auto last = cols.begin() + std::ptrdiff_t(start[std::size_t(lr) + 1]);
-      for (std::size_t k = 0; k < idx.extent(0); ++k) {
-        const MUMPS_INT col = MUMPS_INT(col_map.getGlobalElement(idx(k)) + 1);
-        const auto hit = std::lower_bound(first, last, col);
-        if (hit != last && *hit == col) values[std::size_t(hit - cols.begin())] = val(k);
-      }
+    int changed = !analysed || r != rows || c != cols;
+    int any = 0;
+    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, raw_comm(*comm));
+    if (any) {
+      rows.swap(r);
+      cols.swap(c);
     }
+    return any != 0;
   }
 
   void point_at_entries(const CrsMatrix& K) {

@@ -3,9 +3,12 @@
 // MUMPS the lower triangle of its owned rows (distributed assembled input, ICNTL(18) = 3); the
 // right-hand side is gathered to rank 0 and the solution spread back.
 //
-// The symbolic analysis (fill-reducing ordering, elimination tree) depends only on the sparsity
+// The symbolic analysis (fill-reducing ordering, elimination tree) reads only the sparsity
 // pattern, so it is kept while the pattern is unchanged (it changes only when contact pairs come
-// or go) and each new matrix costs a numerical factorisation only.
+// or go) and each new matrix costs a numerical factorisation only. It is redone on any change,
+// also when entries drop out: a kept superset would make the pivot order depend on the history
+// of the run, and a run resumed from a checkpoint would not repeat the uninterrupted one bit for
+// bit (as for the Jacobian's graph, engine/assembly/Assembler.cpp).
 //
 // Inertia for free: by Sylvester's law of inertia the number of negative pivots of D is the
 // number of negative eigenvalues of K (MUMPS INFOG(12)); the root front is factored without

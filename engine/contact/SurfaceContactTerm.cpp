@@ -13,8 +13,10 @@ namespace gyrify {
 
 namespace {
 // Candidate radius for the graph at the start of a step, in units of d_hat: pairs this close may
-// become active within the step.
-constexpr double kCouplingRadius = 4.0;
+// become active within the step. Not a multiple of the cell width h = 2 d_hat: at 4 d_hat = 2 h
+// the second-next segment of a flat surface sat exactly on the radius and flickered in and out of
+// the graph from step to step, and each change cost the direct route a new symbolic analysis.
+constexpr double kCouplingRadius = 4.5;
 }  // namespace
 
 SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) : dofs_(dofs) {

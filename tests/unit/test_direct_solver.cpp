@@ -1,9 +1,8 @@
 // The MUMPS L D L^T factorisation of the direct route (solvers/SymmetricFactorization), on 1 and
 // 2 ranks, against exact results: the shifted 1-D Laplacian K = tridiag(-1, 2, -1) - s I of size
 // n has the eigenvalues 2 - 2 cos(k pi / (n + 1)) - s, k = 1..n, so its inertia is known exactly;
-// a solve must leave a residual at rounding level. The analysed pattern is kept for a matrix
-// whose entries are a subset of it (explicit zeros fill the rest) and grows for one with an entry
-// outside it (counts().analyses).
+// a solve must leave a residual at rounding level. The symbolic analysis is redone exactly when
+// the sparsity pattern changes (counts().analyses).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,25 +71,25 @@ TEST(SymmetricFactorization, InertiaAndSolveOfAShiftedLaplacian) {
   EXPECT_EQ(f.counts().factorizations, 4);
 }
 
-TEST(SymmetricFactorization, PatternIsKeptForASubsetAndGrowsForASuperset) {
+TEST(SymmetricFactorization, AnalysedAgainExactlyWhenThePatternChanges) {
   const auto comm = Tpetra::getDefaultComm();
   const auto map = Teuchos::rcp(new Map(kSize, 0, comm));
   SymmetricFactorization f(comm);
   const RCP<CrsMatrix> full = laplacian(map, 0.7, {}, false);
   ASSERT_TRUE(f.factor(*full));
-  // Fewer couplings (cut into three chains): the same analysis, zeros where the entries went.
+  ASSERT_TRUE(f.factor(*laplacian(map, 0.9, {}, false)));  // other values, the same pattern
+  EXPECT_EQ(f.counts().analyses, 1);
+  // Fewer couplings (cut into three chains), then one more (a periodic seam): each a new pattern.
   const RCP<CrsMatrix> subset = laplacian(map, 0.7, {40, 150}, false);
   ASSERT_TRUE(f.factor(*subset));
-  EXPECT_EQ(f.counts().analyses, 1);
+  EXPECT_EQ(f.counts().analyses, 2);
   EXPECT_LT(relative_residual(*subset, f), 1e-10);
-  // A coupling outside the pattern: analysed again, and the solve is of the new matrix.
   const RCP<CrsMatrix> superset = laplacian(map, 0.7, {}, true);
   ASSERT_TRUE(f.factor(*superset));
-  EXPECT_EQ(f.counts().analyses, 2);
+  EXPECT_EQ(f.counts().analyses, 3);
   EXPECT_LT(relative_residual(*superset, f), 1e-10);
-  // And back to the first: inside the grown pattern, no new analysis.
   ASSERT_TRUE(f.factor(*full));
-  EXPECT_EQ(f.counts().analyses, 2);
+  EXPECT_EQ(f.counts().analyses, 4);
   EXPECT_EQ(f.negative_eigenvalues(), exact_negative(0.7));
   EXPECT_LT(relative_residual(*full, f), 1e-10);
 }

@@ -56,10 +56,18 @@ def run_one(args, level, ranks, method):
         wall = s["wall_seconds"][1:]
         dofs = 2 * (f["mesh/nodes"].shape[0] - int(np.sum(f["mesh/nodes"][:, 1] == 0.0)))
         status = f["status"][()].decode()
+        theta = s["theta"][1:]
+        theta_c = float(f.attrs.get("theta_c", float("nan")))
+        timings = {k: float(f["timings"][k][()]) for k in f["timings"]} if "timings" in f else {}
     return {
         "level": value, "ranks": ranks, "method": method, "dofs": dofs, "status": status,
         "steps": len(newton), "descent": int(descent.sum()), "process_wall": process_wall, "cpu": cpu,
         "s_per_step": wall.sum() / max(len(wall), 1),
+        "pre": wall[theta < theta_c].mean() if np.any(theta < theta_c) else wall.mean(),
+        "post": wall[theta >= theta_c].mean() if np.any(theta >= theta_c) else float("nan"),
+        "newton_post": newton[theta >= theta_c].mean() if np.any(theta >= theta_c) else float("nan"),
+        "assembly": sum(timings.get(k, 0.0) for k in ("assemble_jacobian", "assemble_residual", "energy")),
+        "direct": sum(timings.get(k, 0.0) for k in ("direct_analysis", "direct_factorization", "direct_solve")),
         "newton_per_step": newton.mean(), "krylov_per_newton": krylov.sum() / max(newton.sum(), 1),
         "krylov_max_per_newton": (krylov / np.maximum(newton, 1)).max(),
         "s_per_newton": wall.sum() / max(newton.sum(), 1), "wall": wall.sum(),
@@ -80,17 +88,21 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     resolutions = [("cells_x", c) for c in args.cells_x] if args.cells_x else [("level", l) for l in args.levels]
-    print(f"| {resolutions[0][0]} | ranks | route | DOFs | steps | Newton/step | Krylov/Newton (max) | descent its | s/step | "
-          "steps wall s | process wall s | CPU s | peak RSS MB | status |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print(f"| {resolutions[0][0]} | ranks | route | DOFs | steps | Newton/step (past onset) | Krylov/Newton (max) | "
+          "descent its | s/step before / past onset | steps wall s | process wall s | CPU s | assembly / factorisation % | "
+          "peak RSS MB (KiB/DOF) | status |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for level in resolutions:
         for ranks in args.ranks:
             for method in args.methods:
                 r = run_one(args, level, ranks, method)
+                share = 100.0 / max(r["wall"], 1e-9)
                 print(f"| {r['level']} | {r['ranks']} | {r['method']} | {r['dofs']} | {r['steps']} | "
-                      f"{r['newton_per_step']:.2f} | {r['krylov_per_newton']:.1f} ({r['krylov_max_per_newton']:.0f}) | "
-                      f"{r['descent']} | {r['s_per_step']:.3f} | {r['wall']:.1f} | {r['process_wall']:.1f} | "
-                      f"{r['cpu']:.1f} | {r['rss_mb']:.0f} | {r['status']} |")
+                      f"{r['newton_per_step']:.2f} ({r['newton_post']:.2f}) | "
+                      f"{r['krylov_per_newton']:.1f} ({r['krylov_max_per_newton']:.0f}) | {r['descent']} | "
+                      f"{r['pre']:.3f} / {r['post']:.3f} | {r['wall']:.1f} | {r['process_wall']:.1f} | {r['cpu']:.1f} | "
+                      f"{r['assembly'] * share:.0f} / {r['direct'] * share:.0f} | "
+                      f"{r['rss_mb']:.0f} ({r['rss_mb'] * 1024 / r['dofs']:.1f}) | {r['status']} |")
                 sys.stdout.flush()
 
 
