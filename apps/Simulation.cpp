@@ -220,6 +220,7 @@ int run_simulation(const SimulationRequest& request) {
     std::string terms;
     for (const auto& t : assembler.term_names()) terms += (terms.empty() ? "" : ",") + t;
     prov["terms"] = terms;
+    prov["linear_route"] = solver.direct() ? "direct" : scene.solver.linear.method;  // `auto` resolved
     file->write_provenance(prov);
     file->write_mesh(mesh_arrays(mesh));
     file->set_status("running");
