@@ -38,6 +38,27 @@ bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactoriza
   }
 }
 
+// Backtracks along du from u (slope = R . du < 0) until W decreases enough (Armijo) or, where W
+// no longer resolves the step, ||R|| decreases; moves u there and updates `energy`. Returns the
+// number of halvings taken, -1 if none was accepted (u unchanged).
+int energy_line_search(const Assembler& a, Vector& u, const Vector& du, double slope, double norm, double& energy,
+                       Vector& trial, Vector& r_trial) {
+  double alpha = 1.0;
+  for (int k = 0; k < kMaxHalvings; ++k, alpha *= 0.5) {
+    trial.update(1.0, u, alpha, du, 0.0);
+    const double e = a.energy(trial);
+    if (!std::isfinite(e)) continue;
+    const bool decrease = e <= energy + kArmijo * alpha * slope;
+    const bool unresolved = std::abs(e - energy) <= kEnergyResolution * std::max(1.0, std::abs(energy));
+    if (decrease || (unresolved && residual_norm(a, trial, r_trial) < norm)) {
+      u.update(1.0, trial, 0.0);
+      energy = e;
+      return k;
+    }
+  }
+  return -1;
+}
+
 }  // namespace
 
 DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& model,
@@ -65,33 +86,18 @@ DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& m
     factorization.solve(*r, *du);
     du->scale(-1.0);
     const double slope = r->dot(*du);  // < 0: K + mu M is positive definite
-    bool accepted = false;
-    double alpha = 1.0;
-    for (int k = 0; k < kMaxHalvings && !accepted; ++k, alpha *= 0.5) {
-      trial->update(1.0, u, alpha, *du, 0.0);
-      const double e = assembler.energy(*trial);
-      if (!std::isfinite(e)) continue;
-      if (e <= energy + kArmijo * alpha * slope) {
-        accepted = true;
-      } else if (std::abs(e - energy) <= kEnergyResolution * std::max(1.0, std::abs(energy))) {
-        accepted = residual_norm(assembler, *trial, *r_trial) < norm;
-      }
-      if (accepted) {
-        u.update(1.0, *trial, 0.0);
-        energy = e;
-        if (mu > 0.0) first = std::max(mu_min, k == 0 ? mu / kShiftFactor : mu);
-        from = 0.0;
-      }
-    }
-    if (!accepted) {
+    const int halvings = energy_line_search(assembler, u, *du, slope, norm, energy, *trial, *r_trial);
+    if (halvings < 0) {
       from = first = std::max(mu_min, kShiftFactor * mu);
       if (from > mu_max) break;
       continue;  // the same iterate, a larger shift (counted in factorizations, not iterations)
     }
+    if (mu > 0.0) first = std::max(mu_min, halvings == 0 ? mu / kShiftFactor : mu);
+    from = 0.0;
     ++out.iterations;
     norm = residual_norm(assembler, u, *r);
     if (std::getenv("GYRIFY_DESCENT_VERBOSE") && assembler.dofs().comm()->getRank() == 0)
-      std::fprintf(stderr, "descent %d: mu %.3g alpha %.3g |R| %.3e W %.10g\n", out.iterations, mu, 2 * alpha, norm,
+      std::fprintf(stderr, "descent %d: mu %.3g halvings %d |R| %.3e W %.10g\n", out.iterations, mu, halvings, norm,
                    energy);
     out.residual_history.push_back(norm);
   }

@@ -66,6 +66,7 @@ def run_one(args, level, ranks, method):
         "pre": wall[theta < theta_c].mean() if np.any(theta < theta_c) else wall.mean(),
         "post": wall[theta >= theta_c].mean() if np.any(theta >= theta_c) else float("nan"),
         "newton_post": newton[theta >= theta_c].mean() if np.any(theta >= theta_c) else float("nan"),
+        "total": timings.get("total", float("nan")),
         "assembly": sum(timings.get(k, 0.0) for k in ("assemble_jacobian", "assemble_residual", "energy")),
         "direct": sum(timings.get(k, 0.0) for k in ("direct_analysis", "direct_factorization", "direct_solve")),
         "newton_per_step": newton.mean(), "krylov_per_newton": krylov.sum() / max(newton.sum(), 1),
@@ -89,14 +90,14 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     resolutions = [("cells_x", c) for c in args.cells_x] if args.cells_x else [("level", l) for l in args.levels]
     print(f"| {resolutions[0][0]} | ranks | route | DOFs | steps | Newton/step (past onset) | Krylov/Newton (max) | "
-          "descent its | s/step before / past onset | steps wall s | process wall s | CPU s | assembly / factorisation % | "
+          "descent its | s/step before / past onset | steps wall s | process wall s | CPU s | assembly / factorisation % of the run | "
           "peak RSS MB (KiB/DOF) | status |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for level in resolutions:
         for ranks in args.ranks:
             for method in args.methods:
                 r = run_one(args, level, ranks, method)
-                share = 100.0 / max(r["wall"], 1e-9)
+                share = 100.0 / max(r["total"], 1e-9)
                 print(f"| {r['level']} | {r['ranks']} | {r['method']} | {r['dofs']} | {r['steps']} | "
                       f"{r['newton_per_step']:.2f} ({r['newton_post']:.2f}) | "
                       f"{r['krylov_per_newton']:.1f} ({r['krylov_max_per_newton']:.0f}) | {r['descent']} | "
