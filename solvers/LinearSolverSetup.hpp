@@ -18,7 +18,7 @@
 namespace gyrify {
 
 // Unknowns up to which `auto` picks the direct route (the measured crossover).
-constexpr long long kDirectMaxDofs = 300000;
+constexpr long long kDirectMaxDofs = 500000;
 
 // The route in force for this scene on this mesh: gmres | cg | direct (`auto` resolved).
 std::string linear_method(const Scene& scene, long long num_dofs);
