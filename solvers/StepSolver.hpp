@@ -1,11 +1,14 @@
 // Solves one growth step, R(u; theta) = 0, with NOX (SPEC.md section 4):
-//  1. line-search Newton (backtracking on ||R||), Krylov + AMG linear solves;
-//  2. if that fails and the caller allows it: pseudo-transient continuation
-//     (M/delta + K) du = -R with delta grown by switched evolution relaxation and a backtracking
-//     line search on the energy W, which follows the energy downhill where the tangent is
-//     indefinite (past the folding onset, across a snap-through), in chunks that re-choose delta
-//     (larger after a chunk that ran out, smaller after a failed line search), then line-search
-//     Newton again from where it stopped.
+//  1. line-search Newton (backtracking on ||R||); linear solves by the direct route (MUMPS
+//     L D L^T, which also gives the inertia) or Krylov + AMG (solvers/LinearSolverSetup.hpp). On
+//     the direct route Newton stops as soon as a factored tangent is indefinite;
+//  2. then, or if Newton fails and the caller allows it, an energy descent that follows W
+//     downhill where the tangent is indefinite (across a snap-through): on the direct route the
+//     inertia-shifted Newton descent (solvers/InertiaDescent.hpp); on the Krylov route
+//     pseudo-transient continuation (M/delta + K) du = -R with delta grown by switched evolution
+//     relaxation and a backtracking line search on W, in chunks that re-choose delta (larger
+//     after a chunk that ran out, smaller after a failed line search); then line-search Newton
+//     again from where it stopped.
 // See docs/solver.md for why and for measured behaviour.
 #pragma once
 
