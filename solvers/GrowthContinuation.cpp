@@ -39,6 +39,13 @@ GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver,
       solver_(solver),
       growth_(growth) {}
 
+double GrowthContinuation::next_target(double theta, double increment) const {
+  // Never cross the nominal grid start + k * step.
+  const double k = std::floor((theta - growth_.start) / growth_.step + 1e-6);
+  const double next_grid = growth_.start + (k + 1.0) * growth_.step;
+  return std::min({theta + increment, next_grid, growth_.stop});
+}
+
 void GrowthContinuation::remember(const Vector& u, double theta) {
   previous_->update(1.0, u, 0.0);
   previous_theta_ = theta;
@@ -88,12 +95,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     const auto t0 = clock::now();
     double target = theta;
     for (;;) {
-      if (!first) {
-        // Never cross the nominal grid start + k * step.
-        const double k = std::floor((theta - growth_.start) / growth_.step + 1e-6);
-        const double next_grid = growth_.start + (k + 1.0) * growth_.step;
-        target = std::min({theta + increment, next_grid, growth_.stop});
-      }
+      if (!first) target = next_target(theta, increment);
       assembler_.set_growth(target, rec.index);
       predict(trial, u, theta, target);
       const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;

@@ -90,6 +90,8 @@ class GrowthContinuation {
   // (already set), else to u. True if it predicted.
   bool predict(Vector& trial, const Vector& u, double theta, double target);
   void remember(const Vector& u, double theta);
+  // The growth the step from theta tries with this increment (never past the next grid point).
+  double next_target(double theta, double increment) const;
 
   RCP<Vector> previous_, scratch_;
   double previous_theta_ = 0.0;

@@ -24,6 +24,47 @@ std::string growth(double theta) {
   return out.str();
 }
 
+// Whether K at (u, theta) has an eigenvalue of (K, M) below -StiffnessEigenvalue::zero_tolerance,
+// each probe recorded in the estimate: from the inertia on the direct route, else (or if the
+// factorisation fails) from the eigensolver, which is made only then.
+class IndefinitenessProbe {
+ public:
+  IndefinitenessProbe(Assembler& assembler, StepSolver& solver, const Scene& branch, BifurcationEstimate& est)
+      : assembler_(assembler),
+        solver_(solver),
+        branch_(branch),
+        est_(est),
+        zero_(StiffnessEigenvalue::zero_tolerance(branch)) {}
+
+  bool operator()(const Vector& u, double theta) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    assembler_.set_growth(theta, 0);
+    est_.thetas.push_back(theta);
+    const long long count = solver_.direct() ? solver_.negative_eigenvalues(u, zero_) : -1;
+    if (count >= 0) {
+      ++est_.factorizations;
+      est_.negative_counts.push_back(double(count));
+      est_.eigenvalues.push_back(nan);
+      return count > 0;
+    }
+    if (!eigen_) eigen_ = std::make_unique<StiffnessEigenvalue>(assembler_, branch_);
+    est_.method = "eigensolver";
+    const double l = eigen_->negative_eigenvalue(u);
+    est_.eigen_iterations += eigen_->last_iterations();
+    est_.negative_counts.push_back(nan);
+    est_.eigenvalues.push_back(std::isfinite(l) ? l : nan);
+    return l < 0.0;
+  }
+
+ private:
+  Assembler& assembler_;
+  StepSolver& solver_;
+  const Scene& branch_;
+  BifurcationEstimate& est_;
+  const double zero_;
+  std::unique_ptr<StiffnessEigenvalue> eigen_;
+};
+
 }  // namespace
 
 BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search) {
@@ -33,12 +74,10 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   branch.solver.newton.pseudo_transient = false;
   Assembler assembler(dofs, branch);
   StepSolver solver(assembler, branch);
-  std::unique_ptr<StiffnessEigenvalue> eigen;  // made only when the inertia is not available
-  const double zero = StiffnessEigenvalue::zero_tolerance(branch);
   BifurcationEstimate est;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  est.theta = nan;
+  est.theta = std::numeric_limits<double>::quiet_NaN();
   est.method = solver.direct() ? "inertia" : "eigensolver";
+  IndefinitenessProbe indefinite(assembler, solver, branch, est);
 
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
   auto advance = [&](Vector& u, double from, double to) {
@@ -48,25 +87,6 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     GrowthContinuation continuation(assembler, solver, g);
     const ContinuationResult r = continuation.run(u, {}, {});
     return r.converged;
-  };
-  // Whether K at (u, theta) has an eigenvalue below -zero.
-  auto indefinite = [&](const Vector& u, double theta) {
-    assembler.set_growth(theta, 0);
-    est.thetas.push_back(theta);
-    const long long count = solver.direct() ? solver.negative_eigenvalues(u, zero) : -1;
-    if (count >= 0) {
-      ++est.factorizations;
-      est.negative_counts.push_back(double(count));
-      est.eigenvalues.push_back(nan);
-      return count > 0;
-    }
-    if (!eigen) eigen = std::make_unique<StiffnessEigenvalue>(assembler, branch);
-    est.method = "eigensolver";
-    const double l = eigen->negative_eigenvalue(u);
-    est.eigen_iterations += eigen->last_iterations();
-    est.negative_counts.push_back(nan);
-    est.eigenvalues.push_back(std::isfinite(l) ? l : nan);
-    return l < 0.0;
   };
 
   const double start = branch.growth.start;
