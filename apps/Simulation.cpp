@@ -262,11 +262,11 @@ int run_simulation(const SimulationRequest& request) {
     }
   }
   // Collective: the state after an accepted step, for a later resumption.
-  const GrowthContinuation* continuing = nullptr;  // the one below, for its previous state
+  GrowthContinuation continuation(assembler, solver, scene.growth);
   auto write_checkpoint = [&](double theta, double increment, int steps, int cuts, const Vector& u) {
     RunCheckpoint state{theta, increment, steps, cuts, gather.displacement(u), spectrum, 0.0, {}};
-    if (const Vector* previous = continuing ? continuing->previous() : nullptr) {
-      state.previous_theta = continuing->previous_theta();
+    if (const Vector* previous = continuation.previous()) {
+      state.previous_theta = continuation.previous_theta();
       state.previous_displacement = gather.displacement(*previous);
     }
     if (root) file->write_checkpoint(state);
@@ -318,8 +318,6 @@ int run_simulation(const SimulationRequest& request) {
     return any != 0;
   };
 
-  GrowthContinuation continuation(assembler, solver, scene.growth);
-  continuing = &continuation;
   std::unique_ptr<BranchSwitch> branch_switch;
   if (scene.solver.branch_switching) {
     branch_switch = std::make_unique<BranchSwitch>(assembler, solver, scene);

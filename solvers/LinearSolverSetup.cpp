@@ -1,13 +1,13 @@
 #include "solvers/LinearSolverSetup.hpp"
 
-#include "solvers/DirectLinearSolver.hpp"
-
 #include <cmath>
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
+
+#include "solvers/DirectLinearSolver.hpp"
 
 namespace gyrify {
 
