@@ -3,6 +3,7 @@
 #include <Thyra_LinearOpWithSolveBase.hpp>
 #include <Thyra_MultiVectorStdOps.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_CrsGraph.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -82,8 +83,10 @@ class DirectSolveOp : public Thyra::LinearOpWithSolveBase<double> {
 
 }  // namespace
 
-DirectSolveFactory::DirectSolveFactory(const RCP<const Comm>& comm)
-    : factorization_(Teuchos::rcp(new SymmetricFactorization(comm))) {}
+DirectSolveFactory::DirectSolveFactory(const RCP<const Comm>& comm, const RCP<const CrsGraph>& cell_pattern)
+    : factorization_(Teuchos::rcp(new SymmetricFactorization(comm))) {
+  if (!cell_pattern.is_null()) factorization_->fix_pivot_order(*cell_pattern);
+}
 
 bool DirectSolveFactory::isCompatible(const Thyra::LinearOpSourceBase<double>& source) const {
   const auto op = TOVE::getConstTpetraOperator(source.getOp());

@@ -17,7 +17,9 @@ namespace gyrify {
 
 class DirectSolveFactory : public Thyra::LinearOpWithSolveFactoryBase<double> {
  public:
-  explicit DirectSolveFactory(const RCP<const Comm>& comm);
+  // Every factorisation uses the fill-reducing pivot order of `cell_pattern` (the mesh's graph;
+  // SymmetricFactorization::fix_pivot_order); without it, each pattern is ordered on its own.
+  explicit DirectSolveFactory(const RCP<const Comm>& comm, const RCP<const CrsGraph>& cell_pattern = Teuchos::null);
 
   SymmetricFactorization& factorization() const { return *factorization_; }
 

@@ -114,7 +114,7 @@ std::string linear_method(const Scene& scene, long long num_dofs) {
 
 RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene, const Assembler& assembler) {
   if (linear_method(scene, assembler.dofs().num_global_dofs()) == "direct")
-    return Teuchos::rcp(new DirectSolveFactory(assembler.dofs().comm()));
+    return Teuchos::rcp(new DirectSolveFactory(assembler.dofs().comm(), assembler.reference_graph()));
   Stratimikos::DefaultLinearSolverBuilder builder;
   Stratimikos::enableMueLu<LO, GO, Tpetra::Map<>::node_type>(builder);
   builder.setParameterList(stratimikos_parameters(scene, assembler));

@@ -58,6 +58,7 @@ struct SymmetricFactorization::Impl {
   long long negative = 0;
   std::string error;
   FactorizationCounts counts;
+  std::vector<MUMPS_INT> pivot_order;  // PERM_IN on the host, once fix_pivot_order() ran
   RCP<const Map> owned, root;
   RCP<const Import> to_root;
 
@@ -89,28 +90,37 @@ struct SymmetricFactorization::Impl {
     dmumps_c(&id);
   }
 
-  // The lower triangle of K's owned rows as 1-based global (row, column) pairs; true if the
-  // pattern differs from the one analysed.
-  bool gather_entries(const CrsMatrix& K) {
-    const Map& row_map = *K.getRowMap();
-    const Map& col_map = *K.getColMap();
-    std::vector<MUMPS_INT> r, c;
-    r.reserve(K.getNodeNumEntries());
-    c.reserve(K.getNodeNumEntries());
-    values.clear();
+  // The lower triangle of the owned rows of `pattern` as 1-based global (row, column) pairs and,
+  // with K (a matrix on that pattern), their values.
+  static void lower_triangle(const CrsGraph& pattern, const CrsMatrix* K, std::vector<MUMPS_INT>& r,
+                             std::vector<MUMPS_INT>& c, std::vector<double>& v) {
+    const Map& row_map = *pattern.getRowMap();
+    const Map& col_map = *pattern.getColMap();
+    r.clear();
+    c.clear();
+    v.clear();
+    r.reserve(pattern.getNodeNumEntries());
+    c.reserve(pattern.getNodeNumEntries());
     for (LO lr = 0; lr < LO(row_map.getNodeNumElements()); ++lr) {
       const GO gr = row_map.getGlobalElement(lr);
-      typename CrsMatrix::local_inds_host_view_type idx;
+      typename CrsGraph::local_inds_host_view_type idx;
+      pattern.getLocalRowView(lr, idx);
       typename CrsMatrix::values_host_view_type val;
-      K.getLocalRowView(lr, idx, val);
+      if (K) K->getLocalRowView(lr, idx, val);
       for (std::size_t k = 0; k < idx.extent(0); ++k) {
         const GO gc = col_map.getGlobalElement(idx(k));
         if (gc > gr) continue;
         r.push_back(MUMPS_INT(gr + 1));
         c.push_back(MUMPS_INT(gc + 1));
-        values.push_back(val(k));
+        if (K) v.push_back(val(k));
       }
     }
+  }
+
+  // The lower triangle of K's owned rows; true if the pattern differs from the one analysed.
+  bool gather_entries(const CrsMatrix& K) {
+    std::vector<MUMPS_INT> r, c;
+    lower_triangle(*K.getCrsGraph(), &K, r, c, values);
     int changed = !analysed || r != rows || c != cols;
     int any = 0;
     MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, raw_comm(*comm));
@@ -161,6 +171,32 @@ struct SymmetricFactorization::Impl {
 SymmetricFactorization::SymmetricFactorization(const RCP<const Comm>& comm) : impl_(std::make_unique<Impl>(comm)) {}
 
 SymmetricFactorization::~SymmetricFactorization() = default;
+
+void SymmetricFactorization::fix_pivot_order(const CrsGraph& pattern) {
+  Impl& m = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  Teuchos::TimeMonitor tm(analysis_timer());
+  std::vector<double> no_values;
+  Impl::lower_triangle(pattern, nullptr, m.rows, m.cols, no_values);
+  m.id.n = MUMPS_INT(pattern.getGlobalNumRows());
+  m.id.nz_loc = MUMPS_INT(m.rows.size());
+  m.id.nnz_loc = MUMPS_INT8(m.rows.size());
+  m.id.irn_loc = m.rows.data();
+  m.id.jcn_loc = m.cols.data();
+  m.id.a_loc = nullptr;
+  const bool ordered = m.run(1);
+  m.counts.analysis_seconds += seconds_since(t0);
+  ++m.counts.analyses;
+  m.analysed = m.factored = false;  // the next factor() analyses its own pattern with this order
+  m.rows.clear();
+  m.cols.clear();
+  if (!ordered) return;  // each pattern keeps its own ordering
+  if (m.comm->getRank() == 0) {
+    m.pivot_order.assign(m.id.sym_perm, m.id.sym_perm + m.id.n);
+    m.id.perm_in = m.pivot_order.data();
+  }
+  m.id.icntl[icntl(7)] = 1;  // given pivot order
+}
 
 bool SymmetricFactorization::factor(const CrsMatrix& K) {
   Impl& m = *impl_;

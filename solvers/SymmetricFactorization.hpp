@@ -10,6 +10,13 @@
 // of the run, and a run resumed from a checkpoint would not repeat the uninterrupted one bit for
 // bit (as for the Jacobian's graph, engine/assembly/Assembler.cpp).
 //
+// Each new pattern is ordered on its own (MUMPS' automatic ordering: PORD here), unless
+// fix_pivot_order() gave one pattern whose fill-reducing order every later analysis uses: the
+// mesh's, for Jacobians whose patterns differ from it by contact couplings only. An analysis with a
+// given order is the symbolic factorisation alone (a tenth of PORD's time at 26k unknowns), and the
+// order stays a function of the mesh, not of the contact pairs of the moment: a resumed run
+// repeats the uninterrupted one bit for bit (docs/performance.md).
+//
 // Inertia for free: by Sylvester's law of inertia the number of negative pivots of D is the
 // number of negative eigenvalues of K (MUMPS INFOG(12)); the root front is factored without
 // ScaLAPACK (ICNTL(13) = 1) so that the count is exact on more than one rank.
@@ -37,6 +44,10 @@ class SymmetricFactorization {
   SymmetricFactorization(const SymmetricFactorization&) = delete;
   SymmetricFactorization& operator=(const SymmetricFactorization&) = delete;
 
+  // Collective. Every later analysis uses a fill-reducing pivot order of `pattern` (a graph on the
+  // row map of the matrices to come) instead of ordering each new pattern; if MUMPS cannot order
+  // it, each pattern keeps its own ordering.
+  void fix_pivot_order(const CrsGraph& pattern);
   // Collective. Factors K (symmetric, square, rows = the owned DOFs; only entries with
   // column <= row are read). False if MUMPS fails (numerically singular, out of memory): then
   // error() tells why and nothing is factored.

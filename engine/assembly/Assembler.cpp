@@ -85,6 +85,8 @@ Assembler::Assembler(const DofMap& dofs, const Scene& scene) : dofs_(dofs), grap
   if (scene.effects.contact.enabled) extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
   term_seconds_.assign(1 + extra_terms_.size(), 0.0);
   u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
+  update_couplings(*create_vector());
+  reference_graph_ = graph_;
 }
 
 Assembler::~Assembler() = default;

@@ -38,7 +38,10 @@ class Assembler {
   // for their old graph. Collective.
   bool update_couplings(const Vector& u);
   RCP<CrsMatrix> create_matrix() const;  // on the current graph
-  RCP<Vector> create_vector() const;     // on the owned DOF map, zero
+  // The Jacobian's graph in the reference configuration (u = 0): the cells' couplings and the
+  // terms' couplings there (the contact pairs of the flat surface). Fixed for the run.
+  const RCP<const CrsGraph>& reference_graph() const { return reference_graph_; }
+  RCP<Vector> create_vector() const;  // on the owned DOF map, zero
   // Lumped reference area of each DOF's node (the mass-like metric of pseudo-transient steps).
   RCP<Vector> lumped_area() const;
   // Reference coordinates of the owned nodes (2 columns) and the rigid-body modes of plane
@@ -57,7 +60,7 @@ class Assembler {
   AssemblyState state(const Vector& u) const;
 
   const DofMap& dofs_;
-  RCP<const CrsGraph> graph_;
+  RCP<const CrsGraph> graph_, reference_graph_;
   std::vector<std::pair<std::int64_t, std::int64_t>> couplings_;  // extra couplings in graph_
   std::unique_ptr<ElasticGrowthTerm> elastic_;
   std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;

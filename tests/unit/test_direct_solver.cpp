@@ -93,3 +93,24 @@ TEST(SymmetricFactorization, AnalysedAgainExactlyWhenThePatternChanges) {
   EXPECT_EQ(f.negative_eigenvalues(), exact_negative(0.7));
   EXPECT_LT(relative_residual(*full, f), 1e-10);
 }
+
+// With the pivot order fixed to that of one pattern (the reference graph of the direct route),
+// matrices of other patterns (a seam added, couplings cut) are still factored exactly: the same
+// inertia, a residual at rounding level; each new pattern costs a symbolic analysis (with the
+// given order) after the one that ordered the fixed pattern.
+TEST(SymmetricFactorization, AFixedPivotOrderServesOtherPatterns) {
+  const auto comm = Tpetra::getDefaultComm();
+  const auto map = Teuchos::rcp(new Map(kSize, 0, comm));
+  SymmetricFactorization f(comm);
+  f.fix_pivot_order(*laplacian(map, 0.0, {}, false)->getCrsGraph());
+  EXPECT_EQ(f.counts().analyses, 1);
+  EXPECT_FALSE(f.factored());
+  int analyses = 1;
+  for (const RCP<CrsMatrix>& K : {laplacian(map, 0.7, {}, false), laplacian(map, 1.3, {}, true),
+                                  laplacian(map, 1.3, {40, 150}, false), laplacian(map, 3.9, {}, false)}) {
+    ASSERT_TRUE(f.factor(*K)) << f.error();
+    EXPECT_EQ(f.counts().analyses, ++analyses);
+    EXPECT_LT(relative_residual(*K, f), 1e-10);
+  }
+  EXPECT_EQ(f.negative_eigenvalues(), exact_negative(3.9));
+}
