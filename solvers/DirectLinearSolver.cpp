@@ -83,9 +83,9 @@ class DirectSolveOp : public Thyra::LinearOpWithSolveBase<double> {
 
 }  // namespace
 
-DirectSolveFactory::DirectSolveFactory(const RCP<const Comm>& comm, const RCP<const CrsGraph>& cell_pattern)
+DirectSolveFactory::DirectSolveFactory(const RCP<const Comm>& comm, const RCP<const CrsGraph>& reference_pattern)
     : factorization_(Teuchos::rcp(new SymmetricFactorization(comm))) {
-  if (!cell_pattern.is_null()) factorization_->fix_pivot_order(*cell_pattern);
+  if (!reference_pattern.is_null()) factorization_->fix_pivot_order(*reference_pattern);
 }
 
 bool DirectSolveFactory::isCompatible(const Thyra::LinearOpSourceBase<double>& source) const {

@@ -17,9 +17,11 @@ namespace gyrify {
 
 class DirectSolveFactory : public Thyra::LinearOpWithSolveFactoryBase<double> {
  public:
-  // Every factorisation uses the fill-reducing pivot order of `cell_pattern` (the mesh's graph;
-  // SymmetricFactorization::fix_pivot_order); without it, each pattern is ordered on its own.
-  explicit DirectSolveFactory(const RCP<const Comm>& comm, const RCP<const CrsGraph>& cell_pattern = Teuchos::null);
+  // Every factorisation uses the fill-reducing pivot order of `reference_pattern` (the Jacobian's
+  // graph in the reference configuration; SymmetricFactorization::fix_pivot_order); without it,
+  // each pattern is ordered on its own.
+  explicit DirectSolveFactory(const RCP<const Comm>& comm,
+                              const RCP<const CrsGraph>& reference_pattern = Teuchos::null);
 
   SymmetricFactorization& factorization() const { return *factorization_; }
 

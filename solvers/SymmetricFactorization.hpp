@@ -11,11 +11,12 @@
 // bit (as for the Jacobian's graph, engine/assembly/Assembler.cpp).
 //
 // Each new pattern is ordered on its own (MUMPS' automatic ordering: PORD here), unless
-// fix_pivot_order() gave one pattern whose fill-reducing order every later analysis uses: the
-// mesh's, for Jacobians whose patterns differ from it by contact couplings only. An analysis with a
-// given order is the symbolic factorisation alone (a tenth of PORD's time at 26k unknowns), and the
-// order stays a function of the mesh, not of the contact pairs of the moment: a resumed run
-// repeats the uninterrupted one bit for bit (docs/performance.md).
+// fix_pivot_order() gave one pattern whose fill-reducing order every later analysis uses: on the
+// direct route the Jacobian's graph in the reference configuration, from which later patterns
+// differ by contact couplings only. An analysis with a given order is the symbolic factorisation
+// alone (an eighth of PORD's time at 26k unknowns, the same fill on the W = 12 benchmark slab),
+// and the order depends on the mesh only, not on the contact pairs of the moment, so a resumed
+// run repeats the uninterrupted one bit for bit (docs/performance.md).
 //
 // Inertia for free: by Sylvester's law of inertia the number of negative pivots of D is the
 // number of negative eigenvalues of K (MUMPS INFOG(12)); the root front is factored without
