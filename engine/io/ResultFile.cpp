@@ -182,11 +182,13 @@ bool deflate_available() {
   return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
 }
 
-// Empty dataset of `chunk`'s rank whose first dimension grows by append_row.
-Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> chunk, bool compress,
-                         const std::string& file) {
-  std::vector<hsize_t> dims = chunk;
-  std::vector<hsize_t> max_dims = chunk;
+// Empty dataset of rows of shape `row` (row[0] is ignored) whose first dimension grows by
+// append_row, stored in chunks of shape `chunk` (default: `row`; each dimension at most row's).
+Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> row, bool compress,
+                         const std::string& file, std::vector<hsize_t> chunk = {}) {
+  if (chunk.empty()) chunk = row;
+  std::vector<hsize_t> dims = row;
+  std::vector<hsize_t> max_dims = row;
   dims[0] = 0;
   max_dims[0] = H5S_UNLIMITED;
   const Handle space = simple_space(dims, max_dims, file);
@@ -385,7 +387,7 @@ struct ResultFile::Impl {
     const Handle group = open_or_create_group(id(), "/fields", partial);
     create_extendible(group.get(), "theta", {kStepChunk}, false, partial);
     const hsize_t nodes_per_chunk = std::min<hsize_t>(n_nodes, kMaxNodesPerChunk);
-    create_extendible(group.get(), "displacement", {1, nodes_per_chunk, 2}, true, partial);
+    create_extendible(group.get(), "displacement", {1, n_nodes, 2}, true, partial, {1, nodes_per_chunk, 2});
     if (n_modes > 0) create_extendible(group.get(), "spectrum", {1, n_modes}, true, partial);
   }
 };

@@ -210,6 +210,26 @@ TEST_F(ResultFileTest, FieldOfWrongSizeThrows) {
   EXPECT_THROW(other.write_mesh(small_mesh()), std::runtime_error);
 }
 
+// A field on more nodes than one HDF5 chunk holds (65 536, the study's meshes have up to 2^20
+// cells) is stored whole: every node's value reads back, the last chunk's partly filled.
+TEST_F(ResultFileTest, FieldLargerThanAChunkIsStoredWhole) {
+  const std::size_t nodes = 3 * 65536 + 17;
+  std::vector<double> first(2 * nodes), second(2 * nodes);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    first[i] = 1e-3 * double(i);
+    second[i] = -0.5 * double(i % 977);
+  }
+  {
+    ResultFile out(path_);
+    out.append_field(1.0, first);
+    out.append_field(1.5, second);
+    out.finish();
+  }
+  const ResultReader in(path_);
+  EXPECT_EQ(in.displacement(0), first);
+  EXPECT_EQ(in.displacement(1), second);
+}
+
 TEST_F(ResultFileTest, SpectrumStoredWithTheFields) {
   {
     ResultFile out(path_);
