@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <set>
 #include <stdexcept>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -28,35 +27,35 @@ namespace {
 RCP<const CrsGraph> make_graph(const DofMap& dofs, const std::vector<std::pair<std::int64_t, std::int64_t>>& extra) {
   const SlabMesh& mesh = dofs.mesh();
   const Map& owned = *dofs.owned_map();
-  std::vector<std::set<GO>> cols(owned.getNodeNumElements());
-  for (std::int64_t c : dofs.local_cells()) {
-    const auto nodes = mesh.cell_nodes(c);
-    for (auto a : nodes) {
-      if (!dofs.owns(a)) continue;
-      for (int i = 0; i < 2; ++i) {
-        auto& row = cols[std::size_t(owned.getLocalElement(dofs.dof(a, i)))];
-        for (auto b : nodes)
-          if (dofs.is_free(b)) {
-            row.insert(dofs.dof(b, 0));
-            row.insert(dofs.dof(b, 1));
-          }
-      }
-    }
-  }
-  for (const auto& [a, b] : extra) {
-    if (!dofs.owns(a) || !dofs.is_free(b)) continue;
+  // Each row's columns gathered node by node (both DOFs of a node are adjacent), then sorted
+  // and made unique: a few entries per row, far cheaper than a tree per row at 2^20 cells.
+  std::vector<std::vector<GO>> cols(owned.getNodeNumElements());
+  const auto couple = [&](std::int64_t a, std::int64_t b) {
     for (int i = 0; i < 2; ++i) {
       auto& row = cols[std::size_t(owned.getLocalElement(dofs.dof(a, i)))];
-      row.insert(dofs.dof(b, 0));
-      row.insert(dofs.dof(b, 1));
+      row.push_back(dofs.dof(b, 0));
+      row.push_back(dofs.dof(b, 1));
     }
+  };
+  for (std::int64_t c : dofs.local_cells()) {
+    const auto nodes = mesh.cell_nodes(c);
+    for (auto a : nodes)
+      if (dofs.owns(a))
+        for (auto b : nodes)
+          if (dofs.is_free(b)) couple(a, b);
   }
+  for (const auto& [a, b] : extra)
+    if (dofs.owns(a) && dofs.is_free(b)) couple(a, b);
   Teuchos::Array<std::size_t> per_row(cols.size());
-  for (std::size_t r = 0; r < cols.size(); ++r) per_row[r] = cols[r].size();
+  for (std::size_t r = 0; r < cols.size(); ++r) {
+    std::sort(cols[r].begin(), cols[r].end());
+    cols[r].erase(std::unique(cols[r].begin(), cols[r].end()), cols[r].end());
+    per_row[r] = cols[r].size();
+  }
   auto graph = Teuchos::rcp(new CrsGraph(dofs.owned_map(), per_row()));
   for (std::size_t r = 0; r < cols.size(); ++r) {
-    std::vector<GO> row(cols[r].begin(), cols[r].end());
-    graph->insertGlobalIndices(owned.getGlobalElement(LO(r)), Teuchos::ArrayView<const GO>(row));
+    graph->insertGlobalIndices(owned.getGlobalElement(LO(r)), Teuchos::ArrayView<const GO>(cols[r]));
+    std::vector<GO>().swap(cols[r]);
   }
   graph->fillComplete();
   return graph;
