@@ -45,7 +45,7 @@ add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_geometry)
 
-add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp)
+add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
 

@@ -23,6 +23,7 @@
 #include "apps/StopSignal.hpp"
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
+#include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/io/XdmfIndex.hpp"
 #include "engine/mesh/RootGather.hpp"
@@ -122,6 +123,16 @@ int run_simulation(const SimulationRequest& request) {
   const bool root = comm->getRank() == 0;
   const SimulationRequest& a = request;
   Scene scene = request.scene;
+  int writable = 1;
+  if (root) {
+    std::vector<std::string> inputs = a.inputs;
+    inputs.insert(inputs.end(), {scene.source_path, a.initial_state});
+    const std::string problem = prepare_output_path(a.output_path, inputs);
+    if (!problem.empty()) std::fprintf(stderr, "gyrify run: -o %s\n", problem.c_str());
+    writable = problem.empty();
+  }
+  Teuchos::broadcast(*comm, 0, Teuchos::outArg(writable));
+  if (!writable) return kExitUsage;
   std::vector<double> initial_field;
   if (!a.initial_state.empty()) {
     try {
@@ -183,9 +194,7 @@ int run_simulation(const SimulationRequest& request) {
   std::unique_ptr<ResultFile> file;
   int opened = 1;
   if (root) {
-    try {  // the result's directory is created if needed
-      const auto dir = std::filesystem::path(a.output_path).parent_path();
-      if (!dir.empty()) std::filesystem::create_directories(dir);
+    try {
       if (resumption) {
         RunCheckpoint state;  // already read by every rank
         file = std::make_unique<ResultFile>(a.output_path, state);

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/scene/Scene.hpp"
 
@@ -16,10 +17,12 @@ struct SimulationRequest {
   bool resume = false;        // continue from <output>.checkpoint when there is one
   bool quiet = false;
   std::map<std::string, std::string> provenance;  // added to the result's attributes
+  std::vector<std::string> inputs;                // more files the run reads (a sweep file)
 };
 
 // Returns the process exit code (Commands.hpp): converged, failed or interrupted (after writing
-// the checkpoint, for a requeue); usage when the output or the initial state cannot be used.
+// the checkpoint, for a requeue); usage when the output or the initial state cannot be used
+// (the output path is checked before anything is computed: engine/io/OutputPath.hpp).
 int run_simulation(const SimulationRequest& request);
 
 }  // namespace gyrify

@@ -189,6 +189,7 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   request.provenance = {{"sweep_path", fs::absolute(spec.path).lexically_normal().string()},
                         {"sweep_index", std::to_string(p.index)},
                         {"sweep_parameters", describe_parameters(p)}};
+  request.inputs = {spec.path};
   return run_simulation(request);
 }
 

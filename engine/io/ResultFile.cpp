@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/io/OutputPath.hpp"
+
 namespace gyrify {
 namespace {
 
@@ -460,9 +462,23 @@ ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(st
 ResultFile::~ResultFile() = default;
 
 void ResultFile::write_checkpoint(const RunCheckpoint& state) {
-  const std::string& file = impl_->partial;
   const std::string checkpoint = checkpoint_path_for(impl_->path);
   const std::string temporary = checkpoint + ".tmp";
+  try {
+    write_checkpoint_copy(state, temporary);
+  } catch (...) {
+    remove_own_temporary(temporary);  // no truncated checkpoint is left; the last one stays
+    throw;
+  }
+  if (std::rename(temporary.c_str(), checkpoint.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    remove_own_temporary(temporary);
+    reject(temporary, "rename to " + checkpoint + " failed: " + why);
+  }
+}
+
+void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::string& temporary) {
+  const std::string& file = impl_->partial;
   // A closed file is a consistent file: close, copy, reopen.
   check(impl_->file.close(), file, "close file");
   std::error_code error;
@@ -485,8 +501,6 @@ void ResultFile::write_checkpoint(const RunCheckpoint& state) {
                   {state.previous_displacement.size()}, state.previous_displacement.data(), temporary);
     check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
   }
-  if (std::rename(temporary.c_str(), checkpoint.c_str()) != 0)
-    reject(temporary, "rename to " + checkpoint + " failed: " + std::strerror(errno));
 }
 
 void ResultFile::write_scene(const std::string& yaml_text) {
@@ -620,7 +634,8 @@ void ResultFile::set_status(const std::string& status) {
 void ResultFile::finish() {
   impl_->flush();
   check(impl_->file.close(), impl_->partial, "close file");
-  std::remove(impl_->path.c_str());  // a rerun replaces an earlier result; absent is fine
+  // A rerun replaces an earlier result (a regular file, prepare_output_path): rename does so
+  // atomically, and fails where the path became a directory meanwhile.
   if (std::rename(impl_->partial.c_str(), impl_->path.c_str()) != 0) {
     reject(impl_->partial, "rename to " + impl_->path + " failed: " + std::strerror(errno));
   }

@@ -105,7 +105,8 @@ class ResultFile {
   // An array of any shape (row-major values).
   void write_array(const std::string& path, const std::vector<std::size_t>& dims, const std::vector<double>& values);
   void set_status(const std::string& status);
-  // Writes "<path>.checkpoint": the file as it is now plus `state` (see the layout above).
+  // Writes "<path>.checkpoint": the file as it is now plus `state` (see the layout above), through
+  // "<path>.checkpoint.tmp", which a failed write removes (the earlier checkpoint stays).
   void write_checkpoint(const RunCheckpoint& state);
   // Flushes, closes and renames "<path>.partial" to <path>; removes "<path>.checkpoint" (the
   // run has ended, converged or failed).
@@ -114,6 +115,8 @@ class ResultFile {
   const std::string& path() const;
 
  private:
+  void write_checkpoint_copy(const RunCheckpoint& state, const std::string& temporary);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/io/OutputPath.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -72,9 +74,16 @@ void write_xdmf(const std::string& path, const XdmfLayout& layout) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << xdmf_text(layout);
-    if (!out) throw std::runtime_error(tmp + ": cannot write the XDMF index");
+    out.close();
+    if (!out) {
+      remove_own_temporary(tmp);
+      throw std::runtime_error(tmp + ": cannot write the XDMF index");
+    }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(tmp + ": cannot rename to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    remove_own_temporary(tmp);
+    throw std::runtime_error(tmp + ": cannot rename to " + path);
+  }
 }
 
 }  // namespace gyrify
