@@ -10,7 +10,7 @@ namespace gyrify {
 enum ExitCode : int {
   kExitConverged = 0,
   kExitUsage = 2,       // bad command line or invalid scene: nothing was computed
-  kExitFailed = 3,      // the growth schedule stopped at a step that would not converge
+  kExitFailed = 3,      // a step would not converge, or the computation failed (memory, disk, a library)
   kExitInterrupted = 4  // a signal stopped the run; the result file says where
 };
 

@@ -116,6 +116,14 @@ std::optional<Resumption> read_checkpoint(const std::string& output, const Scene
   return r;
 }
 
+// The status of a run that an exception stopped; never throws (the disk may be full).
+void record_failure(ResultFile& file, const std::string& status) noexcept {
+  try {
+    file.set_status(status);
+  } catch (const std::exception&) {
+  }
+}
+
 }  // namespace
 
 int run_simulation(const SimulationRequest& request) {
@@ -346,7 +354,15 @@ int run_simulation(const SimulationRequest& request) {
       start->previous_theta = c.previous_theta;
     }
   }
-  const ContinuationResult result = continuation.run(*u, on_step, should_stop, start ? &*start : nullptr);
+  ContinuationResult result;
+  try {
+    result = continuation.run(*u, on_step, should_stop, start ? &*start : nullptr);
+  } catch (const std::exception& e) {
+    // The .partial keeps every accepted step, the fields stored and the last checkpoint; its
+    // status says what stopped the run (main's handler prints the message and exits 3).
+    if (root) record_failure(*file, "failed after theta = " + std::to_string(last_theta) + ": " + e.what());
+    throw;
+  }
   progress.finish(result.status);
   if (stop_signal() && !result.converged) {
     // Interrupted between steps: keep the last accepted state for --resume. The result file
@@ -376,7 +392,17 @@ int run_simulation(const SimulationRequest& request) {
       search.first_probe =
           scene.growth.start + search.probe * std::floor((theta_c - 0.1 - scene.growth.start) / search.probe);
     if (root && !a.quiet) std::fprintf(stderr, "following the unfolded branch for theta_bifurcation\n");
-    const BifurcationEstimate b = find_bifurcation(dofs, scene, search);
+    // An optional analysis: if it fails, the result is written all the same, with the reason.
+    BifurcationEstimate b;
+    try {
+      b = find_bifurcation(dofs, scene, search);
+    } catch (const std::exception& e) {
+      b = BifurcationEstimate{};
+      b.theta = std::nan("");
+      b.reason = std::string("the search failed: ") + e.what();
+      b.method = "failed";
+      if (root) std::fprintf(stderr, "gyrify run: theta_bifurcation: %s\n", b.reason.c_str());
+    }
     if (root) {
       file->set_attribute("theta_bifurcation", b.theta);
       file->set_attribute("theta_bifurcation_reason", b.reason);

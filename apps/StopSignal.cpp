@@ -11,6 +11,9 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 void install_stop_signals() {
   for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_signal);
+  // A write past the file-size limit (ulimit -f) then fails with EFBIG like one on a full disk,
+  // and is reported as such, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 int stop_signal() { return g_signal; }

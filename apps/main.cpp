@@ -1,9 +1,12 @@
 // gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
 // runs on one rank). Subcommands: run, check, stability.
 #include <malloc.h>
+#include <mpi.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -35,10 +38,61 @@ const char* kUsage =
 // Free heap memory is returned to the system only above this much (bytes).
 constexpr int kMallocTrimThreshold = 1 << 30;
 
+namespace {
+
+int dispatch(const std::string& command, const std::vector<std::string>& args, bool root) {
+  if (command == "run") return gyrify::run_command(args);
+  if (command == "check") return gyrify::check_command(args);
+  if (command == "stability") return gyrify::stability_command(args);
+  if (command == "sweep") return gyrify::sweep_command(args);
+  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
+  return gyrify::kExitUsage;
+}
+
+// The one handler of every command: whatever escapes it (a full disk, memory exhausted, a solver
+// library's exception) ends in one line and exit 3, never in std::terminate. The process ends at
+// once (std::_Exit, after the result file's status was written by the run): a library in a
+// failed state (HDF5 after a failed write) must not run its shutdown. A failure on some ranks
+// only would leave the others waiting in a collective, so with more than one rank the whole job
+// is ended with MPI_Abort and the same exit code.
+[[noreturn]] void failed(const char* command, std::string what, bool mpi) {
+  for (char& c : what)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  int rank = 0, size = 1;
+  if (mpi) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  if (size > 1)
+    std::fprintf(stderr, "gyrify %s: failed on rank %d: %s\n", command, rank, what.c_str());
+  else
+    std::fprintf(stderr, "gyrify %s: failed: %s\n", command, what.c_str());
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (size > 1) MPI_Abort(MPI_COMM_WORLD, gyrify::kExitFailed);
+  std::_Exit(gyrify::kExitFailed);
+}
+
+template <class Body>
+int guarded(const char* command, bool mpi, Body body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    failed(command, "out of memory (the scene needs more than this machine gives; gyrify check estimates it)", mpi);
+  } catch (const std::exception& e) {
+    failed(command, e.what(), mpi);
+  } catch (...) {
+    failed(command, "an unknown exception", mpi);
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
   if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))
-    return gyrify::sweep_command(std::vector<std::string>(argv + 2, argv + argc));
+    return guarded("sweep", false,
+                   [&] { return gyrify::sweep_command(std::vector<std::string>(argv + 2, argv + argc)); });
   gyrify::install_stop_signals();  // before MPI starts: a run may be stopped at any time
   // Large blocks from the heap, never mmap'd and unmapped: the direct route's factorisation
   // allocates and frees its workspace (hundreds of MB at 200k unknowns) at every Newton iteration,
@@ -58,10 +112,5 @@ int main(int argc, char** argv) {
     if (root) std::printf("gyrify %s\n", gyrify::git_hash());
     return 0;
   }
-  if (command == "run") return gyrify::run_command(args);
-  if (command == "check") return gyrify::check_command(args);
-  if (command == "stability") return gyrify::stability_command(args);
-  if (command == "sweep") return gyrify::sweep_command(args);
-  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
-  return gyrify::kExitUsage;
+  return guarded(command.c_str(), true, [&] { return dispatch(command, args, root); });
 }

@@ -72,6 +72,7 @@ endfunction()
 
 gyrify_process_test(test_run_cli integration)
 gyrify_process_test(test_output_safety integration)
+gyrify_process_test(test_failures integration)
 
 gyrify_mpi_test(test_contact unit unit 1 gyrify_engine)
 gyrify_mpi_test(test_contact unit unit 2 gyrify_engine)

@@ -1,0 +1,79 @@
+// Failures during a run end in one line and exit 3, never in an abort: a write that fails (the
+// file-size limit of `ulimit -f` stands in for a full disk: the writes fail with EFBIG as they
+// would with ENOSPC) leaves every earlier file intact, the result's .partial readable with the
+// failure as its status and all accepted steps, the last checkpoint readable, and no temporary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "engine/io/ResultFile.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
+
+namespace fs = std::filesystem;
+using gyrify::ResultReader;
+using namespace gyrify_test;
+
+namespace {
+
+const char* kScene = R"(geometry:
+  width: 4.0
+  height: 4.0
+  thickness: {base: 0.3, amplitude: 0.1, period: 4.0}
+mesh: {cells_x: 48, gray_cells: 3}
+growth: {start: 1.0, stop: 1.6, step: 0.02}
+effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
+output: {fields_every: 1, checkpoint_every: 3}
+)";
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
+  const fs::path dir = work_dir() / "full_disk";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.yaml";
+  std::ofstream(scene) << kScene;
+  // An earlier, finished result in the same folder.
+  const ProcessResult first = run("run " + scene.string() + " -o " + (dir / "earlier.h5").string() + " --quiet");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string earlier = bytes_of(dir / "earlier.h5");
+
+  // The same run with room for 60 % of that result (PMIx kept off files, which MPI_Init needs).
+  const std::size_t limit_kib = earlier.size() * 6 / 10 / 1024;
+  const std::string out = (dir / "limited.h5").string();
+  std::string cmd = "cd " + dir.string() + " && ulimit -f " + std::to_string(limit_kib) + " && PMIX_MCA_gds=hash " +
+                    GYRIFY_BINARY + " run " + scene.string() + " -o " + out + " --quiet 2>&1";
+  FILE* pipe = popen(("bash -c '" + cmd + "'").c_str(), "r");
+  std::string output;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  const int wait_status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(wait_status)) << output;
+  EXPECT_EQ(WEXITSTATUS(wait_status), 3) << output;
+  EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
+  EXPECT_NE(output.find("gyrify run: failed: "), std::string::npos) << output;
+  EXPECT_NE(output.find("File too large"), std::string::npos) << output;
+
+  EXPECT_EQ(bytes_of(dir / "earlier.h5"), earlier);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".checkpoint.tmp"));
+  // The status is the failure where the file still had room for it, else the last one written.
+  const ResultReader partial(out + ".partial");
+  const std::string status = partial.status();
+  EXPECT_TRUE(status.rfind("failed after theta = ", 0) == 0 || status == "running") << status;
+  const std::vector<double> thetas = partial.step_series("theta");
+  ASSERT_GE(thetas.size(), 4u);
+  const ResultReader checkpoint(out + ".checkpoint");
+  const double at = checkpoint.numeric_attribute("checkpoint_theta");
+  EXPECT_GE(at, 1.06 - 1e-9);
+  EXPECT_LE(at, thetas.back() + 1e-9);
+}
