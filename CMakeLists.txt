@@ -89,7 +89,7 @@ add_custom_target(gyrify_version
 add_executable(gyrify
   apps/main.cpp apps/RunCommand.cpp apps/Simulation.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
-  apps/SweepCommand.cpp apps/StopSignal.cpp
+  apps/SweepCommand.cpp apps/StopSignal.cpp apps/MemoryEstimate.cpp
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,5 +1,7 @@
 #include "apps/CommandLine.hpp"
 
+#include "apps/MemoryEstimate.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -31,6 +33,11 @@ RunArguments parse_run_arguments(const std::vector<std::string>& args) {
       a.resume = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
+    } else if (s == "--max-memory") {
+      const std::string text = value("--max-memory");
+      const auto bytes = parse_memory_size(text);
+      if (!bytes) throw UsageError("--max-memory " + text + ": expected a size such as 512M, 8G or 1.5T");
+      a.max_memory = *bytes;
     } else if (!s.empty() && s[0] == '-') {
       throw UsageError("unknown option " + s);
     } else if (a.scene_path.empty()) {

@@ -17,6 +17,7 @@ int run_command(const std::vector<std::string>& args) {
   request.initial_state = input->args.initial_state;
   request.resume = input->args.resume;
   request.quiet = input->args.quiet;
+  request.max_memory = input->args.max_memory;
   return run_simulation(request);
 }
 

@@ -12,12 +12,15 @@
 #include <memory>
 #include <optional>
 
+#include <mpi.h>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Vector.hpp>
 
 #include "apps/Commands.hpp"
+#include "apps/MemoryEstimate.hpp"
 #include "apps/ProgressLine.hpp"
 #include "apps/Provenance.hpp"
 #include "apps/StopSignal.hpp"
@@ -116,6 +119,26 @@ std::optional<Resumption> read_checkpoint(const std::string& output, const Scene
   return r;
 }
 
+// The mesh and the memory the scene needs, checked on every machine of the run before anything
+// is allocated (each machine's rank 0 speaks for the processes it holds).
+bool fits_here(const Scene& scene, const Comm& comm, double max_memory) {
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, comm.getRank(), MPI_INFO_NULL, &node);
+  int ranks_here = 1, rank_here = 0;
+  MPI_Comm_size(node, &ranks_here);
+  MPI_Comm_rank(node, &rank_here);
+  MPI_Comm_free(&node);
+  int fits = 1;
+  if (rank_here == 0) {
+    const std::string problem = scene_fit_problem(scene, comm.getSize(), ranks_here, max_memory);
+    if (!problem.empty()) std::fprintf(stderr, "gyrify run: %s: %s\n", scene.source_path.c_str(), problem.c_str());
+    fits = problem.empty();
+  }
+  int all = 0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, fits, Teuchos::outArg(all));
+  return all != 0;
+}
+
 // The status of a run that an exception stopped; never throws (the disk may be full).
 void record_failure(ResultFile& file, const std::string& status) noexcept {
   try {
@@ -141,6 +164,7 @@ int run_simulation(const SimulationRequest& request) {
   }
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(writable));
   if (!writable) return kExitUsage;
+  if (!fits_here(scene, *comm, a.max_memory)) return kExitUsage;
   std::vector<double> initial_field;
   if (!a.initial_state.empty()) {
     try {

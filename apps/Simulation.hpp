@@ -16,6 +16,7 @@ struct SimulationRequest {
   std::string initial_state;  // --from RESULT.h5 (empty: the flat state)
   bool resume = false;        // continue from <output>.checkpoint when there is one
   bool quiet = false;
+  double max_memory = 0.0;                        // bytes the run may use (0: what the machine has available)
   std::map<std::string, std::string> provenance;  // added to the result's attributes
   std::vector<std::string> inputs;                // more files the run reads (a sweep file)
 };

@@ -106,12 +106,6 @@ RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Ass
   return p;
 }
 
-std::string linear_method(const Scene& scene, long long num_dofs) {
-  const std::string& method = scene.solver.linear.method;
-  if (method != "auto") return method;
-  return num_dofs <= kDirectMaxDofs ? "direct" : "gmres";
-}
-
 RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene, const Assembler& assembler) {
   if (linear_method(scene, assembler.dofs().num_global_dofs()) == "direct")
     return Teuchos::rcp(new DirectSolveFactory(assembler.dofs().comm(), assembler.reference_graph()));

@@ -14,14 +14,9 @@
 #include <Thyra_LinearOpWithSolveFactoryBase.hpp>
 
 #include "engine/assembly/Assembler.hpp"
+#include "solvers/LinearRoute.hpp"
 
 namespace gyrify {
-
-// Unknowns up to which `auto` picks the direct route (the measured crossover).
-constexpr long long kDirectMaxDofs = 500000;
-
-// The route in force for this scene on this mesh: gmres | cg | direct (`auto` resolved).
-std::string linear_method(const Scene& scene, long long num_dofs);
 
 // The Stratimikos parameter list (also written into the result file as provenance).
 RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Assembler& assembler);

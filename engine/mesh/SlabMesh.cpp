@@ -20,11 +20,17 @@ ColumnLayout column_layout(const Scene& scene, int nx) {
   const auto& m = scene.mesh;
   const double dx = g.width / nx;
   ColumnLayout layout;
-  layout.n_gray = std::max(m.gray_cells, int(std::ceil(g.thickness.base / dx - 1e-9)));
+  const double gray_rows = std::ceil(g.thickness.base / dx - 1e-9);
+  if (!(gray_rows <= kMaxRows)) throw MeshTooLarge("the cortex would need more than 2^20 rows of square cells");
+  layout.n_gray = std::max(m.gray_cells, int(gray_rows));
   const double depth = g.height - g.thickness.base;
   const double T_min = g.thickness.base - g.thickness.amplitude;
   const double h_max = m.max_aspect * dx * depth / (g.height - T_min);
   double h = std::min(g.thickness.base / layout.n_gray, h_max);
+  // At most this many white rows: geometric growth from h to h_max, then rows of h_max.
+  const double growing = m.grading > 1.0 ? std::log(h_max / h) / std::log(m.grading) : 0.0;
+  const double white_rows = std::min(depth / h, growing + 1.0 + depth / h_max);
+  if (!(white_rows <= kMaxRows)) throw MeshTooLarge("the white matter would need more than 2^20 rows of cells");
   double filled = 0.0;
   std::vector<double> heights;
   while (filled < depth * (1.0 - 1e-12)) {
@@ -59,8 +65,22 @@ int columns_for_level(const Scene& scene, int level) {
   return best;
 }
 
+MeshSize mesh_size(const Scene& scene) {
+  MeshSize size;
+  size.nx = scene.mesh.cells_x > 0 ? scene.mesh.cells_x : columns_for_level(scene, scene.mesh.level);
+  const ColumnLayout lay = column_layout(scene, size.nx);
+  size.n_gray = lay.n_gray;
+  size.n_white = int(lay.white_fractions.size());
+  size.cells = std::int64_t(size.nx) * (size.n_gray + size.n_white);
+  if (size.cells > kMaxCells) throw MeshTooLarge("the mesh would have more than 2^28 cells");
+  size.nodes = std::int64_t(size.nx) * (size.n_gray + size.n_white + 1);
+  size.dofs = 2 * (size.nodes - size.nx);  // the bottom row is clamped
+  return size;
+}
+
 SlabMesh::SlabMesh(const Scene& scene) : width_(scene.geometry.width), height_(scene.geometry.height) {
-  nx_ = scene.mesh.cells_x > 0 ? scene.mesh.cells_x : columns_for_level(scene, scene.mesh.level);
+  const MeshSize size = mesh_size(scene);
+  nx_ = size.nx;
   const ColumnLayout lay = column_layout(scene, nx_);
   n_gray_ = lay.n_gray;
   n_white_ = int(lay.white_fractions.size());

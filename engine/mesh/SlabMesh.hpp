@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/scene/Scene.hpp"
@@ -19,6 +20,22 @@
 namespace gyrify {
 
 enum class Region : std::int32_t { White = 0, Gray = 1 };
+
+// Bounds of the mesh arithmetic (int rows and columns, 64-bit ids): a scene whose mesh would
+// exceed them is refused before anything is allocated.
+constexpr double kMaxRows = 1 << 20;
+constexpr std::int64_t kMaxCells = std::int64_t(1) << 28;
+
+struct MeshTooLarge : std::length_error {
+  using std::length_error::length_error;
+};
+
+// The sizes of the scene's mesh, computed without building it; throws MeshTooLarge.
+struct MeshSize {
+  int nx = 0, n_gray = 0, n_white = 0;
+  std::int64_t cells = 0, nodes = 0, dofs = 0;
+};
+MeshSize mesh_size(const Scene& scene);
 
 class SlabMesh {
  public:

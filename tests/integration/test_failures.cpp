@@ -4,6 +4,7 @@
 // failure as its status and all accepted steps, the last checkpoint readable, and no temporary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -76,4 +77,42 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   const double at = checkpoint.numeric_attribute("checkpoint_theta");
   EXPECT_GE(at, 1.06 - 1e-9);
   EXPECT_LE(at, thetas.back() + 1e-9);
+}
+
+// Sizes the machine cannot give are refused before anything is allocated, with one line and
+// exit 2: a mesh beyond the mesh arithmetic's bounds, and a scene whose estimated memory exceeds
+// what is available (or --max-memory). `gyrify check` prints the estimate.
+struct TooLarge {
+  const char* name;
+  const char* command;
+  const char* expected;
+};
+
+class TooLargeScenes : public ::testing::TestWithParam<TooLarge> {};
+
+TEST_P(TooLargeScenes, AreRefusedWithOneLine) {
+  const fs::path scene = write_scene("too_large.yaml", kScene);
+  const fs::path out = work_dir() / (std::string(GetParam().name) + ".h5");
+  const ProcessResult r = run(std::string(GetParam().command) + " " + scene.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Limits, TooLargeScenes,
+    ::testing::Values(TooLarge{"columns", "check --set mesh.cells_x=100000000", "mesh: the cortex would need"},
+                      TooLarge{"huge_box", "check --set geometry.width=1e300 --set geometry.height=1e300",
+                               "mesh: the white matter would need"},
+                      TooLarge{"level_24", "run --set mesh.cells_x=0 --set mesh.level=24", "needs about"},
+                      TooLarge{"budget", "run --set mesh.cells_x=2000 --max-memory 100M", "but 100 MiB is available"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Limits, CheckPrintsTheMemoryEstimate) {
+  const fs::path scene = write_scene("estimate.yaml", kScene);
+  const ProcessResult r = run("check " + scene.string() + " --max-memory 8G");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("estimated peak: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("available: 8.0 GiB (--max-memory)"), std::string::npos) << r.output;
 }
