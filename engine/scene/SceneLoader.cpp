@@ -29,6 +29,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Input limits (configs/README.md): a scene is a few hundred bytes; these only stop input that
+// no scene needs before it costs memory or time.
+constexpr std::size_t kMaxSceneBytes = 1 << 20;
+constexpr std::size_t kMaxOverrideBytes = 4096;
+constexpr std::size_t kMaxKeyLength = 64;  // the longest key path of the table is 45 characters
+constexpr std::size_t kMaxListLength = 64;
+constexpr std::size_t kShownValueLength = 60;  // of a value quoted in a message
+constexpr double kMaxGrowthSteps = 1e6;
+// Moduli: only their ratio matters to the solution, but the tangent, the tolerances and the noise
+// scale with E; beyond these bounds the arithmetic loses the tangent (under- or overflow).
+constexpr double kMinModulus = 1e-20, kMaxModulus = 1e20, kMaxModulusRatio = 1e6;
+
 // ---------------------------------------------------------------- the key table
 
 // Allowed values of a numeric key: an interval, each end open or closed (infinite = no bound).
@@ -277,7 +289,10 @@ std::string kind_of(const YAML::Node& v) {
   if (v.IsMap()) return "a map";
   if (v.IsSequence()) return "a list";
   if (v.IsNull()) return "nothing";
-  return "'" + v.Scalar() + "'";
+  const std::string& text = v.Scalar();
+  if (text.size() > kShownValueLength)
+    return "'" + text.substr(0, kShownValueLength) + "...' (" + std::to_string(text.size()) + " characters)";
+  return "'" + text + "'";
 }
 
 void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
@@ -295,6 +310,12 @@ void add_block(const std::string& block, const YAML::Node& key, const YAML::Node
   for (const auto& kv : value) {
     if (!kv.first.IsScalar()) {
       problems.add(locate(kv.first), block, "keys must be plain names, got " + kind_of(kv.first));
+      continue;
+    }
+    if (kv.first.Scalar().size() > kMaxKeyLength) {
+      problems.add(locate(kv.first), block.empty() ? "(top level)" : block,
+                   "unknown key " + kind_of(kv.first) + ": no key is longer than " + std::to_string(kMaxKeyLength) +
+                       " characters");
       continue;
     }
     // Dotted paths belong to --set only; in YAML, nesting is written with blocks.
@@ -323,7 +344,11 @@ void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& 
 
 YAML::Node parse_yaml(const std::string& text, const std::string& where) {
   try {
-    return YAML::Load(text);
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw SceneError(where + ":" + std::to_string(documents[1].Mark().line + 1) +
+                       ": a second YAML document: a scene is one document (remove the '---' or split the file)");
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     const std::string line = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1);
     throw SceneError(where + line + ": YAML syntax error: " + e.msg);
@@ -346,6 +371,12 @@ std::string trimmed(const std::string& s) {
 
 // Applies "key.path=value" (value read as YAML; a block path takes a map) on top of `flat`.
 void apply_override(const std::string& text, FlatScene& flat, Problems& problems) {
+  if (text.size() > kMaxOverrideBytes) {
+    problems.add("--set " + text.substr(0, kShownValueLength) + "...", "",
+                 "an override of " + std::to_string(text.size()) + " characters (at most " +
+                     std::to_string(kMaxOverrideBytes) + ")");
+    return;
+  }
   const auto eq = text.find('=');
   const std::string path = trimmed(text.substr(0, eq));
   if (eq == std::string::npos || path.empty()) {
@@ -373,6 +404,7 @@ std::string scalar_problem(const YAML::Node& v, const std::string& expected, boo
   if (v.IsNull()) return "missing value (expected " + expected + ")";
   if (!v.IsScalar()) return "expected " + expected + ", got " + kind_of(v);
   if (!quoted_ok && v.Tag() == "!") return "expected " + expected + ", got the quoted string \"" + v.Scalar() + "\"";
+  if (v.Tag() != "?" && v.Tag() != "!") return "expected " + expected + ", got a value tagged " + v.Tag();
   return "";
 }
 
@@ -434,6 +466,8 @@ std::string read_value(const YAML::Node& v, std::string& out) {
 // A list of names, written [a, b] or as a block list; [] is an empty list.
 std::string read_value(const YAML::Node& v, Names& out) {
   if (!v.IsSequence()) return "expected a list of names, e.g. [a, b] (got " + kind_of(v) + ")";
+  if (v.size() > kMaxListLength)
+    return "a list of " + std::to_string(v.size()) + " names (at most " + std::to_string(kMaxListLength) + ")";
   Names names;
   for (const auto& item : v) {
     if (!item.IsScalar()) return "expected a list of names, got an item that is " + kind_of(item);
@@ -497,6 +531,31 @@ void check_ranges(Scene& scene, const FlatScene& flat, const std::string& origin
 
 // Rules that involve more than one key. A broken rule is reported at the first of its keys
 // (in the order listed) that the scene sets, since that is the one the user wrote.
+// Values in range that the arithmetic cannot work with.
+template <class Report>
+void check_numerics(const Scene& s, const Report& report) {
+  const auto n = [](double v) { return format_number(v); };
+  const GrowthSpec& g = s.growth;
+  // theta + min_step must differ from theta in floating point by far more than rounding.
+  if (g.min_step < 1e-12 * g.stop)
+    report({"growth.min_step", "growth.step"}, "min_step (" + n(g.min_step) + ") cannot change theta = " + n(g.stop) +
+                                                   " measurably in floating point (at least 1e-12 theta)");
+  const double steps = (g.stop - g.start) / g.step;
+  if (steps > kMaxGrowthSteps)
+    report({"growth.step", "growth.stop"},
+           "the schedule would take " + n(std::ceil(steps)) + " steps (at most " + n(kMaxGrowthSteps) + ")");
+  for (const auto& [key, E] : {std::pair<const char*, double>{"materials.gray.E", s.materials.gray.E},
+                               std::pair<const char*, double>{"materials.white.E", s.materials.white.E}})
+    if (E < kMinModulus || E > kMaxModulus)
+      report({key}, "must be in [" + n(kMinModulus) + ", " + n(kMaxModulus) + "] (got " + n(E) +
+                        "): only the ratio of the moduli matters, and beyond these the tangent under- or overflows");
+  const double ratio = s.materials.gray.E / s.materials.white.E;
+  if (ratio > kMaxModulusRatio || ratio < 1.0 / kMaxModulusRatio)
+    report({"materials.gray.E", "materials.white.E"}, "the ratio gray / white (" + n(ratio) +
+                                                          ") must be in [1e-6, 1e6]: the tangent would be singular to "
+                                                          "working precision");
+}
+
 void check_relations(const Scene& s, const FlatScene& flat, const std::string& origin, Problems& problems) {
   auto report = [&](std::initializer_list<const char*> keys, const std::string& what) {
     const char* blamed = *keys.begin();
@@ -536,6 +595,7 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   if (s.growth.min_step > s.growth.step)
     report({"growth.min_step", "growth.step"},
            "min_step (" + n(s.growth.min_step) + ") must be <= step (" + n(s.growth.step) + ")");
+  check_numerics(s, report);
 }
 
 // ---------------------------------------------------------------- writing
@@ -550,6 +610,11 @@ void emit(YAML::Emitter& out, const Names& v) { out << YAML::Flow << v; }
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || !std::filesystem::is_regular_file(path)) throw SceneError(path + ": cannot open");
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kMaxSceneBytes)
+    throw SceneError(path + ": " + std::to_string(bytes) + " bytes: a scene file is at most " +
+                     std::to_string(kMaxSceneBytes) + " bytes");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -415,11 +417,66 @@ TEST(SceneErrors, DuplicateKey) {
             "bad.yaml:3: mesh.level: duplicate key (first given at bad.yaml:2)");
 }
 
+// Values in range that the arithmetic cannot work with (issue: never run what cannot end).
+TEST(SceneErrors, NumericallyImpossibleValues) {
+  EXPECT_EQ(error_of("growth:\n  step: 1e-320\n  min_step: 1e-320\n"),
+            "bad.yaml:3: growth.min_step: min_step (1e-320) cannot change theta = 2.5 measurably in floating point "
+            "(at least 1e-12 theta)\n"
+            "bad.yaml:2: growth.step: the schedule would take inf steps (at most 1e+06)");
+  EXPECT_EQ(error_of("growth:\n  step: 1e-7\n  min_step: 1e-7\n"),
+            "bad.yaml:2: growth.step: the schedule would take 1.5e+07 steps (at most 1e+06)");
+  const std::string tiny = error_of("materials:\n  gray: {E: 1e-300}\n");
+  EXPECT_EQ(tiny.rfind("bad.yaml:2: materials.gray.E: must be in [1e-20, 1e+20] (got 1e-300)", 0), 0u) << tiny;
+  EXPECT_NE(tiny.find("\nbad.yaml:2: materials.gray.E: the ratio gray / white (1e-300) must be in [1e-6, 1e6]"),
+            std::string::npos)
+      << tiny;
+  EXPECT_EQ(error_of("materials:\n  white: {E: 1e-7}\n").rfind("bad.yaml:2: materials.white.E: the ratio", 0), 0u);
+  EXPECT_EQ(error_of("materials:\n  gray: {E: 1e-6}\n  white: {E: 1.0}\n"), "");  // the bound itself
+}
+
+// Input that no scene needs is refused before it costs memory or time, with messages of
+// bounded length: explicit YAML tags, a second document, very long keys, lists and overrides.
+TEST(SceneErrors, InputLimits) {
+  EXPECT_EQ(error_of("mesh:\n  level: !!str 10\n"),
+            "bad.yaml:2: mesh.level: expected an integer, got a value tagged tag:yaml.org,2002:str");
+  EXPECT_EQ(error_of("mesh:\n  level: 10\n---\nmesh:\n  level: 12\n"),
+            "bad.yaml:4: a second YAML document: a scene is one document (remove the '---' or split the file)");
+  const std::string key(300, 'k');
+  EXPECT_EQ(error_of("mesh:\n  " + key + ": 1\n"), "bad.yaml:2: mesh: unknown key '" + key.substr(0, 60) +
+                                                       "...' (300 characters): no key is longer than 64 characters");
+  // Beyond 1024 characters YAML itself has no simple key.
+  EXPECT_EQ(error_of("mesh:\n  " + std::string(100000, 'k') + ": 1\n"),
+            "bad.yaml:2: YAML syntax error: illegal map value");
+  std::string list = "observables:\n  compute: [curvature";
+  for (int k = 0; k < 100; ++k) list += ", curvature";
+  EXPECT_EQ(error_of(list + "]\n"), "bad.yaml:2: observables.compute: a list of 101 names (at most 64)");
+  const std::string value(5000, '1');
+  const std::string long_override = error_of("", {"mesh.level=" + value});
+  EXPECT_EQ(long_override,
+            "--set mesh.level=" + value.substr(0, 49) + "...: an override of 5011 characters (at most 4096)");
+  EXPECT_LT(error_of("mesh:\n  level: " + std::string(200000, '7') + "\n").size(), 200u);
+}
+
 TEST(SceneErrors, YamlSyntax) {
   EXPECT_EQ(error_of("geometry:\n  width: 10\n   height: 10\n"), "bad.yaml:3: YAML syntax error: illegal map value");
   const std::string e = error_of("geometry:\n  width: [10,\nmesh: 1\n");
   EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
   EXPECT_NE(e.find(": YAML syntax error: "), std::string::npos) << e;
+}
+
+TEST(SceneFiles, OversizedFileIsRefusedUnread) {
+  const std::string path = ::testing::TempDir() + "gyrify_oversized_scene.yaml";
+  {
+    std::ofstream out(path);
+    out << "mesh:\n  level: 10\n# " << std::string(2 << 20, 'x') << "\n";
+  }
+  try {
+    load_scene(path);
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": 2097173 bytes: a scene file is at most 1048576 bytes");
+  }
+  std::remove(path.c_str());
 }
 
 TEST(SceneFiles, MissingFile) {
