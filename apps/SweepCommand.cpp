@@ -4,6 +4,7 @@
 #include <limits.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -57,10 +58,18 @@ std::optional<SweepArguments> parse(const std::vector<std::string>& args) {
       if (k + 1 >= args.size()) throw std::runtime_error(s + " needs a value");
       return args[++k];
     };
+    auto count = [&]() {
+      const std::string text = value();
+      int n = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (ec != std::errc() || end != text.data() + text.size() || n < 0)
+        throw std::runtime_error(s + " " + text + ": expected a whole number >= 0");
+      return n;
+    };
     if (s == "-j" || s == "--jobs")
-      a.jobs = std::stoi(value());
+      a.jobs = count();
     else if (s == "--index")
-      a.index = std::stoi(value());
+      a.index = count();
     else if (s == "-o" || s == "--output")
       a.output = value();
     else if (s == "--dry-run")

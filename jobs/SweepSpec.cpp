@@ -18,6 +18,27 @@
 namespace gyrify {
 namespace {
 
+// A sweep's size: values per axis and points in all (what a SLURM array and the runner handle;
+// clusters often allow less, MaxArraySize).
+constexpr long long kMaxAxisValues = 100000;
+constexpr double kMaxPoints = 100000;
+
+// SLURM's own character sets: partition and account names (a partition list is comma-separated),
+// the MPI plugin name, and a memory size (--mem: an integer with an optional K, M, G or T).
+const std::regex kSlurmName(R"([A-Za-z0-9_.\-]+(,[A-Za-z0-9_.\-]+)*)");
+const std::regex kSlurmMemory(R"([0-9]+[KMGT]?)");
+
+// "" if `t` is a SLURM time limit [D-]HH:MM:SS with minutes and seconds below 60 (and hours
+// below 24 when days are given), else what is wrong.
+std::string time_problem(const std::string& t) {
+  static const std::regex format(R"((?:(\d{1,4})-)?(\d{1,4}):(\d{2}):(\d{2}))");
+  std::smatch m;
+  if (!std::regex_match(t, m, format)) return "expected [D-]HH:MM:SS, got '" + t + "'";
+  if (std::stoi(m[3]) >= 60 || std::stoi(m[4]) >= 60) return "minutes and seconds must be below 60, got '" + t + "'";
+  if (m[1].matched && std::stoi(m[2]) >= 24) return "hours must be below 24 when days are given, got '" + t + "'";
+  return "";
+}
+
 class Problems {
  public:
   void add(const std::string& where, const std::string& key, const std::string& what) {
@@ -38,7 +59,11 @@ std::string kind_of(const YAML::Node& v) {
   if (v.IsMap()) return "a map";
   if (v.IsSequence()) return "a list";
   if (v.IsNull()) return "nothing";
-  return "'" + v.Scalar() + "'";
+  // Quoted on one line: control characters escaped, long values cut.
+  std::string shown;
+  for (char c : v.Scalar().substr(0, 60))
+    shown += c == '\n' ? "\\n" : c == '\r' ? "\\r" : c == '\t' ? "\\t" : std::string(1, c);
+  return "'" + shown + (v.Scalar().size() > 60 ? "...'" : "'");
 }
 
 std::optional<double> number(const YAML::Node& v) {
@@ -218,9 +243,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
           }
           if (r["count"]) {
             const auto count = integer(r["count"]);
-            if (!count || *count < 1 || (*count == 1 && *from != *to)) {
+            if (!count || *count < 1 || *count > kMaxAxisValues || (*count == 1 && *from != *to)) {
               problems.add(at(r["count"]), name + ".range.count",
-                           "must be an integer >= 2 (1 only with from = to), got " + kind_of(r["count"]));
+                           "must be an integer in [2, " + std::to_string(kMaxAxisValues) +
+                               "] (1 only with from = to), got " + kind_of(r["count"]));
               continue;
             }
             for (long long k = 0; k < *count; ++k)
@@ -232,11 +258,13 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
               problems.add(at(r["step"]), name + ".range.step", "must be a number > 0 with to >= from");
               continue;
             }
-            const long long n = (long long)std::floor((*to - *from) / *step + 1e-9) + 1;
-            if (n > 100000) {
-              problems.add(at(r["step"]), name + ".range.step", "gives more than 100000 values");
+            const double values = std::floor((*to - *from) / *step + 1e-9) + 1;
+            if (!(values <= double(kMaxAxisValues))) {
+              problems.add(at(r["step"]), name + ".range.step",
+                           "gives more than " + std::to_string(kMaxAxisValues) + " values");
               continue;
             }
+            const long long n = (long long)values;
             for (long long k = 0; k < n; ++k) axis.values.push_back(range_value(*from + double(k) * *step));
           }
         }
@@ -276,11 +304,15 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
         } else if (!x.IsScalar()) {
           problems.add(at(x), name, "expected a single value, got " + kind_of(x));
         } else if (fk == "time") {
-          static const std::regex time_format(R"((\d+-)?\d{1,2}:\d{2}:\d{2})");
-          if (!std::regex_match(x.Scalar(), time_format))
-            problems.add(at(x), name, "expected [D-]HH:MM:SS, got '" + x.Scalar() + "'");
+          if (const std::string bad = time_problem(x.Scalar()); !bad.empty())
+            problems.add(at(x), name, bad);
           else
             r.time = x.Scalar();
+        } else if (!std::regex_match(x.Scalar(), fk == "memory" ? kSlurmMemory : kSlurmName)) {
+          problems.add(at(x), name,
+                       (fk == "memory" ? "expected a size such as 4000M or 16G (SLURM --mem), got "
+                                       : "expected a SLURM name (letters, digits, _ . -; a list with commas), got ") +
+                           kind_of(x));
         } else {
           (fk == "partition" ? r.partition
            : fk == "account" ? r.account
@@ -312,6 +344,13 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
   }
   if (fraction && amplitude)
     problems.add(spec.axes.front().where, "axes", "A_over_T0 and geometry.thickness.amplitude both set the amplitude");
+  double points = spec.combine == "zip" ? double(spec.axes.front().values.size()) : 1.0;
+  if (spec.combine != "zip")
+    for (const SweepAxis& a : spec.axes) points *= double(a.values.size());
+  if (points > kMaxPoints)
+    problems.add(spec.axes.front().where, "axes",
+                 "the sweep would have " + std::to_string((long long)points) + " points (at most " +
+                     std::to_string((long long)kMaxPoints) + ")");
   if (spec.combine == "zip")
     for (const SweepAxis& a : spec.axes)
       if (a.values.size() != spec.axes.front().values.size())

@@ -159,6 +159,39 @@ TEST(Sweep, InvalidSweepsNameFileLineAndKey) {
             std::string::npos);
 }
 
+// Sizes and values that a SLURM array or a shell would take wrongly are refused, with one line
+// each naming the key: unbounded ranges and products, times out of range, names outside
+// SLURM's character sets (a ';' or a newline would have reached the script verbatim).
+TEST(Sweep, SizesAndResourcesAreBounded) {
+  const std::string base = "scene: {geometry: {width: 4.0, height: 4.0, thickness: {period: 4.0}}}\n";
+  const std::string one_axis = base + "axes:\n  - {key: mesh.level, values: [8]}\noutput: o\n";
+  EXPECT_EQ(error_of(base + "axes:\n  - {key: geometry.thickness.base, range: {from: -1e308, to: 1e308, step: 1}}\n"
+                            "output: o\n"),
+            "sweep.yaml:3: axes[0].range.step: gives more than 100000 values");
+  EXPECT_EQ(error_of(base + "axes:\n  - {key: effects.noise.seed, range: {from: 1, to: 2, count: 300000000}}\n"
+                            "output: o\n"),
+            "sweep.yaml:3: axes[0].range.count: must be an integer in [2, 100000] (1 only with from = to), got "
+            "'300000000'");
+  EXPECT_EQ(
+      error_of(base + "axes:\n  - {key: effects.noise.seed, range: {from: 1, to: 1000, count: 1000}}\n"
+                      "  - {key: effects.noise.amplitude, range: {from: 0.01, to: 0.1, count: 1000}}\noutput: o\n"),
+      "sweep.yaml:3: axes: the sweep would have 1000000 points (at most 100000)");
+  EXPECT_EQ(error_of(one_axis + "resources: {time: \"99:99:99\"}\n"),
+            "sweep.yaml:5: resources.time: minutes and seconds must be below 60, got '99:99:99'");
+  EXPECT_EQ(error_of(one_axis + "resources: {time: \"2-30:00:00\"}\n"),
+            "sweep.yaml:5: resources.time: hours must be below 24 when days are given, got '2-30:00:00'");
+  EXPECT_EQ(error_of(one_axis + "resources: {time: \"48:00:00\", partition: \"short,long\", memory: 16G}\n"), "");
+  EXPECT_EQ(
+      error_of(one_axis + "resources: {partition: \"a;b\"}\n"),
+      "sweep.yaml:5: resources.partition: expected a SLURM name (letters, digits, _ . -; a list with commas), got "
+      "'a;b'");
+  EXPECT_EQ(error_of(one_axis + "resources: {mpi: \"pmix\\n#SBATCH --wrap=x\"}\n"),
+            "sweep.yaml:5: resources.mpi: expected a SLURM name (letters, digits, _ . -; a list with commas), got "
+            "'pmix\\n#SBATCH --wrap=x'");
+  EXPECT_EQ(error_of(one_axis + "resources: {memory: \"16 GB\"}\n"),
+            "sweep.yaml:5: resources.memory: expected a size such as 4000M or 16G (SLURM --mem), got '16 GB'");
+}
+
 TEST(Sweep, SlurmScriptRunsEveryPointAsAnArrayTask) {
   const SweepSpec spec = parse_sweep(kProduct, "/data/sweeps/product.yaml");
   const std::string s = slurm_array_script(spec, 24, "/opt/gyrify", "/data/sweeps/product.yaml", "/scratch/me");
