@@ -455,6 +455,10 @@ int run_simulation(const SimulationRequest& request) {
       file->set_attribute(std::string("effect_") + effect + "_time_share",
                           it == term_times.end() ? 0.0 : it->second / total);
     }
+    if (!result.branch_switch_failure.empty()) {
+      file->set_attribute("branch_switching_failure", result.branch_switch_failure);
+      std::fprintf(stderr, "gyrify run: branch switching %s\n", result.branch_switch_failure.c_str());
+    }
     file->set_attribute("last_converged_theta", result.last_theta);
     file->set_attribute("accepted_steps", result.steps);
     file->set_attribute("step_cuts", result.total_cuts);

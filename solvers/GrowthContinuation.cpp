@@ -114,7 +114,15 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     if (!first) remember(u, theta);
     u.update(1.0, trial, 0.0);
     if (branch_switch_ && !branch_switch_->done()) {
-      const BranchSwitchRecord b = branch_switch_->after_step(u);
+      BranchSwitchRecord b;
+      try {
+        b = branch_switch_->after_step(u);
+      } catch (const std::exception& e) {
+        // An optional analysis: the run goes on from the converged state, without switching.
+        u.update(1.0, trial, 0.0);
+        branch_switch_ = nullptr;
+        result.branch_switch_failure = at_theta("failed", target) + ": " + e.what();
+      }
       rec.stability_tested = b.tested;
       rec.negative_eigenvalue = b.eigenvalue;
       rec.branch_switched = b.switched;

@@ -56,7 +56,8 @@ struct ContinuationResult {
   double last_theta = 0.0;  // last converged growth
   int steps = 0;
   int total_cuts = 0;
-  double next_increment = 0.0;  // growth increment the next step would take
+  double next_increment = 0.0;        // growth increment the next step would take
+  std::string branch_switch_failure;  // why branch switching stopped ("" if it did not fail)
 };
 
 class GrowthContinuation {

@@ -72,4 +72,12 @@ inline int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
+// The whole content of a file ("" if it cannot be read).
+inline std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes;
+  for (char c; in.get(c);) bytes += c;
+  return bytes;
+}
+
 }  // namespace gyrify_test

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "engine/io/ResultFile.hpp"
@@ -29,13 +28,6 @@ effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
 output: {fields_every: 1, checkpoint_every: 3}
 )";
 
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
@@ -46,7 +38,7 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   // An earlier, finished result in the same folder.
   const ProcessResult first = run("run " + scene.string() + " -o " + (dir / "earlier.h5").string() + " --quiet");
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const std::string earlier = bytes_of(dir / "earlier.h5");
+  const std::string earlier = file_bytes(dir / "earlier.h5");
 
   // The same run with room for 60 % of that result (PMIx kept off files, which MPI_Init needs).
   const std::size_t limit_kib = earlier.size() * 6 / 10 / 1024;
@@ -64,7 +56,7 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   EXPECT_NE(output.find("gyrify run: failed: "), std::string::npos) << output;
   EXPECT_NE(output.find("File too large"), std::string::npos) << output;
 
-  EXPECT_EQ(bytes_of(dir / "earlier.h5"), earlier);
+  EXPECT_EQ(file_bytes(dir / "earlier.h5"), earlier);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out + ".checkpoint.tmp"));
   // The status is the failure where the file still had room for it, else the last one written.

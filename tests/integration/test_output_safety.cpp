@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 
 #include "tests/integration/GyrifyProcess.hpp"
@@ -28,13 +27,6 @@ mesh: {cells_x: 16, gray_cells: 2}
 growth: {start: 1.0, stop: 1.04, step: 0.02}
 )";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int line_count(const std::string& text) {
   int lines = 0;
   for (char c : text) lines += c == '\n';
@@ -51,7 +43,7 @@ struct Occupied {
 };
 
 void text_file(const fs::path& p) { std::ofstream(p) << "a user's notes\n"; }
-bool still_text(const fs::path& p) { return read_text(p) == "a user's notes\n"; }
+bool still_text(const fs::path& p) { return file_bytes(p) == "a user's notes\n"; }
 
 class OccupiedOutput : public ::testing::TestWithParam<Occupied> {};
 
@@ -69,7 +61,7 @@ TEST_P(OccupiedOutput, IsRefusedBeforeComputingAndLeftAlone) {
   EXPECT_NE(r.output.find(occupied.filename().string()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(o.why), std::string::npos) << r.output;
   EXPECT_TRUE(o.unchanged(occupied)) << occupied;
-  EXPECT_EQ(read_text(scene), kScene);
+  EXPECT_EQ(file_bytes(scene), kScene);
   EXPECT_FALSE(fs::exists(dir / (std::string(o.output) + ".partial")));
 }
 
@@ -77,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cli, OccupiedOutput,
     ::testing::Values(
         Occupied{"the_scene", "scene.yaml", "scene.yaml", nullptr,
-                 [](const fs::path& p) { return read_text(p) == kScene; }, "is the run's input"},
+                 [](const fs::path& p) { return file_bytes(p) == kScene; }, "is the run's input"},
         Occupied{"empty_directory", "out.h5", "out.h5", [](const fs::path& p) { fs::create_directory(p); },
                  [](const fs::path& p) { return fs::is_directory(p) && fs::is_empty(p); }, "is a directory"},
         Occupied{"full_directory", "out.h5", "out.h5",
