@@ -384,7 +384,7 @@ int run_simulation(const SimulationRequest& request) {
   } catch (const std::exception& e) {
     // The .partial keeps every accepted step, the fields stored and the last checkpoint; its
     // status says what stopped the run (main's handler prints the message and exits 3).
-    if (root) record_failure(*file, "failed after theta = " + std::to_string(last_theta) + ": " + e.what());
+    if (root) record_failure(*file, at_theta("failed after the step", last_theta) + ": " + e.what());
     throw;
   }
   progress.finish(result.status);

@@ -62,7 +62,7 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   // The status is the failure where the file still had room for it, else the last one written.
   const ResultReader partial(out + ".partial");
   const std::string status = partial.status();
-  EXPECT_TRUE(status.rfind("failed after theta = ", 0) == 0 || status == "running") << status;
+  EXPECT_TRUE(status.rfind("failed after the step at theta = ", 0) == 0 || status == "running") << status;
   const std::vector<double> thetas = partial.step_series("theta");
   ASSERT_GE(thetas.size(), 4u);
   const ResultReader checkpoint(out + ".checkpoint");
