@@ -69,9 +69,10 @@ MemoryEstimate estimate_memory(const Scene& scene, const MeshSize& size, int ran
 }
 
 double available_memory() {
+  // Without a cgroup limit ("max", or no cgroup files) the difference is inf or NaN: no bound.
   const double cgroup = read_number("/sys/fs/cgroup/memory.max") - read_number("/sys/fs/cgroup/memory.current");
   const double limit = std::min(rlimit_bytes(RLIMIT_AS), rlimit_bytes(RLIMIT_DATA));
-  return std::min({meminfo_available(), std::isnan(cgroup) ? meminfo_available() : cgroup, limit});
+  return std::min({meminfo_available(), std::isnan(cgroup) ? limit : cgroup, limit});
 }
 
 std::optional<double> parse_memory_size(const std::string& text) {

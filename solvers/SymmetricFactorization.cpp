@@ -131,13 +131,24 @@ struct SymmetricFactorization::Impl {
     return any != 0;
   }
 
-  void point_at_entries(const CrsMatrix& K) {
-    id.n = MUMPS_INT(K.getGlobalNumRows());
+  // MUMPS reads the gathered entries of an n x n matrix (values: none for an analysis only).
+  void point_at_entries(Tpetra::global_size_t n) {
+    id.n = MUMPS_INT(n);
     id.nz_loc = MUMPS_INT(rows.size());
     id.nnz_loc = MUMPS_INT8(rows.size());
     id.irn_loc = rows.data();
     id.jcn_loc = cols.data();
-    id.a_loc = values.data();
+    id.a_loc = values.empty() ? nullptr : values.data();
+  }
+
+  // The symbolic analysis of the pattern pointed at, timed and counted.
+  bool analyse() {
+    const auto t0 = std::chrono::steady_clock::now();
+    Teuchos::TimeMonitor tm(analysis_timer());
+    const bool ok = run(1);
+    counts.analysis_seconds += seconds_since(t0);
+    ++counts.analyses;
+    return ok;
   }
 
   // Runs one MUMPS phase; on "not enough workspace" (INFOG(1) = -8, -9) raises the memory
@@ -174,19 +185,9 @@ SymmetricFactorization::~SymmetricFactorization() = default;
 
 void SymmetricFactorization::fix_pivot_order(const CrsGraph& pattern) {
   Impl& m = *impl_;
-  const auto t0 = std::chrono::steady_clock::now();
-  Teuchos::TimeMonitor tm(analysis_timer());
-  std::vector<double> no_values;
-  Impl::lower_triangle(pattern, nullptr, m.rows, m.cols, no_values);
-  m.id.n = MUMPS_INT(pattern.getGlobalNumRows());
-  m.id.nz_loc = MUMPS_INT(m.rows.size());
-  m.id.nnz_loc = MUMPS_INT8(m.rows.size());
-  m.id.irn_loc = m.rows.data();
-  m.id.jcn_loc = m.cols.data();
-  m.id.a_loc = nullptr;
-  const bool ordered = m.run(1);
-  m.counts.analysis_seconds += seconds_since(t0);
-  ++m.counts.analyses;
+  Impl::lower_triangle(pattern, nullptr, m.rows, m.cols, m.values);
+  m.point_at_entries(pattern.getGlobalNumRows());
+  const bool ordered = m.analyse();
   m.analysed = m.factored = false;  // the next factor() analyses its own pattern with this order
   m.rows.clear();
   m.cols.clear();
@@ -203,13 +204,9 @@ bool SymmetricFactorization::factor(const CrsMatrix& K) {
   m.factored = false;
   m.maps_for(K);
   const bool new_pattern = m.gather_entries(K);
-  m.point_at_entries(K);
+  m.point_at_entries(K.getGlobalNumRows());
   if (new_pattern) {
-    const auto t0 = std::chrono::steady_clock::now();
-    Teuchos::TimeMonitor tm(analysis_timer());
-    m.analysed = m.run(1);
-    m.counts.analysis_seconds += seconds_since(t0);
-    ++m.counts.analyses;
+    m.analysed = m.analyse();
     if (!m.analysed) return false;
   }
   const auto t0 = std::chrono::steady_clock::now();
