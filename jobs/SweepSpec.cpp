@@ -92,6 +92,43 @@ std::string range_value(double x) {
   return buf;
 }
 
+// The resources block (a map): each key validated, SLURM's formats and character sets included.
+template <class Locate>
+void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, Problems& problems) {
+  const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
+                                               "memory", "mpi",  "throttle",  "signal_lead"};
+  for (const auto& f : v) {
+    const std::string fk = f.first.Scalar();
+    const std::string name = "resources." + fk;
+    const YAML::Node& x = f.second;
+    if (!resource_keys.count(fk)) {
+      problems.add(at(f.first), name,
+                   "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
+    } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead") {
+      const auto n = integer(x);
+      const long long lo = fk == "ranks" ? 1 : 0;
+      if (!n || *n < lo || *n > 100000)
+        problems.add(at(x), name, "must be an integer in [" + std::to_string(lo) + ", 100000], got " + kind_of(x));
+      else
+        (fk == "ranks" ? r.ranks : fk == "throttle" ? r.throttle : r.signal_lead) = int(*n);
+    } else if (!x.IsScalar()) {
+      problems.add(at(x), name, "expected a single value, got " + kind_of(x));
+    } else if (fk == "time") {
+      if (const std::string bad = time_problem(x.Scalar()); !bad.empty())
+        problems.add(at(x), name, bad);
+      else
+        r.time = x.Scalar();
+    } else if (!std::regex_match(x.Scalar(), fk == "memory" ? kSlurmMemory : kSlurmName)) {
+      problems.add(at(x), name,
+                   (fk == "memory" ? "expected a size such as 4000M or 16G (SLURM --mem), got "
+                                   : "expected a SLURM name (letters, digits, _ . -; a list with commas), got ") +
+                       kind_of(x));
+    } else {
+      (fk == "partition" ? r.partition : fk == "account" ? r.account : fk == "memory" ? r.memory : r.mpi) = x.Scalar();
+    }
+  }
+}
+
 }  // namespace
 
 SweepSpec parse_sweep(const std::string& text, const std::string& path) {
@@ -111,10 +148,8 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
   if (!root.IsMap()) throw SweepError(path + ":1: (top level): expected a map of sweep keys, got " + kind_of(root));
 
   const std::set<std::string> top = {"scene", "set", "axes", "combine", "output", "resources"};
-  const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
-                                               "memory", "mpi",  "throttle",  "signal_lead"};
   std::set<std::string> seen;
-  YAML::Node scene, set, axes, resources;
+  YAML::Node scene, set, axes;
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>("");
     if (!top.count(key)) {
@@ -281,45 +316,11 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
       else
         spec.output = v.Scalar();
     } else if (key == "resources") {
-      resources = v;
       if (!v.IsMap()) {
         problems.add(at(v), key, "expected a map, got " + kind_of(v));
         continue;
       }
-      SweepResources& r = spec.resources;
-      for (const auto& f : v) {
-        const std::string fk = f.first.Scalar();
-        const std::string name = "resources." + fk;
-        const YAML::Node& x = f.second;
-        if (!resource_keys.count(fk)) {
-          problems.add(at(f.first), name,
-                       "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
-        } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead") {
-          const auto n = integer(x);
-          const long long lo = fk == "ranks" ? 1 : 0;
-          if (!n || *n < lo || *n > 100000)
-            problems.add(at(x), name, "must be an integer in [" + std::to_string(lo) + ", 100000], got " + kind_of(x));
-          else
-            (fk == "ranks" ? r.ranks : fk == "throttle" ? r.throttle : r.signal_lead) = int(*n);
-        } else if (!x.IsScalar()) {
-          problems.add(at(x), name, "expected a single value, got " + kind_of(x));
-        } else if (fk == "time") {
-          if (const std::string bad = time_problem(x.Scalar()); !bad.empty())
-            problems.add(at(x), name, bad);
-          else
-            r.time = x.Scalar();
-        } else if (!std::regex_match(x.Scalar(), fk == "memory" ? kSlurmMemory : kSlurmName)) {
-          problems.add(at(x), name,
-                       (fk == "memory" ? "expected a size such as 4000M or 16G (SLURM --mem), got "
-                                       : "expected a SLURM name (letters, digits, _ . -; a list with commas), got ") +
-                           kind_of(x));
-        } else {
-          (fk == "partition" ? r.partition
-           : fk == "account" ? r.account
-           : fk == "memory"  ? r.memory
-                             : r.mpi) = x.Scalar();
-        }
-      }
+      parse_resources(v, at, spec.resources, problems);
     }
   }
   for (const char* required : {"scene", "axes", "output"})
