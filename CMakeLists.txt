@@ -49,7 +49,7 @@ add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp en
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
 
-# The plate stability model (SPEC.md section 7): dense LAPACK through Teuchos, no Tpetra.
+# The plate stability model (docs/physics.md, The analytic model): dense LAPACK through Teuchos, no Tpetra.
 add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)
 target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_plate PUBLIC trilinos_iface)

@@ -1,5 +1,5 @@
 // gyrify stability: the linear stability of a plate with sinusoidally varying bending rigidity
-// on an elastic half-space (SPEC.md section 7; engine/plate/PlateStability.hpp). L = 1 and
+// on an elastic half-space (docs/physics.md, The analytic model; engine/plate/PlateStability.hpp). L = 1 and
 // kappa0 = 1: --kappa-ratio is kappa1 / kappa0, --E-hat is in kappa0 / L^3, gamma in kappa0 / L^2.
 #include <cmath>
 #include <cstdio>

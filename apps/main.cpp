@@ -32,7 +32,7 @@ const char* kUsage =
     "        validate the scene, print it with all defaults, the mesh it gives and the memory\n"
     "        it needs\n"
     "  stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N] [-o OUT.h5]\n"
-    "        linear stability of a plate of varying rigidity on a half-space (SPEC.md section 7)\n"
+    "        linear stability of a plate of varying rigidity on a half-space (docs/physics.md, The analytic model)\n"
     "  sweep  expand|run|status|reduce|task SWEEP.yaml [options]\n"
     "        a sweep over scene keys: SLURM array script, local runs, phase map (gyrify sweep)\n"
     "  --version\n";

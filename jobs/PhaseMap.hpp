@@ -1,5 +1,5 @@
 // `gyrify sweep reduce`: every point's result file into one HDF5 phase map over the base
-// thickness T0 and the amplitude A (SPEC.md section 6), each cell averaged over the seeds.
+// thickness T0 and the amplitude A (docs/physics.md, The runs of the study), each cell averaged over the seeds.
 //
 // Layout (nT = number of T0 values, nA = of the amplitude axis, nS = of seeds):
 //   /T0                      [nT]          base thickness [cm]

@@ -126,7 +126,8 @@ struct StepSolver::Impl {
 
   void common_parameters(ParameterList& p) const {
     auto& print = p.sublist("Printing");
-    // Identical on every rank (STACK.md pitfall 2). GYRIFY_NOX_VERBOSE=1 prints every Newton
+    // Identical on every rank: NOX computes extra collective norms only when it prints, so a
+    // rank-dependent verbosity deadlocks. GYRIFY_NOX_VERBOSE=1 prints every Newton
     // iteration and line search, for diagnosing a step that does not converge.
     const bool verbose = std::getenv("GYRIFY_NOX_VERBOSE") != nullptr;
     print.set("Output Information", verbose ? NOX::Utils::Error + NOX::Utils::Warning + NOX::Utils::OuterIteration +

@@ -1,4 +1,4 @@
-// Solves one growth step, R(u; theta) = 0, with NOX (SPEC.md section 4):
+// Solves one growth step, R(u; theta) = 0, with NOX (docs/physics.md, Solving a growth step):
 //  1. line-search Newton (backtracking on ||R||); linear solves by the direct route (MUMPS
 //     L D L^T, which also gives the inertia) or Krylov + AMG (solvers/LinearSolverSetup.hpp). On
 //     the direct route Newton stops as soon as a factored tangent is indefinite;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures and tables of the plate stability model (SPEC.md section 7, docs/plate_stability.md),
+"""Figures and tables of the plate stability model (docs/physics.md, The analytic model, docs/plate_stability.md),
 from `gyrify stability` runs:
   (a) the critical modes for kappa1/kappa0 in {0, 0.3, 0.5, 0.7, 0.9} at E_hat = 2000 kappa0/L^3;
   (b) for kappa1/kappa0 = 0.5, the unstable modes at several gamma below gamma_c;

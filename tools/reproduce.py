@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Run one of the study's figures (SPEC.md section 6) from the scenes in configs/paper/ and
+"""Run one of the study's figures (docs/physics.md, The runs of the study) from the scenes in configs/paper/ and
 draw it.
 
   tools/reproduce.py --list

@@ -1,4 +1,4 @@
-# Second of the three shapes the study compares with brain sections (SPEC.md section 6): T0 =
+# Second of the three shapes the study compares with brain sections (docs/physics.md, The runs of the study): T0 =
 # 0.500, A = 0.180, L_t = L_b = 10 cm.
 #
 # Resolution: about 2^12 cells, the reduced default for a 2-core machine (the thinnest cortex

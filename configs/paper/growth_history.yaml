@@ -1,4 +1,4 @@
-# Growth history of the study (SPEC.md section 6): T0 = 0.45, A = 0.315 (0.7 T0), L_t = L_b =
+# Growth history of the study (docs/physics.md, The runs of the study): T0 = 0.45, A = 0.315 (0.7 T0), L_t = L_b =
 # 10 cm. Expected: first one deep sulcus at the thickness minimum, then more sulci, then
 # shallow sulci at the thickest parts.
 #

@@ -1,4 +1,4 @@
-# Homogeneous cortex of the study (SPEC.md section 6): A = 0, L_b = 100 cm, much larger than
+# Homogeneous cortex of the study (docs/physics.md, The runs of the study): A = 0, L_b = 100 cm, much larger than
 # the fold wavelength (about 5.96 T0). The study runs T0 in [0.1, 0.5]; this file sets
 # T0 = 0.25, the thickness whose observables the study shows against theta.
 #

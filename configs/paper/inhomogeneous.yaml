@@ -1,4 +1,4 @@
-# Uneven cortex of the study (SPEC.md section 6): L_t = L_b = 10 cm, one thickness period; the
+# Uneven cortex of the study (docs/physics.md, The runs of the study): L_t = L_b = 10 cm, one thickness period; the
 # study varies T0 in [0.1, 0.5] and A in [0, 0.9] T0 and shows the shapes at theta = 2.5 for
 # several A. This file: T0 = 0.3, A = 0.5 T0.
 #

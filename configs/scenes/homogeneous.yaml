@@ -1,4 +1,4 @@
-# Homogeneous cortex (A = 0, SPEC.md section 6): constant thickness T0 = 0.25 on a
+# Homogeneous cortex (A = 0, docs/physics.md, The runs of the study): constant thickness T0 = 0.25 on a
 # 20 x 20 slab, about 2^12 cells. The study's production runs use width 100 (much
 # larger than the fold wavelength, about 5.96 T0 = 1.5): try --set geometry.width=100.
 # Every key not written here takes its default; see configs/README.md.

@@ -1,4 +1,4 @@
-# The study's phase map (SPEC.md section 6): theta_c over T0 in [0.1, 0.5] and A/T0 in [0, 0.9]
+# The study's phase map (docs/physics.md, The runs of the study): theta_c over T0 in [0.1, 0.5] and A/T0 in [0, 0.9]
 # on the 10 cm slab with one thickness period, 3 seeds per point: 9 x 10 x 3 = 270 runs at the
 # cluster resolution of about 2^16 cells, each stopped 3 steps after theta_c, with the
 # bifurcation search of the unfolded branch. On a SLURM cluster:

@@ -1,5 +1,5 @@
 # Small phase map of the critical growth theta_c over the base thickness T0 and the amplitude
-# A of the thickness modulation (SPEC.md section 6), each point with 3 seeds: 3 x 4 x 3 = 36 runs,
+# A of the thickness modulation (docs/physics.md, The runs of the study), each point with 3 seeds: 3 x 4 x 3 = 36 runs,
 # coarse (128 columns on the study's 10 cm slab, 4 cells across the cortex), each stopped 2 steps
 # after theta_c. About 4 minutes on 2 cores:
 #   gyrify sweep run configs/sweeps/phase_map_small.yaml -j 2

@@ -1,4 +1,4 @@
-// Random perturbation forces along y on gray-matter nodes (SPEC.md section 3):
+// Random perturbation forces along y on gray-matter nodes (docs/physics.md, Loading and boundary conditions):
 //   f_y(n) = A_n * xi_n * E_GM / T0,   xi_n uniform in [-a, a),
 // with A_n the lumped reference area of node n over the gray cells around it (area/4 per cell)
 // and xi_n drawn from a counter-based generator keyed by (seed, global node id) — the same

@@ -1,4 +1,4 @@
-// Self-contact of the top surface (SPEC.md section 4): a barrier between every top-surface node
+// Self-contact of the top surface (docs/physics.md, Self-contact): a barrier between every top-surface node
 // and every top-surface segment not incident to it (SurfaceBarrier.hpp), in the deformed
 // configuration, across the periodic seam and across MPI ranks.
 //   W_contact = kappa * sum_(p, segment) b(s(p, segment)),   kappa = stiffness * E_GM / s_hat,

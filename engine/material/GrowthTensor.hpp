@@ -1,4 +1,4 @@
-// Growth tensor of the gray matter (SPEC.md section 2): tangential growth along x,
+// Growth tensor of the gray matter (docs/physics.md, Material and growth): tangential growth along x,
 //   F_g = diag(theta, 1) = theta I + (1 - theta) e_y (x) e_y,   J_g = det F_g = theta.
 // In the white matter F_g = I (theta = 1). Knows nothing of meshes.
 #pragma once

@@ -1,4 +1,4 @@
-// Compressible neo-Hookean law, plane strain (SPEC.md section 2). See NeoHookean.hpp.
+// Compressible neo-Hookean law, plane strain (docs/physics.md, Material and growth). See NeoHookean.hpp.
 //
 // Everything is evaluated from H = F_e - I (exact in floating point near I), in forms free of
 // cancellation near F_e = I:

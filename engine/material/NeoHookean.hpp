@@ -1,5 +1,5 @@
 // Compressible neo-Hookean law of the elastic part of the deformation, plane strain
-// (SPEC.md section 2). Symbols:
+// (docs/physics.md, Material and growth). Symbols:
 //   F_e   elastic deformation gradient (2x2; F_zz = 1), J_e = det F_e
 //   psi   strain energy per unit grown volume
 //         psi = mu/2 (tr(F_e^T F_e) - 2 - 2 ln J_e) + lambda/2 (ln J_e)^2

@@ -1,4 +1,4 @@
-// Structured, x-periodic quadrilateral mesh of the slab [0, L_b) x [0, H] (SPEC.md section 1).
+// Structured, x-periodic quadrilateral mesh of the slab [0, L_b) x [0, H] (docs/physics.md, The body).
 //
 // Node (i, j), i = 0..nx-1 (periodic: column nx is column 0), j = 0..ny (row 0 is the clamped
 // bottom, row ny the free top), has global id j * nx + i. Cell (i, j), j = 0..ny-1, has id

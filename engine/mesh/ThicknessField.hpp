@@ -1,4 +1,4 @@
-// Cortical thickness along the slab (SPEC.md section 1):
+// Cortical thickness along the slab (docs/physics.md, The body):
 //   T(X_x) = T0 + A sin(2 pi X_x / L_t)
 // The gray matter occupies X_y > H - T(X_x).
 #pragma once

@@ -1,5 +1,5 @@
 // Self-intersection of the deformed top surface: how many pairs of its segments cross. An
-// independent check of self-contact (SPEC.md section 4: no surface node may end a step inside
+// independent check of self-contact (docs/physics.md, Self-contact: no surface node may end a step inside
 // another cell), computed from positions alone, with no knowledge of the contact barrier.
 // Pure function: no Trilinos, no MPI.
 #pragma once

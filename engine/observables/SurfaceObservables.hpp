@@ -1,4 +1,4 @@
-// Per-step observables of the deformed top surface (SPEC.md section 5): contour length, mean
+// Per-step observables of the deformed top surface (docs/physics.md, What is measured): contour length, mean
 // squared curvature, cortical thickness (mean, in sulci, in gyri) and the spectrum of u_y along
 // the top surface with its mean wavenumber and wavelength; and theta_c, the first growth at which
 // a series reaches a threshold. Pure functions: no Trilinos, no MPI (give them the whole surface).

@@ -1,5 +1,5 @@
 // Linear stability of a thin plate of varying bending rigidity on an elastic half-space under a
-// uniform surface tension (SPEC.md section 7; docs/plate_stability.md). On the period [0, L),
+// uniform surface tension (docs/physics.md, The analytic model; docs/plate_stability.md). On the period [0, L),
 // deflection h(x) = sum_n a_n cos(k_n x) + b_n sin(k_n x), k_n = 2 pi n / L, n = 1 .. N (the
 // mean mode dropped), the energy
 //   E(h) = 1/2 int_0^L kappa(x) h''^2 dx + gamma/2 int_0^L h'^2 dx + 1/2 E_hat int_0^L h |d|h dx,

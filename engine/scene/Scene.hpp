@@ -10,7 +10,7 @@
 
 namespace gyrify {
 
-// T(x) = base + amplitude * sin(2 pi x / period)   (SPEC.md section 1)
+// T(x) = base + amplitude * sin(2 pi x / period)   (docs/physics.md, The body)
 struct ThicknessSpec {
   double base = 0.45;      // T0 [cm]
   double amplitude = 0.0;  // A [cm], 0 <= A < T0
@@ -63,7 +63,7 @@ struct NoiseSpec {
   bool redraw_each_step = false;
 };
 
-// Self-contact of the top surface (SPEC.md section 4; engine/contact/SurfaceContactTerm.hpp):
+// Self-contact of the top surface (docs/physics.md, Self-contact; engine/contact/SurfaceContactTerm.hpp):
 // a barrier acting below the distance `distance` x (cell width), of strength
 // stiffness * E_GM / (distance x cell width)^2.
 struct ContactSpec {
@@ -121,7 +121,7 @@ struct OutputSpec {
   int checkpoint_every = 20;  // write <output>.checkpoint every N accepted steps (0 = only on a signal)
 };
 
-// Observables of the deformed surface (SPEC.md section 5; engine/observables/).
+// Observables of the deformed surface (docs/physics.md, What is measured; engine/observables/).
 struct ObservablesSpec {
   // Every observable group a run may compute; a group not in `compute` is never computed.
   //   contour_length      /steps/contour_length

@@ -84,7 +84,7 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
   EXPECT_NEAR(f.step_series("contour_length").front(), 6.0, 0.01 * 6.0);
   const auto det = f.step_series("min_det_F");
   EXPECT_GT(*std::min_element(det.begin(), det.end()), 0.0);
-  // Sulci end thinner than gyri (SPEC.md section 6): the cortex is compressed at the bottom of
+  // Sulci end thinner than gyri (docs/physics.md, The runs of the study): the cortex is compressed at the bottom of
   // a fold and stretched over its crest.
   const double sulcal = f.step_series("sulcal_thickness").back();
   const double gyral = f.step_series("gyral_thickness").back();

@@ -1,4 +1,4 @@
-// The exact pre-buckling state (SPEC.md section 2), on 1 and 2 ranks: with noise off, a
+// The exact pre-buckling state (docs/physics.md, Material and growth), on 1 and 2 ranks: with noise off, a
 // homogeneous slab grown to theta = 1.2 stays flat, u_x = 0, the white matter is undeformed and
 // the gray matter thickens by the stretch s solving mu (s^2 - 1) + lambda ln(s / theta) = 0
 // (P_yy = 0 for F = diag(1, s), F_e = diag(1/theta, s)): u_y = (s - 1)(Y - (H - T)) in the cortex.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks a reduced phase map (jobs/PhaseMap.hpp) of configs/sweeps/phase_map_small.yaml:
 complete (every point done, no NaN in theta_c), consistent (the means are the means of the
-per-seed values), and theta_c falls as A grows at fixed T0 (SPEC.md section 6).
+per-seed values), and theta_c falls as A grows at fixed T0 (docs/physics.md, The runs of the study).
 
 The trend is asserted with the seed noise in mind: for every T0 the mean theta_c at the largest
 A/T0 lies below the mean at A = 0 by more than three standard errors of the difference, and

@@ -1,4 +1,4 @@
-// Unit tests of the plane-strain neo-Hookean law (engine/material), SPEC.md section 2.
+// Unit tests of the plane-strain neo-Hookean law (engine/material), docs/physics.md, Material and growth
 #include <gtest/gtest.h>
 
 #include "tests/unit/ArrayNorms.hpp"
@@ -222,7 +222,7 @@ TEST(NeoHookean, InvertedEnergyIsInfinite) {
   EXPECT_EQ(kGray.energy({1.0, 2.0, 1.0, 2.0}), std::numeric_limits<double>::infinity());
 }
 
-// SPEC.md section 2 exact check, point level. Before folding u_x = 0 and the GM is uniformly
+// docs/physics.md, Material and growth exact check, point level. Before folding u_x = 0 and the GM is uniformly
 // grown: F = diag(1, s), F_g = diag(theta, 1), so F_e = diag(1/theta, s), J_e = s / theta,
 // F_e^-T = diag(theta, 1/s). Then
 //   P_e_yy = mu (s - 1/s) + lambda ln(s/theta) / s, P_e_xy = P_e_yx = 0,

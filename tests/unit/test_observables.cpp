@@ -1,4 +1,4 @@
-// Surface observables (SPEC.md section 5) on surfaces with known answers: a flat slab; a pure
+// Surface observables (docs/physics.md, What is measured) on surfaces with known answers: a flat slab; a pure
 // sinusoid (arc length and mean squared curvature against fine quadrature, second-order
 // convergence, the spectrum of a pure mode); zigzags with exact curvature and thickness; a rigid
 // translation across the periodic seam; theta_c by first_crossing; the observable selection;

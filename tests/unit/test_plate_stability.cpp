@@ -1,4 +1,4 @@
-// The plate stability model (SPEC.md section 7, engine/plate/PlateStability.hpp): the
+// The plate stability model (docs/physics.md, The analytic model, engine/plate/PlateStability.hpp): the
 // homogeneous threshold against its closed form, the Hessian's symmetry and its quadratic form
 // against the energy by direct quadrature in x for random smooth deflections, convergence in the
 // truncation, and the localisation of the critical mode at the rigidity minimum.

@@ -1,4 +1,4 @@
-// Unit tests of the Q1 element kernel (engine/assembly/QuadElement), SPEC.md section 2.
+// Unit tests of the Q1 element kernel (engine/assembly/QuadElement), docs/physics.md, Material and growth
 #include <gtest/gtest.h>
 
 #include "tests/unit/ArrayNorms.hpp"
@@ -339,7 +339,7 @@ TEST(QuadElement, RequestsAreIndependent) {
   }
 }
 
-// SPEC.md section 2 exact check at the element level: a GM cell (any shape) uniformly grown
+// docs/physics.md, Material and growth exact check at the element level: a GM cell (any shape) uniformly grown
 // with u = (0, (s - 1) Y), s the root of mu (s^2 - 1) + lambda ln(s/theta) = 0, has P_yy = P_yx = 0,
 // so every y-component of its nodal forces vanishes (r_ay = int P_yJ dN_a/dX_J).
 TEST(QuadElement, SpecUniformGrowthHasNoVerticalForces) {

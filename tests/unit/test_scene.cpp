@@ -148,16 +148,16 @@ TEST(SceneDefaults, EmptyTextGivesTheDefaultsOfSceneHpp) {
 
 TEST(SceneDefaults, MatchTheSpec) {
   const Scene s = parse_scene("# only a comment\n", "<string>");
-  EXPECT_EQ(s.materials.gray.E / s.materials.white.E, 3.0);  // SPEC.md 2
+  EXPECT_EQ(s.materials.gray.E / s.materials.white.E, 3.0);  // docs/physics.md, Material and growth
   EXPECT_EQ(s.materials.gray.nu, 0.35);
   EXPECT_EQ(s.materials.white.nu, 0.35);
-  EXPECT_EQ(s.growth.start, 1.0);  // SPEC.md 3
+  EXPECT_EQ(s.growth.start, 1.0);  // docs/physics.md, Loading and boundary conditions
   EXPECT_EQ(s.growth.stop, 2.5);
   EXPECT_EQ(s.growth.step, 0.01);
   EXPECT_EQ(s.effects.noise.amplitude, 0.07);
   EXPECT_TRUE(s.effects.noise.enabled);
   EXPECT_FALSE(s.effects.noise.redraw_each_step);
-  EXPECT_EQ(s.solver.newton.line_search, "backtrack");  // SPEC.md 4
+  EXPECT_EQ(s.solver.newton.line_search, "backtrack");  // docs/physics.md, Solving a growth step
 }
 
 TEST(SceneDefaults, EmptyBlocksKeepDefaults) {
