@@ -45,9 +45,13 @@ add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_geometry)
 
+# The names of everything written for others to read (engine/io/ResultSchema.hpp): no dependency.
+add_library(gyrify_schema STATIC engine/io/ResultSchema.cpp)
+target_include_directories(gyrify_schema PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_io PUBLIC hdf5::hdf5 MPI::MPI_C)
+target_link_libraries(gyrify_io PUBLIC gyrify_schema hdf5::hdf5 MPI::MPI_C)
 
 # The plate stability model (docs/physics.md, The analytic model): dense LAPACK through Teuchos, no Tpetra.
 add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)
@@ -77,7 +81,7 @@ add_library(gyrify_solvers STATIC
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
   solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
-target_link_libraries(gyrify_solvers PUBLIC gyrify_engine ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
+target_link_libraries(gyrify_solvers PUBLIC gyrify_engine gyrify_schema ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # --- the program ---------------------------------------------------------------------------------
 set(GYRIFY_VERSION_CPP ${PROJECT_BINARY_DIR}/generated/Version.cpp)

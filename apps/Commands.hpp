@@ -4,15 +4,16 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/ResultSchema.hpp"
+
 namespace gyrify {
 
-// Exit codes shared by the subcommands.
-enum ExitCode : int {
-  kExitConverged = 0,
-  kExitUsage = 2,       // bad command line or invalid scene: nothing was computed
-  kExitFailed = 3,      // a step would not converge, or the computation failed (memory, disk, a library)
-  kExitInterrupted = 4  // a signal stopped the run; the result file says where
-};
+// The exit codes shared by the subcommands are in the result schema (sweeps read them too).
+using schema::ExitCode;
+using schema::kExitConverged;
+using schema::kExitFailed;
+using schema::kExitInterrupted;
+using schema::kExitUsage;
 
 int run_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);

@@ -4,6 +4,7 @@
 
 #include <ctime>
 
+#include "engine/io/ResultSchema.hpp"
 #ifndef GYRIFY_BUILD_TYPE
 #define GYRIFY_BUILD_TYPE "unknown"
 #endif
@@ -16,12 +17,13 @@ std::map<std::string, std::string> provenance(int ranks) {
   char date[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return {{"program", "gyrify"},
-          {"git_hash", git_hash()},
-          {"build_type", GYRIFY_BUILD_TYPE},
-          {"ranks", std::to_string(ranks)},
-          {"date", date},
-          {"host", host}};
+  namespace attribute = schema::attribute;
+  return {{attribute::program, "gyrify"},
+          {attribute::git_hash, git_hash()},
+          {attribute::build_type, GYRIFY_BUILD_TYPE},
+          {attribute::ranks, std::to_string(ranks)},
+          {attribute::date, date},
+          {attribute::host, host}};
 }
 
 }  // namespace gyrify

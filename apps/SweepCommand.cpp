@@ -195,9 +195,9 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   request.output_path = result;
   request.resume = true;
   request.quiet = a.quiet || !isatty(STDERR_FILENO);
-  request.provenance = {{"sweep_path", fs::absolute(spec.path).lexically_normal().string()},
-                        {"sweep_index", std::to_string(p.index)},
-                        {"sweep_parameters", describe_parameters(p)}};
+  request.provenance = {{schema::attribute::sweep_path, fs::absolute(spec.path).lexically_normal().string()},
+                        {schema::attribute::sweep_index, std::to_string(p.index)},
+                        {schema::attribute::sweep_parameters, describe_parameters(p)}};
   request.inputs = {spec.path};
   return run_simulation(request);
 }

@@ -132,7 +132,7 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
         ++done, ++finished_here;
       else if (s.state == PointState::failed)
         ++failed, ++finished_here, problem = s.detail;
-      else if (code == 4)
+      else if (code == schema::kExitInterrupted)
         ++interrupted;  // checkpointed: the next run resumes it
       else
         ++broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +

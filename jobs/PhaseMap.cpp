@@ -8,9 +8,12 @@
 #include <tuple>
 
 #include "engine/io/ResultFile.hpp"
+#include "engine/io/ResultSchema.hpp"
 #include "jobs/PointStatus.hpp"
 
 namespace gyrify {
+
+namespace map = schema::phase_map;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -100,23 +103,7 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
     A_over_T0[t * nA + a] = p.scene.geometry.thickness.amplitude / T0;
     const std::string result = point_result(spec, p.index, points.size());
     const PointStatus st = point_status(result, p.hash);
-    switch (st.state) {
-      case PointState::done:
-        status[slot] = 0;
-        break;
-      case PointState::failed:
-        status[slot] = 1;
-        break;
-      case PointState::pending:
-        status[slot] = 2;
-        break;
-      case PointState::running:
-        status[slot] = 3;
-        break;
-      case PointState::interrupted:
-        status[slot] = 4;
-        break;
-    }
+    status[slot] = double(st.state);  // the state is its code (schema::PointState)
     if (st.state == PointState::failed) {
       ++summary.failed;
       failures += "point " + std::to_string(p.index) + " (" + describe_parameters(p) + "): " + st.detail + "\n";
@@ -124,10 +111,10 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
     if (st.state != PointState::done) continue;
     ++summary.done;
     const ResultReader r(result);
-    theta_c[slot] = attribute_or_nan(r, "theta_c");
-    theta_b[slot] = attribute_or_nan(r, "theta_bifurcation");
-    if (r.has("/steps/mean_wavelength")) {
-      const std::vector<double> w = r.step_series("mean_wavelength");
+    theta_c[slot] = attribute_or_nan(r, schema::attribute::theta_c);
+    theta_b[slot] = attribute_or_nan(r, schema::attribute::theta_bifurcation);
+    if (r.has(schema::step_path(schema::step::mean_wavelength))) {
+      const std::vector<double> w = r.step_series(schema::step::mean_wavelength);
       if (!w.empty()) wavelength[slot] = w.back();
     }
   }
@@ -143,34 +130,35 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
   std::filesystem::path dir = std::filesystem::path(output_path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
   ResultFile out(output_path);
-  out.write_array("/T0", {nT}, t0s);
-  out.write_array("/A", {nT, nA}, A);
-  out.write_array("/A_over_T0", {nT, nA}, A_over_T0);
-  out.write_array("/a_axis", {nA}, as);
-  out.write_array("/seed", {nS}, seeds);
-  const std::map<std::string, const std::vector<double>*> quantities = {
-      {"theta_c", &theta_c}, {"theta_bifurcation", &theta_b}, {"wavelength", &wavelength}};
-  for (const auto& [name, per_seed] : quantities) {
+  out.write_array(map::T0, {nT}, t0s);
+  out.write_array(map::A, {nT, nA}, A);
+  out.write_array(map::A_over_T0, {nT, nA}, A_over_T0);
+  out.write_array(map::a_axis, {nA}, as);
+  out.write_array(map::seed, {nS}, seeds);
+  const std::vector<double>* values[] = {&theta_c, &theta_b, &wavelength};  // in map::quantities' order
+  static_assert(std::size(values) == std::size(map::quantities));
+  for (std::size_t q = 0; q < std::size(values); ++q) {
+    const std::string name = std::string("/") + map::quantities[q];
     std::vector<double> mean, std_dev, count;
-    seed_statistics(*per_seed, nS, mean, std_dev, count);
-    out.write_array("/" + name, {nT, nA}, mean);
-    out.write_array("/" + name + "_std", {nT, nA}, std_dev);
-    out.write_array("/" + name + "_count", {nT, nA}, count);
-    out.write_array("/" + name + "_per_seed", {nT, nA, nS}, *per_seed);
+    seed_statistics(*values[q], nS, mean, std_dev, count);
+    out.write_array(name, {nT, nA}, mean);
+    out.write_array(name + map::std_suffix, {nT, nA}, std_dev);
+    out.write_array(name + map::count_suffix, {nT, nA}, count);
+    out.write_array(name + map::per_seed_suffix, {nT, nA, nS}, *values[q]);
   }
-  out.write_array("/status", {nT, nA, nS}, status);
-  out.write_array("/point_index", {nT, nA, nS}, index);
-  out.set_attribute("a_axis", by_fraction ? "A_over_T0" : "A");
-  out.set_attribute("status_codes", "0 done, 1 failed, 2 pending (missing), 3 running, 4 interrupted");
-  out.set_attribute("sweep_path", std::filesystem::absolute(spec.path).lexically_normal().string());
-  out.set_attribute("sweep_text", spec.text);
-  out.set_attribute("git_hash", version);
-  out.set_attribute("date", date);
-  out.set_attribute("points", double(summary.points));
-  out.set_attribute("points_done", double(summary.done));
-  out.set_attribute("points_failed", double(summary.failed));
-  out.set_attribute("points_missing", double(summary.missing));
-  out.set_attribute("failures", failures);
+  out.write_array(map::status, {nT, nA, nS}, status);
+  out.write_array(map::point_index, {nT, nA, nS}, index);
+  out.set_attribute(map::a_axis_name, by_fraction ? "A_over_T0" : "A");
+  out.set_attribute(map::status_codes, schema::status_codes_text);
+  out.set_attribute(schema::attribute::sweep_path, std::filesystem::absolute(spec.path).lexically_normal().string());
+  out.set_attribute(map::sweep_text, spec.text);
+  out.set_attribute(schema::attribute::git_hash, version);
+  out.set_attribute(schema::attribute::date, date);
+  out.set_attribute(map::points, double(summary.points));
+  out.set_attribute(map::points_done, double(summary.done));
+  out.set_attribute(map::points_failed, double(summary.failed));
+  out.set_attribute(map::points_missing, double(summary.missing));
+  out.set_attribute(map::failures, failures);
   out.finish();
   return summary;
 }

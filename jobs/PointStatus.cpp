@@ -30,9 +30,9 @@ PointStatus point_status(const std::string& result_path, const std::string& hash
   if (fs::exists(result_path)) {
     try {
       const ResultReader r(result_path);
-      if (r.string_attribute("scene_hash") == hash) {
+      if (r.string_attribute(schema::attribute::scene_hash) == hash) {
         const std::string status = r.status();
-        if (status == "converged") return {PointState::done, ""};
+        if (schema::run_status(status) == schema::RunStatus::converged) return {PointState::done, ""};
         return {PointState::failed, status};
       }
       stale = "stale result (another scene or version)";
@@ -44,9 +44,10 @@ PointStatus point_status(const std::string& result_path, const std::string& hash
   if (fs::exists(checkpoint)) {
     try {
       const ResultReader c(checkpoint);
-      if (c.string_attribute("scene_hash") == hash) {
+      if (c.string_attribute(schema::attribute::scene_hash) == hash) {
         char detail[64];
-        std::snprintf(detail, sizeof detail, "checkpoint at theta = %.6g", c.numeric_attribute("checkpoint_theta"));
+        std::snprintf(detail, sizeof detail, "checkpoint at theta = %.6g",
+                      c.numeric_attribute(schema::attribute::checkpoint_theta));
         return {PointState::interrupted, detail};
       }
       stale = "stale checkpoint (another scene or version)";

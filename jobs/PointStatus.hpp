@@ -9,9 +9,11 @@
 
 #include <string>
 
+#include "engine/io/ResultSchema.hpp"
+
 namespace gyrify {
 
-enum class PointState { pending, running, interrupted, done, failed };
+using schema::PointState;  // its codes are those of a phase map's /status
 
 struct PointStatus {
   PointState state = PointState::pending;

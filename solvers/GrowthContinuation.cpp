@@ -10,12 +10,6 @@
 
 namespace gyrify {
 
-std::string at_theta(const char* what, double theta) {
-  char buf[192];
-  std::snprintf(buf, sizeof buf, "%s at theta = %.6g", what, theta);
-  return buf;
-}
-
 namespace {
 
 void accumulate(StepOutcome& total, const StepOutcome& attempt) {

@@ -10,13 +10,13 @@
 #include <string>
 
 #include "engine/assembly/Assembler.hpp"
+#include "engine/io/ResultSchema.hpp"
 #include "solvers/BranchSwitch.hpp"
 #include "solvers/StepSolver.hpp"
 
 namespace gyrify {
 
-// "<what> at theta = <theta>" (%.6g), the form of every status and reason that names a growth.
-std::string at_theta(const char* what, double theta);
+using schema::at_theta;
 
 struct StepRecord {
   int index = 0;  // accepted steps so far (0 = the state at theta = start)

@@ -18,6 +18,7 @@ import numpy as np
 VOLATILE = {
     "/timings", "/steps/wall_seconds", "date", "host", "git_hash", "program", "scene_path",
     "effect_contact_time_share", "effect_noise_time_share", "build_type",
+    "scene_hash",  # the scene hashed with the version
 }
 
 

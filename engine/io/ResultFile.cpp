@@ -2,6 +2,7 @@
 // Every HDF5 failure becomes a std::runtime_error naming the file, the operation and HDF5's own
 // innermost message; HDF5's automatic printing of its error stack is switched off.
 #include "engine/io/ResultFile.hpp"
+#include "engine/io/ResultSchema.hpp"
 
 #include <fcntl.h>
 #include <hdf5.h>
@@ -20,6 +21,11 @@
 #include "engine/io/OutputPath.hpp"
 
 namespace gyrify {
+
+namespace dataset = schema::dataset;
+namespace attribute = schema::attribute;
+using schema::step_path;
+
 namespace {
 
 constexpr hsize_t kStepChunk = 256;
@@ -343,8 +349,9 @@ double read_attribute(hid_t loc, const std::string& name, const std::string& fil
   return value;
 }
 
-const char* const kCheckpointAttributes[] = {"checkpoint_theta", "checkpoint_increment", "checkpoint_steps",
-                                             "checkpoint_cuts", "checkpoint_previous_theta"};
+const char* const kCheckpointAttributes[] = {attribute::checkpoint_theta, attribute::checkpoint_increment,
+                                             attribute::checkpoint_steps, attribute::checkpoint_cuts,
+                                             attribute::checkpoint_previous_theta};
 
 }  // namespace
 
@@ -379,18 +386,19 @@ struct ResultFile::Impl {
   }
   void create_step_series(const std::map<std::string, double>& values) {
     for (const auto& entry : values) check_name(partial, "step series", entry.first);
-    const Handle group = open_or_create_group(id(), "/steps", partial);
+    const Handle group = open_or_create_group(id(), dataset::steps, partial);
     for (const auto& entry : values) {
       create_extendible(group.get(), entry.first, {kStepChunk}, false, partial);
       step_names.push_back(entry.first);
     }
   }
   void create_fields() {
-    const Handle group = open_or_create_group(id(), "/fields", partial);
-    create_extendible(group.get(), "theta", {kStepChunk}, false, partial);
+    const Handle group = open_or_create_group(id(), dataset::fields, partial);
+    create_extendible(group.get(), dataset::field_theta, {kStepChunk}, false, partial);
     const hsize_t nodes_per_chunk = std::min<hsize_t>(n_nodes, kMaxNodesPerChunk);
-    create_extendible(group.get(), "displacement", {1, n_nodes, 2}, true, partial, {1, nodes_per_chunk, 2});
-    if (n_modes > 0) create_extendible(group.get(), "spectrum", {1, n_modes}, true, partial);
+    create_extendible(group.get(), dataset::field_displacement, {1, n_nodes, 2}, true, partial,
+                      {1, nodes_per_chunk, 2});
+    if (n_modes > 0) create_extendible(group.get(), dataset::field_spectrum, {1, n_modes}, true, partial);
   }
 };
 
@@ -435,26 +443,26 @@ ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(st
       checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, impl_->partial, "open file");
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->partial;
-  state.theta = read_attribute(id, "checkpoint_theta", file);
-  state.increment = read_attribute(id, "checkpoint_increment", file);
-  state.steps = int(read_attribute(id, "checkpoint_steps", file));
-  state.total_cuts = int(read_attribute(id, "checkpoint_cuts", file));
-  state.displacement = read_table<double>(id, "/checkpoint/displacement", H5T_NATIVE_DOUBLE, {}, file);
-  state.spectrum = read_table<double>(id, "/checkpoint/spectrum", H5T_NATIVE_DOUBLE, {}, file);
-  state.previous_theta = read_attribute(id, "checkpoint_previous_theta", file);
+  state.theta = read_attribute(id, attribute::checkpoint_theta, file);
+  state.increment = read_attribute(id, attribute::checkpoint_increment, file);
+  state.steps = int(read_attribute(id, attribute::checkpoint_steps, file));
+  state.total_cuts = int(read_attribute(id, attribute::checkpoint_cuts, file));
+  state.displacement = read_table<double>(id, dataset::checkpoint_displacement, H5T_NATIVE_DOUBLE, {}, file);
+  state.spectrum = read_table<double>(id, dataset::checkpoint_spectrum, H5T_NATIVE_DOUBLE, {}, file);
+  state.previous_theta = read_attribute(id, attribute::checkpoint_previous_theta, file);
   state.previous_displacement =
-      read_table<double>(id, "/checkpoint/previous_displacement", H5T_NATIVE_DOUBLE, {}, file);
+      read_table<double>(id, dataset::checkpoint_previous_displacement, H5T_NATIVE_DOUBLE, {}, file);
   for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
-  check(H5Ldelete(id, "/checkpoint", H5P_DEFAULT), file, "delete /checkpoint");
+  check(H5Ldelete(id, dataset::checkpoint, H5P_DEFAULT), file, "delete /checkpoint");
   // What the appends need to know about the file so far.
-  if (link_exists(id, "/steps", file)) impl_->step_names = member_names(id, "/steps", file);
-  if (link_exists(id, "/mesh", file)) {
-    const Handle nodes = open_dataset(id, "/mesh/nodes", file);
-    impl_->n_nodes = extent(nodes.get(), file, "/mesh/nodes")[0];
+  if (link_exists(id, dataset::steps, file)) impl_->step_names = member_names(id, dataset::steps, file);
+  if (link_exists(id, dataset::mesh, file)) {
+    const Handle nodes = open_dataset(id, dataset::mesh_nodes, file);
+    impl_->n_nodes = extent(nodes.get(), file, dataset::mesh_nodes)[0];
   }
-  if (link_exists(id, "/fields", file) && link_exists(id, "/fields/spectrum", file)) {
-    const Handle spectrum = open_dataset(id, "/fields/spectrum", file);
-    impl_->n_modes = extent(spectrum.get(), file, "/fields/spectrum")[1];
+  if (link_exists(id, dataset::fields, file) && link_exists(id, dataset::field_spectrum, file)) {
+    const Handle spectrum = open_dataset(id, dataset::field_spectrum, file);
+    impl_->n_modes = extent(spectrum.get(), file, dataset::field_spectrum)[1];
   }
   impl_->flush();
 }
@@ -492,19 +500,19 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
                              state.previous_theta};
     for (std::size_t k = 0; k < std::size(values); ++k)
       write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k], temporary);
-    const Handle group = open_or_create_group(copy.get(), "/checkpoint", temporary);
-    write_dataset(group.get(), "displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.displacement.size()},
-                  state.displacement.data(), temporary);
-    write_dataset(group.get(), "spectrum", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.spectrum.size()},
+    const Handle group = open_or_create_group(copy.get(), dataset::checkpoint, temporary);
+    write_dataset(group.get(), dataset::checkpoint_displacement, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                  {state.displacement.size()}, state.displacement.data(), temporary);
+    write_dataset(group.get(), dataset::checkpoint_spectrum, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {state.spectrum.size()},
                   state.spectrum.data(), temporary);
-    write_dataset(group.get(), "previous_displacement", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+    write_dataset(group.get(), dataset::checkpoint_previous_displacement, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                   {state.previous_displacement.size()}, state.previous_displacement.data(), temporary);
     check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
   }
 }
 
 void ResultFile::write_scene(const std::string& yaml_text) {
-  write_string_dataset(impl_->id(), "/scene", yaml_text, impl_->partial);
+  write_string_dataset(impl_->id(), dataset::scene, yaml_text, impl_->partial);
 }
 
 void ResultFile::write_provenance(const std::map<std::string, std::string>& attributes) {
@@ -530,11 +538,13 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
-  const Handle group = open_or_create_group(impl_->id(), "/mesh", file);
-  write_dataset(group.get(), "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2}, mesh.nodes.data(),
+  const Handle group = open_or_create_group(impl_->id(), dataset::mesh, file);
+  write_dataset(group.get(), dataset::mesh_nodes, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2},
+                mesh.nodes.data(), file);
+  write_dataset(group.get(), dataset::mesh_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4}, mesh.cells.data(),
                 file);
-  write_dataset(group.get(), "cells", H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4}, mesh.cells.data(), file);
-  write_dataset(group.get(), "region", H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells}, mesh.region.data(), file);
+  write_dataset(group.get(), dataset::mesh_region, H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells}, mesh.region.data(),
+                file);
   impl_->flush();
 }
 
@@ -546,7 +556,7 @@ void ResultFile::append_step(const std::map<std::string, double>& values) {
     impl_->check_step_names(values);
   }
   const Handle group =
-      checked(H5Gopen2(impl_->id(), "/steps", H5P_DEFAULT), H5Gclose, impl_->partial, "open group /steps");
+      checked(H5Gopen2(impl_->id(), dataset::steps, H5P_DEFAULT), H5Gclose, impl_->partial, "open group /steps");
   for (const auto& [name, value] : values) {
     append_row(group.get(), name, &value, impl_->partial);
   }
@@ -559,21 +569,21 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
     reject(impl_->partial, "append_field needs 2 values per node");
   }
   impl_->fix_node_count(displacement.size() / 2);
-  if (!link_exists(impl_->id(), "/fields", impl_->partial)) {
+  if (!link_exists(impl_->id(), dataset::fields, impl_->partial)) {
     impl_->n_modes = spectrum.size();
     impl_->create_fields();
   } else if (spectrum.size() != impl_->n_modes) {
     reject(impl_->partial, "append_field with " + std::to_string(spectrum.size()) + " spectrum values, the file has " +
                                std::to_string(impl_->n_modes));
   }
-  append_row(impl_->id(), "/fields/theta", &theta, impl_->partial);
-  append_row(impl_->id(), "/fields/displacement", displacement.data(), impl_->partial);
-  if (!spectrum.empty()) append_row(impl_->id(), "/fields/spectrum", spectrum.data(), impl_->partial);
+  append_row(impl_->id(), dataset::field_theta, &theta, impl_->partial);
+  append_row(impl_->id(), dataset::field_displacement, displacement.data(), impl_->partial);
+  if (!spectrum.empty()) append_row(impl_->id(), dataset::field_spectrum, spectrum.data(), impl_->partial);
   impl_->flush();
 }
 
 void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
-  const Handle group = open_or_create_group(impl_->id(), "/timings", impl_->partial);
+  const Handle group = open_or_create_group(impl_->id(), dataset::timings, impl_->partial);
   for (const auto& [phase, value] : seconds) {
     check_name(impl_->partial, "timing phase", phase);
     write_dataset(group.get(), phase, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value, impl_->partial);
@@ -582,16 +592,16 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
 }
 
 void ResultFile::append_newton_history(int step, const std::vector<double>& residuals) {
-  if (!link_exists(impl_->id(), "/newton", impl_->partial)) {
-    const Handle group = open_or_create_group(impl_->id(), "/newton", impl_->partial);
-    for (const char* name : {"step", "iteration", "residual"})
+  if (!link_exists(impl_->id(), dataset::newton, impl_->partial)) {
+    const Handle group = open_or_create_group(impl_->id(), dataset::newton, impl_->partial);
+    for (const char* name : {dataset::newton_step, dataset::newton_iteration, dataset::newton_residual})
       create_extendible(group.get(), name, {kStepChunk}, false, impl_->partial);
   }
   for (std::size_t k = 0; k < residuals.size(); ++k) {
     const double step_value = step, iteration = double(k);
-    append_row(impl_->id(), "/newton/step", &step_value, impl_->partial);
-    append_row(impl_->id(), "/newton/iteration", &iteration, impl_->partial);
-    append_row(impl_->id(), "/newton/residual", &residuals[k], impl_->partial);
+    append_row(impl_->id(), dataset::newton_step, &step_value, impl_->partial);
+    append_row(impl_->id(), dataset::newton_iteration, &iteration, impl_->partial);
+    append_row(impl_->id(), dataset::newton_residual, &residuals[k], impl_->partial);
   }
   impl_->flush();
 }
@@ -627,7 +637,7 @@ void ResultFile::write_array(const std::string& path, const std::vector<std::siz
 }
 
 void ResultFile::set_status(const std::string& status) {
-  write_string_dataset(impl_->id(), "/status", status, impl_->partial);
+  write_string_dataset(impl_->id(), dataset::status, status, impl_->partial);
   impl_->flush();
 }
 
@@ -659,9 +669,11 @@ ResultReader::ResultReader(const std::string& path) : impl_(std::make_unique<Imp
 
 ResultReader::~ResultReader() = default;
 
-std::string ResultReader::scene() const { return read_string_dataset(impl_->file.get(), "/scene", impl_->path); }
+std::string ResultReader::scene() const { return read_string_dataset(impl_->file.get(), dataset::scene, impl_->path); }
 
-std::string ResultReader::status() const { return read_string_dataset(impl_->file.get(), "/status", impl_->path); }
+std::string ResultReader::status() const {
+  return read_string_dataset(impl_->file.get(), dataset::status, impl_->path);
+}
 
 std::string ResultReader::string_attribute(const std::string& name) const {
   const std::string& file = impl_->path;
@@ -705,9 +717,9 @@ MeshArrays ResultReader::mesh() const {
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->path;
   MeshArrays mesh;
-  mesh.nodes = read_table<double>(id, "/mesh/nodes", H5T_NATIVE_DOUBLE, {2}, file);
-  mesh.cells = read_table<std::int64_t>(id, "/mesh/cells", H5T_NATIVE_INT64, {4}, file);
-  mesh.region = read_table<std::int32_t>(id, "/mesh/region", H5T_NATIVE_INT32, {}, file);
+  mesh.nodes = read_table<double>(id, dataset::mesh_nodes, H5T_NATIVE_DOUBLE, {2}, file);
+  mesh.cells = read_table<std::int64_t>(id, dataset::mesh_cells, H5T_NATIVE_INT64, {4}, file);
+  mesh.region = read_table<std::int32_t>(id, dataset::mesh_region, H5T_NATIVE_INT32, {}, file);
   if (mesh.region.size() * 4 != mesh.cells.size()) {
     reject(file, "/mesh/region and /mesh/cells differ in length");
   }
@@ -715,7 +727,7 @@ MeshArrays ResultReader::mesh() const {
 }
 
 std::vector<double> ResultReader::step_series(const std::string& name) const {
-  return read_table<double>(impl_->file.get(), "/steps/" + name, H5T_NATIVE_DOUBLE, {}, impl_->path);
+  return read_table<double>(impl_->file.get(), step_path(name), H5T_NATIVE_DOUBLE, {}, impl_->path);
 }
 
 std::vector<double> ResultReader::array(const std::string& path) const {
@@ -730,12 +742,12 @@ std::vector<double> ResultReader::array(const std::string& path) const {
 }
 
 std::vector<double> ResultReader::field_thetas() const {
-  if (!has("/fields/theta")) return {};
-  return read_table<double>(impl_->file.get(), "/fields/theta", H5T_NATIVE_DOUBLE, {}, impl_->path);
+  if (!has(dataset::field_theta)) return {};
+  return read_table<double>(impl_->file.get(), dataset::field_theta, H5T_NATIVE_DOUBLE, {}, impl_->path);
 }
 
 std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
-  const std::string name = "/fields/displacement";
+  const std::string name = dataset::field_displacement;
   const Handle dataset = open_dataset(impl_->file.get(), name, impl_->path);
   const std::vector<hsize_t> dims = extent(dataset.get(), impl_->path, name);
   if (dims.size() != 3 || dims[2] != 2) reject(impl_->path, name + " has an unexpected shape");
@@ -743,16 +755,16 @@ std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
 }
 
 std::vector<double> ResultReader::spectrum(std::size_t stored_index) const {
-  return read_row(impl_->file.get(), "/fields/spectrum", stored_index, impl_->path);
+  return read_row(impl_->file.get(), dataset::field_spectrum, stored_index, impl_->path);
 }
 
 std::map<std::string, double> ResultReader::timings() const {
   std::map<std::string, double> seconds;
-  if (!has("/timings")) return seconds;
+  if (!has(dataset::timings)) return seconds;
   const std::string& file = impl_->path;
   const Handle group =
-      checked(H5Gopen2(impl_->file.get(), "/timings", H5P_DEFAULT), H5Gclose, file, "open group /timings");
-  for (const std::string& name : member_names(impl_->file.get(), "/timings", file))
+      checked(H5Gopen2(impl_->file.get(), dataset::timings, H5P_DEFAULT), H5Gclose, file, "open group /timings");
+  for (const std::string& name : member_names(impl_->file.get(), dataset::timings, file))
     seconds[name] = read_scalar(group.get(), name, file);
   return seconds;
 }

@@ -1,6 +1,7 @@
 #include "engine/observables/StepObservables.hpp"
 
 #include <stdexcept>
+#include "engine/io/ResultSchema.hpp"
 
 #include "engine/observables/SelfIntersection.hpp"
 #include "engine/observables/SurfaceObservables.hpp"
@@ -41,20 +42,21 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
   auto& v = obs.series;
   if (what.contour_length || what.curvature || what.thickness || what.spectrum) {
     SurfaceObservables o = measure_surface(g, what, share);
-    if (what.contour_length) v["contour_length"] = o.contour_length;
-    if (what.curvature) v["mean_sq_curvature"] = o.mean_sq_curvature;
+    if (what.contour_length) v[schema::step::contour_length] = o.contour_length;
+    if (what.curvature) v[schema::step::mean_sq_curvature] = o.mean_sq_curvature;
     if (what.thickness) {
-      v["mean_thickness"] = o.mean_thickness;
-      v["sulcal_thickness"] = o.sulcal_thickness;
-      v["gyral_thickness"] = o.gyral_thickness;
+      v[schema::step::mean_thickness] = o.mean_thickness;
+      v[schema::step::sulcal_thickness] = o.sulcal_thickness;
+      v[schema::step::gyral_thickness] = o.gyral_thickness;
     }
     if (what.spectrum) {
-      v["mean_wavenumber"] = o.mean_wavenumber;
-      v["mean_wavelength"] = o.mean_wavelength;
+      v[schema::step::mean_wavenumber] = o.mean_wavenumber;
+      v[schema::step::mean_wavelength] = o.mean_wavelength;
       obs.spectrum = std::move(o.spectrum);
     }
   }
-  if (spec.wants("self_intersections")) v["self_intersections"] = double(count_self_intersections(g.top, g.width));
+  if (spec.wants("self_intersections"))
+    v[schema::step::self_intersections] = double(count_self_intersections(g.top, g.width));
   return obs;
 }
 

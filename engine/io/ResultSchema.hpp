@@ -1,0 +1,191 @@
+// The names of everything gyrify writes for others to read: the datasets and attributes of a
+// run's result file and of a sweep's phase map, the run statuses, the sweep point states and the
+// process exit codes. This is the one place they are spelled in C++; tools/gyrify_result.py is
+// its Python twin (tests/repository/check_repository.py checks that the two agree and that no
+// other source spells a name). The meaning of each entry is in docs/observables.md (result file)
+// and docs/phase_map.md (phase map); engine/io/ResultFile.hpp says how they are laid out.
+// Plain constants: no HDF5, no Trilinos.
+#pragma once
+
+#include <string>
+
+namespace gyrify::schema {
+
+// ---- the result file of one run ----------------------------------------------------------------
+namespace dataset {
+inline constexpr char scene[] = "/scene";    // resolved scene (YAML text)
+inline constexpr char status[] = "/status";  // the run status (below)
+inline constexpr char mesh[] = "/mesh";
+inline constexpr char mesh_nodes[] = "/mesh/nodes";
+inline constexpr char mesh_cells[] = "/mesh/cells";
+inline constexpr char mesh_region[] = "/mesh/region";
+inline constexpr char steps[] = "/steps";  // one series per step name (namespace step)
+inline constexpr char fields[] = "/fields";
+inline constexpr char field_theta[] = "/fields/theta";
+inline constexpr char field_displacement[] = "/fields/displacement";
+inline constexpr char field_spectrum[] = "/fields/spectrum";
+inline constexpr char bifurcation[] = "/bifurcation";
+inline constexpr char bifurcation_theta[] = "/bifurcation/theta";
+inline constexpr char bifurcation_negative_eigenvalue[] = "/bifurcation/negative_eigenvalue";
+inline constexpr char bifurcation_negative_eigenvalue_count[] = "/bifurcation/negative_eigenvalue_count";
+inline constexpr char newton[] = "/newton";
+inline constexpr char newton_step[] = "/newton/step";
+inline constexpr char newton_iteration[] = "/newton/iteration";
+inline constexpr char newton_residual[] = "/newton/residual";
+inline constexpr char timings[] = "/timings";  // one dataset per timing name (namespace timing)
+inline constexpr char checkpoint[] = "/checkpoint";
+inline constexpr char checkpoint_displacement[] = "/checkpoint/displacement";
+inline constexpr char checkpoint_spectrum[] = "/checkpoint/spectrum";
+inline constexpr char checkpoint_previous_displacement[] = "/checkpoint/previous_displacement";
+}  // namespace dataset
+
+// The series under /steps/, one value per accepted growth step.
+namespace step {
+inline constexpr char theta[] = "theta";
+inline constexpr char increment[] = "increment";
+inline constexpr char newton_iterations[] = "newton_iterations";
+inline constexpr char linear_iterations[] = "linear_iterations";
+inline constexpr char pseudo_transient_iterations[] = "pseudo_transient_iterations";
+inline constexpr char converged_by_pseudo_transient[] = "converged_by_pseudo_transient";
+inline constexpr char cuts[] = "cuts";
+inline constexpr char wall_seconds[] = "wall_seconds";
+inline constexpr char residual_norm[] = "residual_norm";
+inline constexpr char energy[] = "energy";
+inline constexpr char min_det_F[] = "min_det_F";
+inline constexpr char negative_eigenvalues[] = "negative_eigenvalues";
+inline constexpr char active_contacts[] = "active_contacts";  // with contact on
+// with solver.branch_switching
+inline constexpr char stability_tested[] = "stability_tested";
+inline constexpr char negative_eigenvalue[] = "negative_eigenvalue";
+inline constexpr char branch_switched[] = "branch_switched";
+// the observables of the top surface (observables.compute)
+inline constexpr char contour_length[] = "contour_length";
+inline constexpr char mean_sq_curvature[] = "mean_sq_curvature";
+inline constexpr char mean_thickness[] = "mean_thickness";
+inline constexpr char sulcal_thickness[] = "sulcal_thickness";
+inline constexpr char gyral_thickness[] = "gyral_thickness";
+inline constexpr char mean_wavenumber[] = "mean_wavenumber";
+inline constexpr char mean_wavelength[] = "mean_wavelength";
+inline constexpr char self_intersections[] = "self_intersections";
+}  // namespace step
+
+// "/steps/<name>"
+inline std::string step_path(const std::string& name) { return std::string(dataset::steps) + "/" + name; }
+
+// Attributes on the root group.
+namespace attribute {
+// provenance (strings)
+inline constexpr char program[] = "program";
+inline constexpr char git_hash[] = "git_hash";
+inline constexpr char build_type[] = "build_type";
+inline constexpr char ranks[] = "ranks";
+inline constexpr char date[] = "date";
+inline constexpr char host[] = "host";
+inline constexpr char scene_hash[] = "scene_hash";
+inline constexpr char scene_path[] = "scene_path";
+inline constexpr char scene_source[] = "scene_source";
+inline constexpr char seed[] = "seed";
+inline constexpr char initial_state[] = "initial_state";
+inline constexpr char terms[] = "terms";
+inline constexpr char linear_route[] = "linear_route";
+inline constexpr char resumed_at[] = "resumed_at";
+inline constexpr char sweep_path[] = "sweep_path";  // a sweep point's run (also on a phase map)
+inline constexpr char sweep_index[] = "sweep_index";
+inline constexpr char sweep_parameters[] = "sweep_parameters";
+// the run's outcome
+inline constexpr char theta_c[] = "theta_c";
+inline constexpr char theta_c_reason[] = "theta_c_reason";
+inline constexpr char curvature_threshold[] = "curvature_threshold";
+inline constexpr char theta_bifurcation[] = "theta_bifurcation";
+inline constexpr char theta_bifurcation_reason[] = "theta_bifurcation_reason";
+inline constexpr char bifurcation_eigen_iterations[] = "bifurcation_eigen_iterations";
+inline constexpr char bifurcation_factorizations[] = "bifurcation_factorizations";
+inline constexpr char bifurcation_method[] = "bifurcation_method";  // "inertia" | "eigensolver" | "failed"
+inline constexpr char effect_noise[] = "effect_noise";              // "on" | "off"
+inline constexpr char effect_contact[] = "effect_contact";
+inline constexpr char effect_noise_time_share[] = "effect_noise_time_share";
+inline constexpr char effect_contact_time_share[] = "effect_contact_time_share";
+inline constexpr char branch_switching_failure[] = "branch_switching_failure";
+inline constexpr char last_converged_theta[] = "last_converged_theta";
+inline constexpr char accepted_steps[] = "accepted_steps";
+inline constexpr char step_cuts[] = "step_cuts";
+inline constexpr char newton_tolerance[] = "newton_tolerance";
+inline constexpr char newton_rel_tolerance[] = "newton_rel_tolerance";
+inline constexpr char stop_reason[] = "stop_reason";
+// a checkpoint's (<output>.checkpoint) place in the schedule
+inline constexpr char checkpoint_theta[] = "checkpoint_theta";
+inline constexpr char checkpoint_increment[] = "checkpoint_increment";
+inline constexpr char checkpoint_steps[] = "checkpoint_steps";
+inline constexpr char checkpoint_cuts[] = "checkpoint_cuts";
+inline constexpr char checkpoint_previous_theta[] = "checkpoint_previous_theta";
+}  // namespace attribute
+
+// The datasets under /timings/ (seconds): the program's phases, then "term_<name>" per enabled
+// assembly term.
+namespace timing {
+inline constexpr const char* phases[] = {"total",
+                                         "setup",
+                                         "energy",
+                                         "assemble_residual",
+                                         "assemble_jacobian",
+                                         "bifurcation",
+                                         "direct_analysis",
+                                         "direct_factorization",
+                                         "direct_solve"};
+inline constexpr char term_prefix[] = "term_";
+}  // namespace timing
+
+// ---- the run status (/status) ------------------------------------------------------------------
+// "running" while the run goes on, "converged", or "<kind> at theta = <theta>[: why]" for a run
+// that failed or was interrupted (the form of at_theta).
+enum class RunStatus { running, converged, failed, interrupted };
+namespace status {
+inline constexpr char running[] = "running";
+inline constexpr char converged[] = "converged";
+inline constexpr char failed[] = "failed";                       // "failed at theta = ..." (a step would not converge)
+inline constexpr char failed_after[] = "failed after the step";  // "... at theta = ...: what" (an error)
+inline constexpr char interrupted[] = "interrupted";             // "interrupted at theta = ..." (a signal)
+}  // namespace status
+// The kind of a /status text (anything unknown counts as failed).
+RunStatus run_status(const std::string& text);
+// "<what> at theta = <theta>" (%.6g): the form of every status and reason that names a growth.
+std::string at_theta(const char* what, double theta);
+
+// ---- process exit codes ------------------------------------------------------------------------
+enum ExitCode : int {
+  kExitConverged = 0,
+  kExitUsage = 2,       // bad command line or invalid scene: nothing was computed
+  kExitFailed = 3,      // a step would not converge, or the computation failed (memory, disk, a library)
+  kExitInterrupted = 4  // a signal stopped the run; the result file says where
+};
+
+// ---- the phase map of a sweep (gyrify sweep reduce) -----------------------------------------------
+// Where a sweep point stands (jobs/PointStatus.hpp); its value is the point's code in /status.
+enum class PointState { done = 0, failed = 1, pending = 2, running = 3, interrupted = 4 };
+inline constexpr char status_codes_text[] = "0 done, 1 failed, 2 pending (missing), 3 running, 4 interrupted";
+
+namespace phase_map {
+inline constexpr char T0[] = "/T0";                // [nT]
+inline constexpr char A[] = "/A";                  // [nT][nA]
+inline constexpr char A_over_T0[] = "/A_over_T0";  // [nT][nA]
+inline constexpr char a_axis[] = "/a_axis";        // [nA] the sweep's A axis values
+inline constexpr char seed[] = "/seed";            // [nS]
+inline constexpr char status[] = "/status";        // [nT][nA][nS] PointState codes
+inline constexpr char point_index[] = "/point_index";
+// The mapped quantities: "/<name>" (mean over seeds), "/<name><suffix>" for the others.
+inline constexpr const char* quantities[] = {"theta_c", "theta_bifurcation", "wavelength"};
+inline constexpr char std_suffix[] = "_std";
+inline constexpr char count_suffix[] = "_count";
+inline constexpr char per_seed_suffix[] = "_per_seed";
+// attributes
+inline constexpr char a_axis_name[] = "a_axis";  // "A" | "A_over_T0"
+inline constexpr char status_codes[] = "status_codes";
+inline constexpr char sweep_text[] = "sweep_text";
+inline constexpr char points[] = "points";
+inline constexpr char points_done[] = "points_done";
+inline constexpr char points_failed[] = "points_failed";
+inline constexpr char points_missing[] = "points_missing";
+inline constexpr char failures[] = "failures";
+}  // namespace phase_map
+
+}  // namespace gyrify::schema
