@@ -41,7 +41,8 @@ add_library(gyrify_geometry STATIC engine/mesh/SlabMesh.cpp)
 target_include_directories(gyrify_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
-  engine/observables/SelfIntersection.cpp engine/observables/StepObservables.cpp)
+  engine/observables/SelfIntersection.cpp engine/observables/StepObservables.cpp
+  engine/observables/OnsetTracker.cpp)
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_geometry)
 
@@ -79,9 +80,10 @@ add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
-  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp)
+  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp
+  solvers/run/SurfaceProbe.cpp solvers/run/RunRecorder.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
-target_link_libraries(gyrify_solvers PUBLIC gyrify_engine gyrify_schema ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
+target_link_libraries(gyrify_solvers PUBLIC gyrify_engine gyrify_schema gyrify_io gyrify_observables gyrify_scene ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # --- the program ---------------------------------------------------------------------------------
 set(GYRIFY_VERSION_CPP ${PROJECT_BINARY_DIR}/generated/Version.cpp)

@@ -59,93 +59,97 @@ bool GrowthContinuation::predict(Vector& trial, const Vector& u, double theta, d
   return false;
 }
 
+bool GrowthContinuation::solve_step(Vector& trial, const Vector& u, bool first, ContinuationResult& at,
+                                    StepRecord& rec) {
+  const double eps = 1e-9 * growth_.step;
+  const double theta = at.last_theta;
+  double& increment = at.next_increment;
+  for (;;) {
+    const double target = first ? theta : next_target(theta, increment);
+    assembler_.set_growth(target, rec.index);
+    predict(trial, u, theta, target);
+    const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
+    const StepOutcome attempt = solver_.solve(trial, allow_ptc);
+    accumulate(rec.outcome, attempt);
+    rec.theta = target;
+    if (attempt.converged) return true;
+    ++rec.cuts;
+    increment *= 0.5;
+    if (first || increment < growth_.min_step * (1.0 - 1e-12)) {
+      at.status = at_theta(schema::status::failed, target);
+      at.total_cuts += rec.cuts;
+      assembler_.set_growth(theta, rec.index);
+      return false;
+    }
+  }
+}
+
+void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double theta, ContinuationResult& at,
+                                     StepRecord& rec) {
+  if (!branch_switch_ || branch_switch_->done()) return;
+  BranchSwitchRecord b;
+  try {
+    b = branch_switch_->after_step(u);
+  } catch (const std::exception& e) {
+    // An optional analysis: the run goes on from the converged state, without switching.
+    u.update(1.0, converged, 0.0);
+    branch_switch_ = nullptr;
+    at.branch_switch_failure = at_theta(schema::status::failed, theta) + ": " + e.what();
+  }
+  rec.stability_tested = b.tested;
+  rec.negative_eigenvalue = b.eigenvalue;
+  rec.branch_switched = b.switched;
+  if (b.switched) {
+    has_previous_ = false;  // the secant through the old branch points nowhere useful
+    const std::string method = rec.outcome.method;
+    accumulate(rec.outcome, b.descent);
+    rec.outcome.method = method;
+  }
+}
+
 ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
-                                           const ContinuationStart* start) {
+                                           const ScheduleState* start, const Vector* previous) {
   using clock = std::chrono::steady_clock;
-  ContinuationResult result;
+  ContinuationResult at;
+  at.last_theta = growth_.start;
+  at.next_increment = growth_.step;
   Vector trial(u, Teuchos::Copy);
   const double eps = 1e-9 * growth_.step;
-  double theta = growth_.start;
-  double increment = growth_.step;
-  bool first = true;
-  if (start) {
-    theta = start->theta;
-    increment = start->increment;
-    result.steps = start->steps;
-    result.total_cuts = start->total_cuts;
-    result.last_theta = theta;
-    first = false;
-    if (start->previous) remember(*start->previous, start->previous_theta);
-  }
+  bool first = start == nullptr;
+  if (start) static_cast<ScheduleState&>(at) = *start;
+  if (start && previous) remember(*previous, start->previous_theta);
 
-  while (first || theta < growth_.stop - eps) {
+  while (first || at.last_theta < growth_.stop - eps) {
     if (should_stop && should_stop()) {
-      result.status = at_theta("interrupted", theta);
-      result.next_increment = increment;
-      return result;
+      at.status = at_theta(schema::status::interrupted, at.last_theta);
+      return at;
     }
     StepRecord rec;
-    rec.index = result.steps;
+    rec.index = at.steps;
     const auto t0 = clock::now();
-    double target = theta;
-    for (;;) {
-      if (!first) target = next_target(theta, increment);
-      assembler_.set_growth(target, rec.index);
-      predict(trial, u, theta, target);
-      const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
-      const StepOutcome attempt = solver_.solve(trial, allow_ptc);
-      accumulate(rec.outcome, attempt);
-      if (attempt.converged) break;
-      ++rec.cuts;
-      increment *= 0.5;
-      if (first || increment < growth_.min_step * (1.0 - 1e-12)) {
-        result.status = at_theta("failed", target);
-        result.total_cuts += rec.cuts;
-        assembler_.set_growth(theta, rec.index);
-        return result;
-      }
+    if (!solve_step(trial, u, first, at, rec)) {
+      if (first) at.last_theta = 0.0;  // no state converged
+      return at;
     }
-    if (!first) remember(u, theta);
+    if (!first) remember(u, at.last_theta);
     u.update(1.0, trial, 0.0);
-    if (branch_switch_ && !branch_switch_->done()) {
-      BranchSwitchRecord b;
-      try {
-        b = branch_switch_->after_step(u);
-      } catch (const std::exception& e) {
-        // An optional analysis: the run goes on from the converged state, without switching.
-        u.update(1.0, trial, 0.0);
-        branch_switch_ = nullptr;
-        result.branch_switch_failure = at_theta("failed", target) + ": " + e.what();
-      }
-      rec.stability_tested = b.tested;
-      rec.negative_eigenvalue = b.eigenvalue;
-      rec.branch_switched = b.switched;
-      if (b.switched) {
-        has_previous_ = false;  // the secant through the old branch points nowhere useful
-        const std::string method = rec.outcome.method;
-        accumulate(rec.outcome, b.descent);
-        rec.outcome.method = method;
-      }
-    }
-    rec.increment = target - theta;
-    theta = target;
-    rec.theta = theta;
+    test_branch(u, trial, rec.theta, at, rec);
+    rec.increment = rec.theta - at.last_theta;
     rec.energy = assembler_.energy(u);
     rec.min_det_F = assembler_.min_det_F(u);
     rec.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
-    result.last_theta = theta;
-    result.total_cuts += rec.cuts;
-    ++result.steps;
-    if (rec.cuts == 0) increment = std::min(growth_.step, 2.0 * increment);
+    at.last_theta = rec.theta;
+    at.total_cuts += rec.cuts;
+    ++at.steps;
+    if (rec.cuts == 0) at.next_increment = std::min(growth_.step, 2.0 * at.next_increment);
     first = false;
-    rec.next_increment = increment;
-    rec.total_cuts = result.total_cuts;
+    rec.schedule = at;
+    rec.schedule.previous_theta = previous_theta_;
     if (on_step && !on_step(rec, u)) break;
   }
-  result.next_increment = increment;
-  result.converged = true;
-  result.status = "converged";
-  return result;
+  at.converged = true;
+  at.status = schema::status::converged;
+  return at;
 }
 
 }  // namespace gyrify

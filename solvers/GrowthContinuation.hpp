@@ -11,6 +11,7 @@
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/io/ResultSchema.hpp"
+#include "engine/io/ScheduleState.hpp"
 #include "solvers/BranchSwitch.hpp"
 #include "solvers/StepSolver.hpp"
 
@@ -32,30 +33,12 @@ struct StepRecord {
   bool stability_tested = false;
   double negative_eigenvalue = 0.0;
   bool branch_switched = false;
-  // Where the schedule stands after this step (for a checkpoint): the increment of the next
-  // step and the cuts of the whole run so far.
-  double next_increment = 0.0;
-  int total_cuts = 0;
+  ScheduleState schedule;  // where the schedule stands after this step (for a checkpoint)
 };
 
-// Continue a schedule where an earlier run stopped (a checkpoint): the last accepted growth,
-// the next increment and the counts so far; u must hold the state at theta.
-struct ContinuationStart {
-  double theta = 1.0;
-  double increment = 0.0;
-  int steps = 0;
-  int total_cuts = 0;
-  const Vector* previous = nullptr;  // the accepted state before theta (nullptr: none)
-  double previous_theta = 0.0;
-};
-
-struct ContinuationResult {
-  std::string status;  // "converged" | "failed at theta = ..." | "interrupted at theta = ..."
+struct ContinuationResult : ScheduleState {
+  std::string status;  // schema::status: "converged" | "failed at theta = ..." | "interrupted at theta = ..."
   bool converged = false;
-  double last_theta = 0.0;  // last converged growth
-  int steps = 0;
-  int total_cuts = 0;
-  double next_increment = 0.0;        // growth increment the next step would take
   std::string branch_switch_failure;  // why branch switching stopped ("" if it did not fail)
 };
 
@@ -72,9 +55,11 @@ class GrowthContinuation {
 
   // Runs the schedule from u (usually 0); u ends at the last converged state. `on_step` is called
   // after every accepted step; `should_stop` is asked between steps (an interruption). With
-  // `start`, continues an earlier run from its checkpoint instead of solving theta = start first.
+  // `start`, continues an earlier run from its checkpoint instead of solving theta = start first
+  // (u must hold the state at start->last_theta; `previous`, if given, the one at
+  // start->previous_theta).
   ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
-                         const ContinuationStart* start = nullptr);
+                         const ScheduleState* start = nullptr, const Vector* previous = nullptr);
 
   // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
   void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }
@@ -92,6 +77,11 @@ class GrowthContinuation {
   void remember(const Vector& u, double theta);
   // The growth the step from theta tries with this increment (never past the next grid point).
   double next_target(double theta, double increment) const;
+  // Solves the step from `at`, cutting the increment until it converges; false (with the status
+  // set) below growth.min_step. `trial` ends at the converged state, rec.theta at its growth.
+  bool solve_step(Vector& trial, const Vector& u, bool first, ContinuationResult& at, StepRecord& rec);
+  // Tests the accepted state u for stability and switches branch if asked (solver.branch_switching).
+  void test_branch(Vector& u, const Vector& converged, double theta, ContinuationResult& at, StepRecord& rec);
 
   RCP<Vector> previous_, scratch_;
   double previous_theta_ = 0.0;

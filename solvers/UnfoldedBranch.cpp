@@ -1,5 +1,6 @@
 #include "solvers/UnfoldedBranch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -134,6 +135,23 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo) +
                " and " + growth(theta_hi);
   return est;
+}
+
+BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c) {
+  const GrowthSpec& growth = scene.growth;
+  BifurcationSearch search;
+  search.theta_max = std::isfinite(theta_c) ? std::min(growth.stop, theta_c + 0.25) : growth.stop;
+  if (std::isfinite(theta_c))
+    search.first_probe = growth.start + search.probe * std::floor((theta_c - 0.1 - growth.start) / search.probe);
+  try {
+    return find_bifurcation(dofs, scene, search);
+  } catch (const std::exception& e) {
+    BifurcationEstimate failed;
+    failed.theta = std::nan("");
+    failed.reason = std::string("the search failed: ") + e.what();
+    failed.method = "failed";
+    return failed;
+  }
 }
 
 }  // namespace gyrify

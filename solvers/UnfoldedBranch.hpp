@@ -43,4 +43,12 @@ struct BifurcationSearch {
 // Collective over the DofMap's communicator.
 BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search);
 
+// The run's theta_bifurcation once its theta_c is known (NaN: not reached). The unfolded branch
+// needs following only past the bifurcation, which comes before the folds are deep enough for
+// theta_c: the search goes at most a quarter of growth beyond theta_c, and probing starts a
+// little before theta_c, on the growth grid (K is positive definite until then in every case
+// seen; docs/observables.md). An optional analysis: a search that throws gives theta = NaN,
+// method "failed" and the error as the reason. Collective.
+BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c);
+
 }  // namespace gyrify

@@ -430,7 +430,7 @@ ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()
                         impl_->partial, "create file");
 }
 
-ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(std::make_unique<Impl>()) {
+ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique<Impl>()) {
   silence_hdf5_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
@@ -443,15 +443,6 @@ ResultFile::ResultFile(const std::string& path, RunCheckpoint& state) : impl_(st
       checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, impl_->partial, "open file");
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->partial;
-  state.theta = read_attribute(id, attribute::checkpoint_theta, file);
-  state.increment = read_attribute(id, attribute::checkpoint_increment, file);
-  state.steps = int(read_attribute(id, attribute::checkpoint_steps, file));
-  state.total_cuts = int(read_attribute(id, attribute::checkpoint_cuts, file));
-  state.displacement = read_table<double>(id, dataset::checkpoint_displacement, H5T_NATIVE_DOUBLE, {}, file);
-  state.spectrum = read_table<double>(id, dataset::checkpoint_spectrum, H5T_NATIVE_DOUBLE, {}, file);
-  state.previous_theta = read_attribute(id, attribute::checkpoint_previous_theta, file);
-  state.previous_displacement =
-      read_table<double>(id, dataset::checkpoint_previous_displacement, H5T_NATIVE_DOUBLE, {}, file);
   for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
   check(H5Ldelete(id, dataset::checkpoint, H5P_DEFAULT), file, "delete /checkpoint");
   // What the appends need to know about the file so far.
@@ -496,7 +487,7 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
   {
     const Handle copy =
         checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary, "open file");
-    const double values[] = {state.theta, state.increment, double(state.steps), double(state.total_cuts),
+    const double values[] = {state.last_theta, state.next_increment, double(state.steps), double(state.total_cuts),
                              state.previous_theta};
     for (std::size_t k = 0; k < std::size(values); ++k)
       write_attribute(copy.get(), kCheckpointAttributes[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &values[k], temporary);
@@ -756,6 +747,22 @@ std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
 
 std::vector<double> ResultReader::spectrum(std::size_t stored_index) const {
   return read_row(impl_->file.get(), dataset::field_spectrum, stored_index, impl_->path);
+}
+
+RunCheckpoint ResultReader::checkpoint() const {
+  const hid_t id = impl_->file.get();
+  const std::string& file = impl_->path;
+  RunCheckpoint state;
+  state.last_theta = read_attribute(id, attribute::checkpoint_theta, file);
+  state.next_increment = read_attribute(id, attribute::checkpoint_increment, file);
+  state.steps = int(read_attribute(id, attribute::checkpoint_steps, file));
+  state.total_cuts = int(read_attribute(id, attribute::checkpoint_cuts, file));
+  state.previous_theta = read_attribute(id, attribute::checkpoint_previous_theta, file);
+  state.displacement = read_table<double>(id, dataset::checkpoint_displacement, H5T_NATIVE_DOUBLE, {}, file);
+  state.spectrum = read_table<double>(id, dataset::checkpoint_spectrum, H5T_NATIVE_DOUBLE, {}, file);
+  state.previous_displacement =
+      read_table<double>(id, dataset::checkpoint_previous_displacement, H5T_NATIVE_DOUBLE, {}, file);
+  return state;
 }
 
 std::map<std::string, double> ResultReader::timings() const {

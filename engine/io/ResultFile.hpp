@@ -46,19 +46,15 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/ScheduleState.hpp"
+
 namespace gyrify {
 
-// Where a run stands after an accepted step: enough to continue it.
-struct RunCheckpoint {
-  double theta = 0.0;                // last accepted growth
-  double increment = 0.0;            // growth increment of the next step
-  int steps = 0;                     // accepted steps so far
-  int total_cuts = 0;                // step cuts so far
-  std::vector<double> displacement;  // 2 per node, global order
-  std::vector<double> spectrum;      // of that state (may be empty)
-  // The accepted state before it, for the secant predictor (empty: none).
-  double previous_theta = 0.0;
-  std::vector<double> previous_displacement;
+// A checkpoint: where the schedule stands, and the states to continue from (global node order).
+struct RunCheckpoint : ScheduleState {
+  std::vector<double> displacement;           // at last_theta, 2 per node
+  std::vector<double> spectrum;               // of that state (may be empty)
+  std::vector<double> previous_displacement;  // at previous_theta (empty: none)
 };
 
 std::string checkpoint_path_for(const std::string& result_path);  // "<path>.checkpoint"
@@ -77,9 +73,10 @@ class ResultFile {
  public:
   // Creates "<path>.partial" (truncating any earlier one).
   explicit ResultFile(const std::string& path);
-  // Continues a run: copies "<path>.checkpoint" to "<path>.partial", opens it for appending and
-  // returns the checkpoint's state in `state` (its checkpoint-only parts are not carried over).
-  ResultFile(const std::string& path, RunCheckpoint& state);
+  // Continues a run: copies "<path>.checkpoint" to "<path>.partial" and opens it for appending,
+  // without the checkpoint-only parts (read them with ResultReader::checkpoint() first).
+  struct Resume {};
+  ResultFile(const std::string& path, Resume);
   ~ResultFile();  // closes; if finish() was not called, the .partial file stays as it is
   ResultFile(const ResultFile&) = delete;
   ResultFile& operator=(const ResultFile&) = delete;
@@ -141,6 +138,8 @@ class ResultReader {
   std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
   std::vector<double> spectrum(std::size_t stored_index) const;      // |h_m|^2, m = 1, 2, ...
   std::map<std::string, double> timings() const;
+  // The checkpoint-only parts of a "<path>.checkpoint" file (throws if it is not one).
+  RunCheckpoint checkpoint() const;
 
  private:
   struct Impl;

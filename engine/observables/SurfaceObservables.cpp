@@ -225,7 +225,7 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
 double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold) {
   if (theta.size() != series.size()) throw std::invalid_argument("first_crossing: theta and series differ in size");
   for (std::size_t i = 0; i < series.size(); ++i) {
-    if (!(series[i] >= threshold)) continue;  // also skips NaN
+    if (!reaches_threshold(series[i], threshold)) continue;  // also skips NaN
     if (i == 0 || series[i] == threshold || !std::isfinite(series[i - 1])) return theta[i];
     const double f = (threshold - series[i - 1]) / (series[i] - series[i - 1]);
     return theta[i - 1] + f * (theta[i] - theta[i - 1]);

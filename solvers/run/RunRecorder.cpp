@@ -1,0 +1,169 @@
+#include "solvers/run/RunRecorder.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "engine/io/ResultSchema.hpp"
+#include "engine/observables/StepObservables.hpp"
+#include "engine/scene/SceneHash.hpp"
+#include "engine/scene/SceneLoader.hpp"
+#include "solvers/GrowthContinuation.hpp"
+#include "solvers/UnfoldedBranch.hpp"
+
+namespace gyrify {
+
+namespace attribute = schema::attribute;
+namespace step = schema::step;
+
+namespace {
+
+MeshArrays mesh_arrays(const SlabMesh& mesh) {
+  MeshArrays m;
+  m.nodes.reserve(std::size_t(2 * mesh.num_nodes()));
+  for (std::int64_t n = 0; n < mesh.num_nodes(); ++n) {
+    const auto p = mesh.node_position(n);
+    m.nodes.insert(m.nodes.end(), {p[0], p[1]});
+  }
+  for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+    const auto nodes = mesh.cell_nodes(c);
+    m.cells.insert(m.cells.end(), nodes.begin(), nodes.end());
+    m.region.push_back(std::int32_t(mesh.cell_region(c)));
+  }
+  return m;
+}
+
+std::map<std::string, double> step_values(const StepRecord& r) {
+  return {{step::theta, r.theta},
+          {step::increment, r.increment},
+          {step::newton_iterations, r.outcome.newton_iterations},
+          {step::linear_iterations, r.outcome.linear_iterations},
+          {step::pseudo_transient_iterations, r.outcome.pseudo_transient_iterations},
+          {step::converged_by_pseudo_transient, r.outcome.converged_by_pseudo_transient ? 1.0 : 0.0},
+          {step::cuts, r.cuts},
+          {step::wall_seconds, r.wall_seconds},
+          {step::residual_norm, r.outcome.residual_norm},
+          {step::energy, r.energy},
+          {step::min_det_F, r.min_det_F},
+          {step::negative_eigenvalues, double(r.outcome.negative_eigenvalues)}};
+}
+
+const char* theta_c_reason(const Scene& scene, double theta_c) {
+  if (!scene.observables.wants("curvature")) return "curvature not in observables.compute";
+  return std::isfinite(theta_c) ? "<C^2> reached the threshold"
+                                : "<C^2> stayed below the threshold up to the last converged step";
+}
+
+}  // namespace
+
+std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene) {
+  const std::string path = checkpoint_path_for(output);
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const ResultReader ck(path);
+  if (canonical_scene_text(parse_scene(ck.scene(), path)) != canonical_scene_text(scene))
+    throw std::runtime_error(path + ": the checkpoint is of another scene (remove it to start over)");
+  Resumption r;
+  r.state = ck.checkpoint();
+  if (scene.observables.wants("curvature") && ck.has(schema::step_path(step::mean_sq_curvature))) {
+    r.thetas = ck.step_series(step::theta);
+    r.curvatures = ck.step_series(step::mean_sq_curvature);
+  }
+  r.stored_thetas = ck.field_thetas();
+  try {
+    r.resumed_at = ck.string_attribute(attribute::resumed_at);
+  } catch (const std::exception&) {  // the first resumption
+  }
+  return r;
+}
+
+RunRecorder::RunRecorder(const std::string& output, bool resume)
+    : file_(resume ? ResultFile(output, ResultFile::Resume{}) : ResultFile(output)) {}
+
+void RunRecorder::write_header(const Scene& scene, const SlabMesh& mesh,
+                               const std::map<std::string, std::string>& provenance) {
+  file_.write_scene(resolved_yaml(scene));
+  file_.write_provenance(provenance);
+  file_.write_mesh(mesh_arrays(mesh));
+  file_.set_status(schema::status::running);
+}
+
+void RunRecorder::note_resumption(const Resumption& r, const std::map<std::string, std::string>& provenance) {
+  char entry[160];
+  std::snprintf(entry, sizeof entry, "theta = %.6g (%s, %s ranks)", r.state.last_theta,
+                provenance.at(attribute::date).c_str(), provenance.at(attribute::ranks).c_str());
+  file_.set_attribute(attribute::resumed_at, r.resumed_at.empty() ? std::string(entry) : r.resumed_at + "; " + entry);
+  file_.set_status(schema::status::running);
+}
+
+void RunRecorder::append_step(const Scene& scene, const StepRecord& rec, const StepObservations& obs,
+                              double active_contacts) {
+  auto values = step_values(rec);
+  values.insert(obs.series.begin(), obs.series.end());
+  if (scene.effects.contact.enabled) values[step::active_contacts] = active_contacts;
+  if (scene.solver.branch_switching) {
+    values[step::stability_tested] = rec.stability_tested ? 1.0 : 0.0;
+    // 0 where the stiffness was not tested or found positive definite
+    values[step::negative_eigenvalue] = rec.negative_eigenvalue < 0.0 ? rec.negative_eigenvalue : 0.0;
+    values[step::branch_switched] = rec.branch_switched ? 1.0 : 0.0;
+  }
+  file_.append_step(values);
+  file_.append_newton_history(rec.index, rec.outcome.residual_history);
+}
+
+void RunRecorder::append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum) {
+  file_.append_field(theta, field, spectrum);
+}
+
+void RunRecorder::write_checkpoint(const RunCheckpoint& state) { file_.write_checkpoint(state); }
+
+void RunRecorder::record_bifurcation(const BifurcationEstimate& b) {
+  file_.set_attribute(attribute::theta_bifurcation, b.theta);
+  file_.set_attribute(attribute::theta_bifurcation_reason, b.reason);
+  file_.set_attribute(attribute::bifurcation_eigen_iterations, b.eigen_iterations);
+  file_.write_array(schema::dataset::bifurcation_theta, b.thetas);
+  file_.write_array(schema::dataset::bifurcation_negative_eigenvalue, b.eigenvalues);
+  file_.write_array(schema::dataset::bifurcation_negative_eigenvalue_count, b.negative_counts);
+  file_.set_attribute(attribute::bifurcation_factorizations, b.factorizations);
+  file_.set_attribute(attribute::bifurcation_method, b.method);
+}
+
+void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& s) {
+  const auto noise = s.term_seconds.find("noise"), contact = s.term_seconds.find("contact");
+  const bool noise_on = noise != s.term_seconds.end(), contact_on = contact != s.term_seconds.end();
+  file_.set_attribute(attribute::effect_noise, noise_on ? "on" : "off");
+  file_.set_attribute(attribute::effect_noise_time_share, noise_on ? noise->second / s.total_seconds : 0.0);
+  file_.set_attribute(attribute::effect_contact, contact_on ? "on" : "off");
+  file_.set_attribute(attribute::effect_contact_time_share, contact_on ? contact->second / s.total_seconds : 0.0);
+  if (!result.branch_switch_failure.empty())
+    file_.set_attribute(attribute::branch_switching_failure, result.branch_switch_failure);
+  file_.set_attribute(attribute::last_converged_theta, result.last_theta);
+  file_.set_attribute(attribute::accepted_steps, result.steps);
+  file_.set_attribute(attribute::step_cuts, result.total_cuts);
+  // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
+  file_.set_attribute(attribute::theta_c, s.theta_c);
+  file_.set_attribute(attribute::curvature_threshold, scene.observables.curvature_threshold);
+  file_.set_attribute(attribute::newton_tolerance, s.newton_tolerance);
+  file_.set_attribute(attribute::newton_rel_tolerance, scene.solver.newton.rel_tolerance);
+  file_.set_attribute(attribute::theta_c_reason, theta_c_reason(scene, s.theta_c));
+  file_.set_attribute(attribute::stop_reason, !result.converged       ? "the schedule did not finish (see /status)"
+                                              : s.stopped_after_onset ? "growth.stop_after_onset steps past theta_c"
+                                                                      : "growth.stop reached");
+  auto timings = s.timings;
+  for (const auto& [name, seconds] : s.term_seconds) timings[schema::timing::term_prefix + name] = seconds;
+  file_.write_timings(timings);
+  file_.set_status(result.status);
+}
+
+void RunRecorder::set_status(const std::string& status) { file_.set_status(status); }
+
+void RunRecorder::record_failure(const std::string& status) noexcept {
+  try {
+    file_.set_status(status);
+  } catch (const std::exception&) {
+  }
+}
+
+void RunRecorder::finish() { file_.finish(); }
+
+}  // namespace gyrify

@@ -1,0 +1,69 @@
+// What a run writes into its result file (engine/io/ResultFile.hpp, names from
+// engine/io/ResultSchema.hpp): the header (scene, provenance, mesh), one row per accepted step,
+// the stored fields and checkpoints, theta_bifurcation, and the summary of how the run ended.
+// Only rank 0 holds a recorder; gathering the data to it is the caller's (collective) part.
+// Also reads back what a resumed run takes over from its checkpoint.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/io/ResultFile.hpp"
+#include "engine/mesh/SlabMesh.hpp"
+#include "engine/scene/Scene.hpp"
+
+namespace gyrify {
+
+struct StepRecord;
+struct StepObservations;
+struct ContinuationResult;
+struct BifurcationEstimate;
+
+// What a resumed run takes over from the checkpoint of its output (read once, on every rank).
+struct Resumption {
+  RunCheckpoint state;
+  std::vector<double> thetas, curvatures;  // the /steps series so far (for theta_c)
+  std::vector<double> stored_thetas;       // /fields/theta so far
+  std::string resumed_at;                  // the earlier resumptions
+};
+// The checkpoint of `output`, if there is one; throws if it is of another scene.
+std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene);
+
+// How a finished run ended, besides the continuation's result.
+struct RunSummary {
+  double theta_c = 0.0;
+  bool stopped_after_onset = false;            // growth.stop_after_onset ended it early
+  double newton_tolerance = 0.0;               // ||R||_2 (force units) the steps met
+  std::map<std::string, double> term_seconds;  // per enabled assembly term (slowest rank)
+  std::map<std::string, double> timings;       // per phase (schema::timing::phases)
+  double total_seconds = 0.0;
+};
+
+class RunRecorder {
+ public:
+  // Opens "<output>.partial": new, or (resume) continued from "<output>.checkpoint". Throws.
+  RunRecorder(const std::string& output, bool resume);
+
+  void write_header(const Scene& scene, const SlabMesh& mesh, const std::map<std::string, std::string>& provenance);
+  // A resumed run: its entry appended to the resumption history (the header is the checkpoint's).
+  void note_resumption(const Resumption& resumption, const std::map<std::string, std::string>& provenance);
+  // One accepted step under /steps/ (with contact: the active node-segment pairs) and its
+  // Newton history under /newton/.
+  void append_step(const Scene& scene, const StepRecord& rec, const StepObservations& obs, double active_contacts);
+  void append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum);
+  void write_checkpoint(const RunCheckpoint& state);
+  void record_bifurcation(const BifurcationEstimate& estimate);
+  void record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& summary);
+  void set_status(const std::string& status);
+  // The status of a run that an exception stopped; never throws (the disk may be full).
+  void record_failure(const std::string& status) noexcept;
+  // Renames the .partial file to the output (engine/io/ResultFile.hpp).
+  void finish();
+
+ private:
+  ResultFile file_;
+};
+
+}  // namespace gyrify
