@@ -12,6 +12,7 @@
 #include "apps/Commands.hpp"
 #include "apps/Provenance.hpp"
 #include "engine/io/ResultFile.hpp"
+#include "engine/io/ResultSchema.hpp"
 #include "engine/plate/PlateStability.hpp"
 
 namespace gyrify {
@@ -32,14 +33,16 @@ bool number(const std::string& text, double& out) {
   return end && *end == '\0' && !text.empty() && std::isfinite(out);
 }
 
-}  // namespace
-
-int stability_command(const std::vector<std::string>& args) {
-  const bool root = Tpetra::getDefaultComm()->getRank() == 0;
-  PlateModel m;
+struct StabilityArguments {
+  PlateModel model;
   bool threshold = false, gamma_given = false;
   double count = 4, points = 512, modes = 64;
   std::string out = "plate_stability.h5";
+};
+
+// The command line into `s`; false (the problem printed) on a bad one.
+bool parse_stability(const std::vector<std::string>& args, bool root, StabilityArguments& s) {
+  PlateModel& m = s.model;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](double& v) {
@@ -56,88 +59,121 @@ int stability_command(const std::vector<std::string>& args) {
     else if (a == "--E-hat")
       ok = value(m.E_hat);
     else if (a == "--gamma")
-      ok = value(m.gamma), gamma_given = true;
+      ok = value(m.gamma), s.gamma_given = true;
     else if (a == "--threshold")
-      threshold = true;
+      s.threshold = true;
     else if (a == "--modes")
-      ok = value(modes);
+      ok = value(s.modes);
     else if (a == "--count")
-      ok = value(count);
+      ok = value(s.count);
     else if (a == "--points")
-      ok = value(points);
+      ok = value(s.points);
     else if (a == "-o" && i + 1 < args.size())
-      out = args[++i];
+      s.out = args[++i];
     else {
       if (root) std::fprintf(stderr, "gyrify stability: unknown argument '%s'\n%s", a.c_str(), kStabilityUsage);
-      return kExitUsage;
+      return false;
     }
-    if (!ok) return kExitUsage;
+    if (!ok) return false;
   }
-  auto bad = [&](const char* what) {
-    if (root) std::fprintf(stderr, "gyrify stability: %s\n%s", what, kStabilityUsage);
-    return kExitUsage;
-  };
-  if (threshold && gamma_given) return bad("--gamma and --threshold exclude each other");
-  if (!(m.kappa1 >= 0.0 && m.kappa1 < 1.0)) return bad("--kappa-ratio must be in [0, 1)");
-  if (!(m.E_hat > 0.0)) return bad("--E-hat must be > 0");
-  if (modes < 1 || modes != std::floor(modes) || modes > 4096) return bad("--modes must be an integer in [1, 4096]");
-  m.modes = int(modes);
-  if (count < 1 || count != std::floor(count) || count > 2 * modes) return bad("--count must be an integer in [1, 2N]");
-  if (points < 2 || points != std::floor(points)) return bad("--points must be an integer >= 2");
-  if (!root) return kExitConverged;  // a serial computation: rank 0 does it
+  return true;
+}
 
+// Why the arguments cannot be used ("" if they can); sets the model's mode count.
+const char* stability_problem(StabilityArguments& s) {
+  PlateModel& m = s.model;
+  if (s.threshold && s.gamma_given) return "--gamma and --threshold exclude each other";
+  if (!(m.kappa1 >= 0.0 && m.kappa1 < 1.0)) return "--kappa-ratio must be in [0, 1)";
+  if (!(m.E_hat > 0.0)) return "--E-hat must be > 0";
+  if (s.modes < 1 || s.modes != std::floor(s.modes) || s.modes > 4096) return "--modes must be an integer in [1, 4096]";
+  m.modes = int(s.modes);
+  if (s.count < 1 || s.count != std::floor(s.count) || s.count > 2 * s.modes)
+    return "--count must be an integer in [1, 2N]";
+  if (s.points < 2 || s.points != std::floor(s.points)) return "--points must be an integer >= 2";
+  return "";
+}
+
+// gamma_c at N/4, N/2, N and 2N modes (N/2 may be skipped when N = 1); sets m.gamma to gamma_c at N.
+std::vector<std::pair<int, double>> threshold_convergence(PlateModel& m) {
   std::vector<std::pair<int, double>> convergence;  // (N, gamma_c)
-  if (threshold) {
-    for (int n : {m.modes / 4, m.modes / 2, m.modes, 2 * m.modes}) {
-      if (n < 1) continue;
-      PlateModel c = m;
-      c.modes = n;
-      convergence.emplace_back(n, buckling_threshold(c));
-    }
-    m.gamma = convergence[convergence.size() - 2].second;  // at N itself
-    for (const auto& [n, g] : convergence) std::printf("# N = %4d: gamma_c = %.12g\n", n, g);
-    std::printf("gamma_c = %.12g\n", m.gamma);
+  for (int n : {m.modes / 4, m.modes / 2, m.modes, 2 * m.modes}) {
+    if (n < 1) continue;
+    PlateModel c = m;
+    c.modes = n;
+    convergence.emplace_back(n, buckling_threshold(c));
   }
-  const PlateModes modes_found = lowest_plate_modes(m, int(count));
-  std::vector<double> x(static_cast<std::size_t>(points));
-  for (std::size_t p = 0; p < x.size(); ++p) x[p] = m.length * double(p) / double(x.size());
+  m.gamma = convergence[convergence.size() - 2].second;  // at N itself
+  for (const auto& [n, g] : convergence) std::printf("# N = %4d: gamma_c = %.12g\n", n, g);
+  std::printf("gamma_c = %.12g\n", m.gamma);
+  return convergence;
+}
+
+// The profiles h(x) of the modes at the points x, each scaled so its largest |h| is 1, positive.
+std::vector<double> mode_profiles(const PlateModel& m, const PlateModes& found, int count,
+                                  const std::vector<double>& x) {
   std::vector<double> profiles;
   const std::size_t n2 = std::size_t(2 * m.modes);
-  for (int k = 0; k < int(count); ++k) {
-    const std::vector<double> c(modes_found.coefficients.begin() + k * n2,
-                                modes_found.coefficients.begin() + (k + 1) * n2);
+  for (int k = 0; k < count; ++k) {
+    const std::vector<double> c(found.coefficients.begin() + k * n2, found.coefficients.begin() + (k + 1) * n2);
     std::vector<double> h = plate_profile(m, c, x);
     double peak = 0.0;
     for (double v : h) peak = std::abs(v) > std::abs(peak) ? v : peak;
-    for (double& v : h) v /= peak;  // largest |h| = 1, positive
+    for (double& v : h) v /= peak;
     profiles.insert(profiles.end(), h.begin(), h.end());
-    std::printf("mode %d: eigenvalue %.10g\n", k, modes_found.eigenvalues[k]);
+    std::printf("mode %d: eigenvalue %.10g\n", k, found.eigenvalues[k]);
   }
-  ResultFile file(out);
+  return profiles;
+}
+
+void write_plate_result(const StabilityArguments& s, const std::vector<std::pair<int, double>>& convergence,
+                        const PlateModes& found, const std::vector<double>& x, const std::vector<double>& profiles) {
+  namespace plate = schema::plate;
+  const PlateModel& m = s.model;
+  ResultFile file(s.out);
   auto prov = provenance(1);
-  prov["command"] = "stability";
+  prov[plate::command] = "stability";
   file.write_provenance(prov);
-  for (const auto& [name, v] : std::vector<std::pair<const char*, double>>{{"length", m.length},
-                                                                           {"kappa0", m.kappa0},
-                                                                           {"kappa1", m.kappa1},
-                                                                           {"kappa_ratio", m.kappa1 / m.kappa0},
-                                                                           {"E_hat", m.E_hat},
-                                                                           {"gamma", m.gamma},
-                                                                           {"modes", double(m.modes)}})
+  for (const auto& [name, v] : std::vector<std::pair<const char*, double>>{{plate::length, m.length},
+                                                                           {plate::kappa0, m.kappa0},
+                                                                           {plate::kappa1, m.kappa1},
+                                                                           {plate::kappa_ratio, m.kappa1 / m.kappa0},
+                                                                           {plate::E_hat, m.E_hat},
+                                                                           {plate::gamma, m.gamma},
+                                                                           {plate::modes, double(m.modes)}})
     file.set_attribute(name, v);
-  if (threshold) {
-    file.set_attribute("gamma_c", m.gamma);
+  if (s.threshold) {
+    file.set_attribute(plate::gamma_c, m.gamma);
     std::vector<double> ns, gs;
     for (const auto& [n, g] : convergence) ns.push_back(n), gs.push_back(g);
-    file.write_array("/convergence/modes", ns);
-    file.write_array("/convergence/gamma_c", gs);
+    file.write_array(plate::convergence_modes, ns);
+    file.write_array(plate::convergence_gamma_c, gs);
   }
-  file.write_array("/modes/eigenvalues", modes_found.eigenvalues);
-  file.write_array("/modes/x", x);
-  file.write_matrix("/modes/profiles", std::size_t(count), x.size(), profiles);
-  file.write_matrix("/modes/coefficients", std::size_t(count), n2, modes_found.coefficients);
-  file.set_status("converged");
+  file.write_array(plate::eigenvalues, found.eigenvalues);
+  file.write_array(plate::x, x);
+  file.write_matrix(plate::profiles, std::size_t(s.count), x.size(), profiles);
+  file.write_matrix(plate::coefficients, std::size_t(s.count), std::size_t(2 * m.modes), found.coefficients);
+  file.set_status(schema::status::converged);
   file.finish();
+}
+
+}  // namespace
+
+int stability_command(const std::vector<std::string>& args) {
+  const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  StabilityArguments s;
+  if (!parse_stability(args, root, s)) return kExitUsage;
+  if (const char* problem = stability_problem(s); *problem) {
+    if (root) std::fprintf(stderr, "gyrify stability: %s\n%s", problem, kStabilityUsage);
+    return kExitUsage;
+  }
+  if (!root) return kExitConverged;  // a serial computation: rank 0 does it
+  PlateModel& m = s.model;
+  std::vector<std::pair<int, double>> convergence;
+  if (s.threshold) convergence = threshold_convergence(m);
+  const PlateModes found = lowest_plate_modes(m, int(s.count));
+  std::vector<double> x(static_cast<std::size_t>(s.points));
+  for (std::size_t p = 0; p < x.size(); ++p) x[p] = m.length * double(p) / double(x.size());
+  write_plate_result(s, convergence, found, x, mode_profiles(m, found, int(s.count), x));
   return kExitConverged;
 }
 

@@ -188,4 +188,23 @@ inline constexpr char points_missing[] = "points_missing";
 inline constexpr char failures[] = "failures";
 }  // namespace phase_map
 
+// ---- the result of the plate model (gyrify stability, docs/plate_stability.md) --------------------
+namespace plate {
+inline constexpr char command[] = "command";  // attribute: "stability"
+inline constexpr char length[] = "length";    // attributes: the model (engine/plate/PlateStability.hpp)
+inline constexpr char kappa0[] = "kappa0";
+inline constexpr char kappa1[] = "kappa1";
+inline constexpr char kappa_ratio[] = "kappa_ratio";
+inline constexpr char E_hat[] = "E_hat";
+inline constexpr char gamma[] = "gamma";
+inline constexpr char modes[] = "modes";
+inline constexpr char gamma_c[] = "gamma_c";  // with --threshold
+inline constexpr char convergence_modes[] = "/convergence/modes";
+inline constexpr char convergence_gamma_c[] = "/convergence/gamma_c";
+inline constexpr char eigenvalues[] = "/modes/eigenvalues";
+inline constexpr char x[] = "/modes/x";
+inline constexpr char profiles[] = "/modes/profiles";
+inline constexpr char coefficients[] = "/modes/coefficients";
+}  // namespace plate
+
 }  // namespace gyrify::schema

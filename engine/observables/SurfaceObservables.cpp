@@ -136,6 +136,49 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
   return t;
 }
 
+namespace {
+
+// The spectrum of u_y along the top surface, <k> and <lambda_F>, into o (with a share: the
+// modes m = part (mod parts) here, the rest summed in).
+void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, SurfaceObservables& o) {
+  const std::size_t n = g.X.size();
+
+  // Plain O(n^2) DFT, h_m = (1/n) sum_j u_j exp(-2 pi i m j / n), with exact twiddle indices
+  // (m j mod n) into a table of cos/sin(2 pi r / n). The phase of X[0] does not change |h_m|.
+  std::vector<double> c(n), s(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    c[r] = std::cos(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
+    s[r] = std::sin(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
+  }
+  const std::size_t modes = n / 2;
+  o.spectrum.assign(modes, 0.0);
+  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts) {
+    double re = 0.0, im = 0.0;
+    std::size_t r = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      re += g.top_uy[j] * c[r];
+      im -= g.top_uy[j] * s[r];
+      r += mode;
+      if (r >= n) r -= n;
+    }
+    re /= static_cast<double>(n);
+    im /= static_cast<double>(n);
+    o.spectrum[mode - 1] = re * re + im * im;
+  }
+  if (share.parts > 1) share.sum(o.spectrum);
+  double num = 0.0, den = 0.0;
+  for (std::size_t mode = 1; mode <= modes; ++mode) {
+    num += 2.0 * kPi * static_cast<double>(mode) / g.width * o.spectrum[mode - 1];
+    den += o.spectrum[mode - 1];
+  }
+  if (den > 0.0) {
+    o.mean_wavenumber = num / den;
+    o.mean_wavelength = 2.0 * kPi / o.mean_wavenumber;
+  }
+}
+
+}  // namespace
+
 SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what, const SurfaceShare& share) {
   if (share.parts == 0 || share.part >= share.parts || (share.parts > 1 && !share.sum))
     throw std::invalid_argument("measure_surface: need part < parts, and a sum for parts > 1");
@@ -185,40 +228,7 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
       o.gyral_thickness = weighted_mean(tg, wg);
     }
   }
-  if (!what.spectrum) return o;
-
-  // Plain O(n^2) DFT, h_m = (1/n) sum_j u_j exp(-2 pi i m j / n), with exact twiddle indices
-  // (m j mod n) into a table of cos/sin(2 pi r / n). The phase of X[0] does not change |h_m|.
-  std::vector<double> c(n), s(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    c[r] = std::cos(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
-    s[r] = std::sin(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
-  }
-  const std::size_t modes = n / 2;
-  o.spectrum.assign(modes, 0.0);
-  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts) {
-    double re = 0.0, im = 0.0;
-    std::size_t r = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      re += g.top_uy[j] * c[r];
-      im -= g.top_uy[j] * s[r];
-      r += mode;
-      if (r >= n) r -= n;
-    }
-    re /= static_cast<double>(n);
-    im /= static_cast<double>(n);
-    o.spectrum[mode - 1] = re * re + im * im;
-  }
-  combine(o.spectrum);
-  double num = 0.0, den = 0.0;
-  for (std::size_t mode = 1; mode <= modes; ++mode) {
-    num += 2.0 * kPi * static_cast<double>(mode) / g.width * o.spectrum[mode - 1];
-    den += o.spectrum[mode - 1];
-  }
-  if (den > 0.0) {
-    o.mean_wavenumber = num / den;
-    o.mean_wavelength = 2.0 * kPi / o.mean_wavenumber;
-  }
+  if (what.spectrum) measure_spectrum(g, share, o);
   return o;
 }
 

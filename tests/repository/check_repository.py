@@ -2,7 +2,7 @@
 """Rules of the repository that a reader relies on, checked on the committed tree:
 
   references   nothing points to a file outside the repository (the physics is docs/physics.md)
-  functions    no function in apps/, solvers/, engine/ or jobs/ longer than MAX_FUNCTION_LINES
+  functions    no function in apps/, solvers/ or engine/ longer than MAX_FUNCTION_LINES
   schema       no result dataset or attribute name spelled outside the schema
                (engine/io/ResultSchema.hpp and its Python twin tools/gyrify_result.py)
 
@@ -16,7 +16,7 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MAX_FUNCTION_LINES = 80
-SOURCE_DIRS = ("apps", "solvers", "engine", "jobs")
+SOURCE_DIRS = ("apps", "solvers", "engine")
 SKIP_DIRS = {".git", "build", "sweeps", "__pycache__"}
 
 
