@@ -125,7 +125,7 @@ set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
 
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
 # outside it, no over-long function, every result name from the schema.
-foreach(rule references functions)
+foreach(rule references functions schema)
   add_test(NAME repository_${rule} COMMAND /usr/bin/python3
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})
   set_tests_properties(repository_${rule} PROPERTIES LABELS unit)

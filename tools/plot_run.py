@@ -13,6 +13,8 @@ Use Debian's /usr/bin/python3 (python3-h5py, python3-matplotlib).
 """
 import argparse
 import math
+import os
+import sys
 
 import h5py
 import matplotlib
@@ -22,12 +24,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import PolyCollection
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gyrify_result as gr  # noqa: E402
+
 GRAY_MATTER = (0.80, 0.45, 0.45)
 WHITE_MATTER = (0.93, 0.90, 0.80)
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 def slab_width(nodes):
@@ -39,15 +40,15 @@ def slab_width(nodes):
 def deformed_cells(f, index):
     """Deformed cell polygons [n_cells][4][2] of stored field `index`, cells across the seam
     unwrapped, and the region of each cell."""
-    X = f["mesh/nodes"][:]
-    cells = f["mesh/cells"][:]
+    X = f[gr.dataset.mesh_nodes][:]
+    cells = f[gr.dataset.mesh_cells][:]
     width = slab_width(X)
-    polys = (X + f["fields/displacement"][index])[cells]
+    polys = (X + f[gr.dataset.field_displacement][index])[cells]
     ref = X[cells][:, :, 0]
     seam = ref.max(axis=1) - ref.min(axis=1) > 0.5 * width
     right = (ref < 0.5 * width) & seam[:, None]  # nodes of seam cells at x ~ 0 belong at x ~ L_b
     polys[:, :, 0] += np.where(right, width, 0.0)
-    return polys, f["mesh/region"][:], width
+    return polys, f[gr.dataset.mesh_region][:], width
 
 
 def draw_slab(ax, f, index, mesh=False, xlim=None, ylim=None):
@@ -68,11 +69,11 @@ def draw_slab(ax, f, index, mesh=False, xlim=None, ylim=None):
         lo, hi = top.min(), top.max()
         ax.set_ylim(lo - 0.5 * (hi - lo) - 0.1, hi + 0.05 * (hi - lo) + 0.05)
     ax.set_aspect("equal")
-    ax.set_title(f"theta = {f['fields/theta'][index]:.3f}", fontsize=9)
+    ax.set_title(f"theta = {f[gr.dataset.field_theta][index]:.3f}", fontsize=9)
 
 
 def stored_indices(f, thetas, fields):
-    stored = f["fields/theta"][:]
+    stored = f[gr.dataset.field_theta][:]
     if thetas:
         return sorted({int(np.argmin(np.abs(stored - t))) for t in thetas})
     if fields:
@@ -86,38 +87,38 @@ def plot_shapes(f, indices, args, out):
     fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n), squeeze=False)
     for ax, k in zip(axes[:, 0], indices):
         draw_slab(ax, f, k, mesh=args.mesh, xlim=args.xlim, ylim=args.ylim)
-    fig.suptitle(f"{args.result} ({text(f['status'][()])})", fontsize=10)
+    fig.suptitle(f"{args.result} ({gr.text(f[gr.dataset.status][()])})", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=130)
 
 
 PANELS = [  # (series, label)
-    (("contour_length",), "contour length (cm)"),
-    (("mean_sq_curvature",), "<C^2> (cm^-2)"),
-    (("mean_thickness", "sulcal_thickness", "gyral_thickness"), "thickness (cm)"),
-    (("mean_wavelength",), "<lambda_F> (cm)"),
-    (("self_intersections",), "crossing segment pairs"),
+    ((gr.step.contour_length,), "contour length (cm)"),
+    ((gr.step.mean_sq_curvature,), "<C^2> (cm^-2)"),
+    ((gr.step.mean_thickness, gr.step.sulcal_thickness, gr.step.gyral_thickness), "thickness (cm)"),
+    ((gr.step.mean_wavelength,), "<lambda_F> (cm)"),
+    ((gr.step.self_intersections,), "crossing segment pairs"),
 ]
 
 
 def plot_observables(f, args, out):
-    steps = f["steps"]
-    theta = steps["theta"][:]
+    steps = f[gr.dataset.steps]
+    theta = steps[gr.step.theta][:]
     panels = [(names, label) for names, label in PANELS if all(n in steps for n in names)]
     if not panels:
         return False
-    theta_c = float(f.attrs.get("theta_c", math.nan))
-    theta_b = float(f.attrs.get("theta_bifurcation", math.nan))
+    theta_c = float(f.attrs.get(gr.attribute.theta_c, math.nan))
+    theta_b = float(f.attrs.get(gr.attribute.theta_bifurcation, math.nan))
     cols = 2
     rows = (len(panels) + 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(10, 2.8 * rows), squeeze=False)
     for ax, (names, label) in zip(axes.flat, panels):
         for name in names:
             ax.plot(theta, steps[name][:], lw=1.2, label=name.replace("_", " "))
-        if "mean_sq_curvature" in names:
-            ax.axhline(float(f.attrs["curvature_threshold"]), color="0.5", lw=0.6, ls=":")
+        if gr.step.mean_sq_curvature in names:
+            ax.axhline(float(f.attrs[gr.attribute.curvature_threshold]), color="0.5", lw=0.6, ls=":")
             ax.set_yscale("log")
-        if "mean_wavelength" in names:
+        if gr.step.mean_wavelength in names:
             ax.set_yscale("log")
         if np.isfinite(theta_c):
             ax.axvline(theta_c, color="r", lw=0.8, ls="--", label=f"theta_c = {theta_c:.4f}")
@@ -128,7 +129,7 @@ def plot_observables(f, args, out):
         ax.legend(fontsize=7)
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
-    fig.suptitle(f"{args.result} ({text(f['status'][()])})", fontsize=10)
+    fig.suptitle(f"{args.result} ({gr.text(f[gr.dataset.status][()])})", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     return True
@@ -146,7 +147,7 @@ def main():
     args = ap.parse_args()
     prefix = args.output or (args.result[:-3] if args.result.endswith(".h5") else args.result)
     with h5py.File(args.result, "r") as f:
-        if "fields" in f:
+        if gr.dataset.fields in f:
             plot_shapes(f, stored_indices(f, args.theta, args.fields), args, prefix + "_shapes.png")
             print(prefix + "_shapes.png")
         if plot_observables(f, args, prefix + "_observables.png"):

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/io/OutputPath.hpp"
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
@@ -28,7 +29,8 @@ std::string displacement_slab(const XdmfLayout& l, std::size_t step, int compone
   std::ostringstream s;
   s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << " " << count << "\">"
     << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << step << " 0 " << first << " 1 1 1 1 " << n << " " << count
-    << "</DataItem>" << hdf(l, "/fields/displacement", std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
+    << "</DataItem>"
+    << hdf(l, schema::dataset::field_displacement, std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
     << "</DataItem>";
   return s.str();
 }
@@ -47,15 +49,16 @@ std::string xdmf_text(const XdmfLayout& l) {
     x << "   <Grid Name=\"theta " << theta << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << theta << "\"/>\n"
       << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << nc << "\">"
-      << hdf(l, "/mesh/cells", nc + " 4", "Int", 8) << "</Topology>\n"
+      << hdf(l, schema::dataset::mesh_cells, nc + " 4", "Int", 8) << "</Topology>\n"
       << "    <Geometry GeometryType=\"XY\">"
       << "<DataItem ItemType=\"Function\" Function=\"$0 + $1\" Dimensions=\"" << nn << " 2\">"
-      << hdf(l, "/mesh/nodes", nn + " 2", "Float", 8) << displacement_slab(l, k, -1) << "</DataItem></Geometry>\n";
+      << hdf(l, schema::dataset::mesh_nodes, nn + " 2", "Float", 8) << displacement_slab(l, k, -1)
+      << "</DataItem></Geometry>\n";
     for (int c = 0; c < 2; ++c)
       x << "    <Attribute Name=\"u_" << (c == 0 ? 'x' : 'y') << "\" AttributeType=\"Scalar\" Center=\"Node\">"
         << displacement_slab(l, k, c) << "</Attribute>\n";
     x << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << hdf(l, "/mesh/region", nc, "Int", 4) << "</Attribute>\n"
+      << hdf(l, schema::dataset::mesh_region, nc, "Int", 4) << "</Attribute>\n"
       << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

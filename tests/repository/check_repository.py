@@ -116,7 +116,79 @@ def check_functions():
     return problems
 
 
-RULES = {"references": check_references, "functions": check_functions}
+# -- schema ------------------------------------------------------------------------------------
+SCHEMA_HEADER = pathlib.Path("engine/io/ResultSchema.hpp")
+SCHEMA_TWIN = pathlib.Path("tools/gyrify_result.py")
+# Literals that equal a schema name but mean something else there (file, literal): the scene's
+# observable groups, its keys, and the names of sweep axes and parameters.
+OTHER_MEANINGS = {
+    ("engine/scene/Scene.hpp", "contour_length"),  # observable groups (observables.compute)
+    ("engine/scene/Scene.hpp", "self_intersections"),
+    ("engine/observables/StepObservables.cpp", "contour_length"),
+    ("engine/observables/StepObservables.cpp", "self_intersections"),
+    ("jobs/SlurmScript.cpp", "points"),  # the sweep's points/ folder
+    ("jobs/SweepPoints.cpp", "points"),
+    ("jobs/SweepSpec.cpp", "ranks"),  # the sweep key resources.ranks
+    ("solvers/EnergyMerit.hpp", "energy"),  # the merit function's name in NOX
+}
+
+
+def header_schema():
+    """{group: {name: value}} of the C++ header (string constants, string arrays, the enums)."""
+    text = (ROOT / SCHEMA_HEADER).read_text()
+    groups, namespaces = {}, []
+    for line in text.splitlines():
+        s = line.strip()
+        if m := re.match(r"namespace (\w+) \{$", s):
+            namespaces.append(m.group(1))
+        elif re.match(r"\}  // namespace \w+$", s):
+            namespaces.pop()
+        elif m := re.match(r'inline constexpr char (\w+)\[\] = "([^"]*)";', s):
+            groups.setdefault(".".join(namespaces) or "top", {})[m.group(1)] = m.group(2)
+    for name, body in re.findall(r"inline constexpr const char\* (\w+)\[\] = \{([^}]*)\};", text):
+        group = "timing" if name == "phases" else "phase_map"
+        groups.setdefault(group, {})[name] = tuple(re.findall(r'"([^"]*)"', body))
+    states = re.search(r"enum class PointState \{([^}]*)\}", text).group(1)
+    groups["point_state"] = {k: int(v) for k, v in re.findall(r"(\w+) = (\d+)", states)}
+    exits = re.search(r"enum ExitCode : int \{(.*?)\};", text, re.S).group(1)
+    groups["exit_code"] = {k[len("kExit"):].lower(): int(v) for k, v in re.findall(r"(kExit\w+) = (\d+)", exits)}
+    return groups
+
+
+def twin_schema():
+    sys.path.insert(0, str(ROOT / "tools"))
+    import gyrify_result as twin
+
+    groups = {}
+    for group in ("dataset", "step", "attribute", "timing", "status", "phase_map", "plate", "point_state", "exit_code"):
+        cls = getattr(twin, group)
+        groups[group] = {k: v for k, v in vars(cls).items() if not k.startswith("_")}
+    groups["top"] = {"status_codes_text": twin.status_codes_text}
+    return groups
+
+
+def check_schema():
+    problems = []
+    header, twin = header_schema(), twin_schema()
+    for group in sorted(set(header) | set(twin)):
+        h, p = header.get(group, {}), twin.get(group, {})
+        for name in sorted(set(h) | set(p)):
+            if h.get(name) != p.get(name):
+                problems.append(f"{SCHEMA_TWIN}: {group}.{name} is {p.get(name)!r}, the header says {h.get(name)!r}")
+    names = {v for g in ("dataset", "step", "attribute", "phase_map", "plate") for v in header[g].values()
+             if isinstance(v, str) and len(v) > 2}
+    for rel in tracked_files():
+        if rel.parts[0] not in SOURCE_DIRS + ("jobs",) or rel.suffix not in {".cpp", ".hpp"} or rel == SCHEMA_HEADER:
+            continue
+        for number, line in enumerate((ROOT / rel).read_text().splitlines(), 1):
+            code = line.split("//")[0]
+            for literal in re.findall(r'"((?:[^"\\]|\\.)*)"', code):
+                if literal in names and (str(rel), literal) not in OTHER_MEANINGS:
+                    problems.append(f'{rel}:{number}: "{literal}" is a result name: use engine/io/ResultSchema.hpp')
+    return problems
+
+
+RULES = {"references": check_references, "functions": check_functions, "schema": check_schema}
 
 
 def main(argv):

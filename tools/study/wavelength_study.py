@@ -34,6 +34,8 @@ import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import gyrify_result as gr  # noqa: E402
 SCENE = os.path.join(ROOT, "configs", "paper", "homogeneous.yaml")
 BEGIN, END = "<!-- study:begin -->", "<!-- study:end -->"
 FILM_SUBSTRATE_SLOPE = np.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96
@@ -160,19 +162,13 @@ def slope_fit(Ts, lam):
     return c_fit, r2, b_free, a_free
 
 
-def scaled_theta_c(path, T, threshold=2.0):
-    """theta_c of thickness T from a run at thickness T_run: <C^2> scales as (T_run / T)^2."""
-    with h5py.File(path, "r") as f:
-        T_run = float(re.search(r"base: ([0-9.eE+-]+)", plot_text(f["scene"][()])).group(1))
-        theta = f["steps/theta"][()]
-        c2 = f["steps/mean_sq_curvature"][()] * (T_run / T) ** 2
-    hit = np.nonzero(c2 >= threshold)[0]
-    if not hit.size:
-        return np.nan
-    i = int(hit[0])
-    if i == 0:
-        return float(theta[0])
-    return float(theta[i - 1] + (threshold - c2[i - 1]) / (c2[i] - c2[i - 1]) * (theta[i] - theta[i - 1]))
+def scaled_theta_c(path, T):
+    """theta_c of thickness T from a run at thickness T_run: <C^2> scales as (T_run / T)^2; the
+    run's own threshold and theta_c's rule (gyrify_result.first_crossing)."""
+    with gr.Result(path) as r:
+        T_run = float(re.search(r"base: ([0-9.eE+-]+)", r.scene).group(1))
+        c2 = r.steps(gr.step.mean_sq_curvature) * (T_run / T) ** 2
+        return gr.first_crossing(r.steps(gr.step.theta), c2, float(r.attr(gr.attribute.curvature_threshold)))
 
 
 def report(args):
