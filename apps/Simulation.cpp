@@ -64,9 +64,9 @@ std::map<std::string, double> timer_totals() {
   return t;
 }
 
-// True on every rank if no rank found a problem (each prints its own).
-bool all_pass(const Comm& comm, const std::string& problem) {
-  int pass = problem.empty(), all = 0;
+// True on every rank if every rank's check passed (each prints its own problem).
+bool all_pass(const Comm& comm, bool passed) {
+  int pass = passed, all = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, pass, Teuchos::outArg(all));
   return all != 0;
 }
@@ -80,15 +80,12 @@ bool fits_here(const Scene& scene, const Comm& comm, double max_memory) {
   MPI_Comm_size(node, &ranks_here);
   MPI_Comm_rank(node, &rank_here);
   MPI_Comm_free(&node);
-  int fits = 1;
+  std::string problem;
   if (rank_here == 0) {
-    const std::string problem = scene_fit_problem(scene, comm.getSize(), ranks_here, max_memory);
+    problem = scene_fit_problem(scene, comm.getSize(), ranks_here, max_memory);
     if (!problem.empty()) std::fprintf(stderr, "gyrify run: %s: %s\n", scene.source_path.c_str(), problem.c_str());
-    fits = problem.empty();
   }
-  int all = 0;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, fits, Teuchos::outArg(all));
-  return all != 0;
+  return all_pass(comm, problem.empty());
 }
 
 // What the run starts from, once the request has passed its checks.
@@ -117,16 +114,14 @@ bool read_initial_state(const SimulationRequest& a, RunStart& start, bool root) 
 // --resume: the checkpoint, read once on every rank.
 bool read_checkpoint(const SimulationRequest& a, RunStart& start, const Comm& comm) {
   const bool root = comm.getRank() == 0;
-  int ok = 1;
+  bool ok = true;
   try {
     start.resumption = read_resumption(a.output_path, start.scene);
   } catch (const std::exception& e) {
     if (root) std::fprintf(stderr, "gyrify run: --resume: %s\n", e.what());
-    ok = 0;
+    ok = false;
   }
-  int all_ok = 0;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, ok, Teuchos::outArg(all_ok));
-  if (!all_ok) return false;
+  if (!all_pass(comm, ok)) return false;
   const auto& r = start.resumption;
   if (root && !a.quiet)
     std::fprintf(
@@ -148,8 +143,8 @@ std::optional<RunStart> check_request(const SimulationRequest& a, const Comm& co
     problem = prepare_output_path(a.output_path, inputs);
     if (!problem.empty()) std::fprintf(stderr, "gyrify run: -o %s\n", problem.c_str());
   }
-  if (!all_pass(comm, problem) || !fits_here(start.scene, comm, a.max_memory)) return std::nullopt;
-  if (!all_pass(comm, read_initial_state(a, start, root) ? "" : "--from")) return std::nullopt;
+  if (!all_pass(comm, problem.empty()) || !fits_here(start.scene, comm, a.max_memory)) return std::nullopt;
+  if (!all_pass(comm, read_initial_state(a, start, root))) return std::nullopt;
   if (a.resume && !read_checkpoint(a, start, comm)) return std::nullopt;
   return start;
 }
@@ -186,6 +181,7 @@ class GrowthRun {
   RootGather gather_;
   SurfaceProbe probe_;
   GrowthContinuation continuation_;
+  const SurfaceContactTerm* contact_;  // nullptr without contact
   std::unique_ptr<BranchSwitch> branch_switch_;
   std::unique_ptr<RunRecorder> recorder_;  // rank 0
   ProgressLine progress_;
@@ -209,6 +205,7 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       gather_(dofs_),
       probe_(mesh_, dofs_, scene_.observables),
       continuation_(assembler_, solver_, scene_.growth),
+      contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop),
       onset_(scene_.observables.curvature_threshold),
       last_theta_(scene_.growth.start) {
@@ -258,7 +255,7 @@ bool GrowthRun::open_result() {
       std::fprintf(stderr, "gyrify run: -o %s: %s\n", request_.output_path.c_str(), e.what());
     }
   }
-  return all_pass(*comm_, problem);
+  return all_pass(*comm_, problem.empty());
 }
 
 void GrowthRun::store_field(int index, double theta, const Vector& u) {
@@ -274,7 +271,6 @@ void GrowthRun::write_checkpoint(const ScheduleState& at, const Vector& u) {
   static_cast<ScheduleState&>(state) = at;
   state.displacement = gather_.displacement(u);
   state.spectrum = spectrum_;
-  state.previous_theta = 0.0;
   if (const Vector* previous = continuation_.previous()) {
     state.previous_theta = continuation_.previous_theta();
     state.previous_displacement = gather_.displacement(*previous);
@@ -289,8 +285,7 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   StepObservations obs = probe_.observe(u);  // collective
   int go_on = 1;
   if (root_) {
-    const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"));
-    recorder_->append_step(scene_, rec, obs, contact ? contact->active_pairs() : 0.0);
+    recorder_->append_step(scene_, rec, obs, contact_ ? contact_->active_pairs() : 0.0);
     spectrum_ = std::move(obs.spectrum);
     if (scene_.observables.wants("curvature")) onset_.add(rec.theta, obs.series.at(schema::step::mean_sq_curvature));
     const int after = scene_.growth.stop_after_onset;
@@ -317,10 +312,10 @@ int GrowthRun::execute() {
   setup_tm_.reset();
   RCP<Vector> u = assembler_.create_vector(), previous;
   if (!start_.initial_field.empty()) gather_.scatter(start_.initial_field, *u);
-  const ScheduleState* resume_at = start_.resumption ? &start_.resumption->state : nullptr;
-  if (resume_at && !start_.resumption->state.previous_displacement.empty()) {
+  const RunCheckpoint* resume_at = start_.resumption ? &start_.resumption->state : nullptr;
+  if (resume_at && !resume_at->previous_displacement.empty()) {
     previous = assembler_.create_vector();
-    gather_.scatter(start_.resumption->state.previous_displacement, *previous);
+    gather_.scatter(resume_at->previous_displacement, *previous);
   }
   auto should_stop = [this]() {
     int local = stop_signal() != 0, any = 0;
@@ -331,7 +326,7 @@ int GrowthRun::execute() {
   try {
     result = continuation_.run(
         *u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, should_stop, resume_at,
-        previous.get());
+        previous.get(), resume_at ? resume_at->previous_theta : 0.0);
   } catch (const std::exception& e) {
     // The .partial keeps every accepted step, the fields stored and the last checkpoint; its
     // status says what stopped the run (main's handler prints the message and exits 3).

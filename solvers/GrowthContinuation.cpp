@@ -108,7 +108,7 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
 }
 
 ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
-                                           const ScheduleState* start, const Vector* previous) {
+                                           const ScheduleState* start, const Vector* previous, double previous_theta) {
   using clock = std::chrono::steady_clock;
   ContinuationResult at;
   at.last_theta = growth_.start;
@@ -117,7 +117,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
   const double eps = 1e-9 * growth_.step;
   bool first = start == nullptr;
   if (start) static_cast<ScheduleState&>(at) = *start;
-  if (start && previous) remember(*previous, start->previous_theta);
+  if (start && previous) remember(*previous, previous_theta);
 
   while (first || at.last_theta < growth_.stop - eps) {
     if (should_stop && should_stop()) {
@@ -144,7 +144,6 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     if (rec.cuts == 0) at.next_increment = std::min(growth_.step, 2.0 * at.next_increment);
     first = false;
     rec.schedule = at;
-    rec.schedule.previous_theta = previous_theta_;
     if (on_step && !on_step(rec, u)) break;
   }
   at.converged = true;

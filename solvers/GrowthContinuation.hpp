@@ -56,10 +56,11 @@ class GrowthContinuation {
   // Runs the schedule from u (usually 0); u ends at the last converged state. `on_step` is called
   // after every accepted step; `should_stop` is asked between steps (an interruption). With
   // `start`, continues an earlier run from its checkpoint instead of solving theta = start first
-  // (u must hold the state at start->last_theta; `previous`, if given, the one at
-  // start->previous_theta).
+  // (u must hold the state at start->last_theta; `previous`, if given, the accepted state before
+  // it, at previous_theta, for the secant predictor).
   ContinuationResult run(Vector& u, const StepCallback& on_step, const StopQuery& should_stop,
-                         const ScheduleState* start = nullptr, const Vector* previous = nullptr);
+                         const ScheduleState* start = nullptr, const Vector* previous = nullptr,
+                         double previous_theta = 0.0);
 
   // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
   void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }

@@ -54,6 +54,7 @@ namespace gyrify {
 struct RunCheckpoint : ScheduleState {
   std::vector<double> displacement;           // at last_theta, 2 per node
   std::vector<double> spectrum;               // of that state (may be empty)
+  double previous_theta = 0.0;                // the accepted growth before last_theta
   std::vector<double> previous_displacement;  // at previous_theta (empty: none)
 };
 

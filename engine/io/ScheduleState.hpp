@@ -10,9 +10,6 @@ struct ScheduleState {
   double next_increment = 0.0;  // the growth increment the next step takes
   int steps = 0;                // accepted steps so far
   int total_cuts = 0;           // step cuts so far
-  // The accepted growth before last_theta, for the secant predictor; meaningful only where its
-  // state is carried alongside (a checkpoint's previous displacement, a continuation's vector).
-  double previous_theta = 0.0;
 };
 
 }  // namespace gyrify

@@ -12,19 +12,18 @@ Prints one line per violation (file:line: what) and exits 1 if there is any.
 """
 import pathlib
 import re
+import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MAX_FUNCTION_LINES = 80
 SOURCE_DIRS = ("apps", "solvers", "engine")
-SKIP_DIRS = {".git", "build", "sweeps", "__pycache__"}
 
 
 def tracked_files():
-    for path in sorted(ROOT.rglob("*")):
-        rel = path.relative_to(ROOT)
-        if path.is_file() and not (set(rel.parts) & SKIP_DIRS) and not rel.parts[0].startswith("build"):
-            yield rel
+    """The files git tracks (the committed tree, plus what is staged)."""
+    listing = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    return [pathlib.Path(line) for line in listing.splitlines() if (ROOT / line).is_file()]
 
 
 # -- references --------------------------------------------------------------------------------
@@ -99,10 +98,7 @@ def functions(rel):
             last_break = i + 1
             inside_function = any(name is not None for name, _ in stack)
             match = None if inside_function else FUNCTION_HEAD.search(head)
-            if match and not CONTROL.match(head.split("(")[0].split()[-1] if head.split("(")[0].split() else ""):
-                stack.append((match.group(1), line))
-            else:
-                stack.append((None, line))
+            stack.append((match.group(1), line) if match and not CONTROL.search(head.split("(")[0]) else (None, line))
     return found
 
 
