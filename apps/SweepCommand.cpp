@@ -173,12 +173,8 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   int decision = 0;  // 0 run, 1 already done, 2 failed before (no retry), 3 running elsewhere
   if (root) {
     const PointStatus s = point_status(result, p.hash);
-    if (s.state == PointState::done)
-      decision = 1;
-    else if (s.state == PointState::failed && !a.retry_failed)
-      decision = 2;
-    else if (s.state == PointState::running)
-      decision = 3;
+    if (!should_run(s.state, a.retry_failed))
+      decision = s.state == PointState::done ? 1 : s.state == PointState::failed ? 2 : 3;
     else if (s.state == PointState::pending && fs::exists(checkpoint_path_for(result)))
       fs::remove(checkpoint_path_for(result));  // of an earlier definition of the point
     if (decision)

@@ -72,30 +72,73 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
+// The counts of a local sweep run.
+struct RunnerCounts {
+  std::size_t done = 0, failed = 0, elsewhere = 0, skipped = 0;
+  std::size_t finished_here = 0, interrupted = 0, broken = 0;
+};
+
+// The points to run, in order; the others counted by their state.
+std::deque<std::size_t> plan(const SweepSpec& spec, const std::vector<SweepPoint>& points, bool retry_failed,
+                             RunnerCounts& c) {
+  std::deque<std::size_t> queue;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const PointState state = point_status(point_result(spec, int(i), points.size()), points[i].hash).state;
+    if (should_run(state, retry_failed))
+      queue.push_back(i);
+    else if (state == PointState::done)
+      ++c.done;
+    else if (state == PointState::running)
+      ++c.elsewhere;  // another runner has it
+    else
+      ++c.failed;
+  }
+  c.skipped = c.done;
+  return queue;
+}
+
+// Counts a finished point by its files (and exit code); prints what went wrong, if anything.
+void reap(const SweepSpec& spec, const std::vector<SweepPoint>& points, std::size_t i, int wait_status, bool print,
+          bool on_terminal, RunnerCounts& c) {
+  const std::size_t n = points.size();
+  const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
+  const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
+  std::string problem;
+  if (s.state == PointState::done)
+    ++c.done, ++c.finished_here;
+  else if (s.state == PointState::failed)
+    ++c.failed, ++c.finished_here, problem = s.detail;
+  else if (code == schema::kExitInterrupted)
+    ++c.interrupted;  // checkpointed: the next run resumes it
+  else
+    ++c.broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
+                          point_stem(spec, int(i), n) + ".log)";
+  if (print && !problem.empty())
+    std::fprintf(stderr, "%spoint %zu (%s): %s\n", on_terminal ? "\r\033[K" : "", i,
+                 describe_parameters(points[i]).c_str(), problem.c_str());
+}
+
+void draw_progress(const SweepSpec& spec, std::size_t n, const RunnerCounts& c, std::size_t running,
+                   std::size_t pending, double elapsed) {
+  const std::size_t left = pending + running;
+  const std::string eta =
+      c.finished_here ? ", ~" + clock_text(elapsed / double(c.finished_here) * double(left)) + " left" : "";
+  std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %zu pending | %s%s", spec.name.c_str(),
+               c.done, n, running, c.failed, pending, clock_text(elapsed).c_str(), eta.c_str());
+}
+
 }  // namespace
 
 int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& points, const LocalRunOptions& o) {
   using clock = std::chrono::steady_clock;
   const std::size_t n = points.size();
-  std::deque<std::size_t> queue;
-  std::size_t done = 0, failed = 0, elsewhere = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
-    if (s.state == PointState::done)
-      ++done;
-    else if (s.state == PointState::running)
-      ++elsewhere;  // another runner has it
-    else if (s.state == PointState::failed && !o.retry_failed)
-      ++failed;
-    else
-      queue.push_back(i);
-  }
-  const std::size_t skipped = done;
+  RunnerCounts c;
+  std::deque<std::size_t> queue = plan(spec, points, o.retry_failed, c);
   const bool show = !o.quiet && isatty(STDERR_FILENO);
   if (!o.quiet)
     std::fprintf(stderr, "sweep %s: %zu points, %zu done already, %zu to run, %d at a time%s\n", spec.name.c_str(), n,
-                 done, queue.size(), o.jobs,
-                 elsewhere ? (", " + std::to_string(elsewhere) + " running elsewhere").c_str() : "");
+                 c.done, queue.size(), o.jobs,
+                 c.elsewhere ? (", " + std::to_string(c.elsewhere) + " running elsewhere").c_str() : "");
   g_stop = 0;
   struct sigaction sa {};
   sa.sa_handler = on_stop;
@@ -104,7 +147,6 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
 
   std::map<pid_t, std::size_t> running;
   const auto t0 = clock::now();
-  std::size_t finished_here = 0, interrupted = 0, broken = 0;
   bool stopping = false;
   auto last_draw = clock::now() - std::chrono::seconds(10);
   while (!queue.empty() || !running.empty()) {
@@ -125,32 +167,12 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
     if (pid > 0 && running.count(pid)) {
       const std::size_t i = running[pid];
       running.erase(pid);
-      const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      std::string problem;
-      if (s.state == PointState::done)
-        ++done, ++finished_here;
-      else if (s.state == PointState::failed)
-        ++failed, ++finished_here, problem = s.detail;
-      else if (code == schema::kExitInterrupted)
-        ++interrupted;  // checkpointed: the next run resumes it
-      else
-        ++broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
-                            point_stem(spec, int(i), n) + ".log)";
-      if (!o.quiet && !problem.empty())
-        std::fprintf(stderr, "%spoint %zu (%s): %s\n", show ? "\r\033[K" : "", i,
-                     describe_parameters(points[i]).c_str(), problem.c_str());
+      reap(spec, points, i, status, !o.quiet, show, c);
       continue;
     }
     if (show && clock::now() - last_draw > std::chrono::milliseconds(500)) {
       last_draw = clock::now();
-      const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
-      const std::size_t left = queue.size() + running.size();
-      std::string eta =
-          finished_here ? ", ~" + clock_text(elapsed / double(finished_here) * double(left)) + " left" : "";
-      std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %zu pending | %s%s",
-                   spec.name.c_str(), done, n, running.size(), failed, queue.size(), clock_text(elapsed).c_str(),
-                   eta.c_str());
+      draw_progress(spec, n, c, running.size(), queue.size(), std::chrono::duration<double>(clock::now() - t0).count());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -161,9 +183,9 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
         stderr,
         "sweep %s: %zu/%zu done (%zu skipped as done before), %zu failed, %zu interrupted, %zu without result, "
         "%zu not started; %.1f s\n",
-        spec.name.c_str(), done, n, skipped, failed, interrupted, broken, queue.size(), elapsed);
-  if (stopping || interrupted) return 4;
-  return failed || broken ? 3 : 0;
+        spec.name.c_str(), c.done, n, c.skipped, c.failed, c.interrupted, c.broken, queue.size(), elapsed);
+  if (stopping || c.interrupted) return schema::kExitInterrupted;
+  return c.failed || c.broken ? schema::kExitFailed : schema::kExitConverged;
 }
 
 }  // namespace gyrify

@@ -22,8 +22,8 @@ struct LocalRunOptions {
   std::string sweep_path;  // the sweep file, as the tasks are to read it
 };
 
-// Returns 0 when every point is done, 3 when some failed (or ended without a result), 4 when
-// interrupted.
+// Returns schema::kExitConverged when every point is done, kExitFailed when some failed (or
+// ended without a result), kExitInterrupted when interrupted.
 int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& points, const LocalRunOptions& options);
 
 }  // namespace gyrify

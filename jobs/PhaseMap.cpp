@@ -59,83 +59,103 @@ void seed_statistics(const std::vector<double>& per_seed, std::size_t seeds, std
   }
 }
 
-}  // namespace
+// A point's value on the map's A axis: A/T0 when the sweep varies it, else A.
+double a_value(const SweepPoint& p, bool by_fraction) {
+  const double T0 = p.scene.geometry.thickness.base, A = p.scene.geometry.thickness.amplitude;
+  if (!by_fraction) return A;
+  for (const auto& [k, v] : p.parameters)
+    if (k == kAmplitudeFraction) return std::stod(v);
+  return A / T0;
+}
 
-PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepPoint>& points,
-                                 const std::string& output_path, const std::string& version, const std::string& date) {
-  const bool by_fraction =
-      std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == kAmplitudeFraction; });
-  auto a_value = [&](const SweepPoint& p) {
-    const double T0 = p.scene.geometry.thickness.base, A = p.scene.geometry.thickness.amplitude;
-    if (!by_fraction) return A;
-    for (const auto& [k, v] : p.parameters)
-      if (k == kAmplitudeFraction) return std::stod(v);
-    return A / T0;
-  };
+// The map being reduced: its axes and, per (T0, A, seed) slot or (T0, A) cell, its values.
+struct MapData {
+  bool by_fraction = false;
   std::vector<double> t0s, as, seeds;
-  for (const SweepPoint& p : points) {
-    t0s.push_back(p.scene.geometry.thickness.base);
-    as.push_back(a_value(p));
-    seeds.push_back(double(p.scene.effects.noise.seed));
-  }
-  t0s = distinct(t0s);
-  as = distinct(as);
-  seeds = distinct(seeds);
-  const std::size_t nT = t0s.size(), nA = as.size(), nS = seeds.size();
-  const std::size_t cells = nT * nA, slots = cells * nS;
-
-  std::vector<double> index(slots, -1.0), status(slots, 2.0), A(cells, kNaN), A_over_T0(cells, kNaN);
-  std::vector<double> theta_c(slots, kNaN), theta_b(slots, kNaN), wavelength(slots, kNaN);
-  PhaseMapSummary summary;
-  summary.points = points.size();
+  std::size_t nT = 0, nA = 0, nS = 0;
+  std::vector<double> index, status, A, A_over_T0;   // slots, slots, cells, cells
+  std::vector<double> theta_c, theta_b, wavelength;  // slots
   std::string failures;
-  for (const SweepPoint& p : points) {
-    const double T0 = p.scene.geometry.thickness.base;
-    const std::size_t t = position(t0s, T0), a = position(as, a_value(p)),
-                      s = position(seeds, double(p.scene.effects.noise.seed));
-    const std::size_t slot = (t * nA + a) * nS + s;
-    if (index[slot] >= 0)
-      throw SweepError(spec.path + ": points " + std::to_string(int(index[slot])) + " and " + std::to_string(p.index) +
-                       " have the same T0, A and seed: the sweep varies another key, which a phase map over "
-                       "(T0, A) cannot show");
-    index[slot] = p.index;
-    A[t * nA + a] = p.scene.geometry.thickness.amplitude;
-    A_over_T0[t * nA + a] = p.scene.geometry.thickness.amplitude / T0;
-    const std::string result = point_result(spec, p.index, points.size());
-    const PointStatus st = point_status(result, p.hash);
-    status[slot] = double(st.state);  // the state is its code (schema::PointState)
-    if (st.state == PointState::failed) {
-      ++summary.failed;
-      failures += "point " + std::to_string(p.index) + " (" + describe_parameters(p) + "): " + st.detail + "\n";
-    }
-    if (st.state != PointState::done) continue;
-    ++summary.done;
-    const ResultReader r(result);
-    theta_c[slot] = attribute_or_nan(r, schema::attribute::theta_c);
-    theta_b[slot] = attribute_or_nan(r, schema::attribute::theta_bifurcation);
-    if (r.has(schema::step_path(schema::step::mean_wavelength))) {
-      const std::vector<double> w = r.step_series(schema::step::mean_wavelength);
-      if (!w.empty()) wavelength[slot] = w.back();
-    }
-  }
-  summary.missing = summary.points - summary.done - summary.failed;
-  for (std::size_t c = 0; c < cells; ++c) {  // cells without any point (zip sweeps)
-    const std::size_t t = c / nA;
-    if (std::isnan(A[c])) {
-      A[c] = by_fraction ? as[c % nA] * t0s[t] : as[c % nA];
-      A_over_T0[c] = by_fraction ? as[c % nA] : as[c % nA] / t0s[t];
-    }
-  }
+};
 
+MapData map_axes(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
+  MapData m;
+  m.by_fraction =
+      std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == kAmplitudeFraction; });
+  for (const SweepPoint& p : points) {
+    m.t0s.push_back(p.scene.geometry.thickness.base);
+    m.as.push_back(a_value(p, m.by_fraction));
+    m.seeds.push_back(double(p.scene.effects.noise.seed));
+  }
+  m.t0s = distinct(m.t0s);
+  m.as = distinct(m.as);
+  m.seeds = distinct(m.seeds);
+  m.nT = m.t0s.size(), m.nA = m.as.size(), m.nS = m.seeds.size();
+  const std::size_t cells = m.nT * m.nA, slots = cells * m.nS;
+  m.index.assign(slots, -1.0);
+  m.status.assign(slots, double(PointState::pending));
+  m.A.assign(cells, kNaN);
+  m.A_over_T0.assign(cells, kNaN);
+  m.theta_c.assign(slots, kNaN);
+  m.theta_b.assign(slots, kNaN);
+  m.wavelength.assign(slots, kNaN);
+  return m;
+}
+
+// One point's state and, when done, its values into the map.
+void read_point(const SweepSpec& spec, const SweepPoint& p, std::size_t n_points, MapData& m, PhaseMapSummary& sum) {
+  const double T0 = p.scene.geometry.thickness.base;
+  const std::size_t t = position(m.t0s, T0), a = position(m.as, a_value(p, m.by_fraction)),
+                    s = position(m.seeds, double(p.scene.effects.noise.seed));
+  const std::size_t cell = t * m.nA + a, slot = cell * m.nS + s;
+  if (m.index[slot] >= 0)
+    throw SweepError(spec.path + ": points " + std::to_string(int(m.index[slot])) + " and " + std::to_string(p.index) +
+                     " have the same T0, A and seed: the sweep varies another key, which a phase map over "
+                     "(T0, A) cannot show");
+  m.index[slot] = p.index;
+  m.A[cell] = p.scene.geometry.thickness.amplitude;
+  m.A_over_T0[cell] = p.scene.geometry.thickness.amplitude / T0;
+  const std::string result = point_result(spec, p.index, n_points);
+  const PointStatus st = point_status(result, p.hash);
+  m.status[slot] = double(st.state);  // the state is its code (schema::PointState)
+  if (st.state == PointState::failed) {
+    ++sum.failed;
+    m.failures += "point " + std::to_string(p.index) + " (" + describe_parameters(p) + "): " + st.detail + "\n";
+  }
+  if (st.state != PointState::done) return;
+  ++sum.done;
+  const ResultReader r(result);
+  m.theta_c[slot] = attribute_or_nan(r, schema::attribute::theta_c);
+  m.theta_b[slot] = attribute_or_nan(r, schema::attribute::theta_bifurcation);
+  if (r.has(schema::step_path(schema::step::mean_wavelength))) {
+    const std::vector<double> w = r.step_series(schema::step::mean_wavelength);
+    if (!w.empty()) m.wavelength[slot] = w.back();
+  }
+}
+
+// A and A/T0 of the cells no point fell into (zip sweeps), from the axes.
+void fill_empty_cells(MapData& m) {
+  for (std::size_t c = 0; c < m.A.size(); ++c) {
+    const double T0 = m.t0s[c / m.nA], a = m.as[c % m.nA];
+    if (std::isnan(m.A[c])) {
+      m.A[c] = m.by_fraction ? a * T0 : a;
+      m.A_over_T0[c] = m.by_fraction ? a : a / T0;
+    }
+  }
+}
+
+void write_phase_map(const std::string& output_path, const SweepSpec& spec, const MapData& m,
+                     const PhaseMapSummary& summary, const std::string& version, const std::string& date) {
+  const std::size_t nT = m.nT, nA = m.nA, nS = m.nS;
   std::filesystem::path dir = std::filesystem::path(output_path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
   ResultFile out(output_path);
-  out.write_array(map::T0, {nT}, t0s);
-  out.write_array(map::A, {nT, nA}, A);
-  out.write_array(map::A_over_T0, {nT, nA}, A_over_T0);
-  out.write_array(map::a_axis, {nA}, as);
-  out.write_array(map::seed, {nS}, seeds);
-  const std::vector<double>* values[] = {&theta_c, &theta_b, &wavelength};  // in map::quantities' order
+  out.write_array(map::T0, {nT}, m.t0s);
+  out.write_array(map::A, {nT, nA}, m.A);
+  out.write_array(map::A_over_T0, {nT, nA}, m.A_over_T0);
+  out.write_array(map::a_axis, {nA}, m.as);
+  out.write_array(map::seed, {nS}, m.seeds);
+  const std::vector<double>* values[] = {&m.theta_c, &m.theta_b, &m.wavelength};  // in map::quantities' order
   static_assert(std::size(values) == std::size(map::quantities));
   for (std::size_t q = 0; q < std::size(values); ++q) {
     const std::string name = std::string("/") + map::quantities[q];
@@ -146,9 +166,9 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
     out.write_array(name + map::count_suffix, {nT, nA}, count);
     out.write_array(name + map::per_seed_suffix, {nT, nA, nS}, *values[q]);
   }
-  out.write_array(map::status, {nT, nA, nS}, status);
-  out.write_array(map::point_index, {nT, nA, nS}, index);
-  out.set_attribute(map::a_axis_name, by_fraction ? "A_over_T0" : "A");
+  out.write_array(map::status, {nT, nA, nS}, m.status);
+  out.write_array(map::point_index, {nT, nA, nS}, m.index);
+  out.set_attribute(map::a_axis_name, m.by_fraction ? "A_over_T0" : "A");
   out.set_attribute(map::status_codes, schema::status_codes_text);
   out.set_attribute(schema::attribute::sweep_path, std::filesystem::absolute(spec.path).lexically_normal().string());
   out.set_attribute(map::sweep_text, spec.text);
@@ -158,8 +178,21 @@ PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepP
   out.set_attribute(map::points_done, double(summary.done));
   out.set_attribute(map::points_failed, double(summary.failed));
   out.set_attribute(map::points_missing, double(summary.missing));
-  out.set_attribute(map::failures, failures);
+  out.set_attribute(map::failures, m.failures);
   out.finish();
+}
+
+}  // namespace
+
+PhaseMapSummary reduce_phase_map(const SweepSpec& spec, const std::vector<SweepPoint>& points,
+                                 const std::string& output_path, const std::string& version, const std::string& date) {
+  MapData m = map_axes(spec, points);
+  PhaseMapSummary summary;
+  summary.points = points.size();
+  for (const SweepPoint& p : points) read_point(spec, p, points.size(), m, summary);
+  summary.missing = summary.points - summary.done - summary.failed;
+  fill_empty_cells(m);
+  write_phase_map(output_path, spec, m, summary, version, date);
   return summary;
 }
 

@@ -23,6 +23,11 @@ const char* state_name(PointState state) {
   return "?";
 }
 
+bool should_run(PointState state, bool retry_failed) {
+  return state == PointState::pending || state == PointState::interrupted ||
+         (state == PointState::failed && retry_failed);
+}
+
 PointStatus point_status(const std::string& result_path, const std::string& hash) {
   namespace fs = std::filesystem;
   if (result_being_written(result_path)) return {PointState::running, ""};

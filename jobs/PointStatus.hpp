@@ -21,6 +21,10 @@ struct PointStatus {
 };
 
 PointStatus point_status(const std::string& result_path, const std::string& hash);
+// Whether a point in `state` is to be run now (by `sweep run` and by a `sweep task` alike): pending
+// and interrupted points are; done ones and those running elsewhere are not; failed ones only
+// when retrying.
+bool should_run(PointState state, bool retry_failed);
 const char* state_name(PointState state);
 
 }  // namespace gyrify
