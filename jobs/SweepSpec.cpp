@@ -93,7 +93,12 @@ std::string range_value(double x) {
 }
 
 // The resources block (a map): each key validated, SLURM's formats and character sets included.
-template <class Locate>
+// "file:line" of a node of the sweep file.
+struct Locate {
+  std::string path;
+  std::string operator()(const YAML::Node& n) const { return path + ":" + std::to_string(n.Mark().line + 1); }
+};
+
 void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, Problems& problems) {
   const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
                                                "memory", "mpi",  "throttle",  "signal_lead"};
@@ -129,205 +134,192 @@ void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, P
   }
 }
 
-}  // namespace
-
-SweepSpec parse_sweep(const std::string& text, const std::string& path) {
-  SweepSpec spec;
-  spec.path = path;
-  spec.text = text;
-  spec.name = std::filesystem::path(path).stem().string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SweepError(path + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
-                     ": YAML syntax error: " + e.msg);
+// `scene:` a file next to the sweep file, or an inline scene (kept with its lines' offset, so that
+// scene messages name lines of the sweep file).
+void parse_scene_entry(const YAML::Node& key, const YAML::Node& v, const std::string& text, const Locate& at,
+                       SweepSpec& spec, Problems& problems) {
+  if (v.IsScalar()) {
+    const std::filesystem::path p = std::filesystem::path(at.path).parent_path() / v.Scalar();
+    std::ifstream in(p);
+    if (!in) {
+      problems.add(at(key), "scene", "cannot open the scene file " + p.string());
+    } else {
+      std::ostringstream s;
+      s << in.rdbuf();
+      spec.scene_text = s.str();
+      spec.scene_origin = p.lexically_normal().string();
+    }
+    return;
   }
-  auto at = [&path](const YAML::Node& n) { return path + ":" + std::to_string(n.Mark().line + 1); };
-  Problems problems;
-  if (!root.IsMap()) throw SweepError(path + ":1: (top level): expected a map of sweep keys, got " + kind_of(root));
+  if (!v.IsMap()) {
+    problems.add(at(key), "scene", "expected a scene file name or an inline scene (a map), got " + kind_of(v));
+    return;
+  }
+  // The block's own lines: those after `scene:` indented deeper than it; a flow map on the key's
+  // line is re-emitted.
+  const std::size_t key_line = std::size_t(key.Mark().line);
+  if (v.Mark().line == key.Mark().line) {  // flow style: scene: {...}
+    YAML::Emitter out;
+    out << v;
+    spec.scene_text = std::string(out.c_str()) + "\n";
+    spec.scene_line_offset = int(key_line);
+  } else {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    const std::size_t column = std::size_t(key.Mark().column);
+    std::string block;
+    for (std::size_t l = key_line + 1; l < lines.size(); ++l) {
+      const auto first = lines[l].find_first_not_of(' ');
+      if (first != std::string::npos && lines[l][first] != '#' && first <= column) break;
+      block += lines[l] + "\n";
+    }
+    spec.scene_text = block;
+    spec.scene_line_offset = int(key_line) + 1;
+  }
+  spec.scene_origin = kInlineScene;
+}
 
-  const std::set<std::string> top = {"scene", "set", "axes", "combine", "output", "resources"};
-  std::set<std::string> seen;
-  YAML::Node scene, set, axes;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>("");
-    if (!top.count(key)) {
-      problems.add(at(kv.first), key, "unknown key (expected one of scene, set, axes, combine, output, resources)");
+// `set:` key.path: value pairs applied to every point.
+void parse_set(const YAML::Node& key, const YAML::Node& v, const Locate& at, SweepSpec& spec, Problems& problems) {
+  if (!v.IsMap()) {
+    problems.add(at(key), "set", "expected a map of key.path: value, got " + kind_of(v));
+    return;
+  }
+  for (const auto& s : v) {
+    if (!s.second.IsScalar()) {
+      problems.add(at(s.first), "set." + s.first.Scalar(), "expected a single value, got " + kind_of(s.second));
       continue;
     }
-    if (!seen.insert(key).second) {
-      problems.add(at(kv.first), key, "duplicate key");
-      continue;
+    spec.fixed.push_back(s.first.Scalar() + "=" + s.second.Scalar());
+    spec.fixed_where.push_back(at(s.first));
+  }
+}
+
+// An axis' `range:` ({from, to, count} or {from, to, step}) as its values; false on a problem.
+bool parse_range(const YAML::Node& r, const std::string& name, const Locate& at, SweepAxis& axis, Problems& problems) {
+  if (!r.IsMap()) {
+    problems.add(at(r), name + ".range", "expected {from, to, count} or {from, to, step}, got " + kind_of(r));
+    return false;
+  }
+  for (const auto& f : r) {
+    const std::string fk = f.first.Scalar();
+    if (fk != "from" && fk != "to" && fk != "count" && fk != "step")
+      problems.add(at(f.first), name + ".range." + fk, "unknown key (expected from, to, count or step)");
+  }
+  const auto from = number(r["from"]), to = number(r["to"]);
+  if (!from || !to) {
+    problems.add(at(r), name + ".range", "from and to must be numbers");
+    return false;
+  }
+  if (bool(r["count"]) == bool(r["step"])) {
+    problems.add(at(r), name + ".range", "give exactly one of count and step");
+    return false;
+  }
+  if (r["count"]) {
+    const auto count = integer(r["count"]);
+    if (!count || *count < 1 || *count > kMaxAxisValues || (*count == 1 && *from != *to)) {
+      problems.add(at(r["count"]), name + ".range.count",
+                   "must be an integer in [2, " + std::to_string(kMaxAxisValues) + "] (1 only with from = to), got " +
+                       kind_of(r["count"]));
+      return false;
     }
-    const YAML::Node& v = kv.second;
-    if (key == "scene") {
-      scene = v;
-      if (v.IsScalar()) {
-        const std::filesystem::path p = std::filesystem::path(path).parent_path() / v.Scalar();
-        std::ifstream in(p);
-        if (!in) {
-          problems.add(at(kv.first), key, "cannot open the scene file " + p.string());
-        } else {
-          std::ostringstream s;
-          s << in.rdbuf();
-          spec.scene_text = s.str();
-          spec.scene_origin = p.lexically_normal().string();
-        }
-      } else if (v.IsMap()) {
-        // The block's own lines (so that scene messages can name lines of the sweep file): the
-        // lines after `scene:` indented deeper than it; a flow map on the key's line is re-emitted.
-        std::vector<std::string> lines;
-        std::istringstream in(text);
-        for (std::string l; std::getline(in, l);) lines.push_back(l);
-        const std::size_t key_line = std::size_t(kv.first.Mark().line);
-        const std::size_t column = std::size_t(kv.first.Mark().column);
-        std::string block;
-        for (std::size_t l = key_line + 1; l < lines.size(); ++l) {
-          const auto first = lines[l].find_first_not_of(' ');
-          if (first != std::string::npos && lines[l][first] != '#' && first <= column) break;
-          block += lines[l] + "\n";
-        }
-        if (v.Mark().line == kv.first.Mark().line) {  // flow style: scene: {...}
-          YAML::Emitter out;
-          out << v;
-          spec.scene_text = std::string(out.c_str()) + "\n";
-          spec.scene_line_offset = int(key_line);
-        } else {
-          spec.scene_text = block;
-          spec.scene_line_offset = int(key_line) + 1;
-        }
-        spec.scene_origin = kInlineScene;
-      } else {
-        problems.add(at(kv.first), key, "expected a scene file name or an inline scene (a map), got " + kind_of(v));
-      }
-    } else if (key == "set") {
-      if (!v.IsMap()) {
-        problems.add(at(kv.first), key, "expected a map of key.path: value, got " + kind_of(v));
-        continue;
-      }
-      for (const auto& s : v) {
-        if (!s.second.IsScalar()) {
-          problems.add(at(s.first), "set." + s.first.Scalar(), "expected a single value, got " + kind_of(s.second));
-          continue;
-        }
-        spec.fixed.push_back(s.first.Scalar() + "=" + s.second.Scalar());
-        spec.fixed_where.push_back(at(s.first));
-      }
-    } else if (key == "axes") {
-      axes = v;
-      if (!v.IsSequence() || v.size() == 0) {
-        problems.add(at(kv.first), key, "expected a non-empty list of axes, got " + kind_of(v));
-        continue;
-      }
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const YAML::Node& a = v[i];
-        const std::string name = "axes[" + std::to_string(i) + "]";
-        if (!a.IsMap()) {
-          problems.add(at(a), name,
-                       "expected {key: ..., values: [...]} or {key: ..., range: {...}}, got " + kind_of(a));
-          continue;
-        }
-        SweepAxis axis;
-        axis.where = at(a);
-        for (const auto& f : a) {
-          const std::string fk = f.first.Scalar();
-          if (fk != "key" && fk != "values" && fk != "range")
-            problems.add(at(f.first), name + "." + fk, "unknown key (expected key, values or range)");
-        }
-        if (!a["key"] || !a["key"].IsScalar() || a["key"].Scalar().empty()) {
-          problems.add(at(a), name + ".key", "missing: the scene key path (or A_over_T0) this axis varies");
-          continue;
-        }
-        axis.key = a["key"].Scalar();
-        if (bool(a["values"]) == bool(a["range"])) {
-          problems.add(at(a), name,
-                       "give exactly one of values (a list) and range ({from, to, count} or {from, to, step})");
-          continue;
-        }
-        if (const YAML::Node vals = a["values"]) {
-          if (!vals.IsSequence() || vals.size() == 0) {
-            problems.add(at(vals), name + ".values", "expected a non-empty list, got " + kind_of(vals));
-            continue;
-          }
-          for (const auto& x : vals) {
-            if (!x.IsScalar())
-              problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
-            else
-              axis.values.push_back(x.Scalar());
-          }
-        } else {
-          const YAML::Node r = a["range"];
-          if (!r.IsMap()) {
-            problems.add(at(r), name + ".range", "expected {from, to, count} or {from, to, step}, got " + kind_of(r));
-            continue;
-          }
-          for (const auto& f : r) {
-            const std::string fk = f.first.Scalar();
-            if (fk != "from" && fk != "to" && fk != "count" && fk != "step")
-              problems.add(at(f.first), name + ".range." + fk, "unknown key (expected from, to, count or step)");
-          }
-          const auto from = number(r["from"]), to = number(r["to"]);
-          if (!from || !to) {
-            problems.add(at(r), name + ".range", "from and to must be numbers");
-            continue;
-          }
-          if (bool(r["count"]) == bool(r["step"])) {
-            problems.add(at(r), name + ".range", "give exactly one of count and step");
-            continue;
-          }
-          if (r["count"]) {
-            const auto count = integer(r["count"]);
-            if (!count || *count < 1 || *count > kMaxAxisValues || (*count == 1 && *from != *to)) {
-              problems.add(at(r["count"]), name + ".range.count",
-                           "must be an integer in [2, " + std::to_string(kMaxAxisValues) +
-                               "] (1 only with from = to), got " + kind_of(r["count"]));
-              continue;
-            }
-            for (long long k = 0; k < *count; ++k)
-              axis.values.push_back(
-                  range_value(*count == 1 ? *from : *from + (*to - *from) * double(k) / double(*count - 1)));
-          } else {
-            const auto step = number(r["step"]);
-            if (!step || *step <= 0 || *to < *from) {
-              problems.add(at(r["step"]), name + ".range.step", "must be a number > 0 with to >= from");
-              continue;
-            }
-            const double values = std::floor((*to - *from) / *step + 1e-9) + 1;
-            if (!(values <= double(kMaxAxisValues))) {
-              problems.add(at(r["step"]), name + ".range.step",
-                           "gives more than " + std::to_string(kMaxAxisValues) + " values");
-              continue;
-            }
-            const long long n = (long long)values;
-            for (long long k = 0; k < n; ++k) axis.values.push_back(range_value(*from + double(k) * *step));
-          }
-        }
-        spec.axes.push_back(axis);
-      }
-    } else if (key == "combine") {
-      if (!v.IsScalar() || (v.Scalar() != "product" && v.Scalar() != "zip"))
-        problems.add(at(v), key, "must be product or zip, got " + kind_of(v));
-      else
-        spec.combine = v.Scalar();
-    } else if (key == "output") {
-      if (!v.IsScalar() || v.Scalar().empty())
-        problems.add(at(v), key, "expected a folder name, got " + kind_of(v));
-      else
-        spec.output = v.Scalar();
-    } else if (key == "resources") {
-      if (!v.IsMap()) {
-        problems.add(at(v), key, "expected a map, got " + kind_of(v));
-        continue;
-      }
+    for (long long k = 0; k < *count; ++k)
+      axis.values.push_back(range_value(*count == 1 ? *from : *from + (*to - *from) * double(k) / double(*count - 1)));
+    return true;
+  }
+  const auto step = number(r["step"]);
+  if (!step || *step <= 0 || *to < *from) {
+    problems.add(at(r["step"]), name + ".range.step", "must be a number > 0 with to >= from");
+    return false;
+  }
+  const double values = std::floor((*to - *from) / *step + 1e-9) + 1;
+  if (!(values <= double(kMaxAxisValues))) {
+    problems.add(at(r["step"]), name + ".range.step", "gives more than " + std::to_string(kMaxAxisValues) + " values");
+    return false;
+  }
+  const long long n = (long long)values;
+  for (long long k = 0; k < n; ++k) axis.values.push_back(range_value(*from + double(k) * *step));
+  return true;
+}
+
+// One entry of `axes:`; nullopt on a problem.
+std::optional<SweepAxis> parse_axis(const YAML::Node& a, std::size_t i, const Locate& at, Problems& problems) {
+  const std::string name = "axes[" + std::to_string(i) + "]";
+  if (!a.IsMap()) {
+    problems.add(at(a), name, "expected {key: ..., values: [...]} or {key: ..., range: {...}}, got " + kind_of(a));
+    return std::nullopt;
+  }
+  SweepAxis axis;
+  axis.where = at(a);
+  for (const auto& f : a) {
+    const std::string fk = f.first.Scalar();
+    if (fk != "key" && fk != "values" && fk != "range")
+      problems.add(at(f.first), name + "." + fk, "unknown key (expected key, values or range)");
+  }
+  if (!a["key"] || !a["key"].IsScalar() || a["key"].Scalar().empty()) {
+    problems.add(at(a), name + ".key", "missing: the scene key path (or A_over_T0) this axis varies");
+    return std::nullopt;
+  }
+  axis.key = a["key"].Scalar();
+  if (bool(a["values"]) == bool(a["range"])) {
+    problems.add(at(a), name, "give exactly one of values (a list) and range ({from, to, count} or {from, to, step})");
+    return std::nullopt;
+  }
+  const YAML::Node vals = a["values"];
+  if (!vals) return parse_range(a["range"], name, at, axis, problems) ? std::optional(axis) : std::nullopt;
+  if (!vals.IsSequence() || vals.size() == 0) {
+    problems.add(at(vals), name + ".values", "expected a non-empty list, got " + kind_of(vals));
+    return std::nullopt;
+  }
+  for (const auto& x : vals) {
+    if (!x.IsScalar())
+      problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
+    else
+      axis.values.push_back(x.Scalar());
+  }
+  return axis;
+}
+
+void parse_axes(const YAML::Node& key, const YAML::Node& v, const Locate& at, SweepSpec& spec, Problems& problems) {
+  if (!v.IsSequence() || v.size() == 0) {
+    problems.add(at(key), "axes", "expected a non-empty list of axes, got " + kind_of(v));
+    return;
+  }
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (auto axis = parse_axis(v[i], i, at, problems)) spec.axes.push_back(std::move(*axis));
+}
+
+// One top-level key of the sweep file (known, not a duplicate).
+void parse_entry(const std::string& key, const YAML::Node& k, const YAML::Node& v, const std::string& text,
+                 const Locate& at, SweepSpec& spec, Problems& problems) {
+  if (key == "scene") {
+    parse_scene_entry(k, v, text, at, spec, problems);
+  } else if (key == "set") {
+    parse_set(k, v, at, spec, problems);
+  } else if (key == "axes") {
+    parse_axes(k, v, at, spec, problems);
+  } else if (key == "combine") {
+    if (!v.IsScalar() || (v.Scalar() != "product" && v.Scalar() != "zip"))
+      problems.add(at(v), key, "must be product or zip, got " + kind_of(v));
+    else
+      spec.combine = v.Scalar();
+  } else if (key == "output") {
+    if (!v.IsScalar() || v.Scalar().empty())
+      problems.add(at(v), key, "expected a folder name, got " + kind_of(v));
+    else
+      spec.output = v.Scalar();
+  } else if (key == "resources") {
+    if (!v.IsMap())
+      problems.add(at(v), key, "expected a map, got " + kind_of(v));
+    else
       parse_resources(v, at, spec.resources, problems);
-    }
   }
-  for (const char* required : {"scene", "axes", "output"})
-    if (!seen.count(required)) problems.add(path + ":1", required, "missing (a sweep needs scene, axes and output)");
-  problems.throw_if_any();
+}
 
-  // Relations between the axes.
+// Relations between the axes: distinct keys, A/T0 in [0, 1) and not with A, the point count,
+// equal lengths for zip.
+void check_axes(const SweepSpec& spec, Problems& problems) {
   std::set<std::string> keys;
   bool fraction = false, amplitude = false;
   for (const SweepAxis& a : spec.axes) {
@@ -358,6 +350,40 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
         problems.add(a.where, a.key,
                      "combine: zip needs axes of equal length (" + std::to_string(a.values.size()) + " values here, " +
                          std::to_string(spec.axes.front().values.size()) + " in the first)");
+}
+
+}  // namespace
+
+SweepSpec parse_sweep(const std::string& text, const std::string& path) {
+  SweepSpec spec;
+  spec.path = path;
+  spec.text = text;
+  spec.name = std::filesystem::path(path).stem().string();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SweepError(path + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  const Locate at{path};
+  Problems problems;
+  if (!root.IsMap()) throw SweepError(path + ":1: (top level): expected a map of sweep keys, got " + kind_of(root));
+  const std::set<std::string> top = {"scene", "set", "axes", "combine", "output", "resources"};
+  std::set<std::string> seen;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>("");
+    if (!top.count(key))
+      problems.add(at(kv.first), key, "unknown key (expected one of scene, set, axes, combine, output, resources)");
+    else if (!seen.insert(key).second)
+      problems.add(at(kv.first), key, "duplicate key");
+    else
+      parse_entry(key, kv.first, kv.second, text, at, spec, problems);
+  }
+  for (const char* required : {"scene", "axes", "output"})
+    if (!seen.count(required)) problems.add(path + ":1", required, "missing (a sweep needs scene, axes and output)");
+  problems.throw_if_any();
+  check_axes(spec, problems);
   problems.throw_if_any();
   return spec;
 }

@@ -124,7 +124,7 @@ add_test(NAME slurm_requeue
 set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
 
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
-# outside it, no over-long function, every result name from the schema.
+# outside it, no function over 80 lines, every result name from the schema.
 foreach(rule references functions schema)
   add_test(NAME repository_${rule} COMMAND /usr/bin/python3
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})

@@ -2,7 +2,7 @@
 """Rules of the repository that a reader relies on, checked on the committed tree:
 
   references   nothing points to a file outside the repository (the physics is docs/physics.md)
-  functions    no function in apps/, solvers/ or engine/ longer than MAX_FUNCTION_LINES
+  functions    no function in apps/, solvers/, engine/ or jobs/ longer than MAX_FUNCTION_LINES
   schema       no result dataset or attribute name spelled outside the schema
                (engine/io/ResultSchema.hpp and its Python twin tools/gyrify_result.py)
 
@@ -17,7 +17,7 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MAX_FUNCTION_LINES = 80
-SOURCE_DIRS = ("apps", "solvers", "engine")
+SOURCE_DIRS = ("apps", "solvers", "engine", "jobs")
 
 
 def tracked_files():
@@ -174,7 +174,7 @@ def check_schema():
     names = {v for g in ("dataset", "step", "attribute", "phase_map", "plate") for v in header[g].values()
              if isinstance(v, str) and len(v) > 2}
     for rel in tracked_files():
-        if rel.parts[0] not in SOURCE_DIRS + ("jobs",) or rel.suffix not in {".cpp", ".hpp"} or rel == SCHEMA_HEADER:
+        if rel.parts[0] not in SOURCE_DIRS or rel.suffix not in {".cpp", ".hpp"} or rel == SCHEMA_HEADER:
             continue
         for number, line in enumerate((ROOT / rel).read_text().splitlines(), 1):
             code = line.split("//")[0]
