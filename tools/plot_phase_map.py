@@ -15,12 +15,14 @@ import argparse
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gyrify_result as gr  # noqa: E402
 
 LABELS = {"theta_c": r"$\theta_c$", "theta_bifurcation": r"$\theta_{\rm bifurcation}$",
           "wavelength": r"$\langle\lambda_F\rangle$ [cm]"}
@@ -34,15 +36,11 @@ def main():
     args = ap.parse_args()
     prefix = args.output or os.path.splitext(args.phase_map)[0]
     q = args.quantity
-    with h5py.File(args.phase_map, "r") as f:
-        T0 = f["/T0"][()]
-        a = f["/a_axis"][()]
-        a_name = f.attrs["a_axis"]
-        a_name = a_name.decode() if isinstance(a_name, bytes) else a_name
-        mean, std = f["/" + q][()], f["/" + q + "_std"][()]
-        per_seed = f["/" + q + "_per_seed"][()]
-        status = f["/status"][()]
-        counts = {k: int(f.attrs[k]) for k in ("points", "points_done", "points_failed", "points_missing")}
+    m = gr.PhaseMap(args.phase_map)
+    T0, a, a_name, status = m.T0, m.a_axis, m.a_axis_name, m.status
+    mean, std, per_seed = m.mean[q], m.std[q], m.per_seed[q]
+    pm = gr.phase_map
+    counts = {k: int(m.attrs[k]) for k in (pm.points, pm.points_done, pm.points_failed, pm.points_missing)}
     a_label = "A / T0" if a_name == "A_over_T0" else "A [cm]"
     nT, nA, nS = per_seed.shape
 

@@ -22,6 +22,8 @@ import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import gyrify_result as gr  # noqa: E402
 BEGIN, END = "<!-- plate:begin -->", "<!-- plate:end -->"
 RATIOS = (0.0, 0.3, 0.5, 0.7, 0.9)
 
@@ -66,10 +68,10 @@ def main():
     fig, axes = plt.subplots(len(RATIOS), 1, figsize=(7, 1.6 * len(RATIOS)), sharex=True)
     for ax, r in zip(axes, RATIOS):
         f, text = stability(args, f"critical_{r:g}", "--threshold", "--kappa-ratio", str(r), "--count", "3")
-        conv = dict(zip(f["convergence/modes"][()].astype(int), f["convergence/gamma_c"][()]))
-        x, P, ev = f["modes/x"][()], f["modes/profiles"][()], f["modes/eigenvalues"][()]
+        conv = dict(zip(f[gr.plate.convergence_modes][()].astype(int), f[gr.plate.convergence_gamma_c][()]))
+        x, P, ev = f[gr.plate.x][()], f[gr.plate.profiles][()], f[gr.plate.eigenvalues][()]
         (h, frac), (h_other, frac_other) = localised_pair(x, P[0], P[1])
-        rows.append((r, float(f.attrs["gamma_c"]), conv, frac, ev))
+        rows.append((r, float(f.attrs[gr.plate.gamma_c]), conv, frac, ev))
         ax.plot(x, h, "-", label=f"{100 * frac:.0f}% of h^2 near the minimum")
         ax.plot(x, h_other, "--", lw=0.8, label=f"{100 * frac_other:.0f}%")
         ax.plot(x, 0.4 * np.sin(2 * np.pi * x) - 1.6, ":", color="0.5", lw=0.8)  # kappa(x), shifted
@@ -89,7 +91,7 @@ def main():
     below = []
     for ax, s in zip(axes, factors):
         f, _ = stability(args, f"below_{s:g}", "--kappa-ratio", "0.5", "--gamma", repr(s * gamma_c), "--count", "8")
-        x, P, ev = f["modes/x"][()], f["modes/profiles"][()], f["modes/eigenvalues"][()]
+        x, P, ev = f[gr.plate.x][()], f[gr.plate.profiles][()], f[gr.plate.eigenvalues][()]
         unstable = int(np.sum(ev < 1e-6 * abs(gamma_c)))
         below.append((s, s * gamma_c, unstable, ev))
         for k in range(0, unstable, 2):  # one of each (double) pair: the most localised
