@@ -29,26 +29,27 @@ target_include_directories(trilinos_iface SYSTEM INTERFACE
   ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
 target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CXX)
 
-# --- Trilinos-free libraries (compile fast) ---------------------------------------------------
+# --- one library per folder of engine/, jobs/ and solvers/ (docs/architecture.md) ------------------
+# Trilinos-free (compile fast): scene, material, mesh, observables, the result schema.
 add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
 
-add_library(gyrify_material STATIC engine/material/NeoHookean.cpp engine/assembly/QuadElement.cpp)
+add_library(gyrify_material STATIC engine/material/NeoHookean.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_library(gyrify_geometry STATIC engine/mesh/SlabMesh.cpp)
-target_include_directories(gyrify_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(gyrify_mesh STATIC engine/mesh/SlabMesh.cpp)
+target_include_directories(gyrify_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The names of everything written for others to read (engine/io/ResultSchema.hpp): no dependency.
+add_library(gyrify_schema STATIC engine/io/ResultSchema.cpp)
+target_include_directories(gyrify_schema PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
   engine/observables/SelfIntersection.cpp engine/observables/StepObservables.cpp
   engine/observables/OnsetTracker.cpp)
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_observables PUBLIC gyrify_geometry)
-
-# The names of everything written for others to read (engine/io/ResultSchema.hpp): no dependency.
-add_library(gyrify_schema STATIC engine/io/ResultSchema.cpp)
-target_include_directories(gyrify_schema PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrify_observables PUBLIC gyrify_mesh gyrify_schema)
 
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -59,15 +60,21 @@ add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)
 target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_plate PUBLIC trilinos_iface)
 
-# --- Tpetra: distributed mesh, DOFs and assembly -----------------------------------------------
-add_library(gyrify_engine STATIC
-  engine/mesh/DofMap.cpp engine/mesh/RootGather.cpp
-  engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
-  engine/assembly/PerturbationTerm.cpp
-  engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)
-target_include_directories(gyrify_engine PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
-target_link_libraries(gyrify_engine PUBLIC gyrify_geometry gyrify_material trilinos_iface
-  ${METIS_LIBRARY})
+# Tpetra: the distributed DOFs, the terms of the energy and their sum.
+add_library(gyrify_dofs STATIC engine/dofs/DofMap.cpp engine/dofs/RootGather.cpp)
+target_include_directories(gyrify_dofs PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
+target_link_libraries(gyrify_dofs PUBLIC gyrify_mesh trilinos_iface ${METIS_LIBRARY})
+
+add_library(gyrify_assembly STATIC engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
+  engine/assembly/PerturbationTerm.cpp engine/assembly/QuadElement.cpp)
+target_link_libraries(gyrify_assembly PUBLIC gyrify_dofs gyrify_material)
+
+add_library(gyrify_contact STATIC engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)
+target_link_libraries(gyrify_contact PUBLIC gyrify_dofs)  # and assembly's AssemblyTerm.hpp (header only)
+
+# The terms of the effects a scene enables: the one library that sees both assembly and contact.
+add_library(gyrify_effects STATIC engine/effects/SceneTerms.cpp)
+target_link_libraries(gyrify_effects PUBLIC gyrify_assembly gyrify_contact)
 
 # --- sweeps: expansion, SLURM scripts, local runner, phase maps (no Trilinos) -------------------
 add_library(gyrify_jobs STATIC jobs/SweepSpec.cpp jobs/SweepPoints.cpp jobs/PointStatus.cpp
@@ -80,10 +87,14 @@ add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
-  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp
-  solvers/run/SurfaceProbe.cpp solvers/run/RunRecorder.cpp)
+  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
-target_link_libraries(gyrify_solvers PUBLIC gyrify_engine gyrify_schema gyrify_io gyrify_observables gyrify_scene ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
+target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_scene ${DMUMPS_LIBRARY}
+  ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
+
+# The run layer: probe, recorder (the last stage: step -> observables -> result file).
+add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/RunRecorder.cpp)
+target_link_libraries(gyrify_run PUBLIC gyrify_solvers gyrify_observables gyrify_io)
 
 # --- the program ---------------------------------------------------------------------------------
 set(GYRIFY_VERSION_CPP ${PROJECT_BINARY_DIR}/generated/Version.cpp)
@@ -99,8 +110,8 @@ add_executable(gyrify
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(gyrify PRIVATE gyrify_solvers gyrify_scene gyrify_io gyrify_observables gyrify_plate
-  gyrify_jobs)
+target_link_libraries(gyrify PRIVATE gyrify_run gyrify_solvers gyrify_scene gyrify_io gyrify_observables
+  gyrify_plate gyrify_jobs)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -27,6 +27,7 @@
 #include "apps/Provenance.hpp"
 #include "apps/StopSignal.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
+#include "engine/effects/SceneTerms.hpp"
 #include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultSchema.hpp"
 #include "engine/io/XdmfIndex.hpp"
@@ -200,17 +201,17 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       root_(comm->getRank() == 0),
       mesh_(scene_),
       dofs_(mesh_, comm),
-      assembler_(dofs_, scene_),
+      assembler_(dofs_, scene_, scene_terms(dofs_, scene_)),
       solver_(assembler_, scene_),
       gather_(dofs_),
       probe_(mesh_, dofs_, scene_.observables),
-      continuation_(assembler_, solver_, scene_.growth),
+      continuation_(solver_, scene_.growth),
       contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop),
       onset_(scene_.observables.curvature_threshold),
       last_theta_(scene_.growth.start) {
   if (scene_.solver.branch_switching) {
-    branch_switch_ = std::make_unique<BranchSwitch>(assembler_, solver_, scene_);
+    branch_switch_ = std::make_unique<BranchSwitch>(solver_, scene_);
     continuation_.set_branch_switch(branch_switch_.get());
   }
   if (const auto& r = start.resumption) {

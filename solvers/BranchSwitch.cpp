@@ -5,6 +5,8 @@
 
 #include <Tpetra_Vector.hpp>
 
+#include "engine/scene/Scales.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
 
 namespace gyrify {
@@ -12,7 +14,6 @@ namespace gyrify {
 constexpr int kStableTests = 3;
 
 struct BranchSwitch::Impl {
-  Assembler& assembler;
   StepSolver& solver;
   StiffnessEigenvalue eigen;
   double amplitude;       // largest displacement of the push, in cm
@@ -20,12 +21,12 @@ struct BranchSwitch::Impl {
   int stable_since = 0;   // consecutive positive-definite tests since the last switch
   bool done = false;
 
-  Impl(Assembler& a, StepSolver& s, const Scene& scene, double amp)
-      : assembler(a), solver(s), eigen(a, scene), amplitude(amp * scene.geometry.thickness.base) {}
+  Impl(StepSolver& s, const Scene& scene, double amp)
+      : solver(s), eigen(s.model(), scene), amplitude(amp * Scales::of(scene).length) {}
 };
 
-BranchSwitch::BranchSwitch(Assembler& assembler, StepSolver& solver, const Scene& scene, double amplitude)
-    : impl_(std::make_unique<Impl>(assembler, solver, scene, amplitude)) {}
+BranchSwitch::BranchSwitch(StepSolver& solver, const Scene& scene, double amplitude)
+    : impl_(std::make_unique<Impl>(solver, scene, amplitude)) {}
 
 BranchSwitch::~BranchSwitch() = default;
 
@@ -53,7 +54,7 @@ BranchSwitchRecord BranchSwitch::after_step(Vector& u) {
   }
 
   const double scale = m.amplitude / mode.normInf();
-  const double W0 = m.assembler.energy(u);
+  const double W0 = m.solver.model().energy(u);
   Vector best(u, Teuchos::Copy);
   double best_W = W0;
   // Either sign of the mode lowers the energy to second order; the cubic term picks one.
@@ -62,7 +63,7 @@ BranchSwitchRecord BranchSwitch::after_step(Vector& u) {
     trial.update(sign * scale, mode, 1.0);
     const StepOutcome out = m.solver.descend(trial);
     if (!out.converged) continue;
-    const double W = m.assembler.energy(trial);
+    const double W = m.solver.model().energy(trial);
     if (W < best_W) {
       best_W = W;
       best.update(1.0, trial, 0.0);

@@ -29,7 +29,7 @@ struct BranchSwitchRecord {
 
 class BranchSwitch {
  public:
-  BranchSwitch(Assembler& assembler, StepSolver& solver, const Scene& scene, double amplitude = 0.05);
+  BranchSwitch(StepSolver& solver, const Scene& scene, double amplitude = 0.05);
   ~BranchSwitch();
 
   // Collective. Tests the converged state u of the current growth and switches it if unstable.

@@ -15,7 +15,7 @@ const Thyra::VectorBase<double>& thyra(const NOX::Abstract::Vector& v) {
 }  // namespace
 
 double EnergyMerit::computef(const NOX::Abstract::Group& grp) const {
-  return assembler_.energy(*SlabModelEvaluator::tpetra(thyra(grp.getX())));
+  return model_.energy(*SlabModelEvaluator::tpetra(thyra(grp.getX())));
 }
 
 void EnergyMerit::computeGradient(const NOX::Abstract::Group& grp, NOX::Abstract::Vector& result) const {

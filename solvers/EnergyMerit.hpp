@@ -5,13 +5,14 @@
 
 #include <NOX_MeritFunction_Generic.H>
 
-#include "engine/assembly/Assembler.hpp"
-
 namespace gyrify {
 
+class SlabModelEvaluator;
+
+// W at the model's nominal growth.
 class EnergyMerit : public NOX::MeritFunction::Generic {
  public:
-  explicit EnergyMerit(const Assembler& assembler) : assembler_(assembler) {}
+  explicit EnergyMerit(const SlabModelEvaluator& model) : model_(model) {}
 
   double computef(const NOX::Abstract::Group& grp) const override;
   void computeGradient(const NOX::Abstract::Group& grp, NOX::Abstract::Vector& result) const override;
@@ -21,7 +22,7 @@ class EnergyMerit : public NOX::MeritFunction::Generic {
   const std::string& name() const override { return name_; }
 
  private:
-  const Assembler& assembler_;
+  const SlabModelEvaluator& model_;
   std::string name_ = "energy";
 };
 

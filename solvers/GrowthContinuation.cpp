@@ -8,6 +8,8 @@
 
 #include <Tpetra_Vector.hpp>
 
+#include "solvers/SlabModelEvaluator.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -26,10 +28,10 @@ void accumulate(StepOutcome& total, const StepOutcome& attempt) {
 
 }  // namespace
 
-GrowthContinuation::GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth)
-    : previous_(assembler.create_vector()),
-      scratch_(assembler.create_vector()),
-      assembler_(assembler),
+GrowthContinuation::GrowthContinuation(StepSolver& solver, const GrowthSpec& growth)
+    : model_(solver.model()),
+      previous_(model_.create_vector()),
+      scratch_(model_.create_vector()),
       solver_(solver),
       growth_(growth) {}
 
@@ -49,11 +51,11 @@ void GrowthContinuation::remember(const Vector& u, double theta) {
 bool GrowthContinuation::predict(Vector& trial, const Vector& u, double theta, double target) {
   trial.update(1.0, u, 0.0);
   if (growth_.predictor != "secant" || !has_previous_ || !(theta > previous_theta_)) return false;
-  const bool finite_last = assembler_.residual(u, *scratch_);
+  const bool finite_last = model_.residual(u, *scratch_);
   const double last = finite_last ? scratch_->norm2() : std::numeric_limits<double>::infinity();
   const double s = (target - theta) / (theta - previous_theta_);
   trial.update(-s, *previous_, 1.0 + s);
-  const bool finite = assembler_.residual(trial, *scratch_);
+  const bool finite = model_.residual(trial, *scratch_);
   if (finite && scratch_->norm2() < last) return true;
   trial.update(1.0, u, 0.0);
   return false;
@@ -66,7 +68,7 @@ bool GrowthContinuation::solve_step(Vector& trial, const Vector& u, bool first, 
   double& increment = at.next_increment;
   for (;;) {
     const double target = first ? theta : next_target(theta, increment);
-    assembler_.set_growth(target, rec.index);
+    model_.set_growth(target, rec.index);
     predict(trial, u, theta, target);
     const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
     const StepOutcome attempt = solver_.solve(trial, allow_ptc);
@@ -78,7 +80,7 @@ bool GrowthContinuation::solve_step(Vector& trial, const Vector& u, bool first, 
     if (first || increment < growth_.min_step * (1.0 - 1e-12)) {
       at.status = at_theta(schema::status::failed, target);
       at.total_cuts += rec.cuts;
-      assembler_.set_growth(theta, rec.index);
+      model_.set_growth(theta, rec.index);
       return false;
     }
   }
@@ -135,8 +137,8 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     u.update(1.0, trial, 0.0);
     test_branch(u, trial, rec.theta, at, rec);
     rec.increment = rec.theta - at.last_theta;
-    rec.energy = assembler_.energy(u);
-    rec.min_det_F = assembler_.min_det_F(u);
+    rec.energy = model_.energy(u);
+    rec.min_det_F = model_.min_det_F(u);
     rec.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     at.last_theta = rec.theta;
     at.total_cuts += rec.cuts;

@@ -48,7 +48,8 @@ class GrowthContinuation {
   // every rank must return the same.
   using StepCallback = std::function<bool(const StepRecord&, const Vector& u)>;
 
-  GrowthContinuation(Assembler& assembler, StepSolver& solver, const GrowthSpec& growth);
+  // Sets the growth of the solver's model (solvers/SlabModelEvaluator.hpp) step by step.
+  GrowthContinuation(StepSolver& solver, const GrowthSpec& growth);
 
   // Collective: true on every rank when the run is to stop (e.g. a signal arrived on any rank).
   using StopQuery = std::function<bool()>;
@@ -84,11 +85,11 @@ class GrowthContinuation {
   // Tests the accepted state u for stability and switches branch if asked (solver.branch_switching).
   void test_branch(Vector& u, const Vector& converged, double theta, ContinuationResult& at, StepRecord& rec);
 
+  SlabModelEvaluator& model_;
   RCP<Vector> previous_, scratch_;
   double previous_theta_ = 0.0;
   bool has_previous_ = false;
   BranchSwitch* branch_switch_ = nullptr;
-  Assembler& assembler_;
   StepSolver& solver_;
   GrowthSpec growth_;
 };

@@ -14,7 +14,7 @@
 
 #include <vector>
 
-#include "engine/assembly/Assembler.hpp"
+#include "engine/scene/Scene.hpp"
 #include "solvers/SymmetricFactorization.hpp"
 
 namespace gyrify {
@@ -30,8 +30,8 @@ struct DescentOutcome {
 };
 
 // Collective. Descends from u (left at the last iterate) until ||R|| <= max(tolerance,
-// rel_tolerance ||R(u0)||) or max_iterations steps.
-DescentOutcome inertia_descent(Assembler& assembler, const SlabModelEvaluator& model,
-                               SymmetricFactorization& factorization, const Scene& scene, double tolerance, Vector& u);
+// rel_tolerance ||R(u0)||) or max_iterations steps, at the model's nominal growth.
+DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization& factorization, const Scene& scene,
+                               double tolerance, Vector& u);
 
 }  // namespace gyrify

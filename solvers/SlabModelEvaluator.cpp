@@ -1,23 +1,29 @@
 #include "solvers/SlabModelEvaluator.hpp"
 
+#include <Thyra_DefaultSpmdVectorSpace.hpp>
+#include <Thyra_DetachedVectorView.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
+
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
 using Thyra::ModelEvaluatorBase;
 using TOVE = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Tpetra::Map<>::node_type>;
 
-SlabModelEvaluator::SlabModelEvaluator(const Assembler& assembler,
-                                       RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory)
+SlabModelEvaluator::SlabModelEvaluator(Assembler& assembler, RCP<Thyra::LinearOpWithSolveFactoryBase<double>> W_factory)
     : assembler_(assembler),
       W_factory_(std::move(W_factory)),
       x_space_(Thyra::createVectorSpace<double, LO, GO, Tpetra::Map<>::node_type>(assembler.dofs().owned_map())),
+      p_space_(Thyra::locallyReplicatedDefaultSpmdVectorSpace<double>(
+          Thyra::convertTpetraToThyraComm(assembler.dofs().comm()), 1)),
       mass_(assembler.lumped_area()) {
   ModelEvaluatorBase::InArgsSetup<double> in;
   in.setModelEvalDescription(description());
+  in.set_Np(1);
   in.setSupports(ModelEvaluatorBase::IN_ARG_x);
   in.setSupports(ModelEvaluatorBase::IN_ARG_x_dot);
   in.setSupports(ModelEvaluatorBase::IN_ARG_alpha);
@@ -29,7 +35,39 @@ SlabModelEvaluator::SlabModelEvaluator(const Assembler& assembler,
   nominal_.set_beta(1.0);
   nominal_.set_t(0.0);
   set_nominal_x(*assembler.create_vector());
+  set_growth(growth_.theta, growth_.step);
 }
+
+void SlabModelEvaluator::set_growth(double theta, int step) {
+  growth_ = Growth{theta, step};
+  const RCP<Thyra::VectorBase<double>> p = Thyra::createMember(p_space_);
+  Thyra::set_ele(0, theta, p.ptr());
+  nominal_.set_p(0, p);
+}
+
+RCP<const Thyra::VectorSpaceBase<double>> SlabModelEvaluator::get_p_space(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "SlabModelEvaluator: one parameter (the growth)");
+  return p_space_;
+}
+
+RCP<const Teuchos::Array<std::string>> SlabModelEvaluator::get_p_names(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "SlabModelEvaluator: one parameter (the growth)");
+  return Teuchos::rcp(new Teuchos::Array<std::string>(1, schema::step::theta));  // named as in the result
+}
+
+double SlabModelEvaluator::energy(const Vector& u) const { return assembler_.energy(u, growth_); }
+
+bool SlabModelEvaluator::residual(const Vector& u, Vector& r) const { return assembler_.residual(u, growth_, r); }
+
+void SlabModelEvaluator::tangent(const Vector& u, CrsMatrix& K) const { assembler_.jacobian(u, growth_, K); }
+
+double SlabModelEvaluator::min_det_F(const Vector& u) const { return assembler_.min_det_F(u, growth_); }
+
+bool SlabModelEvaluator::refresh_couplings(const Vector& u) { return assembler_.update_couplings(u); }
+
+RCP<CrsMatrix> SlabModelEvaluator::create_tangent() const { return assembler_.create_matrix(); }
+
+RCP<Vector> SlabModelEvaluator::create_vector() const { return assembler_.create_vector(); }
 
 void SlabModelEvaluator::set_nominal_x(const Vector& x) {
   auto copy = Teuchos::rcp(new Vector(x, Teuchos::Copy));
@@ -48,6 +86,7 @@ ModelEvaluatorBase::InArgs<double> SlabModelEvaluator::createInArgs() const {
 ModelEvaluatorBase::OutArgs<double> SlabModelEvaluator::createOutArgsImpl() const {
   ModelEvaluatorBase::OutArgsSetup<double> out;
   out.setModelEvalDescription(description());
+  out.set_Np_Ng(1, 0);
   out.setSupports(ModelEvaluatorBase::OUT_ARG_f);
   out.setSupports(ModelEvaluatorBase::OUT_ARG_W_op);
   return out;
@@ -59,7 +98,12 @@ RCP<Thyra::LinearOpBase<double>> SlabModelEvaluator::create_W_op() const {
 }
 
 void SlabModelEvaluator::shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& K) const {
-  assembler_.jacobian(u, K);
+  shifted_tangent(u, growth_, alpha, beta, K);
+}
+
+void SlabModelEvaluator::shifted_tangent(const Vector& u, const Growth& g, double alpha, double beta,
+                                         CrsMatrix& K) const {
+  assembler_.jacobian(u, g, K);
   last_W_shift_ = alpha / beta;
   if (beta == 1.0 && alpha == 0.0) return;
   K.resumeFill();
@@ -84,15 +128,17 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
       in.supports(ModelEvaluatorBase::IN_ARG_x_dot) ? in.get_x_dot() : Teuchos::null;
   const double alpha = in.supports(ModelEvaluatorBase::IN_ARG_alpha) ? in.get_alpha() : 0.0;
   const double beta = in.supports(ModelEvaluatorBase::IN_ARG_beta) ? in.get_beta() : 1.0;
+  Growth g = growth_;
+  if (const auto p = in.get_p(0); !p.is_null()) g.theta = Thyra::get_ele(*p, 0);
 
   if (const auto f_thyra = out.get_f(); !f_thyra.is_null()) {
     const RCP<Vector> f = TOVE::getTpetraVector(f_thyra);
-    assembler_.residual(*x, *f);
+    assembler_.residual(*x, g, *f);
     if (!x_dot_thyra.is_null()) f->elementWiseMultiply(1.0, *mass_, *TOVE::getConstTpetraVector(x_dot_thyra), 1.0);
   }
   if (const auto W_thyra = out.get_W_op(); !W_thyra.is_null()) {
     const RCP<CrsMatrix> K = Teuchos::rcp_dynamic_cast<CrsMatrix>(TOVE::getTpetraOperator(W_thyra), true);
-    shifted_tangent(*x, alpha, beta, *K);
+    shifted_tangent(*x, g, alpha, beta, *K);
   }
 }
 

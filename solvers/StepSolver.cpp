@@ -13,6 +13,7 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "engine/scene/Scales.hpp"
 #include "solvers/DirectLinearSolver.hpp"
 #include "solvers/EnergyMerit.hpp"
 #include "solvers/InertiaDescent.hpp"
@@ -88,7 +89,6 @@ class PseudoTransientSolver : public NOX::Solver::PseudoTransient {
 }  // namespace
 
 struct StepSolver::Impl {
-  Assembler& assembler;
   const Scene& scene;
   RCP<SlabModelEvaluator> model;
   RCP<EnergyMerit> merit;
@@ -96,16 +96,15 @@ struct StepSolver::Impl {
   double tolerance;
 
   Impl(Assembler& a, const Scene& s)
-      : assembler(a),
-        scene(s),
+      : scene(s),
         model(rcp(new SlabModelEvaluator(a, make_linear_solver(s, a)))),
-        merit(rcp(new EnergyMerit(a))),
+        merit(rcp(new EnergyMerit(*model))),
         direct(Teuchos::rcp_dynamic_cast<const DirectSolveFactory>(model->get_W_factory())),
-        tolerance(s.solver.newton.abs_tolerance * s.materials.gray.E * s.geometry.thickness.base) {}
+        tolerance(Scales::of(s).force(s.solver.newton.abs_tolerance)) {}
 
   long long negative_eigenvalues(const Vector& u, double shift) const {
     if (direct.is_null()) return -1;
-    const RCP<CrsMatrix> K = assembler.create_matrix();
+    const RCP<CrsMatrix> K = model->create_tangent();
     model->shifted_tangent(u, shift, 1.0, *K);
     SymmetricFactorization& f = direct->factorization();
     return f.factor(*K) ? f.negative_eigenvalues() : -1;
@@ -139,7 +138,7 @@ struct StepSolver::Impl {
       print.set("Output Stream", sink);
       print.set("Error Stream", sink);
     }
-    print.set("MyPID", assembler.dofs().comm()->getRank());
+    print.set("MyPID", model->assembler().dofs().comm()->getRank());
     print.set("Output Processor", 0);
     auto& dir = p.sublist("Direction");
     dir.set("Method", "Newton");
@@ -219,8 +218,9 @@ struct StepSolver::Impl {
     p->set("Nonlinear Solver", "Line Search Based");
     common_parameters(*p);
     backtracking(*p, scene.solver.newton.line_search);
-    // If it fails where the contact pairs have changed since the graph was built, once more on
-    // the graph of where it ended (the Jacobian it used lacked the new pairs).
+    // On the graph of the contact pairs near each other at u; if it fails where the pairs have
+    // changed since, once more on the graph of where it ended (the Jacobian it used lacked them).
+    model->refresh_couplings(u);
     for (int attempt = 0;; ++attempt) {
       RCP<IndefiniteTangent> test;
       if (indefinite && !direct.is_null()) test = rcp(new IndefiniteTangent(direct->factorization(), *model));
@@ -229,15 +229,14 @@ struct StepSolver::Impl {
         *indefinite = true;
         return false;
       }
-      if (attempt == 1 || !std::isfinite(out.residual_norm) || !assembler.update_couplings(u)) return false;
+      if (attempt == 1 || !std::isfinite(out.residual_norm) || !model->refresh_couplings(u)) return false;
     }
   }
 
   // Pseudo-transient continuation with the energy as merit function (see StepSolver.hpp).
   bool pseudo_transient(Vector& u, StepOutcome& out) const {
     const int max_ptc = scene.solver.newton.pseudo_transient_max_iterations;
-    const double T0 = scene.geometry.thickness.base;
-    const double delta0 = T0 * T0 / scene.materials.gray.E;  // shift M/delta ~ E_GM / T0^2
+    const double delta0 = Scales::of(scene).pseudo_time();  // shift M/delta ~ E_GM / T0^2
     auto p = rcp(new ParameterList("NOX"));
     p->set("Nonlinear Solver", "Pseudo-Transient");
     common_parameters(*p);
@@ -268,7 +267,7 @@ struct StepSolver::Impl {
         if (delta_end <= delta_min * (1.0 + 1e-12)) return false;
         delta = std::max(delta_min, delta_end / kBoost);
       }
-      assembler.update_couplings(u);
+      model->refresh_couplings(u);
     }
   }
 
@@ -276,7 +275,7 @@ struct StepSolver::Impl {
   // route, the pseudo-transient continuation otherwise.
   bool descent(Vector& u, StepOutcome& out) const {
     if (direct.is_null()) return pseudo_transient(u, out);
-    const DescentOutcome d = inertia_descent(assembler, *model, direct->factorization(), scene, tolerance, u);
+    const DescentOutcome d = inertia_descent(*model, direct->factorization(), scene, tolerance, u);
     out.newton_iterations += d.iterations;
     out.pseudo_transient_iterations += d.iterations;
     out.residual_norm = d.residual_norm;
@@ -286,7 +285,6 @@ struct StepSolver::Impl {
 
   StepOutcome solve(Vector& u, bool allow_pseudo_transient) const {
     StepOutcome out;
-    assembler.update_couplings(u);
     const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
     const bool may_descend = scene.solver.newton.pseudo_transient;
     bool indefinite = false;
@@ -301,7 +299,6 @@ struct StepSolver::Impl {
       return out;
     }
     if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
-    assembler.update_couplings(u);
     out.converged = newton(u, out);
     return out;
   }
@@ -309,12 +306,11 @@ struct StepSolver::Impl {
   StepOutcome descend(Vector& u) const {
     StepOutcome out;
     out.method = "pseudo-transient";
-    assembler.update_couplings(u);
+    model->refresh_couplings(u);
     if (descent(u, out)) {
       out.converged = out.converged_by_pseudo_transient = true;
       return out;
     }
-    assembler.update_couplings(u);
     out.converged = newton(u, out);
     return out;
   }
@@ -345,5 +341,7 @@ long long StepSolver::negative_eigenvalues(const Vector& u, double shift) {
 }
 
 bool StepSolver::direct() const { return !impl_->direct.is_null(); }
+
+SlabModelEvaluator& StepSolver::model() { return *impl_->model; }
 
 }  // namespace gyrify

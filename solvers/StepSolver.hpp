@@ -20,6 +20,8 @@
 
 namespace gyrify {
 
+class SlabModelEvaluator;
+
 struct StepOutcome {
   bool converged = false;
   int newton_iterations = 0;  // all nonlinear iterations, both stages
@@ -56,6 +58,9 @@ class StepSolver {
 
   // Convergence threshold on ||R||_2 in force units.
   double tolerance() const;
+
+  // The discrete problem it solves, with the growth as its parameter (solvers/SlabModelEvaluator.hpp).
+  SlabModelEvaluator& model();
 
  private:
   struct Impl;

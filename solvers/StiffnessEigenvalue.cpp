@@ -16,7 +16,9 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/CounterRandom.hpp"
+#include "engine/scene/Scales.hpp"
 #include "solvers/LinearSolverSetup.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 
 namespace gyrify {
 
@@ -40,7 +42,7 @@ struct ShiftInvert {
 };
 
 struct StiffnessEigenvalue::Impl {
-  const Assembler& assembler;
+  const SlabModelEvaluator& model;
   RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   RCP<const Thyra::VectorSpaceBase<double>> space;
   RCP<const OP> sqrt_mass;
@@ -49,12 +51,13 @@ struct StiffnessEigenvalue::Impl {
   int iterations = 0;
   double zero_tolerance = 0.0;
 
-  Impl(const Assembler& a, const Scene& scene)
-      : assembler(a), zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
+  Impl(const SlabModelEvaluator& evaluator, const Scene& scene)
+      : model(evaluator), zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
     inner.solver.linear.method = "gmres";
     inner.solver.linear.tolerance = 1e-7;
     inner.solver.linear.max_iterations = std::max(inner.solver.linear.max_iterations, 1000);
+    const Assembler& a = evaluator.assembler();
     factory = make_linear_solver(inner, a);
     space = Thyra::createVectorSpace<double, LO, GO, Node>(a.dofs().owned_map());
     RCP<Vector> m = a.lumped_area();
@@ -74,8 +77,8 @@ struct StiffnessEigenvalue::Impl {
 
   ShiftInvert shift_invert(const Vector& u) {
     iterations = 0;
-    const RCP<CrsMatrix> K = assembler.create_matrix();
-    assembler.jacobian(u, *K);
+    const RCP<CrsMatrix> K = model.create_tangent();
+    model.tangent(u, *K);
     const RCP<const OP> K_op =
         Thyra::createConstLinearOp<double, LO, GO, Node>(Teuchos::rcp_implicit_cast<const Tpetra::Operator<>>(K));
     const RCP<const Thyra::LinearOpWithSolveBase<double>> lows = Thyra::linearOpWithSolve<double>(*factory, K_op);
@@ -86,8 +89,8 @@ struct StiffnessEigenvalue::Impl {
   }
 };
 
-StiffnessEigenvalue::StiffnessEigenvalue(const Assembler& assembler, const Scene& scene)
-    : impl_(std::make_unique<Impl>(assembler, scene)) {}
+StiffnessEigenvalue::StiffnessEigenvalue(const SlabModelEvaluator& model, const Scene& scene)
+    : impl_(std::make_unique<Impl>(model, scene)) {}
 
 StiffnessEigenvalue::~StiffnessEigenvalue() = default;
 
@@ -95,9 +98,7 @@ int StiffnessEigenvalue::last_iterations() const { return impl_->iterations; }
 
 double StiffnessEigenvalue::zero_tolerance() const { return impl_->zero_tolerance; }
 
-double StiffnessEigenvalue::zero_tolerance(const Scene& scene) {
-  return 1e-6 * scene.materials.gray.E / (scene.geometry.thickness.base * scene.geometry.thickness.base);
-}
+double StiffnessEigenvalue::zero_tolerance(const Scene& scene) { return Scales::of(scene).stiffness(1e-6); }
 
 namespace {
 

@@ -19,13 +19,17 @@
 
 #include <memory>
 
-#include "engine/assembly/Assembler.hpp"
+#include "engine/dofs/TpetraTypes.hpp"
+#include "engine/scene/Scene.hpp"
 
 namespace gyrify {
 
+class SlabModelEvaluator;
+
+// K(u) at the model's nominal growth.
 class StiffnessEigenvalue {
  public:
-  StiffnessEigenvalue(const Assembler& assembler, const Scene& scene);
+  StiffnessEigenvalue(const SlabModelEvaluator& model, const Scene& scene);
   ~StiffnessEigenvalue();
 
   // Collective. NaN if Anasazi does not converge. The start vector is a counter-based random

@@ -27,7 +27,7 @@
 #include <memory>
 #include <string>
 
-#include "engine/mesh/TpetraTypes.hpp"
+#include "engine/dofs/TpetraTypes.hpp"
 
 namespace gyrify {
 

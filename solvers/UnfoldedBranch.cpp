@@ -10,7 +10,9 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
+#include "engine/effects/SceneTerms.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StepSolver.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
 
@@ -30,16 +32,12 @@ std::string growth(double theta) {
 // factorisation fails) from the eigensolver, which is made only then.
 class IndefinitenessProbe {
  public:
-  IndefinitenessProbe(Assembler& assembler, StepSolver& solver, const Scene& branch, BifurcationEstimate& est)
-      : assembler_(assembler),
-        solver_(solver),
-        branch_(branch),
-        est_(est),
-        zero_(StiffnessEigenvalue::zero_tolerance(branch)) {}
+  IndefinitenessProbe(StepSolver& solver, const Scene& branch, BifurcationEstimate& est)
+      : solver_(solver), branch_(branch), est_(est), zero_(StiffnessEigenvalue::zero_tolerance(branch)) {}
 
   bool operator()(const Vector& u, double theta) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    assembler_.set_growth(theta, 0);
+    solver_.model().set_growth(theta, 0);
     est_.thetas.push_back(theta);
     const long long count = solver_.direct() ? solver_.negative_eigenvalues(u, zero_) : -1;
     if (count >= 0) {
@@ -48,7 +46,7 @@ class IndefinitenessProbe {
       est_.eigenvalues.push_back(nan);
       return count > 0;
     }
-    if (!eigen_) eigen_ = std::make_unique<StiffnessEigenvalue>(assembler_, branch_);
+    if (!eigen_) eigen_ = std::make_unique<StiffnessEigenvalue>(solver_.model(), branch_);
     est_.method = "eigensolver";
     const double l = eigen_->negative_eigenvalue(u);
     est_.eigen_iterations += eigen_->last_iterations();
@@ -58,7 +56,6 @@ class IndefinitenessProbe {
   }
 
  private:
-  Assembler& assembler_;
   StepSolver& solver_;
   const Scene& branch_;
   BifurcationEstimate& est_;
@@ -73,19 +70,19 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   branch.effects.noise.enabled = false;
   branch.effects.contact.enabled = false;
   branch.solver.newton.pseudo_transient = false;
-  Assembler assembler(dofs, branch);
+  Assembler assembler(dofs, branch, scene_terms(dofs, branch));
   StepSolver solver(assembler, branch);
   BifurcationEstimate est;
   est.theta = std::numeric_limits<double>::quiet_NaN();
   est.method = solver.direct() ? "inertia" : "eigensolver";
-  IndefinitenessProbe indefinite(assembler, solver, branch, est);
+  IndefinitenessProbe indefinite(solver, branch, est);
 
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
   auto advance = [&](Vector& u, double from, double to) {
     GrowthSpec g = branch.growth;
     g.start = from;
     g.stop = to;
-    GrowthContinuation continuation(assembler, solver, g);
+    GrowthContinuation continuation(solver, g);
     const ContinuationResult r = continuation.run(u, {}, {});
     return r.converged;
   };

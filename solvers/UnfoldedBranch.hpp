@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 #include "engine/scene/Scene.hpp"
 
 namespace gyrify {

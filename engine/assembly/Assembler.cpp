@@ -14,9 +14,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/ElasticGrowthTerm.hpp"
-#include "engine/assembly/PerturbationTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
-#include "engine/contact/SurfaceContactTerm.hpp"
 
 namespace gyrify {
 
@@ -76,12 +74,10 @@ class ScopeClock {
 
 }  // namespace
 
-Assembler::Assembler(const DofMap& dofs, const Scene& scene) : dofs_(dofs), graph_(make_graph(dofs, {})) {
+Assembler::Assembler(const DofMap& dofs, const Scene& scene, AssemblyTerms effect_terms)
+    : dofs_(dofs), graph_(make_graph(dofs, {})), extra_terms_(std::move(effect_terms)) {
   elastic_ = std::make_unique<ElasticGrowthTerm>(dofs, scene);
   elastic_->bind(*graph_->getColMap());
-  if (scene.effects.noise.enabled && scene.effects.noise.amplitude > 0.0)
-    extra_terms_.push_back(std::make_unique<PerturbationTerm>(dofs, scene));
-  if (scene.effects.contact.enabled) extra_terms_.push_back(std::make_unique<SurfaceContactTerm>(dofs, scene));
   term_seconds_.assign(1 + extra_terms_.size(), 0.0);
   u_overlap_ = Teuchos::rcp(new Vector(dofs.overlap_map()));
   update_couplings(*create_vector());
@@ -90,20 +86,20 @@ Assembler::Assembler(const DofMap& dofs, const Scene& scene) : dofs_(dofs), grap
 
 Assembler::~Assembler() = default;
 
-AssemblyState Assembler::state(const Vector& u) const {
+AssemblyState Assembler::state(const Vector& u, const Growth& g) const {
   u_overlap_->doImport(u, *dofs_.importer(), Tpetra::INSERT);
   AssemblyState s;
   s.u = u_overlap_->getData(0).getRawPtr();
   s.owned_u = &u;
-  s.theta = theta_;
-  s.step = step_;
+  s.theta = g.theta;
+  s.step = g.step;
   return s;
 }
 
-double Assembler::energy(const Vector& u) const {
+double Assembler::energy(const Vector& u, const Growth& g) const {
   static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: energy");
   Teuchos::TimeMonitor tm(*timer);
-  const AssemblyState s = state(u);
+  const AssemblyState s = state(u, g);
   double W = 0.0;
   {
     ScopeClock clock(term_seconds_[0]);
@@ -118,10 +114,10 @@ double Assembler::energy(const Vector& u) const {
   return total;
 }
 
-bool Assembler::residual(const Vector& u, Vector& r) const {
+bool Assembler::residual(const Vector& u, const Growth& g, Vector& r) const {
   static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble residual");
   Teuchos::TimeMonitor tm(*timer);
-  const AssemblyState s = state(u);
+  const AssemblyState s = state(u, g);
   r.putScalar(0.0);
   auto data = r.getDataNonConst(0);
   bool valid = true;
@@ -138,12 +134,12 @@ bool Assembler::residual(const Vector& u, Vector& r) const {
   return global == 1;
 }
 
-void Assembler::jacobian(const Vector& u, CrsMatrix& K) const {
+void Assembler::jacobian(const Vector& u, const Growth& g, CrsMatrix& K) const {
   static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble jacobian");
   Teuchos::TimeMonitor tm(*timer);
   if (K.getCrsGraph() != graph_)
     throw std::logic_error("Assembler::jacobian: matrix made on an earlier graph (update_couplings)");
-  const AssemblyState s = state(u);
+  const AssemblyState s = state(u, g);
   K.resumeFill();
   K.setAllToScalar(0.0);
   {
@@ -157,15 +153,15 @@ void Assembler::jacobian(const Vector& u, CrsMatrix& K) const {
   K.fillComplete();
 }
 
-double Assembler::min_det_F(const Vector& u) const {
-  const double local = elastic_->min_det_F(state(u));
+double Assembler::min_det_F(const Vector& u, const Growth& g) const {
+  const double local = elastic_->min_det_F(state(u, g));
   double global = 0.0;
   Teuchos::reduceAll(*dofs_.comm(), Teuchos::REDUCE_MIN, local, Teuchos::outArg(global));
   return global;
 }
 
 bool Assembler::update_couplings(const Vector& u) {
-  const AssemblyState s = state(u);
+  const AssemblyState s = state(u, Growth{});  // couplings are a matter of positions alone
   std::vector<std::pair<std::int64_t, std::int64_t>> extra;
   for (std::size_t k = 0; k < extra_terms_.size(); ++k) {
     ScopeClock clock(term_seconds_[k + 1]);

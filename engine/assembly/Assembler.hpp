@@ -1,6 +1,7 @@
-// The discrete problem of one scene: W(u) = sum of the enabled terms, R(u) = dW/du, K = dR/du,
-// on the owned DOF map of a DofMap. The growing elastic body is always present; the others only
-// when the scene enables them (effects.noise -> PerturbationTerm).
+// The discrete problem of one scene: W(u; theta) = sum of the enabled terms, R(u) = dW/du,
+// K = dR/du, on the owned DOF map of a DofMap. The growing elastic body is always present; the
+// other terms are made by engine/effects/SceneTerms.hpp from the effects the scene enables.
+// Holds no growth: every evaluation is given it (the model evaluator's parameter).
 #pragma once
 
 #include <map>
@@ -9,7 +10,7 @@
 #include <vector>
 
 #include "engine/assembly/AssemblyTerm.hpp"
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
 
@@ -17,21 +18,16 @@ class ElasticGrowthTerm;
 
 class Assembler {
  public:
-  Assembler(const DofMap& dofs, const Scene& scene);
+  Assembler(const DofMap& dofs, const Scene& scene, AssemblyTerms effect_terms);
   ~Assembler();
 
   const DofMap& dofs() const { return dofs_; }
-  void set_growth(double theta, int step) {
-    theta_ = theta;
-    step_ = step;
-  }
-  double theta() const { return theta_; }
 
   // All collective over the DofMap's communicator.
-  double energy(const Vector& u) const;
-  bool residual(const Vector& u, Vector& r) const;  // false if a cell is inverted (r = +inf there)
-  void jacobian(const Vector& u, CrsMatrix& K) const;
-  double min_det_F(const Vector& u) const;
+  double energy(const Vector& u, const Growth& g) const;
+  bool residual(const Vector& u, const Growth& g, Vector& r) const;  // false if a cell is inverted (r = +inf there)
+  void jacobian(const Vector& u, const Growth& g, CrsMatrix& K) const;
+  double min_det_F(const Vector& u, const Growth& g) const;
 
   // Rebuilds the Jacobian's graph if the terms' couplings beyond the cells (contact pairs near
   // each other at state u) changed; returns true if it did. Matrices made before stay valid
@@ -57,18 +53,15 @@ class Assembler {
   const AssemblyTerm* term(const std::string& name) const;
 
  private:
-  AssemblyState state(const Vector& u) const;
+  AssemblyState state(const Vector& u, const Growth& g) const;
 
   const DofMap& dofs_;
   RCP<const CrsGraph> graph_, reference_graph_;
   std::vector<std::pair<std::int64_t, std::int64_t>> couplings_;  // extra couplings in graph_
   std::unique_ptr<ElasticGrowthTerm> elastic_;
-  std::vector<std::unique_ptr<AssemblyTerm>> extra_terms_;
-  RCP<Vector> u_overlap_;
-  mutable std::vector<double>
-      term_seconds_;  // [0] elastic, then extra_terms_  // scratch: u imported to the overlap map
-  double theta_ = 1.0;
-  int step_ = 0;
+  AssemblyTerms extra_terms_;
+  RCP<Vector> u_overlap_;                     // scratch: u imported to the overlap map
+  mutable std::vector<double> term_seconds_;  // [0] elastic, then extra_terms_
 };
 
 }  // namespace gyrify

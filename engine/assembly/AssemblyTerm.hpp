@@ -4,20 +4,33 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "engine/mesh/TpetraTypes.hpp"
+#include "engine/dofs/TpetraTypes.hpp"
 
 namespace gyrify {
+
+// The parameter of the discrete problem W(u; theta): the growth of the gray matter, and the
+// growth-step counter (for fields redrawn at every step). Held by the model evaluator
+// (solvers/SlabModelEvaluator.hpp); every evaluation is given it.
+struct Growth {
+  double theta = 1.0;
+  int step = 0;
+};
 
 struct AssemblyState {
   const double* u = nullptr;        // displacement on the overlap map (owned DOFs first, then ghosts)
   const Vector* owned_u = nullptr;  // the same state on the owned map (for non-local terms)
-  double theta = 1.0;               // growth of the gray matter
-  int step = 0;                     // growth-step counter (for fields redrawn at every step)
+  double theta = 1.0;               // Growth::theta
+  int step = 0;                     // Growth::step
 };
+
+// The terms beyond the growing elastic body that a scene enables (engine/effects/SceneTerms.hpp).
+class AssemblyTerm;
+using AssemblyTerms = std::vector<std::unique_ptr<AssemblyTerm>>;
 
 class AssemblyTerm {
  public:

@@ -7,7 +7,7 @@
 
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
 

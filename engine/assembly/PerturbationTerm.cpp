@@ -6,6 +6,7 @@
 
 #include "engine/assembly/CounterRandom.hpp"
 #include "engine/assembly/QuadElement.hpp"
+#include "engine/scene/Scales.hpp"
 
 namespace gyrify {
 
@@ -21,7 +22,7 @@ PerturbationTerm::PerturbationTerm(const DofMap& dofs, const Scene& scene)
     for (auto n : mesh.cell_nodes(c))
       if (dofs.owns(n)) area[n] += quarter;
   }
-  const double force_scale = scene.materials.gray.E / scene.geometry.thickness.base;
+  const double force_scale = Scales::of(scene).load();
   const Map& owned = *dofs.owned_map();
   for (const auto& [n, a] : area)
     nodes_.push_back({std::uint64_t(n), owned.getLocalElement(dofs.dof(n, 1)), a * force_scale});

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/assembly/AssemblyTerm.hpp"
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
 

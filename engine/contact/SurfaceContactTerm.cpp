@@ -9,6 +9,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "engine/scene/Scales.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -26,7 +28,7 @@ SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) :
   width_ = mesh.width();
   d_hat_ = c.distance * mesh.width() / mesh.nx();
   barrier_.s_hat = d_hat_ * d_hat_;
-  barrier_.kappa = c.stiffness * scene.materials.gray.E / barrier_.s_hat;
+  barrier_.kappa = c.stiffness * Scales::of(scene).stress / barrier_.s_hat;
   const Map& owned = *dofs.owned_map();
   std::vector<GO> gids;
   for (int k = 0; k < n_; ++k) {

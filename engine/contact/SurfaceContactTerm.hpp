@@ -16,7 +16,7 @@
 
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/contact/SurfaceBarrier.hpp"
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
 

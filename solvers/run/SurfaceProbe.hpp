@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "engine/mesh/RootGather.hpp"
+#include "engine/dofs/RootGather.hpp"
 #include "engine/mesh/SlabMesh.hpp"
 #include "engine/observables/StepObservables.hpp"
 

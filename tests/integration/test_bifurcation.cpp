@@ -20,7 +20,9 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
+#include "engine/effects/SceneTerms.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
 #include "solvers/UnfoldedBranch.hpp"
 
@@ -47,18 +49,18 @@ struct Fixture {
   Scene scene = slab();
   SlabMesh mesh{scene};
   DofMap dofs{mesh, Tpetra::getDefaultComm()};
-  Assembler assembler{dofs, scene};
+  Assembler assembler{dofs, scene, scene_terms(dofs, scene)};
   StepSolver solver{assembler, scene};
 
   // The unfolded state at theta (from u = 0).
   RCP<Vector> state(double theta) {
     GrowthSpec g = scene.growth;
     g.stop = theta;
-    GrowthContinuation continuation(assembler, solver, g);
+    GrowthContinuation continuation(solver, g);
     RCP<Vector> u = assembler.create_vector();
     const ContinuationResult r = continuation.run(*u, nullptr, nullptr);
     EXPECT_TRUE(r.converged) << r.status;
-    assembler.set_growth(theta, 0);
+    solver.model().set_growth(theta, 0);
     return u;
   }
 
@@ -68,7 +70,7 @@ struct Fixture {
     const int n = int(map->getGlobalNumElements());
     EXPECT_EQ(map->getMaxAllGlobalIndex() + 1, GO(n));  // global DOF ids are 0 .. n-1
     RCP<CrsMatrix> K = assembler.create_matrix();
-    assembler.jacobian(u, *K);
+    solver.model().tangent(u, *K);
     std::vector<double> local(std::size_t(n) * n, 0.0), mass_local(n, 0.0);
     Vector e(map), Ke(map);
     for (int j = 0; j < n; ++j) {
@@ -113,7 +115,7 @@ double negative_nearest_zero(const std::vector<double>& ascending) {
 
 TEST(StiffnessEigenvalue, MatchesTheDenseGeneralisedEigenvalues) {
   Fixture f;
-  StiffnessEigenvalue eigen(f.assembler, f.scene);
+  StiffnessEigenvalue eigen(f.solver.model(), f.scene);
 
   // Positive definite before the onset: the lowest eigenvalue, and no negative one.
   const RCP<Vector> before = f.state(1.2);
@@ -191,15 +193,15 @@ TEST(Inertia, CountsTheDenseEigenvaluesOfAFoldedState) {
   Fixture f;
   f.scene.effects.noise.enabled = true;
   f.scene.solver.newton.pseudo_transient = true;
-  Assembler assembler(f.dofs, f.scene);
+  Assembler assembler(f.dofs, f.scene, scene_terms(f.dofs, f.scene));
   StepSolver solver(assembler, f.scene);
   GrowthSpec g = f.scene.growth;
   g.stop = 1.6;
-  GrowthContinuation continuation(assembler, solver, g);
+  GrowthContinuation continuation(solver, g);
   RCP<Vector> u = assembler.create_vector();
   ASSERT_TRUE(continuation.run(*u, nullptr, nullptr).converged);
   // The perturbation forces are constant: K is the fixture's (noise-free) tangent at u.
-  f.assembler.set_growth(1.6, 0);
+  f.solver.model().set_growth(1.6, 0);
   const std::vector<double> w = f.dense_eigenvalues(*u);
   EXPECT_GT(w.front(), -1e-6) << "a folded state reached by the descent is stable";
   expect_inertia_counts(f, *u, w);

@@ -13,6 +13,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
+#include "engine/effects/SceneTerms.hpp"
 #include "engine/material/NeoHookean.hpp"
 #include "solvers/GrowthContinuation.hpp"
 
@@ -48,9 +49,9 @@ void expect_exact_uniform_thickening(const std::string& linear_method) {
 
   const SlabMesh mesh(scene);
   const DofMap dofs(mesh, Tpetra::getDefaultComm());
-  Assembler assembler(dofs, scene);
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
   StepSolver solver(assembler, scene);
-  GrowthContinuation continuation(assembler, solver, scene.growth);
+  GrowthContinuation continuation(solver, scene.growth);
   RCP<Vector> u = assembler.create_vector();
   const ContinuationResult result = continuation.run(*u, nullptr, nullptr);
   ASSERT_TRUE(result.converged) << result.status;

@@ -14,7 +14,8 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
+#include "engine/effects/SceneTerms.hpp"
 
 using namespace gyrify;
 
@@ -50,7 +51,10 @@ struct Fixture {
   DofMap dofs;
   Assembler assembler;
   explicit Fixture(bool noise)
-      : scene(small_scene(noise)), mesh(scene), dofs(mesh, Tpetra::getDefaultComm()), assembler(dofs, scene) {}
+      : scene(small_scene(noise)),
+        mesh(scene),
+        dofs(mesh, Tpetra::getDefaultComm()),
+        assembler(dofs, scene, scene_terms(dofs, scene)) {}
 };
 
 }  // namespace
@@ -58,26 +62,26 @@ struct Fixture {
 TEST(Assembler, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
   Fixture f(true);
   for (double theta : {1.0, 2.0}) {
-    f.assembler.set_growth(theta, 0);
+    const Growth g{theta, 0};
     auto u = f.assembler.create_vector(), v = f.assembler.create_vector();
     smooth_state(f.dofs, *u, 0.05, 1);
     smooth_state(f.dofs, *v, 1.0, 7);
     auto r = f.assembler.create_vector();
-    ASSERT_TRUE(f.assembler.residual(*u, *r));
+    ASSERT_TRUE(f.assembler.residual(*u, g, *r));
     const double h = 1e-6;
     auto up = f.assembler.create_vector(), um = f.assembler.create_vector();
     up->update(1.0, *u, h, *v, 0.0);
     um->update(1.0, *u, -h, *v, 0.0);
-    const double dW = (f.assembler.energy(*up) - f.assembler.energy(*um)) / (2 * h);
+    const double dW = (f.assembler.energy(*up, g) - f.assembler.energy(*um, g)) / (2 * h);
     const double rv = r->dot(*v);
     EXPECT_NEAR(dW, rv, 1e-6 * std::abs(rv)) << "theta = " << theta;
 
     auto K = f.assembler.create_matrix();
-    f.assembler.jacobian(*u, *K);
+    f.assembler.jacobian(*u, g, *K);
     auto Kv = f.assembler.create_vector(), rp = f.assembler.create_vector(), rm = f.assembler.create_vector();
     K->apply(*v, *Kv);
-    f.assembler.residual(*up, *rp);
-    f.assembler.residual(*um, *rm);
+    f.assembler.residual(*up, g, *rp);
+    f.assembler.residual(*um, g, *rm);
     auto fd = f.assembler.create_vector();
     fd->update(1.0 / (2 * h), *rp, -1.0 / (2 * h), *rm, 0.0);
     fd->update(-1.0, *Kv, 1.0);
@@ -93,18 +97,18 @@ TEST(Assembler, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
 
 TEST(Assembler, UndeformedUngrownSlabHasZeroResidual) {
   Fixture f(false);
-  f.assembler.set_growth(1.0, 0);
+  const Growth g{1.0, 0};
   auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
-  ASSERT_TRUE(f.assembler.residual(*u, *r));
+  ASSERT_TRUE(f.assembler.residual(*u, g, *r));
   EXPECT_EQ(r->normInf(), 0.0);
-  EXPECT_EQ(f.assembler.energy(*u), 0.0);
+  EXPECT_EQ(f.assembler.energy(*u, g), 0.0);
 }
 
 TEST(Assembler, PerturbationForcesAreBoundedAndRankIndependent) {
   Fixture f(true), quiet(false);
-  f.assembler.set_growth(1.0, 0);
+  const Growth g{1.0, 0};
   auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
-  f.assembler.residual(*u, *r);  // r = -f
+  f.assembler.residual(*u, g, *r);  // r = -f
   // |f_n| <= a E_GM / T0 * A_n; total lumped gray area is L_b * T0 (the gray layer's area).
   const double bound = f.scene.effects.noise.amplitude * f.scene.materials.gray.E / f.scene.geometry.thickness.base;
   EXPECT_LE(r->norm1(), bound * f.scene.geometry.width * f.scene.geometry.thickness.base * (1 + 1e-12));
@@ -120,10 +124,10 @@ TEST(Assembler, PerturbationForcesAreBoundedAndRankIndependent) {
 
 TEST(Assembler, InvertedCellGivesInfiniteResidual) {
   Fixture f(false);
-  f.assembler.set_growth(1.0, 0);
+  const Growth g{1.0, 0};
   auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
   smooth_state(f.dofs, *u, 50.0, 2);
-  EXPECT_FALSE(f.assembler.residual(*u, *r));
+  EXPECT_FALSE(f.assembler.residual(*u, g, *r));
   EXPECT_TRUE(std::isinf(r->norm2()));
-  EXPECT_TRUE(std::isinf(f.assembler.energy(*u)));
+  EXPECT_TRUE(std::isinf(f.assembler.energy(*u, g)));
 }

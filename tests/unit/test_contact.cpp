@@ -14,6 +14,7 @@
 #include "engine/assembly/Assembler.hpp"
 #include "engine/contact/SurfaceBarrier.hpp"
 #include "engine/contact/SurfaceContactTerm.hpp"
+#include "engine/effects/SceneTerms.hpp"
 
 using namespace gyrify;
 
@@ -97,13 +98,13 @@ TEST(SurfaceContactTerm, ResidualAndJacobianAreConsistentWithTheEnergy) {
   const Scene scene = contact_scene();
   const SlabMesh mesh(scene);
   const DofMap dofs(mesh, Tpetra::getDefaultComm());
-  Assembler assembler(dofs, scene);
-  assembler.set_growth(1.0, 0);
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
+  const Growth g{1.0, 0};
   auto u = assembler.create_vector();
   crowded_surface(mesh, *u);
   assembler.update_couplings(*u);
   auto r = assembler.create_vector();
-  ASSERT_TRUE(assembler.residual(*u, *r));
+  ASSERT_TRUE(assembler.residual(*u, g, *r));
   const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
   ASSERT_NE(contact, nullptr);
   EXPECT_GT(contact->active_pairs(), 4) << "the test state must activate the barrier";
@@ -114,16 +115,16 @@ TEST(SurfaceContactTerm, ResidualAndJacobianAreConsistentWithTheEnergy) {
   auto up = assembler.create_vector(), um = assembler.create_vector();
   up->update(1.0, *u, h, *v, 0.0);
   um->update(1.0, *u, -h, *v, 0.0);
-  const double dW = (assembler.energy(*up) - assembler.energy(*um)) / (2 * h);
+  const double dW = (assembler.energy(*up, g) - assembler.energy(*um, g)) / (2 * h);
   EXPECT_NEAR(dW, r->dot(*v), 1e-6 * std::abs(r->dot(*v)));
 
   auto K = assembler.create_matrix();
-  assembler.jacobian(*u, *K);
+  assembler.jacobian(*u, g, *K);
   EXPECT_EQ(contact->dropped_entries(), 0);
   auto Kv = assembler.create_vector(), rp = assembler.create_vector(), rm = assembler.create_vector();
   K->apply(*v, *Kv);
-  assembler.residual(*up, *rp);
-  assembler.residual(*um, *rm);
+  assembler.residual(*up, g, *rp);
+  assembler.residual(*um, g, *rm);
   rp->update(-1.0 / (2 * h), *rm, 1.0 / (2 * h));
   rp->update(-1.0, *Kv, 1.0);
   EXPECT_LT(rp->norm2(), 1e-5 * Kv->norm2());
@@ -131,10 +132,9 @@ TEST(SurfaceContactTerm, ResidualAndJacobianAreConsistentWithTheEnergy) {
   // The same state without contact has a different residual: the term is really there.
   Scene off = scene;
   off.effects.contact.enabled = false;
-  Assembler plain(dofs, off);
-  plain.set_growth(1.0, 0);
+  Assembler plain(dofs, off, scene_terms(dofs, off));
   auto r0 = plain.create_vector();
-  plain.residual(*u, *r0);
+  plain.residual(*u, g, *r0);
   r0->update(-1.0, *r, 1.0);
   EXPECT_GT(r0->norm2(), 1e-3 * r->norm2());
   EXPECT_EQ(plain.term("contact"), nullptr);
@@ -144,8 +144,8 @@ TEST(SurfaceContactTerm, NodeBehindTheOppositeWallIsInadmissible) {
   Scene scene = contact_scene();
   const SlabMesh mesh(scene);
   const DofMap dofs(mesh, Tpetra::getDefaultComm());
-  Assembler assembler(dofs, scene);
-  assembler.set_growth(1.0, 0);
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
+  const Growth g{1.0, 0};
   auto u = assembler.create_vector();
   // Push top node 3 down below the surface level and right, under segment (5, 6): inside the body.
   const double dx = mesh.width() / mesh.nx();
@@ -157,6 +157,6 @@ TEST(SurfaceContactTerm, NodeBehindTheOppositeWallIsInadmissible) {
     u->replaceLocalValue(ly, -0.1 * dx);
   }
   auto r = assembler.create_vector();
-  EXPECT_FALSE(assembler.residual(*u, *r));
-  EXPECT_TRUE(std::isinf(assembler.energy(*u)));
+  EXPECT_FALSE(assembler.residual(*u, g, *r));
+  EXPECT_TRUE(std::isinf(assembler.energy(*u, g)));
 }

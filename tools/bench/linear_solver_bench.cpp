@@ -80,12 +80,14 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
-#include "engine/mesh/DofMap.hpp"
-#include "engine/mesh/RootGather.hpp"
+#include "engine/dofs/DofMap.hpp"
+#include "engine/dofs/RootGather.hpp"
+#include "engine/effects/SceneTerms.hpp"
 #include "engine/mesh/SlabMesh.hpp"
 #include "engine/scene/SceneLoader.hpp"
 #include "solvers/GrowthContinuation.hpp"
 #include "solvers/LinearSolverSetup.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StepSolver.hpp"
 
 namespace {
@@ -93,25 +95,6 @@ namespace {
 using namespace gyrify;
 using Node = Tpetra::Map<>::node_type;
 using clock_type = std::chrono::steady_clock;
-
-// Assembler::update_couplings (graph entries of non-local terms such as self-contact, refreshed by
-// the StepSolver at the start of each step) is called when the engine has it, so the bench sees
-// the graph the engine solves with; older engines have no such call.
-template <class A, class = void>
-struct has_update_couplings : std::false_type {};
-template <class A>
-struct has_update_couplings<A,
-                            std::void_t<decltype(std::declval<A&>().update_couplings(std::declval<const Vector&>()))>>
-    : std::true_type {};
-template <class A>
-void update_couplings_if_any(A& assembler, const Vector& u) {
-  if constexpr (has_update_couplings<A>::value) {
-    assembler.update_couplings(u);
-  } else {
-    (void)assembler;
-    (void)u;
-  }
-}
 
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
@@ -354,12 +337,12 @@ void write_state(const std::string& path, const DofMap& dofs, const Vector& u, d
 
 // ||R(u; theta)|| / ||R(0; theta)|| (infinite if a cell is inverted).
 double relative_residual(Assembler& assembler, const Vector& u, double theta) {
-  update_couplings_if_any(assembler, u);
-  assembler.set_growth(theta, 1);
+  assembler.update_couplings(u);
+  const Growth g{theta, 1};
   RCP<Vector> r = assembler.create_vector(), zero = assembler.create_vector();
-  const bool finite = assembler.residual(u, *r);
+  const bool finite = assembler.residual(u, g, *r);
   const double r_u = r->norm2();
-  assembler.residual(*zero, *r);
+  assembler.residual(*zero, g, *r);
   const double r_0 = r->norm2();
   return finite && std::isfinite(r_u) ? r_u / r_0 : std::numeric_limits<double>::infinity();
 }
@@ -398,7 +381,7 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
   s.growth.step = o.state_step;
   s.growth.min_step = std::min(s.growth.min_step, o.state_step / 64.0);
   StepSolver solver(assembler, s);
-  GrowthContinuation continuation(assembler, solver, s.growth);
+  GrowthContinuation continuation(solver, s.growth);
   const auto t0 = clock_type::now();
   auto on_step = [&](const StepRecord& r, const Vector&) {
     if (root)
@@ -485,7 +468,7 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
     src.mesh.cells_x = 0;
     const SlabMesh smesh(src);
     const DofMap sdofs(smesh, dofs.comm());
-    Assembler sassembler(sdofs, src);
+    Assembler sassembler(sdofs, src, scene_terms(sdofs, src));
     RCP<Vector> su = sassembler.create_vector();
     theta = grown_state(o, src, smesh, sdofs, sassembler, *su);
     const std::vector<double> source = gather_everywhere(sdofs, *su);
@@ -501,6 +484,7 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
   Scene polish = scene;
   polish.solver.newton.max_iterations = std::max(polish.solver.newton.max_iterations, 60);
   StepSolver solver(assembler, polish);
+  solver.model().set_growth(theta, 1);
   const auto t0 = clock_type::now();
   // Line-search Newton only: the pseudo-transient fallback took over 15 minutes at level 16.
   const StepOutcome out = solver.solve(u, false);
@@ -645,7 +629,7 @@ int run(int argc, char** argv) {
   auto t0 = clock_type::now();
   const SlabMesh mesh(scene);
   const DofMap dofs(mesh, comm);
-  Assembler assembler(dofs, scene);
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
   const double build_s = seconds_since(t0);
   const double aspect = mesh.max_aspect_ratio(gyrify::Region::White);
   if (root) {
@@ -675,21 +659,19 @@ int run(int argc, char** argv) {
     RCP<Vector> u = assembler.create_vector();
     double theta = scene.growth.start;
     if (state == "grown") theta = grown_state(o, scene, mesh, dofs, assembler, *u) + o.dtheta;
-    update_couplings_if_any(assembler, *u);  // as StepSolver::solve does at the start of a step
-    assembler.set_growth(theta, state == "grown" ? 1 : 0);
+    assembler.update_couplings(*u);  // as StepSolver::solve does at the start of a step
+    const Growth g{theta, state == "grown" ? 1 : 0};
     RCP<CrsMatrix> K = assembler.create_matrix();
-    assembler.jacobian(*u, *K);
+    assembler.jacobian(*u, g, *K);
     RCP<Vector> b = assembler.create_vector();
     if (o.rhs == "newton") {
-      assembler.residual(*u, *b);
+      assembler.residual(*u, g, *b);
       b->scale(-1.0);
       if (state == "grown") {
         // Minus the residual left at theta* (about 0 at an equilibrium): b is then the load of the
         // growth increment alone, also for an approximate state.
         RCP<Vector> r_star = assembler.create_vector();
-        assembler.set_growth(theta - o.dtheta, 1);
-        assembler.residual(*u, *r_star);
-        assembler.set_growth(theta, 1);
+        assembler.residual(*u, Growth{theta - o.dtheta, 1}, *r_star);
         b->update(1.0, *r_star, 1.0);
       }
     } else {
@@ -697,7 +679,7 @@ int run(int argc, char** argv) {
       ones.putScalar(1.0);
       K->apply(ones, *b);
     }
-    const double umax = max_abs(*u), detF = assembler.min_det_F(*u);
+    const double umax = max_abs(*u), detF = assembler.min_det_F(*u, g);
     Vector diag(dofs.owned_map());
     K->getLocalDiagCopy(diag);
     double dmin = 1e300, dmax = -1e300;

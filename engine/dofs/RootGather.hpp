@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
 

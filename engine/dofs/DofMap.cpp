@@ -1,4 +1,4 @@
-#include "engine/mesh/DofMap.hpp"
+#include "engine/dofs/DofMap.hpp"
 
 #include <metis.h>
 

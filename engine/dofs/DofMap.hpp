@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/dofs/TpetraTypes.hpp"
 #include "engine/mesh/SlabMesh.hpp"
-#include "engine/mesh/TpetraTypes.hpp"
 
 namespace gyrify {
 

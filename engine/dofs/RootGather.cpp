@@ -1,4 +1,4 @@
-#include "engine/mesh/RootGather.hpp"
+#include "engine/dofs/RootGather.hpp"
 
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>

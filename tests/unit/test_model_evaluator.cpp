@@ -1,0 +1,114 @@
+// The growth enters the model evaluator as its parameter p(0) = [theta], on 1 and 2 ranks: a
+// Thyra evaluation with p(0) given is the assembler's residual and tangent at that growth, one
+// without it is at the nominal growth set by set_growth, and the model's own evaluations agree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Thyra_DetachedVectorView.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "engine/assembly/Assembler.hpp"
+#include "engine/effects/SceneTerms.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
+
+using namespace gyrify;
+
+namespace {
+
+Scene small_scene() {
+  Scene s;
+  s.geometry.width = 2.0;
+  s.geometry.height = 1.0;
+  s.geometry.thickness = {0.2, 0.08, 1.0};
+  s.mesh.cells_x = 12;
+  s.mesh.gray_cells = 3;
+  s.effects.contact.enabled = false;
+  return s;
+}
+
+// A smooth displacement, a function of position (the same on any number of ranks).
+void smooth_state(const DofMap& dofs, Vector& u, double scale) {
+  const Map& map = *u.getMap();
+  for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
+    const GO g = map.getGlobalElement(k);
+    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().nx());
+    const double x = 2.0 * M_PI * p[0] / dofs.mesh().width();
+    u.replaceLocalValue(k, scale * (g % 2 == 0 ? std::sin(x) * p[1] : std::cos(2 * x) * p[1] * p[1]));
+  }
+}
+
+struct Fixture {
+  Scene scene = small_scene();
+  SlabMesh mesh{scene};
+  DofMap dofs{mesh, Tpetra::getDefaultComm()};
+  Assembler assembler{dofs, scene, scene_terms(dofs, scene)};
+  SlabModelEvaluator model{assembler, Teuchos::null};
+  RCP<Vector> u = assembler.create_vector();
+  Fixture() { smooth_state(dofs, *u, 0.05); }
+
+  // f and W v from one Thyra evaluation at u, with p(0) = [theta] unless theta is NaN.
+  void evaluate(double theta, const Vector& v, Vector& f, Vector& Wv) const {
+    auto in = model.createInArgs();
+    in.set_x(Thyra::createConstVector(Teuchos::rcp_implicit_cast<const Vector>(u), model.get_x_space()));
+    if (!std::isnan(theta)) {
+      const RCP<Thyra::VectorBase<double>> p = Thyra::createMember(model.get_p_space(0));
+      Thyra::set_ele(0, theta, p.ptr());
+      in.set_p(0, p);
+    }
+    auto out = model.createOutArgs();
+    const RCP<Vector> f_owned = Teuchos::rcp(new Vector(f.getMap()));
+    out.set_f(Thyra::createVector(f_owned, model.get_f_space()));
+    const RCP<Thyra::LinearOpBase<double>> W = model.create_W_op();
+    out.set_W_op(W);
+    model.evalModel(in, out);
+    f.update(1.0, *f_owned, 0.0);
+    using TOE = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Tpetra::Map<>::node_type>;
+    TOE::getConstTpetraOperator(W)->apply(v, Wv);
+  }
+
+  // || a - b || / || b ||
+  static double distance(const Vector& a, const Vector& b) {
+    Vector d(a, Teuchos::Copy);
+    d.update(-1.0, b, 1.0);
+    return d.norm2() / b.norm2();
+  }
+};
+
+}  // namespace
+
+TEST(SlabModelEvaluator, GrowthIsTheParameter) {
+  Fixture f;
+  ASSERT_EQ(f.model.Np(), 1);
+  EXPECT_EQ(f.model.get_p_space(0)->dim(), 1);
+  EXPECT_EQ((*f.model.get_p_names(0))[0], "theta");
+  f.model.set_growth(1.3, 0);
+  EXPECT_EQ(Thyra::get_ele(*f.model.getNominalValues().get_p(0), 0), 1.3);
+
+  Vector v(f.dofs.owned_map()), r(f.dofs.owned_map()), Kv(f.dofs.owned_map());
+  smooth_state(f.dofs, v, 1.0);
+  Vector f_model(f.dofs.owned_map()), Wv(f.dofs.owned_map());
+  for (double theta : {1.7, std::nan("")}) {
+    const Growth g{std::isnan(theta) ? 1.3 : theta, 0};
+    f.evaluate(theta, v, f_model, Wv);
+    ASSERT_TRUE(f.assembler.residual(*f.u, g, r));
+    const RCP<CrsMatrix> K = f.assembler.create_matrix();
+    f.assembler.jacobian(*f.u, g, *K);
+    K->apply(v, Kv);
+    EXPECT_EQ(Fixture::distance(f_model, r), 0.0) << "theta " << g.theta;
+    EXPECT_EQ(Fixture::distance(Wv, Kv), 0.0) << "theta " << g.theta;
+  }
+  // The growth changes the residual: the two evaluations above are not the same by accident.
+  Vector r17(f.dofs.owned_map());
+  f.assembler.residual(*f.u, Growth{1.7, 0}, r17);
+  EXPECT_GT(Fixture::distance(r17, r), 1e-3);
+  // The model's own evaluations are at the nominal growth.
+  Vector r_model(f.dofs.owned_map());
+  ASSERT_TRUE(f.model.residual(*f.u, r_model));
+  EXPECT_EQ(Fixture::distance(r_model, r), 0.0);
+  EXPECT_EQ(f.model.energy(*f.u), f.assembler.energy(*f.u, Growth{1.3, 0}));
+}
