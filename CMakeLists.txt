@@ -31,7 +31,8 @@ target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CX
 
 # --- one library per folder of engine/, jobs/ and solvers/ (docs/architecture.md) ------------------
 # Trilinos-free (compile fast): scene, material, mesh, observables, the result schema.
-add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp)
+add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp engine/scene/YamlChecks.cpp
+  engine/scene/KeyHelp.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
 

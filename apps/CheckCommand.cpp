@@ -1,5 +1,8 @@
 // gyrify check SCENE.yaml: validate, print the resolved scene and the mesh it gives; no solve.
+// gyrify check --explain [KEY | BLOCK]: what the scene keys mean (the scene's key table).
 #include <cstdio>
+#include <sstream>
+#include <string>
 
 #include <Tpetra_Core.hpp>
 
@@ -12,8 +15,55 @@
 
 namespace gyrify {
 
+namespace {
+
+constexpr std::size_t kTextWidth = 96;  // of the meaning, indented by two
+
+void print_key(const KeyDescription& k) {
+  std::printf("%s\n  type: %s\n  default: %s\n", k.path.c_str(), k.type.c_str(), k.default_value.c_str());
+  if (!k.allowed.empty()) std::printf("  allowed: %s\n", k.allowed.c_str());
+  std::istringstream words(k.meaning);
+  std::string line;
+  for (std::string word; words >> word;) {
+    if (!line.empty() && line.size() + 1 + word.size() > kTextWidth) {
+      std::printf("  %s\n", line.c_str());
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) std::printf("  %s\n", line.c_str());
+}
+
+// Every key on one line each without a path; the full description of the key or block at it.
+int explain(const std::vector<std::string>& args, bool root) {
+  if (args.size() > 2) {
+    if (root) std::fprintf(stderr, "gyrify check: --explain takes one key or block (got %zu)\n", args.size() - 1);
+    return kExitUsage;
+  }
+  if (args.size() == 1) {
+    if (root)
+      for (const KeyDescription& k : scene_keys())
+        std::printf("%-48s %-14s %s\n", k.path.c_str(), k.type.c_str(), k.default_value.c_str());
+    return 0;
+  }
+  try {
+    const std::vector<KeyDescription> keys = explain_keys(args[1]);
+    for (std::size_t i = 0; root && i < keys.size(); ++i) {
+      if (i > 0) std::printf("\n");
+      print_key(keys[i]);
+    }
+    return 0;
+  } catch (const SceneError& e) {
+    if (root) std::fprintf(stderr, "gyrify check --explain: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
 int check_command(const std::vector<std::string>& args) {
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  if (!args.empty() && args[0] == "--explain") return explain(args, root);
   const auto input = parse_scene_command(args, "check", root);
   if (!input) return kExitUsage;
   const RunArguments& a = input->args;

@@ -5,7 +5,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,8 +14,15 @@
 #include <set>
 #include <sstream>
 
+#include "engine/scene/YamlChecks.hpp"
+
 namespace gyrify {
 namespace {
+
+using yaml_check::integer;
+using yaml_check::kind_of;
+using yaml_check::number;
+using yaml_check::Problems;
 
 // A sweep's size: values per axis and points in all (what a SLURM array and the runner handle;
 // clusters often allow less, MaxArraySize).
@@ -37,51 +43,6 @@ std::string time_problem(const std::string& t) {
   if (std::stoi(m[3]) >= 60 || std::stoi(m[4]) >= 60) return "minutes and seconds must be below 60, got '" + t + "'";
   if (m[1].matched && std::stoi(m[2]) >= 24) return "hours must be below 24 when days are given, got '" + t + "'";
   return "";
-}
-
-class Problems {
- public:
-  void add(const std::string& where, const std::string& key, const std::string& what) {
-    lines_.push_back(where + ": " + key + ": " + what);
-  }
-  void throw_if_any() const {
-    if (lines_.empty()) return;
-    std::string text;
-    for (const auto& l : lines_) text += (text.empty() ? "" : "\n") + l;
-    throw SweepError(text);
-  }
-
- private:
-  std::vector<std::string> lines_;
-};
-
-std::string kind_of(const YAML::Node& v) {
-  if (v.IsMap()) return "a map";
-  if (v.IsSequence()) return "a list";
-  if (v.IsNull()) return "nothing";
-  // Quoted on one line: control characters escaped, long values cut.
-  std::string shown;
-  for (char c : v.Scalar().substr(0, 60))
-    shown += c == '\n' ? "\\n" : c == '\r' ? "\\r" : c == '\t' ? "\\t" : std::string(1, c);
-  return "'" + shown + (v.Scalar().size() > 60 ? "...'" : "'");
-}
-
-std::optional<double> number(const YAML::Node& v) {
-  if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;  // quoted: a string
-  const std::string s = v.Scalar();
-  double x = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
-
-std::optional<long long> integer(const YAML::Node& v) {
-  if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;
-  const std::string s = v.Scalar();
-  long long x = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return x;
 }
 
 // Shortest decimal that reads back to the same double, after rounding away the last bits of
@@ -328,9 +289,8 @@ void check_axes(const SweepSpec& spec, Problems& problems) {
     amplitude |= a.key == "geometry.thickness.amplitude";
     if (a.key == kAmplitudeFraction) {
       for (const std::string& v : a.values) {
-        double x = -1;
-        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-        if (ec != std::errc() || end != v.data() + v.size() || !(x >= 0.0 && x < 1.0))
+        const auto x = yaml_check::parse_whole<double>(v);
+        if (!x || !(*x >= 0.0 && *x < 1.0))
           problems.add(a.where, a.key, "values must be numbers in [0, 1) (A < T0), got " + v);
       }
     }
@@ -382,9 +342,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
   }
   for (const char* required : {"scene", "axes", "output"})
     if (!seen.count(required)) problems.add(path + ":1", required, "missing (a sweep needs scene, axes and output)");
-  problems.throw_if_any();
+  problems.throw_if_any<SweepError>();
   check_axes(spec, problems);
-  problems.throw_if_any();
+  problems.throw_if_any<SweepError>();
   return spec;
 }
 

@@ -126,8 +126,9 @@ add_test(NAME slurm_requeue
 set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
 
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
-# outside it, no function over 80 lines, every result name from the schema.
-foreach(rule references functions schema)
+# outside it, no function over 80 lines, every result name from the schema, the keys explained as in
+# configs/README.md.
+foreach(rule references functions schema key_help)
   add_test(NAME repository_${rule} COMMAND /usr/bin/python3
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})
   set_tests_properties(repository_${rule} PROPERTIES LABELS unit)

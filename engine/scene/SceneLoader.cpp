@@ -24,8 +24,19 @@
 #include <sstream>
 #include <variant>
 
+#include "engine/scene/KeyHelp.hpp"
+#include "engine/scene/YamlChecks.hpp"
+
 namespace gyrify {
 namespace {
+
+using yaml_check::format_number;
+using yaml_check::kind_of;
+using yaml_check::kShownValueLength;
+using yaml_check::nearest;
+using yaml_check::parse_whole;
+using yaml_check::Problems;
+using yaml_check::scalar_problem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -35,7 +46,6 @@ constexpr std::size_t kMaxSceneBytes = 1 << 20;
 constexpr std::size_t kMaxOverrideBytes = 4096;
 constexpr std::size_t kMaxKeyLength = 64;  // the longest key path of the table is 45 characters
 constexpr std::size_t kMaxListLength = 64;
-constexpr std::size_t kShownValueLength = 60;  // of a value quoted in a message
 constexpr double kMaxGrowthSteps = 1e6;
 // Moduli: only their ratio matters to the solution, but the tangent, the tolerances and the noise
 // scale with E; beyond these bounds the arithmetic loses the tangent (under- or overflow).
@@ -183,29 +193,6 @@ const Schema& schema() {
 
 // ---------------------------------------------------------------- messages
 
-// Collects one line per problem and throws them all together.
-class Problems {
- public:
-  void add(const std::string& where, const std::string& path, const std::string& what) {
-    lines_.push_back(where + ": " + (path.empty() ? "" : path + ": ") + what);
-  }
-  void throw_if_any() const {
-    if (lines_.empty()) return;
-    std::string text;
-    for (const std::string& line : lines_) text += (text.empty() ? "" : "\n") + line;
-    throw SceneError(text);
-  }
-
- private:
-  std::vector<std::string> lines_;
-};
-
-// Shortest decimal form that reads back to the same double (std::to_chars): "0.45", "30", "1e-08".
-std::string format_number(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
 // format_number with a '.' always ("10.0", "1.0e-08"): YAML 1.1 readers (PyYAML) take "1e-08"
 // for a string and "10" for an integer.
 std::string yaml_number(double v) {
@@ -218,42 +205,6 @@ std::string describe(const Interval& r) {
   if (r.hi == kInf) return std::string(r.lo_open ? "> " : ">= ") + format_number(r.lo);
   return "in " + std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) +
          (r.hi_open ? ")" : "]");
-}
-
-// Edit distance with adjacent transpositions counted as one edit (optimal string alignment),
-// case-insensitive.
-std::size_t edit_distance(std::string a, std::string b) {
-  auto lower = [](std::string& s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  };
-  lower(a);
-  lower(b);
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
-// The candidate closest to `name`, if close enough to be a plausible typo.
-std::optional<std::string> nearest(const std::string& name, const std::vector<std::string>& candidates) {
-  const std::size_t limit = 1 + name.size() / 4;
-  std::optional<std::string> best;
-  std::size_t best_distance = limit + 1;
-  for (const std::string& c : candidates) {
-    const std::size_t d = edit_distance(name, c);
-    if (d < best_distance) {
-      best = c;
-      best_distance = d;
-    }
-  }
-  return best;
 }
 
 // " (did you mean 'x'?)" for an unknown key path, or "". Looks first for a near name in the
@@ -284,16 +235,6 @@ struct Entry {
 };
 using FlatScene = std::map<std::string, Entry>;  // leaf key path -> its value
 using Locate = std::function<std::string(const YAML::Node& key)>;
-
-std::string kind_of(const YAML::Node& v) {
-  if (v.IsMap()) return "a map";
-  if (v.IsSequence()) return "a list";
-  if (v.IsNull()) return "nothing";
-  const std::string& text = v.Scalar();
-  if (text.size() > kShownValueLength)
-    return "'" + text.substr(0, kShownValueLength) + "...' (" + std::to_string(text.size()) + " characters)";
-  return "'" + text + "'";
-}
 
 void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
               FlatScene& flat, Problems& problems);
@@ -397,27 +338,6 @@ void apply_override(const std::string& text, FlatScene& flat, Problems& problems
 }
 
 // ---------------------------------------------------------------- stage 2: types
-
-// "" when `v` is a scalar that may hold a value of the `expected` kind, else what is wrong.
-// Quoted scalars are strings in YAML, so they are refused where a number or flag is expected.
-std::string scalar_problem(const YAML::Node& v, const std::string& expected, bool quoted_ok) {
-  if (v.IsNull()) return "missing value (expected " + expected + ")";
-  if (!v.IsScalar()) return "expected " + expected + ", got " + kind_of(v);
-  if (!quoted_ok && v.Tag() == "!") return "expected " + expected + ", got the quoted string \"" + v.Scalar() + "\"";
-  if (v.Tag() != "?" && v.Tag() != "!") return "expected " + expected + ", got a value tagged " + v.Tag();
-  return "";
-}
-
-// Whole-text parse with std::from_chars (locale-independent); a leading '+' is allowed.
-template <class T>
-std::optional<T> parse_whole(std::string text) {
-  if (!text.empty() && text[0] == '+') text.erase(0, 1);
-  T value{};
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
-  return value;
-}
 
 std::string read_value(const YAML::Node& v, double& out) {
   if (auto bad = scalar_problem(v, "a number", false); !bad.empty()) return bad;
@@ -607,6 +527,40 @@ void emit(YAML::Emitter& out, bool v) { out << (v ? "true" : "false"); }
 void emit(YAML::Emitter& out, const std::string& v) { out << v; }
 void emit(YAML::Emitter& out, const Names& v) { out << YAML::Flow << v; }
 
+// ---------------------------------------------------------------- describing
+
+std::string type_of(double*) { return "number"; }
+std::string type_of(int*) { return "integer"; }
+std::string type_of(std::uint64_t*) { return "integer >= 0"; }
+std::string type_of(bool*) { return "true/false"; }
+std::string type_of(std::string*) { return "name"; }
+std::string type_of(Names*) { return "list of names"; }
+
+std::string allowed_of(const Key& key) {
+  if (!key.choices.empty()) {
+    std::string list;
+    for (const std::string& c : key.choices) list += (list.empty() ? "" : ", ") + c;
+    return (std::holds_alternative<Names*>(key.slot) ? "each one of " : "one of ") + list;
+  }
+  const bool numeric = std::holds_alternative<double*>(key.slot) || std::holds_alternative<int*>(key.slot);
+  const Interval any;
+  return numeric && (key.range.lo != any.lo || key.range.hi != any.hi) ? describe(key.range) : "";
+}
+
+KeyDescription description_of(const Key& key) {
+  KeyDescription d;
+  d.path = key.path;
+  d.type = std::visit([](auto* member) { return type_of(member); }, key.slot);
+  YAML::Emitter out;
+  out << YAML::Flow;
+  std::visit([&](auto* member) { emit(out, *member); }, key.slot);
+  d.default_value = out.c_str();
+  d.allowed = allowed_of(key);
+  const char* meaning = key_help(key.path);
+  d.meaning = meaning ? meaning : "";
+  return d;
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || !std::filesystem::is_regular_file(path)) throw SceneError(path + ": cannot open");
@@ -629,11 +583,11 @@ Scene parse_scene(const std::string& yaml_text, const std::string& origin, const
   for (const std::string& o : overrides) apply_override(o, flat, problems);
   Scene scene;
   read_values(flat, scene, problems);
-  problems.throw_if_any();
+  problems.throw_if_any<SceneError>();
   check_ranges(scene, flat, origin, problems);
-  problems.throw_if_any();
+  problems.throw_if_any<SceneError>();
   check_relations(scene, flat, origin, problems);
-  problems.throw_if_any();
+  problems.throw_if_any<SceneError>();
   scene.source_text = yaml_text;
   return scene;
 }
@@ -642,6 +596,21 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   Scene scene = parse_scene(read_file(path), path, overrides);
   scene.source_path = path;
   return scene;
+}
+
+std::vector<KeyDescription> scene_keys() {
+  Scene defaults;
+  std::vector<KeyDescription> all;
+  for (const Key& key : keys_of(defaults)) all.push_back(description_of(key));
+  return all;
+}
+
+std::vector<KeyDescription> explain_keys(const std::string& path) {
+  std::vector<KeyDescription> found;
+  for (KeyDescription& d : scene_keys())
+    if (d.path == path || d.path.rfind(path + ".", 0) == 0) found.push_back(std::move(d));
+  if (found.empty()) throw SceneError(path + ": unknown key" + suggestion(path));
+  return found;
 }
 
 std::string resolved_yaml(const Scene& scene) {

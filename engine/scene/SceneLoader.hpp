@@ -31,6 +31,21 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 Scene parse_scene(const std::string& yaml_text, const std::string& origin,
                   const std::vector<std::string>& overrides = {});
 
+// One key of the scene, described for a reader (`gyrify check --explain KEY`).
+struct KeyDescription {
+  std::string path;           // dotted, e.g. "geometry.thickness.base"
+  std::string type;           // number, integer, integer >= 0, true/false, name, list of names
+  std::string default_value;  // as the resolved scene writes it
+  std::string allowed;        // the key's own range or names ("" = any); relations: configs/README.md
+  std::string meaning;        // configs/README.md, word for word
+};
+
+// Every key, in the order the resolved scene writes them.
+std::vector<KeyDescription> scene_keys();
+// The key at `path`, or every key of the block at `path` ("solver.newton"); throws SceneError
+// ("<path>: unknown key (did you mean ...?)") if there is none.
+std::vector<KeyDescription> explain_keys(const std::string& path);
+
 // Every key with the value in force, as YAML that parse_scene reads back to an equal scene
 // (numbers are written with the fewest digits that read back to the same double).
 std::string resolved_yaml(const Scene& scene);

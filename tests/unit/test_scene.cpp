@@ -532,4 +532,34 @@ TEST(SceneFiles, ErrorsNameTheFile) {
 }
 
 }  // namespace
+// The key table explains itself (gyrify check --explain): every key that resolved_yaml writes,
+// with its type, its default as written there, its own range and a meaning.
+TEST(SceneKeys, EveryKeyIsExplained) {
+  const std::vector<KeyDescription> keys = scene_keys();
+  const std::string resolved = resolved_yaml(Scene{});
+  EXPECT_EQ(keys.size(), 49u);
+  for (const KeyDescription& k : keys) {
+    EXPECT_FALSE(k.meaning.empty()) << k.path;
+    EXPECT_FALSE(k.type.empty()) << k.path;
+    // The default reads back as the default: a scene that sets only this key to it is the default scene.
+    const std::string leaf = k.path.substr(k.path.rfind('.') + 1);
+    EXPECT_NE(resolved.find(leaf + ": " + k.default_value), std::string::npos) << k.path << " = " << k.default_value;
+    EXPECT_EQ(resolved_yaml(parse_scene("{}", "<string>", {k.path + "=" + k.default_value})), resolved) << k.path;
+  }
+  const KeyDescription nu = explain_keys("materials.gray.nu").front();
+  EXPECT_EQ(nu.type, "number");
+  EXPECT_EQ(nu.default_value, "0.35");
+  EXPECT_EQ(nu.allowed, "in [0, 0.5)");
+  const KeyDescription method = explain_keys("solver.linear.method").front();
+  EXPECT_EQ(method.allowed, "one of auto, gmres, cg, direct");
+  EXPECT_EQ(explain_keys("effects.noise.seed").front().type, "integer >= 0");
+  EXPECT_EQ(explain_keys("solver.newton").size(), 6u);  // a block: all of its keys
+  try {
+    explain_keys("mesh.levl");
+    FAIL() << "an unknown key was explained";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "mesh.levl: unknown key (did you mean 'level'?)");
+  }
+}
+
 }  // namespace gyrify

@@ -1,0 +1,128 @@
+// What every scene key means, for `gyrify check --explain KEY`: the "meaning" column of the key
+// tables of configs/README.md, word for word (ctest repository_key_help keeps the two the same;
+// the type, default and allowed values come from the key table itself, engine/scene/SceneLoader.cpp).
+#include "engine/scene/KeyHelp.hpp"
+
+#include <cstring>
+
+namespace gyrify {
+
+namespace {
+
+struct KeyHelp {
+  const char* path;
+  const char* meaning;
+};
+
+// clang-format off
+constexpr KeyHelp kKeyHelp[] = {
+    {"geometry.width",
+     "L_b, length of the slab along x [cm]. The system is periodic in x, so only fold wavelengths that divide L_b can form; choose L_b much larger than the wavelength (about 5.96 T0, docs/physics.md, The runs of the study) to study the homogeneous case."},
+    {"geometry.height",
+     "H, depth of the slab [cm]; the WM substrate lies below the cortex."},
+    {"geometry.thickness.base",
+     "T0, mean cortical thickness [cm]. The study spans 0.1 to 0.5."},
+    {"geometry.thickness.amplitude",
+     "A, amplitude of the thickness modulation [cm]; 0 is the homogeneous cortex. The study spans 0 to 0.9 T0. Must stay below T0 so that T(x) > 0 everywhere."},
+    {"geometry.thickness.period",
+     "L_t, wavelength of the thickness modulation [cm]. width / period must be an integer (to 1e-9 relative) so that T is periodic with the slab. Not checked when amplitude = 0, where it has no effect."},
+    {"mesh.level",
+     "Refinement level k: about 2^k cells in all. Used when `cells_x` is 0. The study used 2^12 to 2^20 cells, extrapolating observables to infinite resolution."},
+    {"mesh.cells_x",
+     "Number of cells along x, when set explicitly; 0 derives it from `level`."},
+    {"mesh.gray_cells",
+     "Number of cells across the cortex, in every column (so the thinnest part of the cortex gets the finest cells)."},
+    {"mesh.grading",
+     "Ratio of the heights of successive WM cells, going down from the interface; 1 is uniform."},
+    {"mesh.max_aspect",
+     "Upper bound on WM cell height / cell width, which stops the geometric coarsening from producing needle cells."},
+    {"materials.gray.E",
+     "Young modulus of the cortex (relative)."},
+    {"materials.gray.nu",
+     "Poisson ratio of the cortex. 0.5 (incompressible) is excluded: lambda diverges."},
+    {"materials.white.E",
+     "Young modulus of the white matter (relative)."},
+    {"materials.white.nu",
+     "Poisson ratio of the white matter."},
+    {"growth.start",
+     "Initial growth theta (1 = ungrown reference)."},
+    {"growth.stop",
+     "Final growth theta_max."},
+    {"growth.step",
+     "Growth increment per step."},
+    {"growth.min_step",
+     "Smallest increment tried when steps are cut after a failed solve."},
+    {"growth.predictor",
+     "Start of each step's Newton iterations: `secant` extrapolates the last two accepted states linearly in theta to the new growth, and keeps the extrapolation only if it lowers the residual there; `none` starts from the last accepted state."},
+    {"growth.stop_after_onset",
+     "End the run this many accepted steps after theta_c is reached (0: always run to `stop`). The run still ends at `stop` if theta_c is never reached. For onset studies and phase maps, which need theta_c and the first folds only. Needs `curvature` in `observables.compute`."},
+    {"effects.noise.enabled",
+     "Apply the perturbation. Without it the flat state stays a (non-generic) equilibrium past the instability."},
+    {"effects.noise.amplitude",
+     "a, relative amplitude of the forces. The study found no significant change when a was doubled or halved."},
+    {"effects.noise.seed",
+     "Seed of the random field; repeat runs with other seeds to check robustness (the study used 3)."},
+    {"effects.noise.redraw_each_step",
+     "Draw a new field at every growth step instead of once per run. Off by default: a field redrawn at every step was found to be the main obstacle to following the folds past onset."},
+    {"effects.contact.enabled",
+     "Resolve self-contact. Needed as soon as folds close (a few steps past the onset at E_GM/E_WM = 3)."},
+    {"effects.contact.distance",
+     "Activation distance d_hat as a fraction of the cell width L_b / nx: the closest the walls of a closed sulcus come is a fraction of it."},
+    {"effects.contact.stiffness",
+     "Dimensionless strength of the barrier."},
+    {"solver.newton.abs_tolerance",
+     "Convergence when the 2-norm of the residual R (unscaled) is below this times E_GM T0 (force per unit depth: E_GM times the cortical thickness). Either test suffices."},
+    {"solver.newton.rel_tolerance",
+     "Convergence when the residual norm has dropped by this factor relative to the start of the step."},
+    {"solver.newton.max_iterations",
+     "Newton iterations before the step counts as failed."},
+    {"solver.newton.line_search",
+     "Step-length rule along the Newton direction: backtracking, polynomial (interpolating) line search, or always the full Newton step."},
+    {"solver.newton.pseudo_transient",
+     "When line-search Newton fails, retry the step with an energy descent, which can reach an equilibrium where Newton diverges (typically at a snap-through): on the direct route the inertia-shifted Newton descent, entered as soon as a factored tangent is indefinite; on the Krylov route pseudo-transient continuation, after two step cuts (docs/solver.md)."},
+    {"solver.newton.pseudo_transient_max_iterations",
+     "Iteration limit of that descent."},
+    {"solver.linear.method",
+     "`direct`: sparse L D L^T factorisation with MUMPS (symmetric indefinite, any number of ranks), which also counts the tangent's negative eigenvalues (`/steps/negative_eigenvalues`, theta_bifurcation by inertia, the descent across snap-throughs). `gmres` / `cg`: Krylov method preconditioned by multigrid (`solver.multigrid`); cg needs a positive definite tangent, which fails near and past the buckling point. `auto` picks direct up to 500 000 unknowns and gmres above (docs/performance.md: direct was the faster at every size measured, up to 493 000 unknowns). The settings below apply to the Krylov route only."},
+    {"solver.linear.tolerance",
+     "Relative residual reduction of the linear solve (the inexact-Newton forcing term)."},
+    {"solver.linear.max_iterations",
+     "Krylov iterations per linear solve."},
+    {"solver.linear.restart",
+     "GMRES restart length (Krylov subspace size); unused by cg."},
+    {"solver.multigrid.smoother",
+     "Smoother on each level: symmetric Gauss-Seidel (on several ranks: Gauss-Seidel within each rank), Chebyshev polynomial, or Jacobi. sgs needs about half the Krylov iterations of chebyshev past the folding onset (docs/multigrid.md)."},
+    {"solver.multigrid.smoother_sweeps",
+     "Number of relaxation sweeps for sgs and jacobi, or Chebyshev polynomial degree."},
+    {"solver.multigrid.reuse",
+     "Reuse of the multigrid set-up across the Newton systems of one solve: `tP` keeps the aggregates and the tentative prolongator of the first system (MueLu recomputes the prolongator smoothing and the coarse operators), `none` rebuilds everything at every Newton iteration. Measured in docs/performance.md."},
+    {"solver.multigrid.drop_tolerance",
+     "Aggregation drop tolerance: weak couplings below it are ignored when forming aggregates. This matters on graded, anisotropic cells; 0 keeps all couplings."},
+    {"solver.multigrid.drop_scheme",
+     "How coupling strength is measured: from node distances (usually more robust on stretched cells) or from matrix entries."},
+    {"solver.multigrid.coarse_max_size",
+     "Coarsening stops once a level has at most this many unknowns; that level goes to the coarse solver."},
+    {"solver.multigrid.max_levels",
+     "Maximum number of multigrid levels."},
+    {"solver.branch_switching",
+     "After each accepted step, test the tangent stiffness for a negative eigenvalue (Anasazi, as for theta_bifurcation) and, when there is one, push the state along that unstable mode and let the energy descend (pseudo-transient stage, then Newton) to the stable branch. Meant for perfect scenes (noise off, uniform cortex), which otherwise follow the unstable flat branch past the bifurcation. Each test costs an eigenvalue solve (tens of linear solves); the tests stop after the first switch. docs/stability.md."},
+    {"output.fields_every",
+     "Store the displacement field every N accepted growth steps; 0 stores the last step only. Observables (docs/physics.md, What is measured) are recorded at every step regardless."},
+    {"output.checkpoint_every",
+     "Write `OUT.h5.checkpoint` every N accepted growth steps (and always on SIGTERM, SIGUSR1 or SIGINT); `gyrify run --resume` continues from it to the same result as an uninterrupted run (docs/sweeps.md). 0: only on a signal."},
+    {"observables.compute",
+     "The observable groups to compute; a group not listed is never computed (and costs nothing). `curvature`: /steps/mean_sq_curvature and theta_c. `thickness`: /steps/{mean,sulcal,gyral}_thickness. `spectrum`: /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum. `self_intersections`: /steps/self_intersections. `bifurcation`: theta_bifurcation, from a second, noise-free continuation of the unfolded branch (docs/observables.md); the costliest group. Example: `compute: [curvature, spectrum]`."},
+    {"observables.curvature_threshold",
+     "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated linearly between steps. The study found the same picture for thresholds 1 to 3."},
+};
+// clang-format on
+
+}  // namespace
+
+const char* key_help(const std::string& path) {
+  for (const KeyHelp& k : kKeyHelp)
+    if (path == k.path) return k.meaning;
+  return nullptr;
+}
+
+}  // namespace gyrify
