@@ -16,34 +16,13 @@
 #include "engine/assembly/Assembler.hpp"
 #include "engine/dofs/DofMap.hpp"
 #include "engine/effects/SceneTerms.hpp"
+#include "tests/unit/SmallSlab.hpp"
 
 using namespace gyrify;
+using gyrify::small_slab::small_scene;
+using gyrify::small_slab::smooth_state;
 
 namespace {
-
-Scene small_scene(bool noise) {
-  Scene s;
-  s.geometry.width = 2.0;
-  s.geometry.height = 1.0;
-  s.geometry.thickness = {0.2, 0.08, 1.0};
-  s.mesh.cells_x = 12;
-  s.mesh.gray_cells = 3;
-  s.effects.noise.enabled = noise;
-  s.effects.contact.enabled = false;  // tests/unit/test_contact.cpp covers contact
-  return s;
-}
-
-// A smooth random-ish displacement, the same on any number of ranks (a function of position).
-void smooth_state(const DofMap& dofs, Vector& u, double scale, int seed) {
-  const Map& map = *u.getMap();
-  for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
-    const GO g = map.getGlobalElement(k);
-    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().nx());
-    const double x = 2.0 * M_PI * p[0] / dofs.mesh().width();
-    const double v = g % 2 == 0 ? std::sin(x + seed) * p[1] : std::cos(2 * x + 0.3 * seed) * p[1] * p[1];
-    u.replaceLocalValue(k, scale * v);
-  }
-}
 
 struct Fixture {
   Scene scene;

@@ -15,41 +15,22 @@
 #include "engine/assembly/Assembler.hpp"
 #include "engine/effects/SceneTerms.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
+#include "tests/unit/SmallSlab.hpp"
 
 using namespace gyrify;
+using gyrify::small_slab::small_scene;
+using gyrify::small_slab::smooth_state;
 
 namespace {
 
-Scene small_scene() {
-  Scene s;
-  s.geometry.width = 2.0;
-  s.geometry.height = 1.0;
-  s.geometry.thickness = {0.2, 0.08, 1.0};
-  s.mesh.cells_x = 12;
-  s.mesh.gray_cells = 3;
-  s.effects.contact.enabled = false;
-  return s;
-}
-
-// A smooth displacement, a function of position (the same on any number of ranks).
-void smooth_state(const DofMap& dofs, Vector& u, double scale) {
-  const Map& map = *u.getMap();
-  for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
-    const GO g = map.getGlobalElement(k);
-    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().nx());
-    const double x = 2.0 * M_PI * p[0] / dofs.mesh().width();
-    u.replaceLocalValue(k, scale * (g % 2 == 0 ? std::sin(x) * p[1] : std::cos(2 * x) * p[1] * p[1]));
-  }
-}
-
 struct Fixture {
-  Scene scene = small_scene();
+  Scene scene = small_scene(true);
   SlabMesh mesh{scene};
   DofMap dofs{mesh, Tpetra::getDefaultComm()};
   Assembler assembler{dofs, scene, scene_terms(dofs, scene)};
   SlabModelEvaluator model{assembler, Teuchos::null};
   RCP<Vector> u = assembler.create_vector();
-  Fixture() { smooth_state(dofs, *u, 0.05); }
+  Fixture() { smooth_state(dofs, *u, 0.05, 1); }
 
   // f and W v from one Thyra evaluation at u, with p(0) = [theta] unless theta is NaN.
   void evaluate(double theta, const Vector& v, Vector& f, Vector& Wv) const {
@@ -90,7 +71,7 @@ TEST(SlabModelEvaluator, GrowthIsTheParameter) {
   EXPECT_EQ(Thyra::get_ele(*f.model.getNominalValues().get_p(0), 0), 1.3);
 
   Vector v(f.dofs.owned_map()), r(f.dofs.owned_map()), Kv(f.dofs.owned_map());
-  smooth_state(f.dofs, v, 1.0);
+  smooth_state(f.dofs, v, 1.0, 7);
   Vector f_model(f.dofs.owned_map()), Wv(f.dofs.owned_map());
   for (double theta : {1.7, std::nan("")}) {
     const Growth g{std::isnan(theta) ? 1.3 : theta, 0};
