@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gyrify_result as gr  # noqa: E402
 import plot_run  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -88,7 +89,7 @@ def draw(name, fig, results, args):
         for ax, (tag, path) in zip(axes[:, 0], results):
             with h5py.File(path, "r") as f:
                 plot_run.draw_slab(ax, f, -1)
-                ax.set_title(f"{tag}: theta = {f['fields/theta'][-1]:.3f} ({plot_run.text(f['status'][()])})",
+                ax.set_title(f"{tag}: theta = {f['fields/theta'][-1]:.3f} ({gr.text(f['status'][()])})",
                              fontsize=9)
         figure.tight_layout()
         figure.savefig(png, dpi=120)
@@ -100,7 +101,7 @@ def draw(name, fig, results, args):
             figure, axes = plt.subplots(len(picks), 1, figsize=(10, 2.4 * len(picks)), squeeze=False)
             for ax, k in zip(axes[:, 0], picks):
                 plot_run.draw_slab(ax, f, k)
-            figure.suptitle(f"{path} ({plot_run.text(f['status'][()])})", fontsize=10)
+            figure.suptitle(f"{path} ({gr.text(f['status'][()])})", fontsize=10)
             figure.tight_layout()
             figure.savefig(png, dpi=120)
             plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))

@@ -23,6 +23,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import gyrify_result as gr  # noqa: E402
 import plot_run  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -74,7 +75,7 @@ def invariants(f):
             bad.append(f"step {k}: residual {r[-1]:.3g} above tolerance")
         if not ptc[k] and np.any(np.diff(r) >= 0):
             bad.append(f"step {k}: a line-search iterate did not lower ||R||")
-    if plot_run.text(f.attrs["effect_contact"]) == "on" and "self_intersections" in s and np.max(s["self_intersections"][()]) > 0:
+    if gr.text(f.attrs["effect_contact"]) == "on" and "self_intersections" in s and np.max(s["self_intersections"][()]) > 0:
         bad.append("the top surface crosses itself")
     return bad
 
@@ -91,11 +92,11 @@ def report(args):
             total = float(t["total"][()])
             crossings = int(np.max(s["self_intersections"][()])) if "self_intersections" in s else -1
             rows.append(dict(
-                name=name, status=plot_run.text(f["status"][()]), steps=len(s["theta"]), cuts=int(np.sum(s["cuts"][()])),
+                name=name, status=gr.text(f["status"][()]), steps=len(s["theta"]), cuts=int(np.sum(s["cuts"][()])),
                 newton=int(np.sum(s["newton_iterations"][()])), krylov=int(np.sum(s["linear_iterations"][()])),
                 ptc=int(np.sum(s["pseudo_transient_iterations"][()])),
                 contacts=int(np.max(s["active_contacts"][()])) if "active_contacts" in s else 0,
-                crossings=crossings, contact=plot_run.text(f.attrs["effect_contact"]),
+                crossings=crossings, contact=gr.text(f.attrs["effect_contact"]),
                 share=float(f.attrs["effect_contact_time_share"]), seconds=total,
                 dofs=int(2 * f["mesh/nodes"].shape[0]), bad=invariants(f), theta=float(s["theta"][-1])))
             if "fields" in f:
@@ -126,7 +127,7 @@ def draw(f, name):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(10, 3))
     plot_run.draw_slab(ax, f, -1)
-    ax.set_title(f"{name}: theta = {f['fields/theta'][-1]:.3f} ({plot_run.text(f['status'][()])})", fontsize=9)
+    ax.set_title(f"{name}: theta = {f['fields/theta'][-1]:.3f} ({gr.text(f['status'][()])})", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(ROOT, "docs", "img", f"stability_{name}.png"), dpi=100)
     plt.close(fig)
