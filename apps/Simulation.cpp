@@ -147,6 +147,12 @@ std::optional<RunStart> check_request(const SimulationRequest& a, const Comm& co
   if (!all_pass(comm, problem.empty()) || !fits_here(start.scene, comm, a.max_memory)) return std::nullopt;
   if (!all_pass(comm, read_initial_state(a, start, root))) return std::nullopt;
   if (a.resume && !read_checkpoint(a, start, comm)) return std::nullopt;
+  const bool fits =
+      start.initial_field.empty() || start.initial_field.size() == std::size_t(2 * mesh_size(start.scene).nodes);
+  if (root && !fits)
+    std::fprintf(stderr, "gyrify run: %s: its mesh differs from this scene's\n",
+                 start.resumption ? "the checkpoint" : a.initial_state.c_str());
+  if (!all_pass(comm, fits)) return std::nullopt;
   return start;
 }
 
@@ -303,12 +309,6 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
 }
 
 int GrowthRun::execute() {
-  if (!start_.initial_field.empty() && start_.initial_field.size() != std::size_t(2 * mesh_.num_nodes())) {
-    if (root_)
-      std::fprintf(stderr, "gyrify run: %s: its mesh differs from this scene's\n",
-                   start_.resumption ? "the checkpoint" : request_.initial_state.c_str());
-    return kExitUsage;
-  }
   if (!open_result()) return kExitUsage;
   setup_tm_.reset();
   RCP<Vector> u = assembler_.create_vector(), previous;
@@ -356,7 +356,8 @@ void GrowthRun::record_bifurcation(double theta_c) {
   if (root_ && !request_.quiet) std::fprintf(stderr, "following the unfolded branch for theta_bifurcation\n");
   const BifurcationEstimate b = estimate_bifurcation(dofs_, scene_, theta_c);
   if (!root_) return;
-  if (b.method == "failed") std::fprintf(stderr, "gyrify run: theta_bifurcation: %s\n", b.reason.c_str());
+  if (b.method == schema::bifurcation_method::failed)
+    std::fprintf(stderr, "gyrify run: theta_bifurcation: %s\n", b.reason.c_str());
   recorder_->record_bifurcation(b);
 }
 

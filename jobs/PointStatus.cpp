@@ -50,10 +50,8 @@ PointStatus point_status(const std::string& result_path, const std::string& hash
     try {
       const ResultReader c(checkpoint);
       if (c.string_attribute(schema::attribute::scene_hash) == hash) {
-        char detail[64];
-        std::snprintf(detail, sizeof detail, "checkpoint at theta = %.6g",
-                      c.numeric_attribute(schema::attribute::checkpoint_theta));
-        return {PointState::interrupted, detail};
+        return {PointState::interrupted,
+                schema::at_theta("checkpoint", c.numeric_attribute(schema::attribute::checkpoint_theta))};
       }
       stale = "stale checkpoint (another scene or version)";
     } catch (const std::exception& e) {

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "engine/io/ResultSchema.hpp"
+
 namespace gyrify {
 namespace {
 
@@ -39,7 +41,7 @@ std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const 
   s += "srun --ntasks=" + std::to_string(r.ranks) + (r.mpi.empty() ? "" : " --mpi=" + r.mpi) + " " + quoted(program) +
        " sweep task " + quoted(sweep_path) + " --index \"$SLURM_ARRAY_TASK_ID\"\n";
   s += "status=$?\n";
-  s += "if [ \"$status\" -eq 4 ]; then\n";
+  s += "if [ \"$status\" -eq " + std::to_string(schema::kExitInterrupted) + " ]; then\n";
   s += "  # interrupted (time limit or preemption) after writing its checkpoint: run again from there\n";
   s += "  scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n";
   s += "  exit 0\n";

@@ -53,13 +53,13 @@ std::string range_value(double x) {
   return buf;
 }
 
-// The resources block (a map): each key validated, SLURM's formats and character sets included.
 // "file:line" of a node of the sweep file.
 struct Locate {
   std::string path;
   std::string operator()(const YAML::Node& n) const { return path + ":" + std::to_string(n.Mark().line + 1); }
 };
 
+// The resources block (a map): each key validated, SLURM's formats and character sets included.
 void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, Problems& problems) {
   const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
                                                "memory", "mpi",  "throttle",  "signal_lead"};

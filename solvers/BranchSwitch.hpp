@@ -13,7 +13,6 @@
 #include <memory>
 #include <string>
 
-#include "engine/assembly/Assembler.hpp"
 #include "solvers/StepSolver.hpp"
 
 namespace gyrify {

@@ -9,7 +9,6 @@
 #include <functional>
 #include <string>
 
-#include "engine/assembly/Assembler.hpp"
 #include "engine/io/ResultSchema.hpp"
 #include "engine/io/ScheduleState.hpp"
 #include "solvers/BranchSwitch.hpp"

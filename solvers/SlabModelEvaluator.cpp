@@ -35,14 +35,15 @@ SlabModelEvaluator::SlabModelEvaluator(Assembler& assembler, RCP<Thyra::LinearOp
   nominal_.set_beta(1.0);
   nominal_.set_t(0.0);
   set_nominal_x(*assembler.create_vector());
+  nominal_.set_p(0, p_ = Thyra::createMember(p_space_));
   set_growth(growth_.theta, growth_.step);
 }
 
 void SlabModelEvaluator::set_growth(double theta, int step) {
+  // In place: the in-args of every NOX group made from this model share the nominal vector, so
+  // they evaluate at the growth in force, as energy() and the merit function do.
   growth_ = Growth{theta, step};
-  const RCP<Thyra::VectorBase<double>> p = Thyra::createMember(p_space_);
-  Thyra::set_ele(0, theta, p.ptr());
-  nominal_.set_p(0, p);
+  Thyra::set_ele(0, theta, p_.ptr());
 }
 
 RCP<const Thyra::VectorSpaceBase<double>> SlabModelEvaluator::get_p_space(int l) const {
@@ -128,8 +129,9 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
       in.supports(ModelEvaluatorBase::IN_ARG_x_dot) ? in.get_x_dot() : Teuchos::null;
   const double alpha = in.supports(ModelEvaluatorBase::IN_ARG_alpha) ? in.get_alpha() : 0.0;
   const double beta = in.supports(ModelEvaluatorBase::IN_ARG_beta) ? in.get_beta() : 1.0;
+  // The nominal growth unless the caller gives another p(0) (reading that one costs a view).
   Growth g = growth_;
-  if (const auto p = in.get_p(0); !p.is_null()) g.theta = Thyra::get_ele(*p, 0);
+  if (const auto p = in.get_p(0); !p.is_null() && p != p_) g.theta = Thyra::get_ele(*p, 0);
 
   if (const auto f_thyra = out.get_f(); !f_thyra.is_null()) {
     const RCP<Vector> f = TOVE::getTpetraVector(f_thyra);

@@ -24,7 +24,6 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   void set_nominal_x(const Vector& x);
   // The nominal growth parameter.
   void set_growth(double theta, int step);
-  const Growth& growth() const { return growth_; }
 
   // Collective, at the nominal growth.
   double energy(const Vector& u) const;
@@ -65,6 +64,7 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   RCP<const Thyra::VectorSpaceBase<double>> x_space_, p_space_;
   RCP<Vector> mass_;
   Growth growth_;
+  RCP<Thyra::VectorBase<double>> p_;  // the nominal p(0) = [growth_.theta], shared by every in-args made
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
   mutable double last_W_shift_ = 0.0;
 };

@@ -272,8 +272,10 @@ struct StepSolver::Impl {
   }
 
   // The energy descent across a snap-through: the inertia-shifted Newton descent on the direct
-  // route, the pseudo-transient continuation otherwise.
+  // route, the pseudo-transient continuation otherwise; on the graph of the contact pairs at u
+  // (where it starts, not where a failed Newton ended).
   bool descent(Vector& u, StepOutcome& out) const {
+    model->refresh_couplings(u);
     if (direct.is_null()) return pseudo_transient(u, out);
     const DescentOutcome d = inertia_descent(*model, direct->factorization(), scene, tolerance, u);
     out.newton_iterations += d.iterations;
@@ -306,7 +308,6 @@ struct StepSolver::Impl {
   StepOutcome descend(Vector& u) const {
     StepOutcome out;
     out.method = "pseudo-transient";
-    model->refresh_couplings(u);
     if (descent(u, out)) {
       out.converged = out.converged_by_pseudo_transient = true;
       return out;

@@ -47,7 +47,7 @@ class IndefinitenessProbe {
       return count > 0;
     }
     if (!eigen_) eigen_ = std::make_unique<StiffnessEigenvalue>(solver_.model(), branch_);
-    est_.method = "eigensolver";
+    est_.method = schema::bifurcation_method::eigensolver;
     const double l = eigen_->negative_eigenvalue(u);
     est_.eigen_iterations += eigen_->last_iterations();
     est_.negative_counts.push_back(nan);
@@ -74,7 +74,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   StepSolver solver(assembler, branch);
   BifurcationEstimate est;
   est.theta = std::numeric_limits<double>::quiet_NaN();
-  est.method = solver.direct() ? "inertia" : "eigensolver";
+  est.method = solver.direct() ? schema::bifurcation_method::inertia : schema::bifurcation_method::eigensolver;
   IndefinitenessProbe indefinite(solver, branch, est);
 
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
@@ -146,7 +146,7 @@ BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene,
     BifurcationEstimate failed;
     failed.theta = std::nan("");
     failed.reason = std::string("the search failed: ") + e.what();
-    failed.method = "failed";
+    failed.method = schema::bifurcation_method::failed;
     return failed;
   }
 }

@@ -30,7 +30,7 @@ struct BifurcationEstimate {
                                         // the direct route)
   int eigen_iterations = 0;             // Krylov-Schur iterations in all (one inner solve each)
   int factorizations = 0;               // inertia probes (one factorisation each)
-  std::string method;                   // "inertia" | "eigensolver"
+  std::string method;                   // schema::bifurcation_method: inertia | eigensolver | failed
 };
 
 struct BifurcationSearch {
@@ -48,7 +48,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
 // theta_c: the search goes at most a quarter of growth beyond theta_c, and probing starts a
 // little before theta_c, on the growth grid (K is positive definite until then in every case
 // seen; docs/observables.md). An optional analysis: a search that throws gives theta = NaN,
-// method "failed" and the error as the reason. Collective.
+// method schema::bifurcation_method::failed and the error as the reason. Collective.
 BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c);
 
 }  // namespace gyrify

@@ -124,6 +124,14 @@ class timing:
               "direct_analysis", "direct_factorization", "direct_solve")
 
 
+class bifurcation_method:
+    """The values of the attribute bifurcation_method: how theta_bifurcation was found."""
+
+    inertia = 'inertia'
+    eigensolver = 'eigensolver'
+    failed = 'failed'
+
+
 class status:
     """The run status (/status): "running", "converged" or "<kind> at theta = ..."."""
 

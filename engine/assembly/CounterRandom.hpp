@@ -1,6 +1,6 @@
 // Counter-based random numbers: a value is a pure function of (seed, key, stream), so the
-// perturbation field is the same for any number of MPI ranks and any partition (docs/physics.md
-// section 3). The mixing function is SplitMix64's finaliser applied to a combined counter.
+// perturbation field is the same for any number of MPI ranks and any partition (docs/physics.md,
+// Loading and boundary conditions). The mixing function is SplitMix64's finaliser applied to a combined counter.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // The contact barrier between a top-surface node p and a top-surface segment (a, b) that does
-// not contain it (incremental-potential-contact style; Li et al. 2020, after the collision
-// handling of McAdams et al. 2011 that docs/physics.md, Solving a growth step cites):
+// not contain it (incremental-potential-contact style, Li et al. 2020; docs/physics.md,
+// Self-contact):
 //   s  = squared distance from p to the segment (closest point clamped to the segment)
 //   b(s) = -(s - s_hat)^2 ln(s / s_hat)   for 0 < s < s_hat,   0 otherwise   (C2 at s_hat)
 //   E  = kappa * b(s)

@@ -6,8 +6,9 @@
 // The surface is small (nx + 1 nodes), so every rank imports the displacement of all of it and
 // evaluates all pairs; each rank adds only its owned rows, rank 0 counts the energy.
 // Pairs are found by sorting node images by x and sweeping each segment's box (O(n log n)).
-// Couplings: the pairs within a wider radius at the start of a growth step are added to the
-// Jacobian's graph (Assembler::update_couplings), so the tangent is consistent while they last.
+// Couplings: the pairs within a wider radius of the state a solve starts from (each Newton
+// solve, each pseudo-transient chunk, each descent step) are added to the Jacobian's graph
+// (Assembler::update_couplings), so the tangent is consistent while they last.
 #pragma once
 
 #include <cstdint>

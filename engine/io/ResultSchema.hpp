@@ -146,6 +146,13 @@ inline constexpr char failed[] = "failed";                       // "failed at t
 inline constexpr char failed_after[] = "failed after the step";  // "... at theta = ...: what" (an error)
 inline constexpr char interrupted[] = "interrupted";             // "interrupted at theta = ..." (a signal)
 }  // namespace status
+
+// The values of the attribute bifurcation_method: how theta_bifurcation was found.
+namespace bifurcation_method {
+inline constexpr char inertia[] = "inertia";          // negative pivots of the L D L^T factorisation
+inline constexpr char eigensolver[] = "eigensolver";  // Anasazi on the shift-inverted tangent
+inline constexpr char failed[] = "failed";            // the search failed; the reason says why
+}  // namespace bifurcation_method
 // The kind of a /status text (anything unknown counts as failed).
 RunStatus run_status(const std::string& text);
 // "<what> at theta = <theta>" (%.6g): the form of every status and reason that names a growth.

@@ -17,7 +17,6 @@ class OnsetTracker {
   int steps_past_onset() const;
   // theta_c, interpolated between steps; NaN while the threshold has not been reached.
   double theta_c() const;
-  double threshold() const { return threshold_; }
 
  private:
   double threshold_;

@@ -72,7 +72,7 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
 // sample before the crossing is not finite, the crossing step's theta is returned.
 // Throws std::invalid_argument if the sizes differ.
 double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold);
-// Whether one sample reaches the threshold in first_crossing's sense (finite and >= threshold).
-inline bool reaches_threshold(double value, double threshold) { return value >= threshold; }  // false for NaN
+// Whether one sample reaches the threshold: value >= threshold (false for NaN, true for +inf).
+inline bool reaches_threshold(double value, double threshold) { return value >= threshold; }
 
 }  // namespace gyrify

@@ -3,8 +3,6 @@
 // the type, default and allowed values come from the key table itself, engine/scene/SceneLoader.cpp).
 #include "engine/scene/KeyHelp.hpp"
 
-#include <cstring>
-
 namespace gyrify {
 
 namespace {

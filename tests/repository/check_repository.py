@@ -158,7 +158,8 @@ def twin_schema():
     import gyrify_result as twin
 
     groups = {}
-    for group in ("dataset", "step", "attribute", "timing", "status", "phase_map", "plate", "point_state", "exit_code"):
+    for group in ("dataset", "step", "attribute", "timing", "status", "bifurcation_method", "phase_map", "plate",
+                  "point_state", "exit_code"):
         cls = getattr(twin, group)
         groups[group] = {k: v for k, v in vars(cls).items() if not k.startswith("_")}
     groups["top"] = {"status_codes_text": twin.status_codes_text}

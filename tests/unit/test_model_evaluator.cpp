@@ -36,11 +36,13 @@ struct Fixture {
   void evaluate(double theta, const Vector& v, Vector& f, Vector& Wv) const {
     auto in = model.createInArgs();
     in.set_x(Thyra::createConstVector(Teuchos::rcp_implicit_cast<const Vector>(u), model.get_x_space()));
+    // createInArgs carries the nominal p(0): given another vector, or none at all.
+    RCP<Thyra::VectorBase<double>> p;
     if (!std::isnan(theta)) {
-      const RCP<Thyra::VectorBase<double>> p = Thyra::createMember(model.get_p_space(0));
+      p = Thyra::createMember(model.get_p_space(0));
       Thyra::set_ele(0, theta, p.ptr());
-      in.set_p(0, p);
     }
+    in.set_p(0, p);
     auto out = model.createOutArgs();
     const RCP<Vector> f_owned = Teuchos::rcp(new Vector(f.getMap()));
     out.set_f(Thyra::createVector(f_owned, model.get_f_space()));
@@ -92,4 +94,9 @@ TEST(SlabModelEvaluator, GrowthIsTheParameter) {
   ASSERT_TRUE(f.model.residual(*f.u, r_model));
   EXPECT_EQ(Fixture::distance(r_model, r), 0.0);
   EXPECT_EQ(f.model.energy(*f.u), f.assembler.energy(*f.u, Growth{1.3, 0}));
+  // In-args made before a change of growth (a NOX group's) see the new one: they share the
+  // nominal vector, so the solver and the merit function never evaluate at two growths.
+  const auto early = f.model.createInArgs();
+  f.model.set_growth(1.5, 1);
+  EXPECT_EQ(Thyra::get_ele(*early.get_p(0), 0), 1.5);
 }

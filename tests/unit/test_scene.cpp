@@ -3,9 +3,11 @@
 #include "engine/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -541,9 +543,14 @@ TEST(SceneKeys, EveryKeyIsExplained) {
   for (const KeyDescription& k : keys) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_FALSE(k.type.empty()) << k.path;
-    // The default reads back as the default: a scene that sets only this key to it is the default scene.
-    const std::string leaf = k.path.substr(k.path.rfind('.') + 1);
-    EXPECT_NE(resolved.find(leaf + ": " + k.default_value), std::string::npos) << k.path << " = " << k.default_value;
+    // The default is the value the resolved scene holds at that path, and a scene that sets only
+    // this key to it is the default scene.
+    YAML::Node node = YAML::Clone(YAML::Load(resolved));
+    std::stringstream parts(k.path);
+    for (std::string part; std::getline(parts, part, '.');) node = node[part];
+    YAML::Emitter written;
+    written << YAML::Flow << node;
+    EXPECT_EQ(std::string(written.c_str()), k.default_value) << k.path;
     EXPECT_EQ(resolved_yaml(parse_scene("{}", "<string>", {k.path + "=" + k.default_value})), resolved) << k.path;
   }
   const KeyDescription nu = explain_keys("materials.gray.nu").front();

@@ -659,7 +659,7 @@ int run(int argc, char** argv) {
     RCP<Vector> u = assembler.create_vector();
     double theta = scene.growth.start;
     if (state == "grown") theta = grown_state(o, scene, mesh, dofs, assembler, *u) + o.dtheta;
-    assembler.update_couplings(*u);  // as StepSolver::solve does at the start of a step
+    assembler.update_couplings(*u);  // as the step solver does at the start of each Newton solve
     const Growth g{theta, state == "grown" ? 1 : 0};
     RCP<CrsMatrix> K = assembler.create_matrix();
     assembler.jacobian(*u, g, *K);
