@@ -1,7 +1,7 @@
 """The Python twin of engine/io/ResultSchema.hpp: the names of everything gyrify writes (the
 result file of a run, the phase map of a sweep, the plate model's result), the run statuses, the
-sweep point states and the exit codes, and small readers built on them. Every tool reads results
-through this module; tests/repository/check_repository.py checks that it agrees with the C++
+sweep point states and the exit codes, and small readers built on them. The plotting tools read
+results through this module (some study and benchmark scripts still spell names themselves); tests/repository/check_repository.py checks that it agrees with the C++
 header entry for entry. Change both together.
 
     import gyrify_result as gr

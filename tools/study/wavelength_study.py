@@ -135,10 +135,6 @@ def measure(path):
             ranks=f.attrs["ranks"].decode() if isinstance(f.attrs["ranks"], bytes) else str(f.attrs["ranks"]))
 
 
-def plot_text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
 def linear_fit(x, y):
     """y = a + b x by least squares: (a, b)."""
     b, a = np.polyfit(x, y, 1)
