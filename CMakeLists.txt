@@ -67,7 +67,7 @@ target_include_directories(gyrify_dofs PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCL
 target_link_libraries(gyrify_dofs PUBLIC gyrify_mesh trilinos_iface ${METIS_LIBRARY})
 
 add_library(gyrify_assembly STATIC engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
-  engine/assembly/PerturbationTerm.cpp engine/assembly/QuadElement.cpp)
+  engine/assembly/PerturbationField.cpp engine/assembly/PerturbationTerm.cpp engine/assembly/QuadElement.cpp)
 target_link_libraries(gyrify_assembly PUBLIC gyrify_dofs gyrify_material)
 
 add_library(gyrify_contact STATIC engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)

@@ -46,6 +46,8 @@ gyrify_mpi_test(test_direct_solver unit unit 1 gyrify_solvers)
 gyrify_mpi_test(test_direct_solver unit unit 2 gyrify_solvers)
 gyrify_mpi_test(test_assembler unit unit 1 gyrify_effects)
 gyrify_mpi_test(test_assembler unit unit 2 gyrify_effects)
+gyrify_mpi_test(test_perturbation unit unit 1 gyrify_assembly)
+gyrify_mpi_test(test_perturbation unit unit 2 gyrify_assembly)
 gyrify_mpi_test(test_model_evaluator unit unit 1 gyrify_solvers)
 gyrify_mpi_test(test_model_evaluator unit unit 2 gyrify_solvers)
 

@@ -1,16 +1,13 @@
-// Random perturbation forces along y on gray-matter nodes (docs/physics.md, Loading and boundary conditions):
-//   f_y(n) = A_n * xi_n * E_GM / T0,   xi_n uniform in [-a, a),
-// with A_n the lumped reference area of node n over the gray cells around it (area/4 per cell)
-// and xi_n drawn from a counter-based generator keyed by (seed, global node id) — the same
-// field on any number of ranks. Drawn once per run, or per growth step with redraw_each_step.
-// Dead load: W_pert = -sum_n f_y(n) u_y(n), R_pert = -f, no Jacobian contribution.
+// The perturbation that seeds the folds, as a dead load (docs/physics.md, Loading and boundary
+// conditions): W_pert = -sum_n f_y(n) u_y(n), R_pert = -f, no Jacobian contribution, with the
+// nodal forces f of the scene's kind (engine/assembly/PerturbationField.hpp). They are computed
+// once per run, or once per growth step with redraw_each_step.
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
 #include "engine/assembly/AssemblyTerm.hpp"
-#include "engine/dofs/DofMap.hpp"
+#include "engine/assembly/PerturbationField.hpp"
 
 namespace gyrify {
 
@@ -23,19 +20,14 @@ class PerturbationTerm : public AssemblyTerm {
   bool add_residual(const AssemblyState& s, double* r) const override;
   void add_jacobian(const AssemblyState&, CrsMatrix&) const override {}
 
-  // The force on the k-th loaded node at growth step `step`.
-  double force(std::size_t k, int step) const;
-
  private:
-  struct LoadedNode {
-    std::uint64_t node;  // global mesh node id (the generator's key)
-    int lid_y;           // owned-map LID of its y DOF
-    double scale;        // A_n * E_GM / T0
-  };
-  std::vector<LoadedNode> nodes_;
-  double amplitude_;
-  std::uint64_t seed_;
-  bool redraw_;
+  // The forces at growth step `step` (recomputed only when the field is redrawn and the step changed).
+  const std::vector<NodalForce>& forces(int step) const;
+
+  const DofMap& dofs_;  // outlives the term, as the Assembler's
+  const Scene scene_;
+  mutable std::vector<NodalForce> forces_;
+  mutable int step_ = 0;
 };
 
 }  // namespace gyrify

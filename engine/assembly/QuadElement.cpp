@@ -71,6 +71,20 @@ double quad_area(const CellCoords& X) {
   return area;
 }
 
+std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
+  std::array<QuadPoint, 4> points;
+  for (int q = 0; q < 4; ++q) {
+    QuadPoint& p = points[q];
+    p.weight = reference_map(X, q, nullptr);
+    for (int a = 0; a < 4; ++a) {
+      p.N[a] = 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]);
+      p.x += p.N[a] * X[2 * a];
+      p.y += p.N[a] * X[2 * a + 1];
+    }
+  }
+  return points;
+}
+
 namespace {
 
 // Kinematics at the 4 Gauss points: j_q, dN_a/dX_J and H = grad u ([q][xx, xy, yx, yy]).

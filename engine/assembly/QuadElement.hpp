@@ -37,4 +37,14 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& l
 // Reference area of the cell (2x2 Gauss sum of j_q), used to lump body forces on nodes.
 double quad_area(const CellCoords& X);
 
+// A Gauss point of the cell: its reference position, its weight w_q j_q and the shape functions
+// there, so that a body force density q(X) has the work-conjugate nodal loads
+// F_a = sum_q weight_q N_a(X_q) q(X_q) (= the integral of N_a q over the cell, to O(h^2)).
+struct QuadPoint {
+  double x = 0.0, y = 0.0;
+  double weight = 0.0;
+  std::array<double, 4> N{};
+};
+std::array<QuadPoint, 4> quad_points(const CellCoords& X);
+
 }  // namespace gyrify

@@ -56,9 +56,13 @@ struct GrowthSpec {
   std::string predictor = "secant";
 };
 
+// The perturbation's forces (engine/assembly/PerturbationField.hpp): per node ("nodal", the
+// study's) or a band-limited force density, the same field on every mesh ("band_limited").
 struct NoiseSpec {
   bool enabled = true;
-  double amplitude = 0.07;  // a: xi uniform in [-a, a)
+  std::string kind = "nodal";
+  double amplitude = 0.07;      // a: xi uniform in [-a, a); the same root-mean-square density for both kinds
+  double min_wavelength = 2.0;  // band_limited: shortest wavelength, in units of the thinnest cortex T0 - A
   std::uint64_t seed = 1;
   bool redraw_each_step = false;
 };

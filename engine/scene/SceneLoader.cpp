@@ -45,6 +45,7 @@ constexpr std::size_t kMaxOverrideBytes = 4096;
 constexpr std::size_t kMaxKeyLength = 64;  // the longest key path of the table is 45 characters
 constexpr std::size_t kMaxListLength = 64;
 constexpr double kMaxGrowthSteps = 1e6;
+constexpr double kMaxNoiseModes = 65536;  // band-limited perturbation: cost per node grows with it
 // Moduli: only their ratio matters to the solution, but the tangent, the tolerances and the noise
 // scale with E; beyond these bounds the arithmetic loses the tangent (under- or overflow).
 constexpr double kMinModulus = 1e-20, kMaxModulus = 1e20, kMaxModulusRatio = 1e6;
@@ -112,7 +113,9 @@ std::vector<Key> keys_of(Scene& s) {
       {"growth.stop_after_onset", &gr.stop_after_onset, at_least(0), {}},
       {"growth.predictor", &gr.predictor, {}, {"secant", "none"}},
       {"effects.noise.enabled", &no.enabled, {}, {}},
+      {"effects.noise.kind", &no.kind, {}, {"nodal", "band_limited"}},
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
+      {"effects.noise.min_wavelength", &no.min_wavelength, above(0), {}},
       {"effects.noise.seed", &no.seed, {}, {}},
       {"effects.noise.redraw_each_step", &no.redraw_each_step, {}, {}},
       {"effects.contact.enabled", &co.enabled, {}, {}},
@@ -501,6 +504,11 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
     report({"geometry.thickness.period", "geometry.width"},
            "period (" + n(t.period) + ") must divide width (" + n(s.geometry.width) +
                "): width / period = " + n(periods) + " is not an integer");
+  const double modes = s.geometry.width / (s.effects.noise.min_wavelength * (t.base - t.amplitude));
+  if (s.effects.noise.kind == "band_limited" && t.amplitude < t.base && !(modes <= kMaxNoiseModes))
+    report({"effects.noise.min_wavelength", "geometry.thickness.amplitude", "geometry.width"},
+           "the band-limited field would need " + n(std::floor(modes)) +
+               " modes (width / (min_wavelength (base - amplitude))), more than " + n(kMaxNoiseModes));
   if (s.mesh.cells_x != 0 && s.mesh.cells_x < 4)
     report({"mesh.cells_x"},
            "must be 0 (resolution from mesh.level) or >= 4 (got " + std::to_string(s.mesh.cells_x) + ")");

@@ -41,7 +41,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.growth.stop_after_onset, b.growth.stop_after_onset);
   EXPECT_EQ(a.observables.compute, b.observables.compute);
   EXPECT_EQ(a.effects.noise.enabled, b.effects.noise.enabled);
+  EXPECT_EQ(a.effects.noise.kind, b.effects.noise.kind);
   EXPECT_EQ(a.effects.noise.amplitude, b.effects.noise.amplitude);
+  EXPECT_EQ(a.effects.noise.min_wavelength, b.effects.noise.min_wavelength);
   EXPECT_EQ(a.effects.noise.seed, b.effects.noise.seed);
   EXPECT_EQ(a.effects.noise.redraw_each_step, b.effects.noise.redraw_each_step);
   EXPECT_EQ(a.solver.newton.abs_tolerance, b.solver.newton.abs_tolerance);
@@ -97,7 +99,9 @@ growth:
 effects:
   noise:
     enabled: false
+    kind: band_limited
     amplitude: 0.14
+    min_wavelength: 3.5
     seed: 18446744073709551615
     redraw_each_step: true
 solver:
@@ -188,7 +192,9 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.growth.step, 0.02);
   EXPECT_EQ(s.growth.min_step, 1.0e-5);
   EXPECT_FALSE(s.effects.noise.enabled);
+  EXPECT_EQ(s.effects.noise.kind, "band_limited");
   EXPECT_EQ(s.effects.noise.amplitude, 0.14);
+  EXPECT_EQ(s.effects.noise.min_wavelength, 3.5);
   EXPECT_EQ(s.effects.noise.seed, 18446744073709551615ull);
   EXPECT_TRUE(s.effects.noise.redraw_each_step);
   EXPECT_EQ(s.solver.newton.abs_tolerance, 1.0e-10);
@@ -381,6 +387,15 @@ TEST(SceneErrors, OtherRangesAndNames) {
   EXPECT_EQ(error_of("solver:\n  linear:\n    method: gmress\n"),
             "bad.yaml:3: solver.linear.method: must be one of auto, gmres, cg, direct (got 'gmress'); did you mean "
             "'gmres'?");
+  EXPECT_EQ(error_of("effects:\n  noise:\n    kind: band\n"),
+            "bad.yaml:3: effects.noise.kind: must be one of nodal, band_limited (got 'band')");
+  // The band-limited field's mode count M = floor(width / (min_wavelength (T0 - A))) is bounded.
+  EXPECT_EQ(
+      error_of("geometry:\n  thickness: {base: 0.1, amplitude: 0.099999}\neffects:\n  noise: {kind: band_limited}\n"),
+      "bad.yaml:2: geometry.thickness.amplitude: the band-limited field would need 4999999 modes (width / "
+      "(min_wavelength (base - amplitude))), more than 65536");
+  EXPECT_EQ(error_of("geometry:\n  thickness: {base: 0.1, amplitude: 0.09}\neffects:\n  noise: {kind: band_limited}\n"),
+            "");
   EXPECT_EQ(error_of("solver:\n  multigrid:\n    drop_scheme: laplacian\n"),
             "bad.yaml:3: solver.multigrid.drop_scheme: must be one of distance laplacian, classical "
             "(got 'laplacian')");
@@ -539,7 +554,7 @@ TEST(SceneFiles, ErrorsNameTheFile) {
 TEST(SceneKeys, EveryKeyIsExplained) {
   const std::vector<KeyDescription> keys = scene_keys();
   const std::string resolved = resolved_yaml(Scene{});
-  EXPECT_EQ(keys.size(), 49u);
+  EXPECT_EQ(keys.size(), 51u);
   for (const KeyDescription& k : keys) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_FALSE(k.type.empty()) << k.path;
