@@ -7,7 +7,10 @@
 // wholly gray matter (j >= n_white) or wholly white matter. Each column has n_gray cells of height
 // T(x)/n_gray; the white matter below is graded geometrically with depth (ratio `grading`) from the
 // gray cell height, with cell heights bounded by max_aspect * (L_b / nx), then scaled per column to
-// fill the depth H - T(x).
+// fill the depth H - T(x). With mesh.columns = follow_thickness the columns stand closer where the
+// cortex is thinner (engine/mesh/ColumnPositions.hpp): every column has n_gray cells about as high
+// as it is wide, and its own white grading (first cell T(x) / n_gray, ratio at most `grading`,
+// height at most max_aspect x its width) over the common number of white rows.
 #pragma once
 
 #include <array>
@@ -49,6 +52,8 @@ class SlabMesh {
   std::int64_t num_nodes() const { return std::int64_t(nx_) * (ny() + 1); }
   std::int64_t num_cells() const { return std::int64_t(nx_) * ny(); }
   double width() const { return width_; }
+  // The narrowest column (L_b / nx for uniform columns).
+  double min_column_width() const { return min_width_; }
   double height() const { return height_; }
 
   std::int64_t node_id(int i, int j) const { return std::int64_t(j) * nx_ + ((i % nx_ + nx_) % nx_); }
@@ -73,15 +78,24 @@ class SlabMesh {
   int n_white_ = 0;
   double width_ = 0.0;
   double height_ = 0.0;
+  bool uniform_ = true;
+  double min_width_ = 0.0;
+  std::vector<double> x_;  // x_[i]: position of column i, i = 0..nx (x_[nx] = L_b)
   std::vector<double> y_;  // y_[j * nx + i]: height of node (i, j)
 };
 
-// Vertical layout for a given number of columns (used to pick nx from a refinement level).
+// Vertical layout of uniform columns: the same in every column, scaled to its depth.
 struct ColumnLayout {
   int n_gray = 0;
   std::vector<double> white_fractions;  // cell heights of the white matter, top to bottom, sum 1
 };
 ColumnLayout column_layout(const Scene& scene, int nx);
+// Rows of cells for a given number of columns, of either kind of columns (used to pick nx from a
+// refinement level).
+struct MeshRows {
+  int n_gray = 0, n_white = 0;
+};
+MeshRows mesh_rows(const Scene& scene, int nx);
 // Number of columns whose total cell count is closest to 2^level.
 int columns_for_level(const Scene& scene, int level);
 

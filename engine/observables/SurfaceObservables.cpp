@@ -1,6 +1,7 @@
 #include "engine/observables/SurfaceObservables.hpp"
 
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -23,12 +24,10 @@ void validate(const SurfaceGeometry& g) {
   if (g.top_uy.size() != n) throw std::invalid_argument("measure_surface: top_uy must hold 1 value per node of X");
   if (g.interface.size() < 4 || g.interface.size() % 2 != 0)
     throw std::invalid_argument("measure_surface: interface must hold >= 2 nodes (x, y)");
-  const double h = g.width / static_cast<double>(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const double expect = g.X[0] + static_cast<double>(j) * h;
-    if (std::abs(g.X[j] - expect) > 1e-9 * g.width)
-      throw std::invalid_argument("measure_surface: X must be uniformly spaced, width / n apart");
-  }
+  for (std::size_t j = 1; j < n; ++j)
+    if (!(g.X[j] > g.X[j - 1])) throw std::invalid_argument("measure_surface: X must be increasing");
+  if (!(g.X[n - 1] < g.X[0] + g.width))
+    throw std::invalid_argument("measure_surface: X must lie within one period, X[n-1] < X[0] + width");
 }
 
 // Node i of a periodic polyline stored as (x, y) pairs; i may be -1 or n (periodic images).
@@ -143,27 +142,33 @@ namespace {
 void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, SurfaceObservables& o) {
   const std::size_t n = g.X.size();
 
-  // Plain O(n^2) DFT, h_m = (1/n) sum_j u_j exp(-2 pi i m j / n), with exact twiddle indices
-  // (m j mod n) into a table of cos/sin(2 pi r / n). The phase of X[0] does not change |h_m|.
-  std::vector<double> c(n), s(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    c[r] = std::cos(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
-    s[r] = std::sin(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
+  // h_m = (1/L_b) integral of u_y exp(-i k_m X) dX by the periodic trapezoidal rule on the nodes
+  // (weights w_j = (X_{j+1} - X_{j-1}) / 2; L_b / n on uniform columns, where it is the plain
+  // DFT). O(n^2): the powers z_j^m of z_j = exp(-i 2 pi X_j / L_b) are kept per node, advanced by
+  // z_j^parts per mode and recomputed exactly every 64 modes so that rounding does not grow.
+  const long nl = static_cast<long>(n);
+  std::vector<double> w(n);
+  for (long j = 0; j < nl; ++j) {
+    const double next = j + 1 < nl ? g.X[j + 1] : g.X[0] + g.width;
+    const double prev = j > 0 ? g.X[j - 1] : g.X[nl - 1] - g.width;
+    w[j] = 0.5 * (next - prev) * g.top_uy[j] / g.width;
   }
+  const auto power = [&](std::size_t j, double m) { return std::polar(1.0, -2.0 * kPi * m * g.X[j] / g.width); };
+  std::vector<std::complex<double>> zm(n), step(n);
   const std::size_t modes = n / 2;
   o.spectrum.assign(modes, 0.0);
-  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts) {
-    double re = 0.0, im = 0.0;
-    std::size_t r = 0;
+  std::size_t count = 0;
+  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts, ++count) {
+    std::complex<double> h = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
-      re += g.top_uy[j] * c[r];
-      im -= g.top_uy[j] * s[r];
-      r += mode;
-      if (r >= n) r -= n;
+      if (count % 64 == 0) {
+        zm[j] = power(j, double(mode));
+        if (count == 0) step[j] = power(j, double(share.parts));
+      }
+      h += w[j] * zm[j];
+      zm[j] *= step[j];
     }
-    re /= static_cast<double>(n);
-    im /= static_cast<double>(n);
-    o.spectrum[mode - 1] = re * re + im * im;
+    o.spectrum[mode - 1] = std::norm(h);
   }
   if (share.parts > 1) share.sum(o.spectrum);
   double num = 0.0, den = 0.0;

@@ -15,8 +15,8 @@ namespace gyrify {
 
 struct SurfaceGeometry {
   double width = 0.0;             // L_b, the period in x (reference)
-  std::vector<double> X;          // reference x of the n top-surface nodes, increasing, in
-                                  // [0, L_b), uniformly spaced (X[j] = X[0] + j L_b / n)
+  std::vector<double> X;          // reference x of the n top-surface nodes, increasing, within one
+                                  // period (X[n-1] < X[0] + L_b); uniform or following the cortex
   std::vector<double> top;        // deformed top-surface positions, 2 per node (x, y)
   std::vector<double> interface;  // deformed gray/white interface positions, 2 per node, same
                                   // columns (any count >= 2 is accepted)
@@ -53,7 +53,7 @@ struct SurfaceShare {
   std::function<void(std::vector<double>&)> sum;  // empty when parts == 1
 };
 
-// Throws std::invalid_argument on inconsistent sizes, n < 3, width <= 0 or non-uniform X.
+// Throws std::invalid_argument on inconsistent sizes, n < 3, width <= 0 or X not increasing within a period.
 SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelection& what = {},
                                    const SurfaceShare& share = {});
 

@@ -34,6 +34,8 @@ constexpr KeyHelp kKeyHelp[] = {
      "Ratio of the heights of successive WM cells, going down from the interface; 1 is uniform."},
     {"mesh.max_aspect",
      "Upper bound on WM cell height / cell width, which stops the geometric coarsening from producing needle cells."},
+    {"mesh.columns",
+     "`uniform`: columns of equal width L_b / nx. `follow_thickness`: column widths proportional to the local thickness T(x), so that every column has the same number of cells per local thickness and the thin cortex gets as many cells across as the thick one at a fraction of the columns (docs/accuracy.md); each column then grades its own white matter."},
     {"materials.gray.E",
      "Young modulus of the cortex (relative)."},
     {"materials.gray.nu",

@@ -31,6 +31,8 @@ struct MeshSpec {
   int gray_cells = 4;       // minimum cells across the cortex (every column has the same count)
   double grading = 1.2;     // ratio of successive WM cell heights, going down
   double max_aspect = 8.0;  // bound on WM cell height / width
+  // uniform | follow_thickness: column widths proportional to T(x) (engine/mesh/ColumnPositions.hpp)
+  std::string columns = "uniform";
 };
 
 struct LayerMaterial {

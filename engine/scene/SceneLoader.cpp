@@ -102,6 +102,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"mesh.gray_cells", &m.gray_cells, closed(2, 64), {}},
       {"mesh.grading", &m.grading, closed(1, 2), {}},
       {"mesh.max_aspect", &m.max_aspect, closed(1, 100), {}},
+      {"mesh.columns", &m.columns, {}, {"uniform", "follow_thickness"}},
       {"materials.gray.E", &gm.E, above(0), {}},
       {"materials.gray.nu", &gm.nu, closed_open(0, 0.5), {}},
       {"materials.white.E", &wm.E, above(0), {}},

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/mesh/ColumnPositions.hpp"
 #include "engine/mesh/SlabMesh.hpp"
 #include "engine/mesh/ThicknessField.hpp"
 
@@ -64,24 +65,27 @@ TEST(SlabMesh, InterfaceIsAMeshLineAndAspectIsBounded) {
 }
 
 TEST(SlabMesh, CellsArePositiveAndWhollyInOneLayer) {
-  const Scene s = uneven_scene(11);
-  const SlabMesh mesh(s);
-  const ThicknessField T(s.geometry.thickness);
-  double total = 0.0;
-  for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
-    const auto X = mesh.cell_coords(c);
-    const double a = signed_area(X);
-    ASSERT_GT(a, 0.0) << "cell " << c;
-    total += a;
-    double yc = 0.0, xc = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      xc += 0.25 * X[2 * k];
-      yc += 0.25 * X[2 * k + 1];
+  for (const char* columns : {"uniform", "follow_thickness"}) {
+    Scene s = uneven_scene(11);
+    s.mesh.columns = columns;
+    const SlabMesh mesh(s);
+    const ThicknessField T(s.geometry.thickness);
+    double total = 0.0;
+    for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+      const auto X = mesh.cell_coords(c);
+      const double a = signed_area(X);
+      ASSERT_GT(a, 0.0) << "cell " << c;
+      total += a;
+      double yc = 0.0, xc = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        xc += 0.25 * X[2 * k];
+        yc += 0.25 * X[2 * k + 1];
+      }
+      const bool gray = yc > s.geometry.height - T(xc);
+      EXPECT_EQ(gray, mesh.cell_region(c) == Region::Gray) << "cell " << c;
     }
-    const bool gray = yc > s.geometry.height - T(xc);
-    EXPECT_EQ(gray, mesh.cell_region(c) == Region::Gray) << "cell " << c;
+    EXPECT_NEAR(total, s.geometry.width * s.geometry.height, 1e-9) << columns;
   }
-  EXPECT_NEAR(total, s.geometry.width * s.geometry.height, 1e-9);
 }
 
 TEST(SlabMesh, NumberingIsPeriodic) {
@@ -92,4 +96,56 @@ TEST(SlabMesh, NumberingIsPeriodic) {
   const auto seam = mesh.cell_nodes(nx - 1);  // last cell of the bottom row
   EXPECT_EQ(seam[1], mesh.node_id(0, 0));
   EXPECT_NEAR(mesh.cell_coords(nx - 1)[2], mesh.width(), 1e-12);  // unwrapped across the seam
+}
+
+// Columns that follow the cortex (engine/mesh/ColumnPositions.hpp), at the study's most uneven
+// cortex, A = 0.9 T0: the closed-form F against a quadrature of 1 / T; every column as wide as
+// the local thickness over the same number, to O(dx^2); the interface on its mesh line; each
+// column's white cells within max_aspect of its width; about 2^level cells; and the columns the
+// thinnest cortex needs, against uniform columns as fine there.
+TEST(SlabMesh, ColumnsFollowTheThickness) {
+  Scene s = uneven_scene(13);
+  s.geometry.thickness = {0.2, 0.18, 10.0};
+  s.mesh.columns = "follow_thickness";
+  const ThicknessField T(s.geometry.thickness);
+  // F(x) = integral of 1 / T: closed form against the midpoint rule (periodic, spectrally accurate).
+  const int N = 200000;
+  double F = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const double x = (k + 0.5) * 7.3 / N;
+    F += 7.3 / N / T(x);
+  }
+  EXPECT_NEAR(inverse_thickness_integral(s.geometry.thickness, 7.3), F, 1e-9 * F);
+  EXPECT_NEAR(inverse_thickness_integral(s.geometry.thickness, 10.0), 10.0 / std::sqrt(0.2 * 0.2 - 0.18 * 0.18), 1e-9);
+
+  const SlabMesh mesh(s);
+  const double ratio = double(mesh.num_cells()) / std::ldexp(1.0, 13);
+  EXPECT_GT(ratio, 0.8);
+  EXPECT_LT(ratio, 1.25);
+  const double per_width = thickness_per_width(s, mesh.nx());
+  double worst = 0.0, tallest = 0.0;
+  for (int i = 0; i < mesh.nx(); ++i) {
+    const double x0 = mesh.node_position(mesh.node_id(i, 0))[0];
+    const double x1 = i + 1 < mesh.nx() ? mesh.node_position(mesh.node_id(i + 1, 0))[0] : mesh.width();
+    worst = std::max(worst, std::abs((x1 - x0) * per_width / T(0.5 * (x0 + x1)) - 1.0));
+    EXPECT_NEAR(mesh.node_position(mesh.node_id(i, mesh.n_white()))[1], s.geometry.height - T(x0), 1e-12);
+    for (int j = 0; j < mesh.n_white(); ++j) {
+      const double h = mesh.node_position(mesh.node_id(i, j + 1))[1] - mesh.node_position(mesh.node_id(i, j))[1];
+      tallest = std::max(tallest, h * per_width / T(x0));
+    }
+  }
+  EXPECT_LT(worst, 3e-3) << "width x (T / width) / T(x_mid) - 1";  // measured 1.4e-3
+  EXPECT_LE(tallest, s.mesh.max_aspect * (1 + 1e-9));
+  EXPECT_GE(mesh.n_gray(), int(std::ceil(per_width - 1e-9)));
+  EXPECT_NEAR(mesh.min_column_width(), T.min() / per_width, 1e-3 * T.min() / per_width);
+
+  // Uniform columns with as many cells across the thinnest cortex need T0 sqrt(1 - 0.81) / (T0 - A)
+  // = 4.36 times the columns.
+  Scene u = s;
+  u.mesh.columns = "uniform";
+  u.mesh.cells_x = int(std::ceil(mesh.nx() * std::sqrt(0.2 * 0.2 - 0.18 * 0.18) / 0.02));
+  u.mesh.gray_cells = mesh.n_gray();
+  const SlabMesh uniform(u);
+  EXPECT_GE(T.min() / (uniform.width() / uniform.nx()), T.min() / mesh.min_column_width() * (1 - 1e-3));
+  EXPECT_GT(double(uniform.num_cells()) / mesh.num_cells(), 3.0);
 }

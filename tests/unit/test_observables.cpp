@@ -115,6 +115,31 @@ TEST(SurfaceObservables, SinusoidPureModeSpectrum) {
   EXPECT_NEAR(o.mean_wavelength, L / m, 1e-12);
 }
 
+// Columns that follow the cortex (mesh.columns: follow_thickness) put the nodes closer where it is
+// thin: X_j = s_j + e L / (2 pi) sin(2 pi s_j / L), s_j = j L / n. The spectrum is then the
+// trapezoidal rule on those nodes, second order in 1/n: a pure mode stays a pure mode to O(n^-2).
+TEST(SurfaceObservables, PureModeSpectrumOnGradedNodes) {
+  const double L = 10.0, a = 0.05, e = 0.6;
+  const int m = 4;
+  std::vector<double> err;
+  for (int n : {128, 256, 512}) {
+    SurfaceGeometry g = sinusoid(n, L, m, a);
+    for (int j = 0; j < n; ++j) {
+      const double s = j * L / n, X = s + e * L / (2 * kPi) * std::sin(2 * kPi * s / L);
+      const double u = a * std::sin(2 * kPi * m * X / L);
+      g.X[j] = g.top[2 * j] = g.interface[2 * j] = X;
+      g.top[2 * j + 1] = 10.0 + u;
+      g.top_uy[j] = u;
+    }
+    const SurfaceObservables o = measure_surface(g);
+    EXPECT_NEAR(o.spectrum[m - 1], a * a / 4.0, 1e-2 * a * a) << n;
+    err.push_back(std::abs(o.mean_wavelength - L / m));
+  }
+  EXPECT_LT(err[2], 1e-3 * L / m);
+  EXPECT_GT(err[0] / err[1], 3.0);
+  EXPECT_GT(err[1] / err[2], 3.0);
+}
+
 TEST(SurfaceObservables, TwoModeMeanWavenumber) {
   const int n = 200;  // not a power of two
   const double L = 7.0, a1 = 0.03, a2 = 0.01;
@@ -213,7 +238,10 @@ TEST(SurfaceObservables, RejectsInconsistentInput) {
   bad.top_uy.pop_back();
   EXPECT_THROW(measure_surface(bad), std::invalid_argument);
   bad = g;
-  bad.X[5] += 0.1;  // non-uniform
+  bad.X[5] = bad.X[4];  // not increasing
+  EXPECT_THROW(measure_surface(bad), std::invalid_argument);
+  bad = g;
+  bad.X.back() = g.X[0] + g.width;  // beyond one period
   EXPECT_THROW(measure_surface(bad), std::invalid_argument);
   bad = g;
   bad.width = 0.0;
