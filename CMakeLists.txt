@@ -79,9 +79,9 @@ target_link_libraries(gyrify_effects PUBLIC gyrify_assembly gyrify_contact)
 
 # --- sweeps: expansion, SLURM scripts, local runner, phase maps (no Trilinos) -------------------
 add_library(gyrify_jobs STATIC jobs/SweepSpec.cpp jobs/SweepPoints.cpp jobs/PointStatus.cpp
-  jobs/SlurmScript.cpp jobs/LocalRunner.cpp jobs/PhaseMap.cpp)
+  jobs/SlurmScript.cpp jobs/LocalRunner.cpp jobs/Extrapolation.cpp jobs/PhaseMap.cpp)
 target_include_directories(gyrify_jobs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_jobs PUBLIC gyrify_scene gyrify_io)
+target_link_libraries(gyrify_jobs PUBLIC gyrify_scene gyrify_mesh gyrify_io)
 
 # --- NOX, Thyra, Stratimikos, Belos, MueLu, Anasazi: only here --------------------------------------------
 add_library(gyrify_solvers STATIC

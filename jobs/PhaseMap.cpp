@@ -9,6 +9,8 @@
 
 #include "engine/io/ResultFile.hpp"
 #include "engine/io/ResultSchema.hpp"
+#include "engine/mesh/SlabMesh.hpp"
+#include "jobs/Extrapolation.hpp"
 #include "jobs/PointStatus.hpp"
 
 namespace gyrify {
@@ -68,34 +70,55 @@ double a_value(const SweepPoint& p, bool by_fraction) {
   return A / T0;
 }
 
-// The map being reduced: its axes and, per (T0, A, seed) slot or (T0, A) cell, its values.
+// The sweep's mesh axis (mesh.level or mesh.cells_x), or "" when the mesh does not vary.
+std::string resolution_key(const SweepSpec& spec) {
+  for (const SweepAxis& a : spec.axes)
+    if (a.key == "mesh.level" || a.key == "mesh.cells_x") return a.key;
+  return "";
+}
+
+double resolution_of(const SweepPoint& p, const std::string& key) {
+  if (key.empty()) return 0.0;
+  return key == "mesh.level" ? double(p.scene.mesh.level) : double(p.scene.mesh.cells_x);
+}
+
+// The map being reduced: its axes and, per (resolution, T0, A, seed) slot or (resolution, T0, A)
+// cell, its values. Resolutions run from the coarsest to the finest (increasing level or cells_x).
 struct MapData {
   bool by_fraction = false;
-  std::vector<double> t0s, as, seeds;
-  std::size_t nT = 0, nA = 0, nS = 0;
-  std::vector<double> index, status, A, A_over_T0;   // slots, slots, cells, cells
-  std::vector<double> theta_c, theta_b, wavelength;  // slots
+  std::string resolution_key;
+  std::vector<double> resolutions, t0s, as, seeds;
+  std::size_t nR = 0, nT = 0, nA = 0, nS = 0;
+  std::vector<double> index, status, A, A_over_T0, h, cells;  // slots, slots, cells (finest), cells x 2
+  std::vector<double> theta_c, theta_b, wavelength;           // slots
   std::string failures;
+
+  std::size_t cell(std::size_t r, std::size_t t, std::size_t a) const { return (r * nT + t) * nA + a; }
 };
 
 MapData map_axes(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
   MapData m;
   m.by_fraction =
       std::any_of(spec.axes.begin(), spec.axes.end(), [](const SweepAxis& a) { return a.key == kAmplitudeFraction; });
+  m.resolution_key = resolution_key(spec);
   for (const SweepPoint& p : points) {
+    m.resolutions.push_back(resolution_of(p, m.resolution_key));
     m.t0s.push_back(p.scene.geometry.thickness.base);
     m.as.push_back(a_value(p, m.by_fraction));
     m.seeds.push_back(double(p.scene.effects.noise.seed));
   }
+  m.resolutions = distinct(m.resolutions);
   m.t0s = distinct(m.t0s);
   m.as = distinct(m.as);
   m.seeds = distinct(m.seeds);
-  m.nT = m.t0s.size(), m.nA = m.as.size(), m.nS = m.seeds.size();
-  const std::size_t cells = m.nT * m.nA, slots = cells * m.nS;
+  m.nR = m.resolutions.size(), m.nT = m.t0s.size(), m.nA = m.as.size(), m.nS = m.seeds.size();
+  const std::size_t cells = m.nR * m.nT * m.nA, slots = cells * m.nS;
   m.index.assign(slots, -1.0);
   m.status.assign(slots, double(PointState::pending));
-  m.A.assign(cells, kNaN);
-  m.A_over_T0.assign(cells, kNaN);
+  m.A.assign(m.nT * m.nA, kNaN);
+  m.A_over_T0.assign(m.nT * m.nA, kNaN);
+  m.h.assign(cells, kNaN);
+  m.cells.assign(cells, kNaN);
   m.theta_c.assign(slots, kNaN);
   m.theta_b.assign(slots, kNaN);
   m.wavelength.assign(slots, kNaN);
@@ -105,16 +128,20 @@ MapData map_axes(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
 // One point's state and, when done, its values into the map.
 void read_point(const SweepSpec& spec, const SweepPoint& p, std::size_t n_points, MapData& m, PhaseMapSummary& sum) {
   const double T0 = p.scene.geometry.thickness.base;
-  const std::size_t t = position(m.t0s, T0), a = position(m.as, a_value(p, m.by_fraction)),
+  const std::size_t level = position(m.resolutions, resolution_of(p, m.resolution_key)), t = position(m.t0s, T0),
+                    a = position(m.as, a_value(p, m.by_fraction)),
                     s = position(m.seeds, double(p.scene.effects.noise.seed));
-  const std::size_t cell = t * m.nA + a, slot = cell * m.nS + s;
+  const std::size_t cell = m.cell(level, t, a), slot = cell * m.nS + s;
   if (m.index[slot] >= 0)
     throw SweepError(spec.path + ": points " + std::to_string(int(m.index[slot])) + " and " + std::to_string(p.index) +
-                     " have the same T0, A and seed: the sweep varies another key, which a phase map over "
+                     " have the same T0, A, seed and mesh: the sweep varies another key, which a phase map over "
                      "(T0, A) cannot show");
   m.index[slot] = p.index;
-  m.A[cell] = p.scene.geometry.thickness.amplitude;
-  m.A_over_T0[cell] = p.scene.geometry.thickness.amplitude / T0;
+  m.A[t * m.nA + a] = p.scene.geometry.thickness.amplitude;
+  m.A_over_T0[t * m.nA + a] = p.scene.geometry.thickness.amplitude / T0;
+  const MeshSize size = mesh_size(p.scene);
+  m.h[cell] = p.scene.geometry.width / size.nx;
+  m.cells[cell] = double(size.cells);
   const std::string result = point_result(spec, p.index, n_points);
   const PointStatus st = point_status(result, p.hash);
   m.status[slot] = double(st.state);  // the state is its code (schema::PointState)
@@ -144,6 +171,54 @@ void fill_empty_cells(MapData& m) {
   }
 }
 
+// The last of `blocks` equal blocks of v (the finest mesh's part of a per-resolution array).
+std::vector<double> finest(const std::vector<double>& v, std::size_t blocks) {
+  const std::size_t n = v.size() / blocks;
+  return std::vector<double>(v.end() - std::ptrdiff_t(n), v.end());
+}
+
+// The per-resolution arrays of one quantity and its extrapolation to the refined mesh, per cell.
+void write_refinement(ResultFile& out, const MapData& m, const std::string& name, const std::vector<double>& per_seed,
+                      const std::vector<double>& mean) {
+  const std::size_t nR = m.nR, nT = m.nT, nA = m.nA, nS = m.nS;
+  out.write_array(name + map::by_resolution_suffix, {nR, nT, nA}, mean);
+  out.write_array(name + map::per_seed_by_resolution_suffix, {nR, nT, nA, nS}, per_seed);
+  std::vector<double> value(nT * nA), error(nT * nA), order(nT * nA), method(nT * nA);
+  for (std::size_t c = 0; c < nT * nA; ++c) {
+    std::vector<double> h, v;
+    for (std::size_t r = 0; r < nR; ++r) h.push_back(m.h[r * nT * nA + c]), v.push_back(mean[r * nT * nA + c]);
+    const Extrapolated e = extrapolate(h, v);
+    value[c] = e.value, error[c] = e.error, order[c] = e.order, method[c] = double(e.method);
+  }
+  out.write_array(name + map::extrapolated_suffix, {nT, nA}, value);
+  out.write_array(name + map::error_suffix, {nT, nA}, error);
+  out.write_array(name + map::order_suffix, {nT, nA}, order);
+  out.write_array(name + map::method_suffix, {nT, nA}, method);
+}
+
+void write_quantities(ResultFile& out, const MapData& m) {
+  const std::size_t nR = m.nR, nT = m.nT, nA = m.nA, nS = m.nS;
+  const std::vector<double>* values[] = {&m.theta_c, &m.theta_b, &m.wavelength};  // in map::quantities' order
+  static_assert(std::size(values) == std::size(map::quantities));
+  for (std::size_t q = 0; q < std::size(values); ++q) {
+    const std::string name = std::string("/") + map::quantities[q];
+    std::vector<double> mean, std_dev, count;
+    seed_statistics(*values[q], nS, mean, std_dev, count);
+    out.write_array(name, {nT, nA}, finest(mean, nR));
+    out.write_array(name + map::std_suffix, {nT, nA}, finest(std_dev, nR));
+    out.write_array(name + map::count_suffix, {nT, nA}, finest(count, nR));
+    out.write_array(name + map::per_seed_suffix, {nT, nA, nS}, finest(*values[q], nR));
+    if (nR > 1) write_refinement(out, m, name, *values[q], mean);
+  }
+  if (nR == 1) return;
+  out.write_array(map::resolution, {nR}, m.resolutions);
+  out.write_array(map::cell_size, {nR, nT, nA}, m.h);
+  out.write_array(map::cells, {nR, nT, nA}, m.cells);
+  out.write_array(map::status_by_resolution, {nR, nT, nA, nS}, m.status);
+  out.set_attribute(map::resolution_key, m.resolution_key);
+  out.set_attribute(map::extrapolation_codes, schema::extrapolation_codes_text);
+}
+
 void write_phase_map(const std::string& output_path, const SweepSpec& spec, const MapData& m,
                      const PhaseMapSummary& summary, const std::string& version, const std::string& date) {
   const std::size_t nT = m.nT, nA = m.nA, nS = m.nS;
@@ -155,19 +230,9 @@ void write_phase_map(const std::string& output_path, const SweepSpec& spec, cons
   out.write_array(map::A_over_T0, {nT, nA}, m.A_over_T0);
   out.write_array(map::a_axis, {nA}, m.as);
   out.write_array(map::seed, {nS}, m.seeds);
-  const std::vector<double>* values[] = {&m.theta_c, &m.theta_b, &m.wavelength};  // in map::quantities' order
-  static_assert(std::size(values) == std::size(map::quantities));
-  for (std::size_t q = 0; q < std::size(values); ++q) {
-    const std::string name = std::string("/") + map::quantities[q];
-    std::vector<double> mean, std_dev, count;
-    seed_statistics(*values[q], nS, mean, std_dev, count);
-    out.write_array(name, {nT, nA}, mean);
-    out.write_array(name + map::std_suffix, {nT, nA}, std_dev);
-    out.write_array(name + map::count_suffix, {nT, nA}, count);
-    out.write_array(name + map::per_seed_suffix, {nT, nA, nS}, *values[q]);
-  }
-  out.write_array(map::status, {nT, nA, nS}, m.status);
-  out.write_array(map::point_index, {nT, nA, nS}, m.index);
+  write_quantities(out, m);
+  out.write_array(map::status, {nT, nA, nS}, finest(m.status, m.nR));
+  out.write_array(map::point_index, {nT, nA, nS}, finest(m.index, m.nR));
   out.set_attribute(map::a_axis_name, m.by_fraction ? "A_over_T0" : "A");
   out.set_attribute(map::status_codes, schema::status_codes_text);
   out.set_attribute(schema::attribute::sweep_path, std::filesystem::absolute(spec.path).lexically_normal().string());

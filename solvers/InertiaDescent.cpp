@@ -69,7 +69,8 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
   RCP<Vector> r = model.create_vector(), du = model.create_vector(), trial = model.create_vector();
   RCP<Vector> r_trial = model.create_vector();
   double norm = residual_norm(model, u, *r);
-  const double target = std::max(tolerance, scene.solver.newton.rel_tolerance * norm);
+  // A state whose residual is not finite (an inverted cell) is never converged, also not relatively.
+  const double target = std::max(tolerance, std::isfinite(norm) ? scene.solver.newton.rel_tolerance * norm : 0.0);
   double energy = model.energy(u);
   // Each iteration tries the plain tangent first (mu = 0: Newton's step wherever K is positive
   // definite), then shifts from where the last shifted iteration left off: an eighth of its
@@ -102,7 +103,7 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
     out.residual_history.push_back(norm);
   }
   out.residual_norm = norm;
-  out.converged = norm <= target;
+  out.converged = std::isfinite(norm) && norm <= target;
   return out;
 }
 

@@ -25,6 +25,7 @@ gyrify_unit_test(test_mesh gyrify_mesh)
 gyrify_unit_test(test_observables gyrify_observables)
 gyrify_unit_test(test_plate_stability gyrify_plate)
 gyrify_unit_test(test_sweep gyrify_jobs)
+gyrify_unit_test(test_extrapolation gyrify_jobs)
 
 # An MPI test executable (gtest with Tpetra's ScopeGuard), run on `ranks` ranks under one label.
 add_library(gyrify_mpi_gtest_main STATIC mpi_gtest_main.cpp)

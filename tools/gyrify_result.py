@@ -164,6 +164,17 @@ class point_state:
 status_codes_text = '0 done, 1 failed, 2 pending (missing), 3 running, 4 interrupted'
 
 
+class extrapolation_method:
+    """How a phase map's cell was extrapolated to the refined mesh; its code in /<quantity>_method."""
+
+    none = 0
+    richardson = 1
+    linear = 2
+
+
+extrapolation_codes_text = '0 none (one mesh), 1 richardson, 2 linear'
+
+
 class phase_map:
     """The phase map of a sweep (gyrify sweep reduce)."""
 
@@ -177,6 +188,18 @@ class phase_map:
     std_suffix = '_std'
     count_suffix = '_count'
     per_seed_suffix = '_per_seed'
+    resolution = '/resolution'
+    cell_size = '/h'
+    cells = '/cells'
+    status_by_resolution = '/status_by_resolution'
+    by_resolution_suffix = '_by_resolution'
+    per_seed_by_resolution_suffix = '_per_seed_by_resolution'
+    extrapolated_suffix = '_extrapolated'
+    error_suffix = '_error'
+    order_suffix = '_order'
+    method_suffix = '_method'
+    resolution_key = 'resolution_key'
+    extrapolation_codes = 'extrapolation_codes'
     a_axis_name = 'a_axis'
     status_codes = 'status_codes'
     sweep_text = 'sweep_text'
@@ -318,4 +341,15 @@ class PhaseMap:
                 self.std[q] = f["/" + q + phase_map.std_suffix][()]
                 self.count[q] = f["/" + q + phase_map.count_suffix][()]
                 self.per_seed[q] = f["/" + q + phase_map.per_seed_suffix][()]
+            # With a mesh axis: the per-resolution means and the extrapolation (else None/empty).
+            self.resolution = f[phase_map.resolution][()] if phase_map.resolution in f else None
+            self.h = f[phase_map.cell_size][()] if phase_map.cell_size in f else None
+            self.by_resolution, self.extrapolated, self.error, self.order, self.method = {}, {}, {}, {}, {}
+            if self.resolution is not None:
+                for q in phase_map.quantities:
+                    self.by_resolution[q] = f["/" + q + phase_map.by_resolution_suffix][()]
+                    self.extrapolated[q] = f["/" + q + phase_map.extrapolated_suffix][()]
+                    self.error[q] = f["/" + q + phase_map.error_suffix][()]
+                    self.order[q] = f["/" + q + phase_map.order_suffix][()]
+                    self.method[q] = f["/" + q + phase_map.method_suffix][()]
             self.attrs = {k: text(v) if isinstance(v, (bytes, str)) else v for k, v in f.attrs.items()}

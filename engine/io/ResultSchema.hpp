@@ -171,6 +171,11 @@ enum ExitCode : int {
 enum class PointState { done = 0, failed = 1, pending = 2, running = 3, interrupted = 4 };
 inline constexpr char status_codes_text[] = "0 done, 1 failed, 2 pending (missing), 3 running, 4 interrupted";
 
+// How a phase map's cell was extrapolated to the refined mesh (jobs/Extrapolation.hpp); its value
+// is the code in /<quantity>_method.
+enum class ExtrapolationMethod { none = 0, richardson = 1, linear = 2 };
+inline constexpr char extrapolation_codes_text[] = "0 none (one mesh), 1 richardson, 2 linear";
+
 namespace phase_map {
 inline constexpr char T0[] = "/T0";                // [nT]
 inline constexpr char A[] = "/A";                  // [nT][nA]
@@ -184,6 +189,20 @@ inline constexpr const char* quantities[] = {"theta_c", "theta_bifurcation", "wa
 inline constexpr char std_suffix[] = "_std";
 inline constexpr char count_suffix[] = "_count";
 inline constexpr char per_seed_suffix[] = "_per_seed";
+// With a mesh axis in the sweep (mesh.level or mesh.cells_x; nR values, coarse to fine) the
+// datasets above are those of the finest mesh, and these are added:
+inline constexpr char resolution[] = "/resolution";                                 // [nR] the axis values
+inline constexpr char cell_size[] = "/h";                                           // [nR][nT][nA] L_b / nx
+inline constexpr char cells[] = "/cells";                                           // [nR][nT][nA]
+inline constexpr char status_by_resolution[] = "/status_by_resolution";             // [nR][nT][nA][nS]
+inline constexpr char by_resolution_suffix[] = "_by_resolution";                    // [nR][nT][nA] seed means
+inline constexpr char per_seed_by_resolution_suffix[] = "_per_seed_by_resolution";  // [nR][nT][nA][nS]
+inline constexpr char extrapolated_suffix[] = "_extrapolated";                      // [nT][nA]
+inline constexpr char error_suffix[] = "_error";                                    // [nT][nA]
+inline constexpr char order_suffix[] = "_order";                                    // [nT][nA]
+inline constexpr char method_suffix[] = "_method";                                  // [nT][nA] ExtrapolationMethod
+inline constexpr char resolution_key[] = "resolution_key";                          // attribute: the axis key
+inline constexpr char extrapolation_codes[] = "extrapolation_codes";                // attribute
 // attributes
 inline constexpr char a_axis_name[] = "a_axis";  // "A" | "A_over_T0"
 inline constexpr char status_codes[] = "status_codes";

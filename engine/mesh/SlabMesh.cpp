@@ -36,13 +36,51 @@ int rows_or_throw(double rows, const char* what) {
 }
 
 // Columns that follow the thickness: the gray cells of every column are as high as the column
-// is wide (at least mesh.gray_cells of them), the white cells under a column of local thickness
-// T start at T / n_gray and are bounded by max_aspect x its width. The thinnest cortex needs the
-// most white rows; every column gets that many.
+// is wide (at least mesh.gray_cells of them). Below the interface the columns blend back to
+// uniform ones: node row k stands at x = (1 - b_k) x_uniform + b_k x_graded (a blend of two
+// increasing sequences, so x stays increasing along a row), with b falling linearly from 1 at the
+// interface to 0 at the depth M / kMaxTilt under the thinnest cortex, M = max |x_graded - x_uniform|:
+// the column lines lean at most kMaxTilt from the vertical. The white cells under the thinnest
+// cortex start at T_min / n_gray, grow by `grading` and stay within max_aspect of their width;
+// those under the thickest start at T_max / n_gray, with the ratio that fills its depth in as
+// many rows. Every column's rows are the blend of the two layouts (as fractions of its depth) by
+// its thickness, so rows never cross and change smoothly from column to column.
+constexpr double kMaxTilt = 0.5;
+
 struct GradedRows {
   int n_gray = 0, n_white = 0;
-  double per_width = 0.0;  // T(x) / column width
+  double per_width = 0.0;           // T(x) / column width at the interface
+  std::vector<double> blend;        // b_k, k = 0 (the interface) .. n_white (the bottom)
+  std::vector<double> thin, thick;  // white cell heights / depth, from the interface down
 };
+
+// The largest distance between a graded and a uniform column, sampled.
+double largest_shift(const Scene& scene) {
+  const double L = scene.geometry.width;
+  const std::vector<double> x = column_positions(scene, 256);
+  double shift = 0.0;
+  for (int i = 0; i <= 256; ++i) shift = std::max(shift, std::abs(x[i] - L * i / 256));
+  return shift;
+}
+
+// White cells of one column of depth `depth` and graded width w_graded: h_{k+1} = min(r h_k,
+// max_aspect x its width at the top of the cell), either until they fill the depth (n = 0) or
+// exactly n of them; as fractions of the depth.
+std::vector<double> white_layout(const MeshSpec& m, double h0, double depth, double w_uniform, double w_graded,
+                                 double blend_depth, double r, std::size_t n) {
+  std::vector<double> heights;
+  double d = 0.0, h = h0;
+  while (n == 0 ? d < depth * (1.0 - 1e-12) : heights.size() < n) {
+    const double b = std::max(0.0, 1.0 - d / blend_depth);
+    h = std::min(h, m.max_aspect * ((1.0 - b) * w_uniform + b * w_graded));
+    heights.push_back(h);
+    d += h;
+    h *= r;
+    rows_or_throw(double(heights.size()), "white matter");
+  }
+  for (double& hk : heights) hk /= d;
+  return heights;
+}
 
 GradedRows graded_rows(const Scene& scene, int nx) {
   const auto& g = scene.geometry;
@@ -50,28 +88,33 @@ GradedRows graded_rows(const Scene& scene, int nx) {
   GradedRows rows;
   rows.per_width = thickness_per_width(scene, nx);
   rows.n_gray = std::max(m.gray_cells, rows_or_throw(std::ceil(rows.per_width - 1e-9), "cortex"));
-  const double T_min = g.thickness.base - g.thickness.amplitude;
-  rows.n_white = int(
-      white_heights(T_min / rows.n_gray, m.max_aspect * T_min / rows.per_width, g.height - T_min, m.grading).size());
-  return rows;
-}
-
-// The n white cell heights of one column: h0 r^k, capped at h_max, summing to depth, with the
-// ratio r in [1, grading] found by bisection (uniform cells of depth / n when n h0 > depth).
-std::vector<double> fitted_white_heights(double h0, double h_max, double depth, double grading, int n) {
-  const auto sum = [&](double r) {
-    double total = 0.0, h = h0;
-    for (int k = 0; k < n; ++k, h = std::min(h * r, h_max)) total += h;
-    return total;
+  const double T_min = g.thickness.base - g.thickness.amplitude, T_max = g.thickness.base + g.thickness.amplitude;
+  const double w_uniform = g.width / nx, blend_depth = std::max(largest_shift(scene) / kMaxTilt, 1e-300);
+  rows.thin = white_layout(m, T_min / rows.n_gray, g.height - T_min, w_uniform, T_min / rows.per_width, blend_depth,
+                           m.grading, 0);
+  rows.n_white = int(rows.thin.size());
+  // The thickest column: the ratio r in [1, grading] whose n_white rows fill its depth.
+  const double depth = g.height - T_max, h0 = T_max / rows.n_gray, w_thick = T_max / rows.per_width;
+  const auto filled = [&](double r) {
+    double d = 0.0, h = h0;
+    for (int k = 0; k < rows.n_white; ++k, h *= r) {
+      const double b = std::max(0.0, 1.0 - d / blend_depth);
+      h = std::min(h, m.max_aspect * ((1.0 - b) * w_uniform + b * w_thick));
+      d += h;
+    }
+    return d;
   };
-  std::vector<double> heights(std::size_t(n), depth / n);
-  if (n * h0 >= depth) return heights;
-  double lo = 1.0, hi = grading;
-  for (int it = 0; it < 60; ++it) (sum(0.5 * (lo + hi)) < depth ? lo : hi) = 0.5 * (lo + hi);
-  const double r = 0.5 * (lo + hi), scale = depth / sum(r);
-  double h = h0;
-  for (int k = 0; k < n; ++k, h = std::min(h * r, h_max)) heights[k] = h * scale;
-  return heights;
+  double lo = 0.5, hi = m.grading;
+  for (int it = 0; it < 60; ++it) (filled(0.5 * (lo + hi)) < depth ? lo : hi) = 0.5 * (lo + hi);
+  rows.thick = white_layout(m, h0, depth, w_uniform, w_thick, blend_depth, 0.5 * (lo + hi), rows.thin.size());
+  double d = 0.0;
+  rows.blend.push_back(1.0);
+  for (double f : rows.thin) {
+    d += f * (g.height - T_min);
+    rows.blend.push_back(std::max(0.0, 1.0 - d / blend_depth));
+  }
+  rows.blend.back() = 0.0;  // the bottom row: uniform
+  return rows;
 }
 
 }  // namespace
@@ -151,34 +194,59 @@ SlabMesh::SlabMesh(const Scene& scene)
   min_width_ = width_ / nx_;
   if (!uniform_)
     for (int i = 0; i < nx_; ++i) min_width_ = std::min(min_width_, x_[i + 1] - x_[i]);
-  const ThicknessField T(scene.geometry.thickness);
-  const ColumnLayout lay = uniform_ ? column_layout(scene, nx_) : ColumnLayout{};
-  const double per_width = uniform_ ? 0.0 : thickness_per_width(scene, nx_);
   y_.assign(std::size_t(nx_) * (ny() + 1), 0.0);
+  if (uniform_)
+    place_uniform(scene);
+  else
+    place_graded(scene);
+}
+
+void SlabMesh::place_column(int i, double t, const std::vector<double>& white_heights) {
+  const double depth = height_ - t;
+  // White matter: walk down from the interface so the graded cells sit under the cortex.
+  double y = depth;
+  y_[std::size_t(n_white_) * nx_ + i] = y;
+  for (int k = 0; k < n_white_; ++k) {
+    y -= white_heights[k];
+    y_[std::size_t(n_white_ - 1 - k) * nx_ + i] = std::max(y, 0.0);
+  }
+  y_[i] = 0.0;
+  for (int k = 1; k <= n_gray_; ++k) y_[std::size_t(n_white_ + k) * nx_ + i] = depth + t * k / n_gray_;
+  y_[std::size_t(ny()) * nx_ + i] = height_;
+}
+
+void SlabMesh::place_uniform(const Scene& scene) {
+  const ThicknessField T(scene.geometry.thickness);
+  const ColumnLayout lay = column_layout(scene, nx_);
   for (int i = 0; i < nx_; ++i) {
-    const double t = T(x_[i]);
-    const double depth = height_ - t;
+    const double depth = height_ - T(x_[i]);
     std::vector<double> heights = lay.white_fractions;
-    if (uniform_)
-      for (double& h : heights) h *= depth;
-    else
-      heights =
-          fitted_white_heights(t / n_gray_, scene.mesh.max_aspect * t / per_width, depth, scene.mesh.grading, n_white_);
-    // White matter: walk down from the interface so the graded cells sit under the cortex.
-    double y = depth;
-    y_[std::size_t(n_white_) * nx_ + i] = y;
-    for (int k = 0; k < n_white_; ++k) {
-      y -= heights[k];
-      y_[std::size_t(n_white_ - 1 - k) * nx_ + i] = std::max(y, 0.0);
-    }
-    y_[i] = 0.0;
-    for (int k = 1; k <= n_gray_; ++k) y_[std::size_t(n_white_ + k) * nx_ + i] = depth + t * k / n_gray_;
-    y_[std::size_t(ny()) * nx_ + i] = height_;
+    for (double& h : heights) h *= depth;
+    place_column(i, T(x_[i]), heights);
+  }
+}
+
+// Graded columns at the interface and above, blended to uniform ones with depth (graded_rows).
+void SlabMesh::place_graded(const Scene& scene) {
+  const ThicknessField T(scene.geometry.thickness);
+  const GradedRows rows = graded_rows(scene, nx_);
+  for (int i = 0; i < nx_; ++i) {
+    const double t = T(x_[i]), gamma = (t - T.min()) / (T.max() - T.min());
+    std::vector<double> heights(rows.thin.size());
+    for (std::size_t k = 0; k < heights.size(); ++k)
+      heights[k] = ((1.0 - gamma) * rows.thin[k] + gamma * rows.thick[k]) * (height_ - t);
+    place_column(i, t, heights);
+  }
+  xw_.assign(std::size_t(n_white_) * nx_, 0.0);  // node rows 0 .. n_white - 1
+  for (int j = 0; j < n_white_; ++j) {
+    const double b = rows.blend[std::size_t(n_white_ - j)];
+    for (int i = 0; i < nx_; ++i) xw_[std::size_t(j) * nx_ + i] = (1.0 - b) * (width_ * i / nx_) + b * x_[i];
   }
 }
 
 std::array<double, 2> SlabMesh::node_position(std::int64_t node) const {
-  return {x_[std::size_t(node_column(node))], y_[std::size_t(node)]};
+  const bool blended = !xw_.empty() && node_row(node) < n_white_;
+  return {blended ? xw_[std::size_t(node)] : x_[std::size_t(node_column(node))], y_[std::size_t(node)]};
 }
 
 std::array<std::int64_t, 4> SlabMesh::cell_nodes(std::int64_t cell) const {
@@ -187,13 +255,12 @@ std::array<std::int64_t, 4> SlabMesh::cell_nodes(std::int64_t cell) const {
 }
 
 std::array<double, 8> SlabMesh::cell_coords(std::int64_t cell) const {
-  const int i = int(cell % nx_);
   const auto n = cell_nodes(cell);
   std::array<double, 8> X{};
   for (int a = 0; a < 4; ++a) {
     const auto p = node_position(n[a]);
     const bool right = (a == 1 || a == 2);
-    X[2 * a] = right ? x_[std::size_t(i) + 1] : p[0];
+    X[2 * a] = right && n[a] % nx_ == 0 ? p[0] + width_ : p[0];  // unwrapped across the seam
     X[2 * a + 1] = p[1];
   }
   return X;
@@ -204,7 +271,9 @@ double SlabMesh::max_aspect_ratio(Region region) const {
   const int j0 = region == Region::Gray ? n_white_ : 0, j1 = region == Region::Gray ? ny() : n_white_;
   for (int j = j0; j < j1; ++j)
     for (int i = 0; i < nx_; ++i) {
-      const double dx = uniform_ ? width_ / nx_ : x_[std::size_t(i) + 1] - x_[std::size_t(i)];
+      const double dx = uniform_
+                            ? width_ / nx_
+                            : cell_coords(std::int64_t(j) * nx_ + i)[2] - cell_coords(std::int64_t(j) * nx_ + i)[0];
       const double h = y_[std::size_t(j + 1) * nx_ + i] - y_[std::size_t(j) * nx_ + i];
       if (h <= 0.0) throw std::logic_error("SlabMesh: non-positive cell height");
       worst = std::max(worst, std::max(h / dx, dx / h));

@@ -9,8 +9,9 @@
 // gray cell height, with cell heights bounded by max_aspect * (L_b / nx), then scaled per column to
 // fill the depth H - T(x). With mesh.columns = follow_thickness the columns stand closer where the
 // cortex is thinner (engine/mesh/ColumnPositions.hpp): every column has n_gray cells about as high
-// as it is wide, and its own white grading (first cell T(x) / n_gray, ratio at most `grading`,
-// height at most max_aspect x its width) over the common number of white rows.
+// as it is wide; below the interface the columns blend back to uniform ones with depth, and each
+// column grades its own white cells (first cell T(x) / n_gray, ratio at most `grading`, height at
+// most max_aspect x its width) over the common number of white rows.
 #pragma once
 
 #include <array>
@@ -78,10 +79,15 @@ class SlabMesh {
   int n_white_ = 0;
   double width_ = 0.0;
   double height_ = 0.0;
+  void place_column(int i, double t, const std::vector<double>& white_heights);
+  void place_uniform(const Scene& scene);
+  void place_graded(const Scene& scene);
+
   bool uniform_ = true;
   double min_width_ = 0.0;
-  std::vector<double> x_;  // x_[i]: position of column i, i = 0..nx (x_[nx] = L_b)
-  std::vector<double> y_;  // y_[j * nx + i]: height of node (i, j)
+  std::vector<double> x_;   // x_[i]: position of column i at the interface and above, i = 0..nx (x_[nx] = L_b)
+  std::vector<double> xw_;  // graded columns: xw_[j * nx + i], x of the white node (i, j), j < n_white
+  std::vector<double> y_;   // y_[j * nx + i]: height of node (i, j)
 };
 
 // Vertical layout of uniform columns: the same in every column, scaled to its depth.

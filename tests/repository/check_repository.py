@@ -148,6 +148,8 @@ def header_schema():
         groups.setdefault(group, {})[name] = tuple(re.findall(r'"([^"]*)"', body))
     states = re.search(r"enum class PointState \{([^}]*)\}", text).group(1)
     groups["point_state"] = {k: int(v) for k, v in re.findall(r"(\w+) = (\d+)", states)}
+    methods = re.search(r"enum class ExtrapolationMethod \{([^}]*)\}", text).group(1)
+    groups["extrapolation_method"] = {k: int(v) for k, v in re.findall(r"(\w+) = (\d+)", methods)}
     exits = re.search(r"enum ExitCode : int \{(.*?)\};", text, re.S).group(1)
     groups["exit_code"] = {k[len("kExit"):].lower(): int(v) for k, v in re.findall(r"(kExit\w+) = (\d+)", exits)}
     return groups
@@ -159,10 +161,11 @@ def twin_schema():
 
     groups = {}
     for group in ("dataset", "step", "attribute", "timing", "status", "bifurcation_method", "phase_map", "plate",
-                  "point_state", "exit_code"):
+                  "point_state", "extrapolation_method", "exit_code"):
         cls = getattr(twin, group)
         groups[group] = {k: v for k, v in vars(cls).items() if not k.startswith("_")}
-    groups["top"] = {"status_codes_text": twin.status_codes_text}
+    groups["top"] = {"status_codes_text": twin.status_codes_text,
+                     "extrapolation_codes_text": twin.extrapolation_codes_text}
     return groups
 
 

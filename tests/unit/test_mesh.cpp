@@ -65,9 +65,10 @@ TEST(SlabMesh, InterfaceIsAMeshLineAndAspectIsBounded) {
 }
 
 TEST(SlabMesh, CellsArePositiveAndWhollyInOneLayer) {
-  for (const char* columns : {"uniform", "follow_thickness"}) {
-    Scene s = uneven_scene(11);
-    s.mesh.columns = columns;
+  for (const char* columns : {"uniform", "follow_thickness", "thin"}) {
+    Scene s = uneven_scene(12);
+    s.mesh.columns = columns == std::string("thin") ? "follow_thickness" : columns;
+    if (columns == std::string("thin")) s.geometry.thickness = {0.1, 0.09, 10.0};  // the study's thinnest, A = 0.9 T0
     const SlabMesh mesh(s);
     const ThicknessField T(s.geometry.thickness);
     double total = 0.0;
@@ -125,17 +126,19 @@ TEST(SlabMesh, ColumnsFollowTheThickness) {
   const double per_width = thickness_per_width(s, mesh.nx());
   double worst = 0.0, tallest = 0.0;
   for (int i = 0; i < mesh.nx(); ++i) {
-    const double x0 = mesh.node_position(mesh.node_id(i, 0))[0];
-    const double x1 = i + 1 < mesh.nx() ? mesh.node_position(mesh.node_id(i + 1, 0))[0] : mesh.width();
+    const int top = mesh.n_white();  // the interface row: graded columns from here up
+    const double x0 = mesh.node_position(mesh.node_id(i, top))[0];
+    const double x1 = i + 1 < mesh.nx() ? mesh.node_position(mesh.node_id(i + 1, top))[0] : mesh.width();
     worst = std::max(worst, std::abs((x1 - x0) * per_width / T(0.5 * (x0 + x1)) - 1.0));
-    EXPECT_NEAR(mesh.node_position(mesh.node_id(i, mesh.n_white()))[1], s.geometry.height - T(x0), 1e-12);
+    EXPECT_NEAR(mesh.node_position(mesh.node_id(i, top))[1], s.geometry.height - T(x0), 1e-12);
+    EXPECT_EQ(mesh.node_position(mesh.node_id(i, 0))[0], mesh.width() * i / mesh.nx()) << "uniform at the bottom";
     for (int j = 0; j < mesh.n_white(); ++j) {
-      const double h = mesh.node_position(mesh.node_id(i, j + 1))[1] - mesh.node_position(mesh.node_id(i, j))[1];
-      tallest = std::max(tallest, h * per_width / T(x0));
+      const auto X = mesh.cell_coords(std::int64_t(j) * mesh.nx() + i);
+      tallest = std::max(tallest, (X[7] - X[1]) / (X[2] - X[0]));  // left height / bottom width
     }
   }
   EXPECT_LT(worst, 3e-3) << "width x (T / width) / T(x_mid) - 1";  // measured 1.4e-3
-  EXPECT_LE(tallest, s.mesh.max_aspect * (1 + 1e-9));
+  EXPECT_LE(tallest, s.mesh.max_aspect * 1.1);  // the bound holds at each row's top; the cell widens below
   EXPECT_GE(mesh.n_gray(), int(std::ceil(per_width - 1e-9)));
   EXPECT_NEAR(mesh.min_column_width(), T.min() / per_width, 1e-3 * T.min() / per_width);
 
