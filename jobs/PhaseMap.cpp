@@ -39,6 +39,13 @@ double attribute_or_nan(const ResultReader& r, const char* name) {
   }
 }
 
+// The last value of a /steps series, NaN without it.
+double last_step_value(const ResultReader& r, const char* name) {
+  if (!r.has(schema::step_path(name))) return kNaN;
+  const std::vector<double> v = r.step_series(name);
+  return v.empty() ? kNaN : v.back();
+}
+
 // Mean, sample standard deviation and count of the finite values of each cell's seeds.
 void seed_statistics(const std::vector<double>& per_seed, std::size_t seeds, std::vector<double>& mean,
                      std::vector<double>& std_dev, std::vector<double>& count) {
@@ -89,8 +96,8 @@ struct MapData {
   std::string resolution_key;
   std::vector<double> resolutions, t0s, as, seeds;
   std::size_t nR = 0, nT = 0, nA = 0, nS = 0;
-  std::vector<double> index, status, A, A_over_T0, h, cells;  // slots, slots, cells (finest), cells x 2
-  std::vector<double> theta_c, theta_b, wavelength;           // slots
+  std::vector<double> index, status, A, A_over_T0, h, cells;                 // slots, slots, cells (finest), cells x 2
+  std::vector<double> theta_c, theta_b, wavelength, thickness_ratio, folds;  // slots
   std::string failures;
 
   std::size_t cell(std::size_t r, std::size_t t, std::size_t a) const { return (r * nT + t) * nA + a; }
@@ -122,6 +129,8 @@ MapData map_axes(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
   m.theta_c.assign(slots, kNaN);
   m.theta_b.assign(slots, kNaN);
   m.wavelength.assign(slots, kNaN);
+  m.thickness_ratio.assign(slots, kNaN);
+  m.folds.assign(slots, kNaN);
   return m;
 }
 
@@ -154,10 +163,10 @@ void read_point(const SweepSpec& spec, const SweepPoint& p, std::size_t n_points
   const ResultReader r(result);
   m.theta_c[slot] = attribute_or_nan(r, schema::attribute::theta_c);
   m.theta_b[slot] = attribute_or_nan(r, schema::attribute::theta_bifurcation);
-  if (r.has(schema::step_path(schema::step::mean_wavelength))) {
-    const std::vector<double> w = r.step_series(schema::step::mean_wavelength);
-    if (!w.empty()) m.wavelength[slot] = w.back();
-  }
+  m.wavelength[slot] = last_step_value(r, schema::step::mean_wavelength);
+  m.thickness_ratio[slot] =
+      last_step_value(r, schema::step::sulcal_thickness) / last_step_value(r, schema::step::gyral_thickness);
+  m.folds[slot] = last_step_value(r, schema::step::folds);
 }
 
 // A and A/T0 of the cells no point fell into (zip sweeps), from the axes.
@@ -198,7 +207,8 @@ void write_refinement(ResultFile& out, const MapData& m, const std::string& name
 
 void write_quantities(ResultFile& out, const MapData& m) {
   const std::size_t nR = m.nR, nT = m.nT, nA = m.nA, nS = m.nS;
-  const std::vector<double>* values[] = {&m.theta_c, &m.theta_b, &m.wavelength};  // in map::quantities' order
+  const std::vector<double>* values[] = {&m.theta_c, &m.theta_b, &m.wavelength, &m.thickness_ratio,
+                                         &m.folds};  // in map::quantities' order
   static_assert(std::size(values) == std::size(map::quantities));
   for (std::size_t q = 0; q < std::size(values); ++q) {
     const std::string name = std::string("/") + map::quantities[q];

@@ -11,12 +11,19 @@
 //   /theta_c_std             [nT][nA]      sample standard deviation (NaN with fewer than 2)
 //   /theta_c_count           [nT][nA]      seeds with a value
 //   /theta_c_per_seed        [nT][nA][nS]
-//   the same four for theta_bifurcation and wavelength (the last step's mean wavelength [cm])
+//   the same four for theta_bifurcation, wavelength (the last step's mean wavelength [cm]),
+//   thickness_ratio (the last step's sulcal / gyral thickness) and folds (the last step's count)
 //   /status                  [nT][nA][nS]  0 done, 1 failed, 2 pending (missing), 3 running,
 //                                          4 interrupted (attribute status_codes)
 //   /point_index             [nT][nA][nS]  the point's index in the manifest (-1: no point)
 //   attributes: sweep_path, sweep_text, git_hash, date, points, points_done, points_failed,
 //               points_missing, failures (one line per failed point with its reason)
+// With a mesh axis (mesh.level or mesh.cells_x, nR values) the datasets above are the finest
+// mesh's, and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed means),
+// /<q>_per_seed_by_resolution [nR][nT][nA][nS] and its extrapolation to the refined mesh
+// (jobs/Extrapolation.hpp) /<q>_extrapolated, _error, _order, _method [nT][nA]; with /resolution
+// [nR], /h and /cells [nR][nT][nA] (L_b / nx and the cell count of each mesh) and
+// /status_by_resolution [nR][nT][nA][nS].
 // A value is NaN where the point is not done, or where its run did not reach it (theta_c when
 // <C^2> never reached the threshold). The file is written under .partial and renamed.
 #pragma once

@@ -68,6 +68,7 @@ class step:
     mean_wavenumber = 'mean_wavenumber'
     mean_wavelength = 'mean_wavelength'
     self_intersections = 'self_intersections'
+    folds = 'folds'
 
 
 class attribute:
@@ -208,7 +209,7 @@ class phase_map:
     points_failed = 'points_failed'
     points_missing = 'points_missing'
     failures = 'failures'
-    quantities = ("theta_c", "theta_bifurcation", "wavelength")
+    quantities = ("theta_c", "theta_bifurcation", "wavelength", "thickness_ratio", "folds")
 
 
 class plate:

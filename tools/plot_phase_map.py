@@ -7,7 +7,7 @@
 
 and a Markdown table of theta_c (mean +- std) on stdout.
 
-  tools/plot_phase_map.py phase_map.h5 [-o PREFIX] [--quantity theta_c|theta_bifurcation|wavelength]
+  tools/plot_phase_map.py phase_map.h5 [-o PREFIX] [--quantity theta_c|theta_bifurcation|wavelength|thickness_ratio|folds]
 
 writes PREFIX_map.png and PREFIX_cuts.png (PREFIX: the file's name without .h5).
 """
@@ -25,7 +25,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import gyrify_result as gr  # noqa: E402
 
 LABELS = {"theta_c": r"$\theta_c$", "theta_bifurcation": r"$\theta_{\rm bifurcation}$",
-          "wavelength": r"$\langle\lambda_F\rangle$ [cm]"}
+          "wavelength": r"$\langle\lambda_F\rangle$ [cm]", "thickness_ratio": "sulcal / gyral thickness",
+          "folds": "folds"}
 
 
 def main():

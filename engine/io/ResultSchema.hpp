@@ -67,6 +67,7 @@ inline constexpr char gyral_thickness[] = "gyral_thickness";
 inline constexpr char mean_wavenumber[] = "mean_wavenumber";
 inline constexpr char mean_wavelength[] = "mean_wavelength";
 inline constexpr char self_intersections[] = "self_intersections";
+inline constexpr char folds[] = "folds";
 }  // namespace step
 
 // "/steps/<name>"
@@ -185,7 +186,8 @@ inline constexpr char seed[] = "/seed";            // [nS]
 inline constexpr char status[] = "/status";        // [nT][nA][nS] PointState codes
 inline constexpr char point_index[] = "/point_index";
 // The mapped quantities: "/<name>" (mean over seeds), "/<name><suffix>" for the others.
-inline constexpr const char* quantities[] = {"theta_c", "theta_bifurcation", "wavelength"};
+// wavelength, thickness_ratio (sulcal / gyral) and folds: at the run's last step.
+inline constexpr const char* quantities[] = {"theta_c", "theta_bifurcation", "wavelength", "thickness_ratio", "folds"};
 inline constexpr char std_suffix[] = "_std";
 inline constexpr char count_suffix[] = "_count";
 inline constexpr char per_seed_suffix[] = "_per_seed";

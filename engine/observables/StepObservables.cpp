@@ -37,10 +37,11 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
   what.curvature = spec.wants("curvature");
   what.thickness = spec.wants("thickness");
   what.spectrum = spec.wants("spectrum");
+  what.folds = spec.wants("folds");
 
   StepObservations obs;
   auto& v = obs.series;
-  if (what.contour_length || what.curvature || what.thickness || what.spectrum) {
+  if (what.contour_length || what.curvature || what.thickness || what.spectrum || what.folds) {
     SurfaceObservables o = measure_surface(g, what, share);
     if (what.contour_length) v[schema::step::contour_length] = o.contour_length;
     if (what.curvature) v[schema::step::mean_sq_curvature] = o.mean_sq_curvature;
@@ -54,6 +55,7 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
       v[schema::step::mean_wavelength] = o.mean_wavelength;
       obs.spectrum = std::move(o.spectrum);
     }
+    if (what.folds) v[schema::step::folds] = o.folds;
   }
   if (spec.wants("self_intersections"))
     v[schema::step::self_intersections] = double(count_self_intersections(g.top, g.width));

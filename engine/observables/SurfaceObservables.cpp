@@ -234,7 +234,39 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
     }
   }
   if (what.spectrum) measure_spectrum(g, share, o);
+  o.folds = what.folds ? double(count_folds(g)) : kNaN;
   return o;
+}
+
+// From the highest crest once around the period: a minimum counts once the height has risen a
+// tenth of the range above it, after which the next one may start only once the height has
+// fallen as much below the crest in between (hysteresis: ripples smaller than that are no folds).
+int count_folds(const SurfaceGeometry& g) {
+  validate(g);
+  const std::size_t n = g.X.size();
+  std::size_t top = 0;
+  double lo = g.top[1], hi = g.top[1];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double y = g.top[2 * k + 1];
+    if (y > hi) hi = y, top = k;
+    lo = std::min(lo, y);
+  }
+  const double delta = 0.1 * (hi - lo);
+  if (!(delta > 0.0)) return 0;
+  int folds = 0;
+  bool descending = true;  // looking for the next minimum
+  double extreme = hi;
+  for (std::size_t step = 1; step <= n; ++step) {
+    const double y = g.top[2 * ((top + step) % n) + 1];
+    if (descending) {
+      extreme = std::min(extreme, y);
+      if (y >= extreme + delta) ++folds, descending = false, extreme = y;
+    } else {
+      extreme = std::max(extreme, y);
+      if (y <= extreme - delta) descending = true, extreme = y;
+    }
+  }
+  return folds;
 }
 
 double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold) {

@@ -32,6 +32,8 @@ struct SurfaceObservables {
   double mean_wavenumber = 0.0;    // sum k |h_k|^2 / sum |h_k|^2, k = 2 pi m / L_b (NaN if all 0)
   double mean_wavelength = 0.0;    // 2 pi / mean_wavenumber (NaN if the spectrum is all zero)
   std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. n/2 (index 0 -> mode 1)
+  double folds = 0.0;              // sulci: minima of the top's height at least a tenth of its
+                                   // height range deeper than the crests on either side
 };
 
 // Which groups measure_surface computes; the others are left NaN (spectrum: empty). The
@@ -41,6 +43,7 @@ struct SurfaceSelection {
   bool curvature = true;  // mean_sq_curvature
   bool thickness = true;  // mean, sulcal and gyral thickness (the costliest: O(n m))
   bool spectrum = true;   // spectrum, mean_wavenumber, mean_wavelength (O(n^2))
+  bool folds = true;      // folds (O(n))
 };
 
 // A share of the two costly loops (the thickness search over top nodes, the Fourier modes) for
@@ -62,6 +65,9 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
 std::vector<double> surface_curvature(const SurfaceGeometry& g);
 // Node weights l_i = half the lengths of the two top segments at node i.
 std::vector<double> surface_node_weights(const SurfaceGeometry& g);
+// The number of sulci of the top surface: minima of its height y whose depth below the crests
+// on both sides is at least a tenth of max y - min y (0 when the surface is flat).
+int count_folds(const SurfaceGeometry& g);
 // Distance from each top node to the (periodic) deformed interface polyline; with a share, only
 // the nodes i = part (mod parts), the others 0.
 std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceShare& share = {});

@@ -115,7 +115,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"output.checkpoint_every",
      "Write `OUT.h5.checkpoint` every N accepted growth steps (and always on SIGTERM, SIGUSR1 or SIGINT); `gyrify run --resume` continues from it to the same result as an uninterrupted run (docs/sweeps.md). 0: only on a signal."},
     {"observables.compute",
-     "The observable groups to compute; a group not listed is never computed (and costs nothing). `curvature`: /steps/mean_sq_curvature and theta_c. `thickness`: /steps/{mean,sulcal,gyral}_thickness. `spectrum`: /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum. `self_intersections`: /steps/self_intersections. `bifurcation`: theta_bifurcation, from a second, noise-free continuation of the unfolded branch (docs/observables.md); the costliest group. Example: `compute: [curvature, spectrum]`."},
+     "The observable groups to compute; a group not listed is never computed (and costs nothing). `curvature`: /steps/mean_sq_curvature and theta_c. `thickness`: /steps/{mean,sulcal,gyral}_thickness. `spectrum`: /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum. `self_intersections`: /steps/self_intersections. `folds`: /steps/folds, the number of sulci (minima of the top surface at least a tenth of its height range deeper than the crests on either side). `bifurcation`: theta_bifurcation, from a second, noise-free continuation of the unfolded branch (docs/observables.md); the costliest group. Example: `compute: [curvature, spectrum]`."},
     {"observables.curvature_threshold",
      "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated linearly between steps. The study found the same picture for thresholds 1 to 3."},
 };

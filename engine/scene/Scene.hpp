@@ -135,9 +135,10 @@ struct ObservablesSpec {
   //   thickness           /steps/{mean,sulcal,gyral}_thickness
   //   spectrum            /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum
   //   self_intersections  /steps/self_intersections
+  //   folds               /steps/folds (sulci at least a tenth of the surface's depth range deep)
   //   bifurcation         theta_bifurcation (a second, noise-free continuation; solvers/)
   static std::vector<std::string> all() {
-    return {"contour_length", "curvature", "thickness", "spectrum", "self_intersections", "bifurcation"};
+    return {"contour_length", "curvature", "thickness", "spectrum", "self_intersections", "folds", "bifurcation"};
   }
   bool wants(const std::string& group) const {
     for (const auto& g : compute)

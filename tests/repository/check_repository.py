@@ -122,8 +122,10 @@ SCHEMA_TWIN = pathlib.Path("tools/gyrify_result.py")
 OTHER_MEANINGS = {
     ("engine/scene/Scene.hpp", "contour_length"),  # observable groups (observables.compute)
     ("engine/scene/Scene.hpp", "self_intersections"),
+    ("engine/scene/Scene.hpp", "folds"),
     ("engine/observables/StepObservables.cpp", "contour_length"),
     ("engine/observables/StepObservables.cpp", "self_intersections"),
+    ("engine/observables/StepObservables.cpp", "folds"),
     ("jobs/SlurmScript.cpp", "points"),  # the sweep's points/ folder
     ("jobs/SweepPoints.cpp", "points"),
     ("jobs/SweepSpec.cpp", "ranks"),  # the sweep key resources.ranks

@@ -276,11 +276,29 @@ TEST(FirstCrossing, FirstOfSeveralCrossingsAndSizeMismatch) {
   EXPECT_THROW(first_crossing({1.0, 2.0}, {1.0}, 0.5), std::invalid_argument);
 }
 
+// Folds: a pure mode of m periods has m sulci; ripples below a tenth of the height range do not
+// count, whatever their number; a flat surface has none; deep and shallow folds both count when
+// the shallow ones are deeper than the threshold.
+TEST(SurfaceObservables, FoldsCountTheSulciDeeperThanATenthOfTheRange) {
+  EXPECT_EQ(count_folds(sinusoid(256, 10.0, 7, 0.05)), 7);
+  EXPECT_EQ(count_folds(sinusoid(256, 10.0, 1, 0.05)), 1);
+  EXPECT_EQ(count_folds(sinusoid(64, 10.0, 4, 0.0)), 0);
+  const auto mix = [](double small) {
+    return graph_surface(1024, 10.0, 10.0, 0.3, [=](double X, int) {
+      return 0.5 * std::sin(2 * kPi * 3 * X / 10.0) + small * std::sin(2 * kPi * 40 * X / 10.0);
+    });
+  };
+  EXPECT_EQ(count_folds(mix(0.02)), 3);  // ripples of 4 % of the range: 3 folds
+  EXPECT_EQ(count_folds(mix(0.2)), 40);  // ripples of 29 %: every ripple is a sulcus
+  EXPECT_EQ(measure_surface(sinusoid(256, 10.0, 7, 0.05)).folds, 7.0);
+}
+
 TEST(SurfaceObservables, OnlyTheSelectedGroupsAreComputed) {
   const SurfaceGeometry g = sinusoid(64);
   SurfaceSelection what;
-  what.contour_length = what.thickness = what.spectrum = false;
+  what.contour_length = what.thickness = what.spectrum = what.folds = false;
   const SurfaceObservables o = measure_surface(g, what);
+  EXPECT_TRUE(std::isnan(o.folds));
   EXPECT_GT(o.mean_sq_curvature, 0.0);
   EXPECT_TRUE(std::isnan(o.contour_length));
   EXPECT_TRUE(std::isnan(o.mean_thickness) && std::isnan(o.sulcal_thickness) && std::isnan(o.gyral_thickness));

@@ -406,7 +406,7 @@ TEST(SceneErrors, ObservableSelection) {
   EXPECT_TRUE(parse_scene("observables: {compute: []}", "<string>").observables.compute.empty());
   EXPECT_EQ(error_of("observables:\n  compute: [curvature, spectra]\n"),
             "bad.yaml:2: observables.compute: must be one of contour_length, curvature, thickness, "
-            "spectrum, self_intersections, bifurcation (got 'spectra'); did you mean 'spectrum'?");
+            "spectrum, self_intersections, folds, bifurcation (got 'spectra'); did you mean 'spectrum'?");
   EXPECT_EQ(error_of("observables:\n  compute: [curvature, curvature]\n"),
             "bad.yaml:2: observables.compute: lists 'curvature' twice");
   EXPECT_EQ(error_of("observables:\n  compute: curvature\n"),
