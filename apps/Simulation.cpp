@@ -8,6 +8,8 @@
 // schedule, recording every accepted step (solvers/run/); then theta_bifurcation and the summary.
 #include "apps/Simulation.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -374,6 +376,14 @@ RunSummary GrowthRun::summary(double theta_c, const ContinuationResult& result) 
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, seconds, Teuchos::outArg(slowest));
     seconds = slowest;
   }
+  // What the run cost the machine: CPU time summed over the ranks, the largest resident set.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double cpu = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                     1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  const double rss = 1024.0 * double(usage.ru_maxrss);  // Linux: kilobytes
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, cpu, Teuchos::outArg(s.cpu_seconds));
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, rss, Teuchos::outArg(s.peak_memory_bytes));
   total_tm_.reset();
   s.total_seconds = total_timer_->totalElapsedTime();
   s.timings = timer_totals();

@@ -107,6 +107,8 @@ class attribute:
     last_converged_theta = 'last_converged_theta'
     accepted_steps = 'accepted_steps'
     step_cuts = 'step_cuts'
+    cpu_seconds = 'cpu_seconds'
+    peak_memory_bytes = 'peak_memory_bytes'
     newton_tolerance = 'newton_tolerance'
     newton_rel_tolerance = 'newton_rel_tolerance'
     stop_reason = 'stop_reason'

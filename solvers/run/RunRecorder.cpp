@@ -140,6 +140,8 @@ void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& r
   file_.set_attribute(attribute::last_converged_theta, result.last_theta);
   file_.set_attribute(attribute::accepted_steps, result.steps);
   file_.set_attribute(attribute::step_cuts, result.total_cuts);
+  file_.set_attribute(attribute::cpu_seconds, s.cpu_seconds);
+  file_.set_attribute(attribute::peak_memory_bytes, s.peak_memory_bytes);
   // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
   file_.set_attribute(attribute::theta_c, s.theta_c);
   file_.set_attribute(attribute::curvature_threshold, scene.observables.curvature_threshold);

@@ -39,6 +39,8 @@ struct RunSummary {
   std::map<std::string, double> term_seconds;  // per enabled assembly term (slowest rank)
   std::map<std::string, double> timings;       // per phase (schema::timing::phases)
   double total_seconds = 0.0;
+  double cpu_seconds = 0.0;        // user + system time, summed over the ranks
+  double peak_memory_bytes = 0.0;  // the largest resident set of any rank
 };
 
 class RunRecorder {
