@@ -77,16 +77,25 @@ double a_value(const SweepPoint& p, bool by_fraction) {
   return A / T0;
 }
 
-// The sweep's mesh axis (mesh.level or mesh.cells_x), or "" when the mesh does not vary.
+// The sweep's refinement axis: mesh.level or mesh.cells_x (finer: larger), growth.step (finer:
+// smaller), or "" when none varies.
 std::string resolution_key(const SweepSpec& spec) {
   for (const SweepAxis& a : spec.axes)
-    if (a.key == "mesh.level" || a.key == "mesh.cells_x") return a.key;
+    if (a.key == "mesh.level" || a.key == "mesh.cells_x" || a.key == "growth.step") return a.key;
   return "";
 }
 
+// The point's place on the refinement axis, increasing from the coarsest to the finest.
 double resolution_of(const SweepPoint& p, const std::string& key) {
-  if (key.empty()) return 0.0;
-  return key == "mesh.level" ? double(p.scene.mesh.level) : double(p.scene.mesh.cells_x);
+  if (key == "mesh.level") return double(p.scene.mesh.level);
+  if (key == "mesh.cells_x") return double(p.scene.mesh.cells_x);
+  if (key == "growth.step") return -p.scene.growth.step;
+  return 0.0;
+}
+
+// What the extrapolation calls h: the column width L_b / nx for a mesh axis, the increment for growth.step.
+double cell_size_of(const SweepPoint& p, const std::string& key, const MeshSize& size) {
+  return key == "growth.step" ? p.scene.growth.step : p.scene.geometry.width / size.nx;
 }
 
 // The map being reduced: its axes and, per (resolution, T0, A, seed) slot or (resolution, T0, A)
@@ -149,7 +158,7 @@ void read_point(const SweepSpec& spec, const SweepPoint& p, std::size_t n_points
   m.A[t * m.nA + a] = p.scene.geometry.thickness.amplitude;
   m.A_over_T0[t * m.nA + a] = p.scene.geometry.thickness.amplitude / T0;
   const MeshSize size = mesh_size(p.scene);
-  m.h[cell] = p.scene.geometry.width / size.nx;
+  m.h[cell] = cell_size_of(p, m.resolution_key, size);
   m.cells[cell] = double(size.cells);
   const std::string result = point_result(spec, p.index, n_points);
   const PointStatus st = point_status(result, p.hash);
@@ -221,7 +230,10 @@ void write_quantities(ResultFile& out, const MapData& m) {
     if (nR > 1) write_refinement(out, m, name, *values[q], mean);
   }
   if (nR == 1) return;
-  out.write_array(map::resolution, {nR}, m.resolutions);
+  std::vector<double> axis = m.resolutions;  // as the sweep gives them (growth.step: positive)
+  if (m.resolution_key == "growth.step")
+    for (double& v : axis) v = -v;
+  out.write_array(map::resolution, {nR}, axis);
   out.write_array(map::cell_size, {nR, nT, nA}, m.h);
   out.write_array(map::cells, {nR, nT, nA}, m.cells);
   out.write_array(map::status_by_resolution, {nR, nT, nA, nS}, m.status);

@@ -18,11 +18,11 @@
 //   /point_index             [nT][nA][nS]  the point's index in the manifest (-1: no point)
 //   attributes: sweep_path, sweep_text, git_hash, date, points, points_done, points_failed,
 //               points_missing, failures (one line per failed point with its reason)
-// With a mesh axis (mesh.level or mesh.cells_x, nR values) the datasets above are the finest
-// mesh's, and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed means),
+// With a refinement axis (mesh.level or mesh.cells_x, or growth.step; nR values) the datasets
+// above are the finest mesh's (or smallest step's), and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed means),
 // /<q>_per_seed_by_resolution [nR][nT][nA][nS] and its extrapolation to the refined mesh
 // (jobs/Extrapolation.hpp) /<q>_extrapolated, _error, _order, _method [nT][nA]; with /resolution
-// [nR], /h and /cells [nR][nT][nA] (L_b / nx and the cell count of each mesh) and
+// [nR], /h and /cells [nR][nT][nA] (L_b / nx, or the growth step, and the cell count) and
 // /status_by_resolution [nR][nT][nA][nS].
 // A value is NaN where the point is not done, or where its run did not reach it (theta_c when
 // <C^2> never reached the threshold). The file is written under .partial and renamed.

@@ -128,6 +128,11 @@ add_test(NAME slurm_requeue
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_requeue_work)
 set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
 
+# A tiny refinement study through tools/accuracy.py (docs/accuracy.md).
+add_test(NAME accuracy_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/integration/test_accuracy_study.py
+                                     $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/accuracy_study)
+set_tests_properties(accuracy_study PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
+
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
 # outside it, no function over 80 lines, every result name from the schema, the keys explained as in
 # configs/README.md.

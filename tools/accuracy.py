@@ -1,0 +1,373 @@
+#!/usr/bin/env python3
+"""What accuracy costs in time, for one scene (docs/accuracy.md).
+
+  tools/accuracy.py SCENE.yaml [-o DIR] [--levels 10:15] [--at-level L] [--steps 0.02,0.01,0.005]
+                    [--newton 1e-6,1e-10] [--krylov 1e-4,1e-8] [--contact 0.25] [-j N]
+                    [--set KEY=VALUE]... [--target QUANTITY=ERROR]...
+  tools/accuracy.py --model DIR/model.json --target QUANTITY=ERROR...
+
+Runs the scene as three sweeps (gyrify sweep run; a rerun skips the points that are done), all
+with the band-limited perturbation (effects.noise.kind: band_limited, the same field on every
+mesh) unless --set says otherwise:
+  DIR/mesh.yaml      one point per mesh.level (--levels FROM:TO);
+  DIR/step.yaml      at one level (--at-level, default the second finest), one per growth.step;
+  DIR/settings.yaml  at that level, each point changing one setting from its default: the Newton
+                     and Krylov tolerances and the contact distance.
+`gyrify sweep reduce` extrapolates every quantity of the first two to the refined mesh and to the
+vanishing step (jobs/Extrapolation.hpp: value, error estimate, observed order, method).
+
+Writes DIR/accuracy.csv and DIR/accuracy.md (per quantity the extrapolated value, its error and
+order; per run its settings, each quantity with its error against the extrapolated value, wall
+and CPU time, peak memory, DOFs, Newton and Krylov totals), DIR/pareto_<quantity>.png (error
+against wall time, the Pareto front drawn) and DIR/model.json (the fitted models).
+
+Error model of a setting (level, step): C h^p + D step^q + S + E, with C, p from the mesh
+sweep (p its observed order, or 1 where it fell back to the linear rule), D, q likewise from the
+step sweep, S the largest change any tolerance or contact setting made, E the error of the
+extrapolation itself. Cost model: wall = W (cells / cells_W)^a (step_W / step)^b, W the run at
+the settings level, a and b fitted to the runs. --target QUANTITY=ERROR prints the cheapest
+(level, step), up to two levels beyond the study, predicted to meet every target, with the
+predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
+models (of a scene of the same class) and runs nothing.
+
+Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
+Exit status: 0, or 1 when no setting is predicted to meet the targets.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gyrify_result as gr  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+QUANTITIES = gr.phase_map.quantities
+# The settings the study varies besides the mesh and their scene keys (defaults: configs/README.md).
+SETTING_KEYS = {"step": "growth.step", "newton": "solver.newton.abs_tolerance",
+                "krylov": "solver.linear.tolerance", "contact": "effects.contact.distance"}
+CANDIDATE_STEPS = (0.04, 0.02, 0.01, 0.005, 0.0025)
+METHOD_NAMES = {gr.extrapolation_method.none: "none", gr.extrapolation_method.richardson: "richardson",
+                gr.extrapolation_method.linear: "linear"}
+
+
+def numbers(text):
+    return [float(v) for v in text.split(",") if v]
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene", nargs="?")
+    ap.add_argument("-o", "--output", help="study folder (default accuracy/<scene name>)")
+    ap.add_argument("--levels", default="10:15", help="mesh levels FROM:TO (default 10:15)")
+    ap.add_argument("--at-level", type=int, help="level of the step and settings sweeps (default: the second finest)")
+    ap.add_argument("--steps", type=numbers, default=[0.02, 0.01, 0.005], help="growth increments (default 0.02,0.01,0.005)")
+    ap.add_argument("--newton", type=numbers, default=[1e-6, 1e-10], help="Newton tolerances besides the default")
+    ap.add_argument("--krylov", type=numbers, default=[1e-4, 1e-8], help="Krylov tolerances besides the default")
+    ap.add_argument("--contact", type=numbers, default=[0.25], help="contact distances besides the default")
+    ap.add_argument("-j", "--jobs", type=int, default=1, help="points at once (default 1)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="for every point")
+    ap.add_argument("--target", action="append", default=[], metavar="QUANTITY=ERROR")
+    ap.add_argument("--model", help="a stored study's model.json: predict from it, run nothing")
+    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    args = ap.parse_args(argv)
+    lo, _, hi = args.levels.partition(":")
+    args.levels = list(range(int(lo), int(hi or lo) + 1))
+    if not args.model and (args.scene is None or len(args.levels) < 3 or len(args.steps) < 3):
+        ap.error("a scene and at least three levels and three steps are needed (an order needs three values)")
+    args.at_level = args.at_level or args.levels[-2]
+    args.targets = {}
+    for t in args.target:
+        q, _, e = t.partition("=")
+        if q not in QUANTITIES or not e:
+            ap.error(f"--target {t}: expected QUANTITY=ERROR with QUANTITY one of {', '.join(QUANTITIES)}")
+        args.targets[q] = float(e)
+    if args.model and not args.targets:
+        ap.error("--model needs --target")
+    if not args.model:
+        args.output = os.path.abspath(args.output or os.path.join("accuracy", os.path.splitext(os.path.basename(args.scene))[0]))
+    return args
+
+
+# ---------------------------------------------------------------- the sweeps
+
+def sweep_text(scene, overrides, axes, output, combine="product"):
+    lines = [f"scene: {json.dumps(os.path.abspath(scene))}", "set:"]
+    lines += [f"  {k}: {v}" for k, v in overrides.items()]
+    lines.append("axes:")
+    lines += [f"  - {{key: {k}, values: [{', '.join(repr(v) for v in values)}]}}" for k, values in axes]
+    lines += [f"combine: {combine}", f"output: {json.dumps(output)}"]
+    return "\n".join(lines) + "\n"
+
+
+def write_sweeps(args, defaults):
+    """The three sweep files; returns {name: path}."""
+    os.makedirs(args.output, exist_ok=True)
+    base = {"effects.noise.kind": "band_limited", "output.fields_every": 0}
+    base.update(s.partition("=")[::2] for s in args.set)
+    at_level = dict(base, **{"mesh.level": args.at_level})
+    # settings: one point per changed value, every other axis at the scene's value (zip)
+    changes = [("newton", v) for v in args.newton] + [("krylov", v) for v in args.krylov] + \
+              [("contact", v) for v in args.contact]
+    settings_axes = [(SETTING_KEYS[name], [v if n == name else defaults[name] for n, v in changes])
+                     for name in ("newton", "krylov", "contact")]
+    sweeps = {"mesh": (base, [("mesh.level", args.levels)], "product"),
+              "step": (at_level, [("growth.step", args.steps)], "product"),
+              "settings": (at_level, settings_axes, "zip")}
+    paths = {}
+    for name, (overrides, axes, combine) in sweeps.items():
+        paths[name] = os.path.join(args.output, name + ".yaml")
+        with open(paths[name], "w") as f:
+            f.write(sweep_text(args.scene, overrides, axes, os.path.join(args.output, name), combine))
+    return paths
+
+
+def scene_values(args):
+    """The scene's own values (with --set) of the varied settings, from gyrify check."""
+    cmd = [args.gyrify, "check", args.scene] + sum((["--set", s] for s in args.set), [])
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"tools/accuracy.py: {' '.join(cmd)}: {out.stderr.strip() or out.stdout.strip()}")
+    text = out.stdout.split("# mesh")[0]
+    scene = yaml.safe_load("\n".join(line for line in text.splitlines() if not line.startswith("#")))
+    return {name: lookup(scene, key) for name, key in SETTING_KEYS.items()}
+
+
+def lookup(tree, dotted):
+    for k in dotted.split("."):
+        tree = tree[k]
+    return tree
+
+
+def gyrify(args, *words):
+    cmd = [args.gyrify, *words]
+    print("$", " ".join(cmd), flush=True)
+    if subprocess.run(cmd).returncode != 0:
+        sys.exit(f"tools/accuracy.py: {' '.join(cmd)} failed")
+
+
+# ---------------------------------------------------------------- reading
+
+def sweep_results(folder):
+    with open(os.path.join(folder, "manifest.yaml")) as f:
+        return [os.path.join(folder, p["result"]) for p in yaml.safe_load(f)["points"]]
+
+
+def run_row(path, study):
+    """One run: its settings, its quantities (as gyrify sweep reduce takes them: jobs/PhaseMap.cpp)
+    and what it cost."""
+    with gr.Result(path) as r:
+        scene = yaml.safe_load(r.scene.split("\n", 1)[1])
+
+        def last(name):
+            s = r.steps(name)
+            return float(s[-1]) if len(s) else math.nan
+
+        row = {"study": study, "level": scene["mesh"]["level"], "status": r.status,
+               "cells": int(r.file[gr.dataset.mesh_cells].shape[0]), "dofs": 2 * int(r.mesh()[0].shape[0]),
+               "theta_c": r.theta_c, "theta_bifurcation": r.theta_bifurcation,
+               "wavelength": last(gr.step.mean_wavelength),
+               "thickness_ratio": last(gr.step.sulcal_thickness) / last(gr.step.gyral_thickness),
+               "folds": last(gr.step.folds),
+               "wall_s": r.timings().get("total", math.nan),
+               "cpu_s": float(r.attr(gr.attribute.cpu_seconds, math.nan)),
+               "peak_MB": float(r.attr(gr.attribute.peak_memory_bytes, math.nan)) / 1e6,
+               "newton_iterations": int(np.sum(r.steps(gr.step.newton_iterations))),
+               "krylov_iterations": int(np.sum(r.steps(gr.step.linear_iterations)))}
+        row.update({name: lookup(scene, key) for name, key in SETTING_KEYS.items()})
+    return row
+
+
+def extrapolation(sweep_folder):
+    """Per quantity: extrapolated value, error, order, method; and the h of each refinement value."""
+    pm = gr.PhaseMap(os.path.join(sweep_folder, "phase_map.h5"))
+    ref = {q: {"value": float(pm.extrapolated[q][0, 0]), "error": float(pm.error[q][0, 0]),
+               "order": float(pm.order[q][0, 0]), "method": METHOD_NAMES.get(int(pm.method[q][0, 0]), "?")}
+           for q in QUANTITIES}
+    return ref, {float(v): float(h) for v, h in zip(pm.resolution, pm.h[:, 0, 0])}
+
+
+# ---------------------------------------------------------------- models
+
+def power_fit(x, y):
+    """(K, a) of y = K x^a by least squares in log-log, or None with fewer than two positive points."""
+    pts = [(a, b) for a, b in zip(x, y) if a > 0 and b > 0 and math.isfinite(a) and math.isfinite(b)]
+    if len(pts) < 2:
+        return None
+    a, logk = np.polyfit(np.log([p[0] for p in pts]), np.log([p[1] for p in pts]), 1)
+    return [float(math.exp(logk)), float(a)]
+
+
+def error_term(ref, finest_h, finest_value):
+    """[C, p] of C h^p through the finest value and the extrapolated one (p = 1 when linear)."""
+    p = ref["order"] if ref["method"] == "richardson" else 1.0
+    if not (math.isfinite(ref["value"]) and math.isfinite(finest_value)):
+        return None
+    return [abs(finest_value - ref["value"]) / finest_h ** p, p]
+
+
+def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults):
+    mesh = sorted((r for r in rows if r["study"] == "mesh"), key=lambda r: r["level"])
+    steps = sorted((r for r in rows if r["study"] == "step"), key=lambda r: -r["step"])
+    base = next(r for r in steps if r["step"] == defaults["step"]) if any(
+        r["step"] == defaults["step"] for r in steps) else steps[-1]
+    model = {"at_level": at_level, "base_step": base["step"], "quantities": {},
+             "h_of_level": {str(r["level"]): mesh_h[float(r["level"])] for r in mesh},
+             "cells_of_level": {str(r["level"]): r["cells"] for r in mesh},
+             "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
+                      "cells_exponent": (power_fit([r["cells"] for r in mesh[-3:]], [r["wall_s"] for r in mesh[-3:]])
+                                         or [0, 1])[1],
+                      "step_exponent": (power_fit([1 / r["step"] for r in steps], [r["wall_s"] for r in steps])
+                                        or [0, 1])[1]}}
+    for q in QUANTITIES:
+        settings_effect = max([abs(r[q] - base[q]) for r in rows if r["study"] == "settings" and math.isfinite(r[q])]
+                              or [0.0])
+        model["quantities"][q] = {
+            "extrapolated": mesh_ref[q]["value"], "error": mesh_ref[q]["error"],
+            "mesh": error_term(mesh_ref[q], mesh_h[float(mesh[-1]["level"])], mesh[-1][q]),
+            "step": error_term(step_ref[q], steps[-1]["step"], steps[-1][q]),
+            "settings_effect": settings_effect if math.isfinite(settings_effect) else 0.0}
+    return model
+
+
+def level_size(model, level):
+    """(h, cells) of a level: from the study, or beyond it 2x cells and h / sqrt 2 per level."""
+    if str(level) in model["h_of_level"]:
+        return model["h_of_level"][str(level)], model["cells_of_level"][str(level)]
+    finest = max(int(k) for k in model["h_of_level"])
+    return (model["h_of_level"][str(finest)] * 2.0 ** (-(level - finest) / 2),
+            model["cells_of_level"][str(finest)] * 2.0 ** (level - finest))
+
+
+def predict(model, level, step):
+    """(predicted error per quantity, predicted wall seconds on one rank) at (level, step)."""
+    h, cells = level_size(model, level)
+    errors = {}
+    for q, m in model["quantities"].items():
+        e = (m["error"] if math.isfinite(m["error"]) else 0.0) + m["settings_effect"]
+        for term, x in (("mesh", h), ("step", step)):
+            if m[term]:
+                e += m[term][0] * x ** m[term][1]
+        errors[q] = e
+    c = model["cost"]
+    wall = c["wall"] * (cells / c["cells"]) ** c["cells_exponent"] * (c["step"] / step) ** c["step_exponent"]
+    return errors, wall
+
+
+def choose(model, targets):
+    levels = sorted(int(k) for k in model["h_of_level"])
+    best = None
+    for level in range(levels[0], levels[-1] + 3):
+        for step in CANDIDATE_STEPS:
+            errors, wall = predict(model, level, step)
+            if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[3]):
+                best = (level, step, errors, wall)
+    return best
+
+
+def print_choice(model, targets):
+    best = choose(model, targets)
+    wanted = ", ".join(f"{q} to {t:g}" for q, t in targets.items())
+    if best is None:
+        print(f"no setting up to two levels beyond the study is predicted to give {wanted}")
+        return 1
+    level, step, errors, wall = best
+    print(f"cheapest settings predicted to give {wanted}: mesh.level {level}, growth.step {step:g}")
+    for q in targets:
+        print(f"  {q}: predicted error {errors[q]:.3g} (target {targets[q]:g})")
+    print(f"  predicted wall time: {wall:.3g} s on 1 rank")
+    print(f"  --set effects.noise.kind=band_limited --set mesh.level={level} --set growth.step={step:g}")
+    return 0
+
+
+# ---------------------------------------------------------------- output
+
+def pareto(points):
+    """The (time, error) points no other point beats in both, by time."""
+    front, best = [], math.inf
+    for t, e in sorted(p for p in points if math.isfinite(p[0]) and math.isfinite(p[1])):
+        if e < best:
+            front.append((t, e))
+            best = e
+    return front
+
+
+COLUMNS = ["study", "level", "cells", "dofs", "step", "newton", "krylov", "contact"]
+COSTS = ["wall_s", "cpu_s", "peak_MB", "newton_iterations", "krylov_iterations", "status"]
+
+
+def write_tables(output, scene, rows, ref):
+    with open(os.path.join(output, "accuracy.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS + sum(([q, q + "_error"] for q in QUANTITIES), []) + COSTS)
+        for r in rows:
+            w.writerow([r[c] for c in COLUMNS] + sum(([r[q], abs(r[q] - ref[q]["value"])] for q in QUANTITIES), [])
+                       + [r[c] for c in COSTS])
+    with open(os.path.join(output, "accuracy.md"), "w") as f:
+        f.write(f"# Accuracy of {scene}\n\nExtrapolated to the refined mesh (gyrify sweep reduce):\n\n")
+        f.write("| quantity | extrapolated | error | order | method |\n|---|---|---|---|---|\n")
+        for q in QUANTITIES:
+            f.write(f"| {q} | {ref[q]['value']:.6g} | {ref[q]['error']:.2g} | {ref[q]['order']:.3g} | {ref[q]['method']} |\n")
+        f.write("\nEvery run, each quantity with its distance from the extrapolated value:\n\n| "
+                + " | ".join(COLUMNS + list(QUANTITIES) + COSTS[:-1]) + " |\n|" + "---|" * (len(COLUMNS) + len(QUANTITIES) + 5) + "\n")
+        for r in rows:
+            cells = [str(r[c]) for c in COLUMNS] + [f"{r[q]:.5g} ({abs(r[q] - ref[q]['value']):.2g})" for q in QUANTITIES]
+            cells += [f"{r['wall_s']:.1f}", f"{r['cpu_s']:.1f}", f"{r['peak_MB']:.0f}", str(r["newton_iterations"]),
+                      str(r["krylov_iterations"])]
+            f.write("| " + " | ".join(cells) + " |\n")
+
+
+def plot_pareto(output, rows, ref):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    for q in QUANTITIES:
+        pts = [(r["wall_s"], abs(r[q] - ref[q]["value"])) for r in rows]
+        if not any(math.isfinite(e) and e > 0 for _, e in pts):
+            continue
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for study, marker in (("mesh", "o"), ("step", "^"), ("settings", "s")):
+            sel = [(r["wall_s"], abs(r[q] - ref[q]["value"])) for r in rows if r["study"] == study]
+            ax.scatter([p[0] for p in sel], [p[1] for p in sel], marker=marker, label=f"{study} runs")
+        front = pareto(pts)
+        ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1, label="Pareto front")
+        if math.isfinite(ref[q]["error"]) and ref[q]["error"] > 0:
+            ax.axhline(ref[q]["error"], color="gray", lw=0.8, label="error of the extrapolation")
+        ax.set(xscale="log", yscale="log", xlabel="wall time [s], 1 rank", ylabel=f"|{q} - extrapolated|")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(output, f"pareto_{q}.png"), dpi=120)
+        plt.close(fig)
+
+
+def main(argv):
+    args = parse_args(argv)
+    if args.model:
+        with open(args.model) as f:
+            return print_choice(json.load(f), args.targets)
+    defaults = scene_values(args)
+    sweeps = write_sweeps(args, defaults)
+    for name in ("mesh", "step", "settings"):
+        gyrify(args, "sweep", "run", sweeps[name], "-j", str(args.jobs), "--quiet")
+    for name in ("mesh", "step"):
+        gyrify(args, "sweep", "reduce", sweeps[name])
+    mesh_ref, mesh_h = extrapolation(os.path.join(args.output, "mesh"))
+    step_ref, _ = extrapolation(os.path.join(args.output, "step"))
+    rows = [run_row(p, name) for name in ("mesh", "step", "settings") for p in sweep_results(os.path.join(args.output, name))]
+    model = fit_model(rows, mesh_ref, mesh_h, step_ref, args.at_level, defaults)
+    with open(os.path.join(args.output, "model.json"), "w") as f:
+        json.dump(model, f, indent=1)
+    write_tables(args.output, args.scene, rows, mesh_ref)
+    plot_pareto(args.output, rows, mesh_ref)
+    print(f"tools/accuracy.py: {args.output}/accuracy.md, accuracy.csv, pareto_*.png, model.json")
+    return print_choice(model, args.targets) if args.targets else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
