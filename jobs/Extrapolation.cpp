@@ -20,7 +20,7 @@ struct Richardson {
 // an order in [kMinOrder, kMaxOrder]. The ratio (h1^p - h2^p) / (h2^p - h3^p) grows with p.
 std::optional<Richardson> richardson(const double* h, const double* v) {
   const double d1 = v[1] - v[0], d2 = v[2] - v[1];
-  if (!(d1 * d2 > 0.0) || !(std::abs(d2) < std::abs(d1))) return std::nullopt;
+  if (!(d1 * d2 > 0.0)) return std::nullopt;  // not monotone; too slow a decrease fails the order's range
   const double target = d1 / d2;
   const auto ratio = [&](double p) {
     return (std::pow(h[0], p) - std::pow(h[1], p)) / (std::pow(h[1], p) - std::pow(h[2], p));

@@ -1,7 +1,7 @@
 // A quantity computed on several meshes, extrapolated to the infinitely refined mesh
 // (docs/accuracy.md). With the values v_k on meshes of cell size h_k (coarse to fine):
-//   richardson: when the finest three converge monotonically (their two differences of one sign,
-//               the finer one smaller), v(h) = v_inf + C h^p through those three, the observed
+//   richardson: when the finest three converge monotonically (their two differences of one sign),
+//               v(h) = v_inf + C h^p through those three, the observed
 //               order p from (v1 - v2) / (v2 - v3) = (h1^p - h2^p) / (h2^p - h3^p), kept in
 //               [kMinOrder, kMaxOrder]. Its error: the change of v_inf when the next-coarser three
 //               give it instead (when they too converge monotonically), at least a tenth of the

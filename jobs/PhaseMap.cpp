@@ -205,7 +205,11 @@ void write_refinement(ResultFile& out, const MapData& m, const std::string& name
   for (std::size_t c = 0; c < nT * nA; ++c) {
     std::vector<double> h, v;
     for (std::size_t r = 0; r < nR; ++r) h.push_back(m.h[r * nT * nA + c]), v.push_back(mean[r * nT * nA + c]);
-    const Extrapolated e = extrapolate(h, v);
+    Extrapolated e{std::nan(""), std::nan(""), std::nan(""), ExtrapolationMethod::none};
+    try {
+      e = extrapolate(h, v);
+    } catch (const std::invalid_argument&) {  // two resolutions with the same h (one mesh): not extrapolated
+    }
     value[c] = e.value, error[c] = e.error, order[c] = e.order, method[c] = double(e.method);
   }
   out.write_array(name + map::extrapolated_suffix, {nT, nA}, value);

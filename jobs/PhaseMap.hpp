@@ -19,7 +19,8 @@
 //   attributes: sweep_path, sweep_text, git_hash, date, points, points_done, points_failed,
 //               points_missing, failures (one line per failed point with its reason)
 // With a refinement axis (mesh.level or mesh.cells_x, or growth.step; nR values) the datasets
-// above are the finest mesh's (or smallest step's), and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed means),
+// above are the finest mesh's (or smallest step's), and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed
+// means),
 // /<q>_per_seed_by_resolution [nR][nT][nA][nS] and its extrapolation to the refined mesh
 // (jobs/Extrapolation.hpp) /<q>_extrapolated, _error, _order, _method [nT][nA]; with /resolution
 // [nR], /h and /cells [nR][nT][nA] (L_b / nx, or the growth step, and the cell count) and

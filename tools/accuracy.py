@@ -23,8 +23,10 @@ against wall time, the Pareto front drawn) and DIR/model.json (the fitted models
 
 Error model of a setting (level, step): C h^p + D step^q + S + E, with C, p from the mesh
 sweep (p its observed order, or 1 where it fell back to the linear rule), D, q likewise from the
-step sweep, S the largest change any tolerance or contact setting made, E the error of the
-extrapolation itself. Cost model: wall = W (cells / cells_W)^a (step_W / step)^b, W the run at
+step sweep, S the largest change any tolerance or contact setting made, E the errors of the two
+extrapolations themselves; a quantity without a model (a run did not reach it) is promised
+nothing. Quantities at the last step (wavelength, thickness_ratio, folds) compare like with like
+only when every run ends at growth.stop (no growth.stop_after_onset). Cost model: wall = W (cells / cells_W)^a (step_W / step)^b, W the run at
 the settings level, a and b fitted to the runs. --target QUANTITY=ERROR prints the cheapest
 (level, step), up to two levels beyond the study, predicted to meet every target, with the
 predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
@@ -146,22 +148,35 @@ def lookup(tree, dotted):
 
 
 def gyrify(args, *words):
+    """Runs a gyrify command; a sweep whose points partly failed (exit 3) goes on, with NaN there."""
     cmd = [args.gyrify, *words]
     print("$", " ".join(cmd), flush=True)
-    if subprocess.run(cmd).returncode != 0:
-        sys.exit(f"tools/accuracy.py: {' '.join(cmd)} failed")
+    code = subprocess.run(cmd).returncode
+    if code == gr.exit_code.failed and words[:2] == ("sweep", "run"):
+        print(f"tools/accuracy.py: some points of {words[2]} failed; they count as NaN (gyrify sweep status)")
+    elif code != 0:
+        sys.exit(f"tools/accuracy.py: {' '.join(cmd)} exited with {code}")
 
 
 # ---------------------------------------------------------------- reading
 
 def sweep_results(folder):
+    """(scene file, result file) of every point of a sweep."""
     with open(os.path.join(folder, "manifest.yaml")) as f:
-        return [os.path.join(folder, p["result"]) for p in yaml.safe_load(f)["points"]]
+        return [(os.path.join(folder, p["scene"]), os.path.join(folder, p["result"])) for p in yaml.safe_load(f)["points"]]
 
 
-def run_row(path, study):
+def run_row(scene_path, path, study):
     """One run: its settings, its quantities (as gyrify sweep reduce takes them: jobs/PhaseMap.cpp)
-    and what it cost."""
+    and what it cost; NaN where the run did not finish."""
+    if not os.path.exists(path):
+        with open(scene_path) as f:
+            scene = yaml.safe_load(f)
+        row = {k: math.nan for k in ("cells", "dofs", "wall_s", "cpu_s", "peak_MB", "newton_iterations",
+                                     "krylov_iterations") + tuple(QUANTITIES)}
+        row.update({"study": study, "level": scene["mesh"]["level"], "status": "missing"})
+        row.update({name: lookup(scene, key) for name, key in SETTING_KEYS.items()})
+        return row
     with gr.Result(path) as r:
         scene = yaml.safe_load(r.scene.split("\n", 1)[1])
 
@@ -170,10 +185,11 @@ def run_row(path, study):
             return float(s[-1]) if len(s) else math.nan
 
         row = {"study": study, "level": scene["mesh"]["level"], "status": r.status,
-               "cells": int(r.file[gr.dataset.mesh_cells].shape[0]), "dofs": 2 * int(r.mesh()[0].shape[0]),
+               "cells": int(r.file[gr.dataset.mesh_cells].shape[0]),
+               "dofs": 2 * int(np.count_nonzero(r.mesh()[0][:, 1] > 0.0)),  # the bottom row is clamped
                "theta_c": r.theta_c, "theta_bifurcation": r.theta_bifurcation,
                "wavelength": last(gr.step.mean_wavelength),
-               "thickness_ratio": last(gr.step.sulcal_thickness) / last(gr.step.gyral_thickness),
+               "thickness_ratio": float(np.float64(last(gr.step.sulcal_thickness)) / last(gr.step.gyral_thickness)),
                "folds": last(gr.step.folds),
                "wall_s": r.timings().get("total", math.nan),
                "cpu_s": float(r.attr(gr.attribute.cpu_seconds, math.nan)),
@@ -229,7 +245,7 @@ def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults):
         settings_effect = max([abs(r[q] - base[q]) for r in rows if r["study"] == "settings" and math.isfinite(r[q])]
                               or [0.0])
         model["quantities"][q] = {
-            "extrapolated": mesh_ref[q]["value"], "error": mesh_ref[q]["error"],
+            "extrapolated": mesh_ref[q]["value"], "error": mesh_ref[q]["error"], "step_error": step_ref[q]["error"],
             "mesh": error_term(mesh_ref[q], mesh_h[float(mesh[-1]["level"])], mesh[-1][q]),
             "step": error_term(step_ref[q], steps[-1]["step"], steps[-1][q]),
             "settings_effect": settings_effect if math.isfinite(settings_effect) else 0.0}
@@ -250,11 +266,12 @@ def predict(model, level, step):
     h, cells = level_size(model, level)
     errors = {}
     for q, m in model["quantities"].items():
-        e = (m["error"] if math.isfinite(m["error"]) else 0.0) + m["settings_effect"]
-        for term, x in (("mesh", h), ("step", step)):
-            if m[term]:
-                e += m[term][0] * x ** m[term][1]
-        errors[q] = e
+        # Without a model of a term (a quantity some run did not reach) nothing is promised.
+        if not (m["mesh"] and m["step"] and math.isfinite(m["error"]) and math.isfinite(m["step_error"])):
+            errors[q] = math.inf
+            continue
+        errors[q] = (m["error"] + m["step_error"] + m["settings_effect"] + m["mesh"][0] * h ** m["mesh"][1]
+                     + m["step"][0] * step ** m["step"][1])
     c = model["cost"]
     wall = c["wall"] * (cells / c["cells"]) ** c["cells_exponent"] * (c["step"] / step) ** c["step_exponent"]
     return errors, wall
@@ -315,7 +332,7 @@ def write_tables(output, scene, rows, ref):
         for q in QUANTITIES:
             f.write(f"| {q} | {ref[q]['value']:.6g} | {ref[q]['error']:.2g} | {ref[q]['order']:.3g} | {ref[q]['method']} |\n")
         f.write("\nEvery run, each quantity with its distance from the extrapolated value:\n\n| "
-                + " | ".join(COLUMNS + list(QUANTITIES) + COSTS[:-1]) + " |\n|" + "---|" * (len(COLUMNS) + len(QUANTITIES) + 5) + "\n")
+                + " | ".join(COLUMNS + list(QUANTITIES) + COSTS[:-1]) + " |\n|" + "---|" * (len(COLUMNS) + len(QUANTITIES) + len(COSTS) - 1) + "\n")
         for r in rows:
             cells = [str(r[c]) for c in COLUMNS] + [f"{r[q]:.5g} ({abs(r[q] - ref[q]['value']):.2g})" for q in QUANTITIES]
             cells += [f"{r['wall_s']:.1f}", f"{r['cpu_s']:.1f}", f"{r['peak_MB']:.0f}", str(r["newton_iterations"]),
@@ -359,7 +376,8 @@ def main(argv):
         gyrify(args, "sweep", "reduce", sweeps[name])
     mesh_ref, mesh_h = extrapolation(os.path.join(args.output, "mesh"))
     step_ref, _ = extrapolation(os.path.join(args.output, "step"))
-    rows = [run_row(p, name) for name in ("mesh", "step", "settings") for p in sweep_results(os.path.join(args.output, name))]
+    rows = [run_row(scene, result, name) for name in ("mesh", "step", "settings")
+            for scene, result in sweep_results(os.path.join(args.output, name))]
     model = fit_model(rows, mesh_ref, mesh_h, step_ref, args.at_level, defaults)
     with open(os.path.join(args.output, "model.json"), "w") as f:
         json.dump(model, f, indent=1)

@@ -19,6 +19,10 @@ double inverse_thickness_integral(const ThicknessSpec& t, double x) {
   return (periods * 2.0 * M_PI / c + G) / k;
 }
 
+bool follows_thickness(const Scene& scene) {
+  return scene.mesh.columns == "follow_thickness" && scene.geometry.thickness.amplitude > 0.0;
+}
+
 double thickness_per_width(const Scene& scene, int nx) {
   const ThicknessSpec& t = scene.geometry.thickness;
   return nx * std::sqrt(t.base * t.base - t.amplitude * t.amplitude) / scene.geometry.width;
@@ -36,6 +40,7 @@ double solve_position(const ThicknessSpec& t, double target, double lo, double h
     if (f == 0.0) return x;
     (f > 0.0 ? hi : lo) = x;
     const double next = x - f * T(x);
+    if (next == x) return x;  // converged to rounding
     x = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
   return x;
@@ -47,7 +52,7 @@ std::vector<double> column_positions(const Scene& scene, int nx) {
   const double L = scene.geometry.width;
   std::vector<double> x(std::size_t(nx) + 1);
   for (int i = 0; i <= nx; ++i) x[i] = L * i / nx;
-  if (scene.mesh.columns == "uniform" || scene.geometry.thickness.amplitude == 0.0) return x;
+  if (!follows_thickness(scene)) return x;
   const ThicknessSpec& t = scene.geometry.thickness;
   const double total = inverse_thickness_integral(t, L);
   for (int i = 1; i < nx; ++i) x[i] = solve_position(t, total * i / nx, x[i - 1], L);

@@ -39,8 +39,9 @@ int rows_or_throw(double rows, const char* what) {
 // is wide (at least mesh.gray_cells of them). Below the interface the columns blend back to
 // uniform ones: node row k stands at x = (1 - b_k) x_uniform + b_k x_graded (a blend of two
 // increasing sequences, so x stays increasing along a row), with b falling linearly from 1 at the
-// interface to 0 at the depth M / kMaxTilt under the thinnest cortex, M = max |x_graded - x_uniform|:
-// the column lines lean at most kMaxTilt from the vertical. The white cells under the thinnest
+// interface to 0 at the depth M / kMaxTilt under the thinnest cortex, M = max |x_graded - x_uniform|
+// (or less than 0 at the bottom of a shallower slab): the column lines lean at most kMaxTilt from
+// the vertical. The white cells under the thinnest
 // cortex start at T_min / n_gray, grow by `grading` and stay within max_aspect of their width;
 // those under the thickest start at T_max / n_gray, with the ratio that fills its depth in as
 // many rows. Every column's rows are the blend of the two layouts (as fractions of its depth) by
@@ -93,7 +94,7 @@ GradedRows graded_rows(const Scene& scene, int nx) {
   rows.thin = white_layout(m, T_min / rows.n_gray, g.height - T_min, w_uniform, T_min / rows.per_width, blend_depth,
                            m.grading, 0);
   rows.n_white = int(rows.thin.size());
-  // The thickest column: the ratio r in [1, grading] whose n_white rows fill its depth.
+  // The thickest column: the ratio r in [0.5, grading] whose n_white rows fill its depth.
   const double depth = g.height - T_max, h0 = T_max / rows.n_gray, w_thick = T_max / rows.per_width;
   const auto filled = [&](double r) {
     double d = 0.0, h = h0;
@@ -113,7 +114,6 @@ GradedRows graded_rows(const Scene& scene, int nx) {
     d += f * (g.height - T_min);
     rows.blend.push_back(std::max(0.0, 1.0 - d / blend_depth));
   }
-  rows.blend.back() = 0.0;  // the bottom row: uniform
   return rows;
 }
 
@@ -145,7 +145,7 @@ ColumnLayout column_layout(const Scene& scene, int nx) {
 }
 
 MeshRows mesh_rows(const Scene& scene, int nx) {
-  if (scene.mesh.columns == "follow_thickness") {
+  if (follows_thickness(scene)) {
     const GradedRows rows = graded_rows(scene, nx);
     return {rows.n_gray, rows.n_white};
   }
@@ -185,7 +185,7 @@ MeshSize mesh_size(const Scene& scene) {
 }
 
 SlabMesh::SlabMesh(const Scene& scene)
-    : width_(scene.geometry.width), height_(scene.geometry.height), uniform_(scene.mesh.columns == "uniform") {
+    : width_(scene.geometry.width), height_(scene.geometry.height), uniform_(!follows_thickness(scene)) {
   const MeshSize size = mesh_size(scene);
   nx_ = size.nx;
   n_gray_ = size.n_gray;
@@ -260,7 +260,9 @@ std::array<double, 8> SlabMesh::cell_coords(std::int64_t cell) const {
   for (int a = 0; a < 4; ++a) {
     const auto p = node_position(n[a]);
     const bool right = (a == 1 || a == 2);
-    X[2 * a] = right && n[a] % nx_ == 0 ? p[0] + width_ : p[0];  // unwrapped across the seam
+    // Unwrapped across the seam (uniform columns: as i L_b / nx is written everywhere else).
+    const bool seam = right && n[a] % nx_ == 0;
+    X[2 * a] = !seam ? p[0] : uniform_ ? width_ * nx_ / nx_ : p[0] + width_;
     X[2 * a + 1] = p[1];
   }
   return X;

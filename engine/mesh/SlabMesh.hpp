@@ -9,9 +9,9 @@
 // gray cell height, with cell heights bounded by max_aspect * (L_b / nx), then scaled per column to
 // fill the depth H - T(x). With mesh.columns = follow_thickness the columns stand closer where the
 // cortex is thinner (engine/mesh/ColumnPositions.hpp): every column has n_gray cells about as high
-// as it is wide; below the interface the columns blend back to uniform ones with depth, and each
-// column grades its own white cells (first cell T(x) / n_gray, ratio at most `grading`, height at
-// most max_aspect x its width) over the common number of white rows.
+// as it is wide; below the interface the columns blend back to uniform ones with depth, and the
+// white rows are a blend, by the local thickness, of those graded under the thinnest and under
+// the thickest cortex (SlabMesh.cpp, graded_rows).
 #pragma once
 
 #include <array>
@@ -55,6 +55,7 @@ class SlabMesh {
   double width() const { return width_; }
   // The narrowest column (L_b / nx for uniform columns).
   double min_column_width() const { return min_width_; }
+  bool uniform_columns() const { return uniform_; }
   double height() const { return height_; }
 
   std::int64_t node_id(int i, int j) const { return std::int64_t(j) * nx_ + ((i % nx_ + nx_) % nx_); }

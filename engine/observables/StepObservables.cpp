@@ -32,6 +32,12 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
       g.top_uy.push_back(u_surface[2 * k + 1]);
     }
   }
+  // A fold is a sulcus at least a quarter of the mean (reference) cortical thickness deep.
+  double thickness = 0.0;
+  for (int i = 0; i < mesh.nx(); ++i)
+    thickness +=
+        mesh.node_position(mesh.node_id(i, mesh.ny()))[1] - mesh.node_position(mesh.node_id(i, mesh.n_white()))[1];
+  g.fold_depth = 0.25 * thickness / mesh.nx();
   SurfaceSelection what;
   what.contour_length = spec.wants("contour_length");
   what.curvature = spec.wants("curvature");

@@ -138,14 +138,16 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
 namespace {
 
 // The spectrum of u_y along the top surface, <k> and <lambda_F>, into o (with a share: the
-// modes m = part (mod parts) here, the rest summed in).
+// blocks of modes of this part here, the rest summed in).
 void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, SurfaceObservables& o) {
   const std::size_t n = g.X.size();
 
   // h_m = (1/L_b) integral of u_y exp(-i k_m X) dX by the periodic trapezoidal rule on the nodes
   // (weights w_j = (X_{j+1} - X_{j-1}) / 2; L_b / n on uniform columns, where it is the plain
-  // DFT). O(n^2): the powers z_j^m of z_j = exp(-i 2 pi X_j / L_b) are kept per node, advanced by
-  // z_j^parts per mode and recomputed exactly every 64 modes so that rounding does not grow.
+  // DFT). O(n^2): the modes go in blocks of kBlock, block b to the part b (mod parts); in a block
+  // the powers z_j^m of z_j = exp(-i 2 pi X_j / L_b) start exactly at the block's first mode and
+  // are advanced by z_j, so every mode is computed alike whatever the number of parts.
+  constexpr std::size_t kBlock = 64;
   const long nl = static_cast<long>(n);
   std::vector<double> w(n);
   for (long j = 0; j < nl; ++j) {
@@ -154,21 +156,20 @@ void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, Surfa
     w[j] = 0.5 * (next - prev) * g.top_uy[j] / g.width;
   }
   const auto power = [&](std::size_t j, double m) { return std::polar(1.0, -2.0 * kPi * m * g.X[j] / g.width); };
-  std::vector<std::complex<double>> zm(n), step(n);
+  std::vector<std::complex<double>> z(n), zm(n);
+  for (std::size_t j = 0; j < n; ++j) z[j] = power(j, 1.0);
   const std::size_t modes = n / 2;
   o.spectrum.assign(modes, 0.0);
-  std::size_t count = 0;
-  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts, ++count) {
-    std::complex<double> h = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (count % 64 == 0) {
-        zm[j] = power(j, double(mode));
-        if (count == 0) step[j] = power(j, double(share.parts));
+  for (std::size_t first = 1 + share.part * kBlock; first <= modes; first += share.parts * kBlock) {
+    for (std::size_t j = 0; j < n; ++j) zm[j] = power(j, double(first));
+    for (std::size_t mode = first; mode < first + kBlock && mode <= modes; ++mode) {
+      std::complex<double> h = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        h += w[j] * zm[j];
+        zm[j] *= z[j];
       }
-      h += w[j] * zm[j];
-      zm[j] *= step[j];
+      o.spectrum[mode - 1] = std::norm(h);
     }
-    o.spectrum[mode - 1] = std::norm(h);
   }
   if (share.parts > 1) share.sum(o.spectrum);
   double num = 0.0, den = 0.0;
@@ -238,8 +239,8 @@ SurfaceObservables measure_surface(const SurfaceGeometry& g, const SurfaceSelect
   return o;
 }
 
-// From the highest crest once around the period: a minimum counts once the height has risen a
-// tenth of the range above it, after which the next one may start only once the height has
+// From the highest crest once around the period: a minimum counts once the height has risen
+// delta above it, after which the next one may start only once the height has
 // fallen as much below the crest in between (hysteresis: ripples smaller than that are no folds).
 int count_folds(const SurfaceGeometry& g) {
   validate(g);
@@ -251,7 +252,7 @@ int count_folds(const SurfaceGeometry& g) {
     if (y > hi) hi = y, top = k;
     lo = std::min(lo, y);
   }
-  const double delta = 0.1 * (hi - lo);
+  const double delta = std::max(0.1 * (hi - lo), g.fold_depth);
   if (!(delta > 0.0)) return 0;
   int folds = 0;
   bool descending = true;  // looking for the next minimum

@@ -21,6 +21,7 @@ struct SurfaceGeometry {
   std::vector<double> interface;  // deformed gray/white interface positions, 2 per node, same
                                   // columns (any count >= 2 is accepted)
   std::vector<double> top_uy;     // u_y of the top-surface nodes (spectrum, material coordinate)
+  double fold_depth = 0.0;        // the shallowest sulcus that count_folds counts [cm]
 };
 
 struct SurfaceObservables {
@@ -32,8 +33,7 @@ struct SurfaceObservables {
   double mean_wavenumber = 0.0;    // sum k |h_k|^2 / sum |h_k|^2, k = 2 pi m / L_b (NaN if all 0)
   double mean_wavelength = 0.0;    // 2 pi / mean_wavenumber (NaN if the spectrum is all zero)
   std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. n/2 (index 0 -> mode 1)
-  double folds = 0.0;              // sulci: minima of the top's height at least a tenth of its
-                                   // height range deeper than the crests on either side
+  double folds = 0.0;              // sulci: count_folds
 };
 
 // Which groups measure_surface computes; the others are left NaN (spectrum: empty). The
@@ -66,7 +66,7 @@ std::vector<double> surface_curvature(const SurfaceGeometry& g);
 // Node weights l_i = half the lengths of the two top segments at node i.
 std::vector<double> surface_node_weights(const SurfaceGeometry& g);
 // The number of sulci of the top surface: minima of its height y whose depth below the crests
-// on both sides is at least a tenth of max y - min y (0 when the surface is flat).
+// on both sides is at least a tenth of max y - min y and at least g.fold_depth (0 when flat).
 int count_folds(const SurfaceGeometry& g);
 // Distance from each top node to the (periodic) deformed interface polyline; with a share, only
 // the nodes i = part (mod parts), the others 0.

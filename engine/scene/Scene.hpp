@@ -74,7 +74,7 @@ struct NoiseSpec {
 // stiffness * E_GM / (distance x cell width)^2.
 struct ContactSpec {
   bool enabled = true;
-  double distance = 0.5;   // activation distance d_hat as a fraction of the cell width L_b / nx
+  double distance = 0.5;   // activation distance d_hat as a fraction of the (narrowest) cell width
   double stiffness = 0.1;  // dimensionless barrier strength
 };
 
@@ -135,7 +135,7 @@ struct ObservablesSpec {
   //   thickness           /steps/{mean,sulcal,gyral}_thickness
   //   spectrum            /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum
   //   self_intersections  /steps/self_intersections
-  //   folds               /steps/folds (sulci at least a tenth of the surface's depth range deep)
+  //   folds               /steps/folds (sulci: engine/observables/SurfaceObservables.hpp)
   //   bifurcation         theta_bifurcation (a second, noise-free continuation; solvers/)
   static std::vector<std::string> all() {
     return {"contour_length", "curvature", "thickness", "spectrum", "self_intersections", "folds", "bifurcation"};

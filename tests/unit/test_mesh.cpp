@@ -152,3 +152,15 @@ TEST(SlabMesh, ColumnsFollowTheThickness) {
   EXPECT_GE(T.min() / (uniform.width() / uniform.nx()), T.min() / mesh.min_column_width() * (1 - 1e-3));
   EXPECT_GT(double(uniform.num_cells()) / mesh.num_cells(), 3.0);
 }
+
+// With a uniform thickness the columns have nothing to follow: the mesh is the uniform one.
+TEST(SlabMesh, ColumnsFollowingAUniformThicknessAreUniform) {
+  Scene s;
+  s.mesh.level = 11;
+  Scene g = s;
+  g.mesh.columns = "follow_thickness";
+  const SlabMesh a(s), b(g);
+  ASSERT_EQ(a.num_nodes(), b.num_nodes());
+  for (std::int64_t n = 0; n < a.num_nodes(); ++n) EXPECT_EQ(a.node_position(n), b.node_position(n)) << n;
+  EXPECT_TRUE(b.uniform_columns());
+}
