@@ -4,7 +4,7 @@
   tools/accuracy.py SCENE.yaml [-o DIR] [--levels 10:15] [--at-level L] [--steps 0.02,0.01,0.005]
                     [--newton 1e-6,1e-10] [--krylov 1e-4,1e-8] [--contact 0.25] [-j N]
                     [--set KEY=VALUE]... [--target QUANTITY=ERROR]...
-  tools/accuracy.py --model DIR/model.json --target QUANTITY=ERROR...
+  tools/accuracy.py [SCENE.yaml] --model DIR/model.json --target QUANTITY=ERROR...
 
 Runs the scene as three sweeps (gyrify sweep run; a rerun skips the points that are done), all
 with the band-limited perturbation (effects.noise.kind: band_limited, the same field on every
@@ -30,7 +30,9 @@ only when every run ends at growth.stop (no growth.stop_after_onset). Cost model
 the settings level, a and b fitted to the runs. --target QUANTITY=ERROR prints the cheapest
 (level, step), up to two levels beyond the study, predicted to meet every target, with the
 predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
-models (of a scene of the same class) and runs nothing.
+models and runs nothing: for SCENE, if given (a scene of the same class), with its own cell size
+per level measured against its base thickness (the mesh error depends on h / T0) and its own
+cell counts.
 
 Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
 Exit status: 0, or 1 when no setting is predicted to meet the targets.
@@ -40,6 +42,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -130,15 +133,35 @@ def write_sweeps(args, defaults):
     return paths
 
 
-def scene_values(args):
-    """The scene's own values (with --set) of the varied settings, from gyrify check."""
-    cmd = [args.gyrify, "check", args.scene] + sum((["--set", s] for s in args.set), [])
+def checked_scene(args, *extra):
+    """(the resolved scene, its mesh's columns and cells) from gyrify check, with --set and `extra`."""
+    cmd = [args.gyrify, "check", args.scene] + sum((["--set", s] for s in args.set + list(extra)), [])
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode != 0:
         sys.exit(f"tools/accuracy.py: {' '.join(cmd)}: {out.stderr.strip() or out.stdout.strip()}")
-    text = out.stdout.split("# mesh")[0]
+    text, mesh = out.stdout.split("# mesh")[:2]
     scene = yaml.safe_load("\n".join(line for line in text.splitlines() if not line.startswith("#")))
+    cells, nx = re.search(r"cells: (\d+)\s+\((\d+) along x", mesh).groups()
+    return scene, int(nx), int(cells)
+
+
+def scene_values(args):
+    """The scene's own values (with --set) of the varied settings."""
+    scene = checked_scene(args)[0]
     return {name: lookup(scene, key) for name, key in SETTING_KEYS.items()}
+
+
+def adapt(model, args):
+    """A stored study's model for another scene of its class: by scale invariance the mesh error
+    depends on h / T0, so the scene's own cell size per level enters as h T0_study / T0_scene, and
+    its own cell counts enter the cost."""
+    levels = sorted(int(k) for k in model["h_of_level"])
+    h_of, cells_of = {}, {}
+    for level in range(levels[0], levels[-1] + 3):
+        scene, nx, cells = checked_scene(args, f"mesh.level={level}")
+        h_of[str(level)] = scene["geometry"]["width"] / nx * model["T0"] / scene["geometry"]["thickness"]["base"]
+        cells_of[str(level)] = cells
+    return dict(model, h_of_level=h_of, cells_of_level=cells_of)
 
 
 def lookup(tree, dotted):
@@ -228,12 +251,12 @@ def error_term(ref, finest_h, finest_value):
     return [abs(finest_value - ref["value"]) / finest_h ** p, p]
 
 
-def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults):
+def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults, T0):
     mesh = sorted((r for r in rows if r["study"] == "mesh"), key=lambda r: r["level"])
     steps = sorted((r for r in rows if r["study"] == "step"), key=lambda r: -r["step"])
     base = next(r for r in steps if r["step"] == defaults["step"]) if any(
         r["step"] == defaults["step"] for r in steps) else steps[-1]
-    model = {"at_level": at_level, "base_step": base["step"], "quantities": {},
+    model = {"at_level": at_level, "base_step": base["step"], "T0": T0, "quantities": {},
              "h_of_level": {str(r["level"]): mesh_h[float(r["level"])] for r in mesh},
              "cells_of_level": {str(r["level"]): r["cells"] for r in mesh},
              "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
@@ -367,7 +390,8 @@ def main(argv):
     args = parse_args(argv)
     if args.model:
         with open(args.model) as f:
-            return print_choice(json.load(f), args.targets)
+            model = json.load(f)
+        return print_choice(adapt(model, args) if args.scene else model, args.targets)
     defaults = scene_values(args)
     sweeps = write_sweeps(args, defaults)
     for name in ("mesh", "step", "settings"):
@@ -378,7 +402,8 @@ def main(argv):
     step_ref, _ = extrapolation(os.path.join(args.output, "step"))
     rows = [run_row(scene, result, name) for name in ("mesh", "step", "settings")
             for scene, result in sweep_results(os.path.join(args.output, name))]
-    model = fit_model(rows, mesh_ref, mesh_h, step_ref, args.at_level, defaults)
+    T0 = float(gr.PhaseMap(os.path.join(args.output, "mesh", "phase_map.h5")).T0[0])
+    model = fit_model(rows, mesh_ref, mesh_h, step_ref, args.at_level, defaults, T0)
     with open(os.path.join(args.output, "model.json"), "w") as f:
         json.dump(model, f, indent=1)
     write_tables(args.output, args.scene, rows, mesh_ref)

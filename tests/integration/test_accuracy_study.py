@@ -4,7 +4,8 @@
   - the order gyrify sweep reduce reports is within 0.5 of the order fitted to all five meshes
     (least squares of log |theta_c - extrapolated| against log h);
   - --target theta_c=0.04 picks a setting, and a run with it meets the target (its theta_c is
-    within 0.04 of the extrapolated value), and the stored model (--model) picks the same.
+    within 0.04 of the extrapolated value), and the stored model (--model, alone and adapted to
+    the same scene) picks the same.
 Usage: test_accuracy_study.py GYRIFY WORK_DIR
 """
 import json
@@ -73,10 +74,11 @@ def main(gyrify, work):
         print(f"--target theta_c={TARGET}: level {level}, step {step}: actual error {actual:.4f}")
         if not actual <= TARGET:
             problems.append(f"the chosen setting misses the target: error {actual:.4f} > {TARGET}")
-        again = subprocess.run(tool + ["--model", os.path.join(out, "model.json"), "--target", f"theta_c={TARGET}"],
-                               capture_output=True, text=True)
-        if chosen.group(0) not in again.stdout:
-            problems.append("--model chose differently:\n" + again.stdout)
+        for scene_arg in ([], [scene]):  # the stored model alone, and adapted to the same scene
+            again = subprocess.run(tool + scene_arg + ["--model", os.path.join(out, "model.json"), "--target",
+                                                       f"theta_c={TARGET}"], capture_output=True, text=True)
+            if chosen.group(0) not in again.stdout:
+                problems.append("--model chose differently:\n" + again.stdout + again.stderr)
     with open(os.path.join(out, "model.json")) as f:
         json.load(f)
     for p in problems:

@@ -1,5 +1,6 @@
 // No scene-specific solver budgets: every shipped scene of configs/paper/ and configs/stability/
-// (the impossible-tolerance case aside, which must fail) reaches its growth.stop with the default
+// (the impossible-tolerance case aside, which must fail), and configs/scenes/thin_uneven.yaml
+// (columns that follow the thickness), reaches its growth.stop with the default
 // solver settings, at its shipped resolution and finer, on 1 and 2 ranks, with every invariant of
 // tests/stability/Invariants.hpp. "Finer by k levels" is mesh.level + k for a scene given by
 // level; for one given by mesh.cells_x, k = 1 takes 1.5 times and k = 2 twice the columns
@@ -73,6 +74,7 @@ const char* const kScenes[] = {"paper/brain_section_1",
                                "paper/growth_history",
                                "paper/homogeneous",
                                "paper/inhomogeneous",
+                               "scenes/thin_uneven",
                                "stability/coarsest_mesh",
                                "stability/contact_off",
                                "stability/contact_on",
@@ -85,7 +87,7 @@ const char* const kScenes[] = {"paper/brain_section_1",
 
 // The scenes left to the slow label although at the shipped resolution (2 to 5 minutes each).
 bool costly(const Corner& c) {
-  for (const char* scene : {"stability/thin_uneven", "paper/homogeneous", "paper/brain_section_3"})
+  for (const char* scene : {"stability/thin_uneven", "scenes/thin_uneven", "paper/homogeneous", "paper/brain_section_3"})
     if (std::string(c.scene) == scene) return true;
   return false;
 }
