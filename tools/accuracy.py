@@ -203,9 +203,9 @@ def run_row(scene_path, path, study):
     with gr.Result(path) as r:
         scene = yaml.safe_load(r.scene.split("\n", 1)[1])
 
-        def last(name):
+        def last(name):  # at growth.stop only: a run that failed on the way has no final state
             s = r.steps(name)
-            return float(s[-1]) if len(s) else math.nan
+            return float(s[-1]) if len(s) and gr.run_status(r.status) == gr.status.converged else math.nan
 
         row = {"study": study, "level": scene["mesh"]["level"], "status": r.status,
                "cells": int(r.file[gr.dataset.mesh_cells].shape[0]),

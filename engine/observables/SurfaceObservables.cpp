@@ -1,7 +1,7 @@
 #include "engine/observables/SurfaceObservables.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <complex>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -137,39 +137,60 @@ std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceSha
 
 namespace {
 
-// The spectrum of u_y along the top surface, <k> and <lambda_F>, into o (with a share: the
-// blocks of modes of this part here, the rest summed in).
-void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, SurfaceObservables& o) {
+// u_y on N uniformly spaced points X_0 + i L_b / N: the nodes themselves when they are uniform,
+// otherwise the periodic piecewise-linear interpolant at N = L_b / (the smallest node spacing),
+// so that the finest part of the surface is not undersampled (a DFT straight on nonuniform
+// nodes aliases the short folds of the fine part into every mode).
+std::vector<double> uniform_samples(const SurfaceGeometry& g) {
   const std::size_t n = g.X.size();
-
-  // h_m = (1/L_b) integral of u_y exp(-i k_m X) dX by the periodic trapezoidal rule on the nodes
-  // (weights w_j = (X_{j+1} - X_{j-1}) / 2; L_b / n on uniform columns, where it is the plain
-  // DFT). O(n^2): the modes go in blocks of kBlock, block b to the part b (mod parts); in a block
-  // the powers z_j^m of z_j = exp(-i 2 pi X_j / L_b) start exactly at the block's first mode and
-  // are advanced by z_j, so every mode is computed alike whatever the number of parts.
-  constexpr std::size_t kBlock = 64;
-  const long nl = static_cast<long>(n);
-  std::vector<double> w(n);
-  for (long j = 0; j < nl; ++j) {
-    const double next = j + 1 < nl ? g.X[j + 1] : g.X[0] + g.width;
-    const double prev = j > 0 ? g.X[j - 1] : g.X[nl - 1] - g.width;
-    w[j] = 0.5 * (next - prev) * g.top_uy[j] / g.width;
+  double smallest = g.X[0] + g.width - g.X[n - 1];
+  bool uniform = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = (j + 1 < n ? g.X[j + 1] : g.X[0] + g.width) - g.X[j];
+    smallest = std::min(smallest, dx);
+    uniform = uniform && std::abs(dx - g.width / double(n)) <= 1e-9 * g.width;
   }
-  const auto power = [&](std::size_t j, double m) { return std::polar(1.0, -2.0 * kPi * m * g.X[j] / g.width); };
-  std::vector<std::complex<double>> z(n), zm(n);
-  for (std::size_t j = 0; j < n; ++j) z[j] = power(j, 1.0);
+  if (uniform) return g.top_uy;
+  const std::size_t N = std::size_t(std::ceil(g.width / smallest - 1e-6));
+  std::vector<double> u(N);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double x = g.X[0] + g.width * double(i) / double(N);
+    while (j + 1 < n && g.X[j + 1] <= x) ++j;
+    const double x1 = j + 1 < n ? g.X[j + 1] : g.X[0] + g.width;
+    const double u1 = g.top_uy[(j + 1) % n], t = (x - g.X[j]) / (x1 - g.X[j]);
+    u[i] = g.top_uy[j] + t * (u1 - g.top_uy[j]);
+  }
+  return u;
+}
+
+// The spectrum of u_y along the top surface, <k> and <lambda_F>, into o (with a share: the
+// modes m = part (mod parts) here, the rest summed in).
+void measure_spectrum(const SurfaceGeometry& g, const SurfaceShare& share, SurfaceObservables& o) {
+  const std::vector<double> u = uniform_samples(g);
+  const std::size_t n = u.size();
+
+  // Plain O(n^2) DFT, h_m = (1/n) sum_j u_j exp(-2 pi i m j / n), with exact twiddle indices
+  // (m j mod n) into a table of cos/sin(2 pi r / n). The phase of X[0] does not change |h_m|.
+  std::vector<double> c(n), s(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    c[r] = std::cos(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
+    s[r] = std::sin(2.0 * kPi * static_cast<double>(r) / static_cast<double>(n));
+  }
   const std::size_t modes = n / 2;
   o.spectrum.assign(modes, 0.0);
-  for (std::size_t first = 1 + share.part * kBlock; first <= modes; first += share.parts * kBlock) {
-    for (std::size_t j = 0; j < n; ++j) zm[j] = power(j, double(first));
-    for (std::size_t mode = first; mode < first + kBlock && mode <= modes; ++mode) {
-      std::complex<double> h = 0.0;
-      for (std::size_t j = 0; j < n; ++j) {
-        h += w[j] * zm[j];
-        zm[j] *= z[j];
-      }
-      o.spectrum[mode - 1] = std::norm(h);
+  for (std::size_t mode = 1 + share.part; mode <= modes; mode += share.parts) {
+    double re = 0.0, im = 0.0;
+    std::size_t r = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      re += u[j] * c[r];
+      im -= u[j] * s[r];
+      r += mode;
+      if (r >= n) r -= n;
     }
+    re /= static_cast<double>(n);
+    im /= static_cast<double>(n);
+    o.spectrum[mode - 1] = re * re + im * im;
   }
   if (share.parts > 1) share.sum(o.spectrum);
   double num = 0.0, den = 0.0;

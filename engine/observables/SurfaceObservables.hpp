@@ -32,7 +32,8 @@ struct SurfaceObservables {
   double gyral_thickness = 0.0;    // ... over nodes with k < 0 (NaN if none)
   double mean_wavenumber = 0.0;    // sum k |h_k|^2 / sum |h_k|^2, k = 2 pi m / L_b (NaN if all 0)
   double mean_wavelength = 0.0;    // 2 pi / mean_wavenumber (NaN if the spectrum is all zero)
-  std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. n/2 (index 0 -> mode 1)
+  std::vector<double> spectrum;    // |h_m|^2 for m = 1 .. N/2 (index 0 -> mode 1); N = n on uniform
+                                   // nodes, L_b / (smallest spacing) otherwise (resampled)
   double folds = 0.0;              // sulci: count_folds
 };
 

@@ -140,6 +140,36 @@ TEST(SurfaceObservables, PureModeSpectrumOnGradedNodes) {
   EXPECT_GT(err[1] / err[2], 3.0);
 }
 
+// Short folds where the nodes are dense (a wave packet of 40 periods per L_b around the densest
+// node spacing) beside long ones: the spectrum has no power far above the packet's wavenumber
+// (a DFT straight on the nonuniform nodes would alias the packet into every mode), and the mean
+// wavelength is that of the uniformly sampled surface to 1 %.
+TEST(SurfaceObservables, GradedNodesDoNotAliasShortFolds) {
+  const double L = 10.0, e = 0.9;
+  const int n = 400;
+  const auto surface = [&](double X) {
+    const double packet = std::exp(-std::pow((X - 0.5 * L) / 0.6, 2));
+    return 0.05 * std::sin(2 * kPi * 3 * X / L) + 0.01 * packet * std::sin(2 * kPi * 40 * X / L);
+  };
+  SurfaceGeometry g = sinusoid(n, L, 1, 0.0);
+  for (int j = 0; j < n; ++j) {
+    const double s = j * L / n, X = s - e * L / (2 * kPi) * std::sin(2 * kPi * s / L);  // densest at L / 2
+    g.X[j] = g.top[2 * j] = g.interface[2 * j] = X;
+    g.top_uy[j] = surface(X);
+    g.top[2 * j + 1] = 10.0 + g.top_uy[j];
+  }
+  const SurfaceObservables o = measure_surface(g);
+  double high = 0.0, total = 0.0;
+  for (std::size_t m = 1; m <= o.spectrum.size(); ++m) {
+    total += o.spectrum[m - 1];
+    if (m > 80) high += o.spectrum[m - 1];
+  }
+  EXPECT_LT(high, 1e-3 * total);
+  const SurfaceObservables fine =
+      measure_surface(graph_surface(4000, L, 10.0, 0.3, [&](double X, int) { return surface(X); }));
+  EXPECT_NEAR(o.mean_wavelength, fine.mean_wavelength, 1e-2 * fine.mean_wavelength);
+}
+
 TEST(SurfaceObservables, TwoModeMeanWavenumber) {
   const int n = 200;  // not a power of two
   const double L = 7.0, a1 = 0.03, a2 = 0.01;
