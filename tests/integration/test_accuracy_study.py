@@ -22,19 +22,13 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import gyrify_result as gr  # noqa: E402
 
 # A 2 x 2 slab with a cortex of T0 = 0.2, A = 0.1: folds at theta ~ 1.25, 5 meshes of 270 to 4100 cells.
-SCENE = """geometry: {width: 2.0, height: 2.0, thickness: {base: 0.2, amplitude: 0.1, period: 2.0}}
-mesh: {gray_cells: 2}
-growth: {start: 1.0, stop: 1.8, step: 0.01, stop_after_onset: 2}
-observables: {compute: [curvature, thickness, spectrum, folds]}
-"""
+SCENE = os.path.join(ROOT, "configs", "accuracy", "tiny_fit.yaml")
 TARGET = 0.04
 
 
 def main(gyrify, work):
     os.makedirs(work, exist_ok=True)
-    scene = os.path.join(work, "tiny.yaml")
-    with open(scene, "w") as f:
-        f.write(SCENE)
+    scene = SCENE
     out = os.path.join(work, "study")
     tool = [sys.executable, os.path.join(ROOT, "tools", "accuracy.py"), "--gyrify", gyrify]
     run = subprocess.run(tool + [scene, "-o", out, "--levels", "8:12", "-j", "2", "--target", f"theta_c={TARGET}"],
