@@ -87,7 +87,8 @@ const char* const kScenes[] = {"paper/brain_section_1",
 
 // The scenes left to the slow label although at the shipped resolution (2 to 5 minutes each).
 bool costly(const Corner& c) {
-  for (const char* scene : {"stability/thin_uneven", "scenes/thin_uneven", "paper/homogeneous", "paper/brain_section_3"})
+  for (const char* scene :
+       {"stability/thin_uneven", "scenes/thin_uneven", "paper/homogeneous", "paper/brain_section_3"})
     if (std::string(c.scene) == scene) return true;
   return false;
 }
