@@ -1,6 +1,7 @@
 // The growth enters the model evaluator as its parameter p(0) = [theta], on 1 and 2 ranks: a
 // Thyra evaluation with p(0) given is the assembler's residual and tangent at that growth, one
 // without it is at the nominal growth set by set_growth, and the model's own evaluations agree.
+// Also: the inertia descent never converges from a state whose residual is not finite.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +15,9 @@
 
 #include "engine/assembly/Assembler.hpp"
 #include "engine/effects/SceneTerms.hpp"
+#include "solvers/InertiaDescent.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
+#include "solvers/SymmetricFactorization.hpp"
 #include "tests/unit/SmallSlab.hpp"
 
 using namespace gyrify;
@@ -99,4 +102,17 @@ TEST(SlabModelEvaluator, GrowthIsTheParameter) {
   const auto early = f.model.createInArgs();
   f.model.set_growth(1.5, 1);
   EXPECT_EQ(Thyra::get_ele(*early.get_p(0), 0), 1.5);
+}
+
+// A state with an inverted cell (infinite residual) is never a converged descent, not even
+// relatively (inf <= rel_tolerance * inf once let such a state through as converged).
+TEST(InertiaDescent, NeverConvergesFromAnInfiniteResidual) {
+  Fixture f;
+  smooth_state(f.dofs, *f.u, 50.0, 2);  // inverts cells (tests/unit/test_assembler.cpp)
+  auto r = f.assembler.create_vector();
+  ASSERT_FALSE(f.model.residual(*f.u, *r));
+  SymmetricFactorization factorization(Tpetra::getDefaultComm());
+  const DescentOutcome d = inertia_descent(f.model, factorization, f.scene, 1e-8, *f.u);
+  EXPECT_FALSE(d.converged);
+  EXPECT_FALSE(std::isfinite(d.residual_norm));
 }
