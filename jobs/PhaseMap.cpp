@@ -105,8 +105,10 @@ struct MapData {
   std::string resolution_key;
   std::vector<double> resolutions, t0s, as, seeds;
   std::size_t nR = 0, nT = 0, nA = 0, nS = 0;
-  std::vector<double> index, status, A, A_over_T0, h, cells;                 // slots, slots, cells (finest), cells x 2
-  std::vector<double> theta_c, theta_b, wavelength, thickness_ratio, folds;  // slots
+  std::vector<double> index, status;                                         // per slot
+  std::vector<double> A, A_over_T0;                                          // per (T0, A) cell
+  std::vector<double> h, cells;                                              // per (resolution, T0, A) cell
+  std::vector<double> theta_c, theta_b, wavelength, thickness_ratio, folds;  // per slot
   std::string failures;
 
   std::size_t cell(std::size_t r, std::size_t t, std::size_t a) const { return (r * nT + t) * nA + a; }
