@@ -26,7 +26,7 @@ SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) :
   const ContactSpec& c = scene.effects.contact;
   n_ = mesh.nx();
   width_ = mesh.width();
-  d_hat_ = mesh.uniform_columns() ? c.distance * mesh.width() / mesh.nx() : c.distance * mesh.min_column_width();
+  d_hat_ = c.distance * mesh.min_column_width();
   barrier_.s_hat = d_hat_ * d_hat_;
   barrier_.kappa = c.stiffness * Scales::of(scene).stress / barrier_.s_hat;
   const Map& owned = *dofs.owned_map();

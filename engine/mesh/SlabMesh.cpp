@@ -260,9 +260,8 @@ std::array<double, 8> SlabMesh::cell_coords(std::int64_t cell) const {
   for (int a = 0; a < 4; ++a) {
     const auto p = node_position(n[a]);
     const bool right = (a == 1 || a == 2);
-    // Unwrapped across the seam (uniform columns: as i L_b / nx is written everywhere else).
     const bool seam = right && n[a] % nx_ == 0;
-    X[2 * a] = !seam ? p[0] : uniform_ ? width_ * nx_ / nx_ : p[0] + width_;
+    X[2 * a] = seam ? p[0] + width_ : p[0];  // unwrapped across the seam
     X[2 * a + 1] = p[1];
   }
   return X;
