@@ -66,11 +66,13 @@ double largest_shift(const Scene& scene) {
 
 // White cells of one column of depth `depth` and graded width w_graded: h_{k+1} = min(r h_k,
 // max_aspect x its width at the top of the cell), either until they fill the depth (n = 0) or
-// exactly n of them; as fractions of the depth.
+// exactly n of them; `filled` is set to their sum.
 std::vector<double> white_layout(const MeshSpec& m, double h0, double depth, double w_uniform, double w_graded,
-                                 double blend_depth, double r, std::size_t n) {
+                                 double blend_depth, double r, std::size_t n, double& filled) {
   std::vector<double> heights;
-  double d = 0.0, h = h0;
+  double& d = filled;
+  double h = h0;
+  d = 0.0;
   while (n == 0 ? d < depth * (1.0 - 1e-12) : heights.size() < n) {
     const double b = std::max(0.0, 1.0 - d / blend_depth);
     h = std::min(h, m.max_aspect * ((1.0 - b) * w_uniform + b * w_graded));
@@ -79,7 +81,11 @@ std::vector<double> white_layout(const MeshSpec& m, double h0, double depth, dou
     h *= r;
     rows_or_throw(double(heights.size()), "white matter");
   }
-  for (double& hk : heights) hk /= d;
+  return heights;
+}
+
+std::vector<double> fractions(std::vector<double> heights, double filled) {
+  for (double& hk : heights) hk /= filled;
   return heights;
 }
 
@@ -91,23 +97,24 @@ GradedRows graded_rows(const Scene& scene, int nx) {
   rows.n_gray = std::max(m.gray_cells, rows_or_throw(std::ceil(rows.per_width - 1e-9), "cortex"));
   const double T_min = g.thickness.base - g.thickness.amplitude, T_max = g.thickness.base + g.thickness.amplitude;
   const double w_uniform = g.width / nx, blend_depth = std::max(largest_shift(scene) / kMaxTilt, 1e-300);
-  rows.thin = white_layout(m, T_min / rows.n_gray, g.height - T_min, w_uniform, T_min / rows.per_width, blend_depth,
-                           m.grading, 0);
+  double filled = 0.0;
+  const auto thin = white_layout(m, T_min / rows.n_gray, g.height - T_min, w_uniform, T_min / rows.per_width,
+                                 blend_depth, m.grading, 0, filled);
+  rows.thin = fractions(thin, filled);
   rows.n_white = int(rows.thin.size());
   // The thickest column: the ratio r in [0.5, grading] whose n_white rows fill its depth.
   const double depth = g.height - T_max, h0 = T_max / rows.n_gray, w_thick = T_max / rows.per_width;
-  const auto filled = [&](double r) {
-    double d = 0.0, h = h0;
-    for (int k = 0; k < rows.n_white; ++k, h *= r) {
-      const double b = std::max(0.0, 1.0 - d / blend_depth);
-      h = std::min(h, m.max_aspect * ((1.0 - b) * w_uniform + b * w_thick));
-      d += h;
-    }
-    return d;
+  const auto layout = [&](double r) {
+    return white_layout(m, h0, depth, w_uniform, w_thick, blend_depth, r, thin.size(), filled);
   };
   double lo = 0.5, hi = m.grading;
-  for (int it = 0; it < 60; ++it) (filled(0.5 * (lo + hi)) < depth ? lo : hi) = 0.5 * (lo + hi);
-  rows.thick = white_layout(m, h0, depth, w_uniform, w_thick, blend_depth, 0.5 * (lo + hi), rows.thin.size());
+  for (int it = 0; it < 60; ++it) {
+    const double r = 0.5 * (lo + hi);
+    layout(r);
+    (filled < depth ? lo : hi) = r;
+  }
+  const auto thick = layout(0.5 * (lo + hi));
+  rows.thick = fractions(thick, filled);
   double d = 0.0;
   rows.blend.push_back(1.0);
   for (double f : rows.thin) {
