@@ -88,7 +88,7 @@ add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
-  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp)
+  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp solvers/StopRequest.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_scene ${DMUMPS_LIBRARY}
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
@@ -107,7 +107,7 @@ add_custom_target(gyrify_version
 add_executable(gyrify
   apps/main.cpp apps/RunCommand.cpp apps/Simulation.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
-  apps/SweepCommand.cpp apps/StopSignal.cpp apps/MemoryEstimate.cpp
+  apps/SweepCommand.cpp apps/StopSignal.cpp apps/MemoryEstimate.cpp apps/Help.cpp
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -36,6 +36,7 @@
 #include "engine/observables/OnsetTracker.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/StopRequest.hpp"
 #include "solvers/UnfoldedBranch.hpp"
 #include "solvers/run/RunRecorder.hpp"
 #include "solvers/run/SurfaceProbe.hpp"
@@ -135,6 +136,28 @@ bool read_checkpoint(const SimulationRequest& a, RunStart& start, const Comm& co
   return true;
 }
 
+// Whether a stop signal reached any rank. Collective.
+StopPoll stop_requested(const Comm& comm) {
+  return [&comm] {
+    int local = stop_signal() != 0, any = 0;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
+    return any != 0;
+  };
+}
+
+// --resume on a result of this scene that already converged: says so, and the run computes
+// nothing (exit 0). One that failed is run again from the beginning. Collective.
+bool already_converged(const SimulationRequest& a, const Comm& comm) {
+  int done = 0;
+  if (comm.getRank() == 0 && a.resume) {
+    const auto status = finished_status(a.output_path, a.scene);
+    done = status && schema::run_status(*status) == schema::RunStatus::converged;
+    if (done && !a.quiet) std::printf("%s: already finished (converged); nothing to resume\n", a.output_path.c_str());
+  }
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(done));
+  return done != 0;
+}
+
 // Every check made before anything is built; nullopt (the problem printed) if one fails.
 std::optional<RunStart> check_request(const SimulationRequest& a, const Comm& comm) {
   const bool root = comm.getRank() == 0;
@@ -215,7 +238,8 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       probe_(mesh_, dofs_, scene_.observables),
       continuation_(solver_, scene_.growth),
       contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
-      progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop),
+      progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
+                scene_.observables.wants("bifurcation")),
       onset_(scene_.observables.curvature_threshold),
       last_theta_(scene_.growth.start) {
   if (scene_.solver.branch_switching) {
@@ -305,8 +329,8 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   if (every > 0 && rec.index % every == 0) store_field(rec.index, rec.theta, u);
   const int checkpoint_every = scene_.output.checkpoint_every;
   if (checkpoint_every > 0 && rec.index > 0 && rec.index % checkpoint_every == 0) write_checkpoint(rec.schedule, u);
-  progress_.update(rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations, rec.cuts,
-                   rec.outcome.method);
+  if (root_ && onset_.steps_past_onset() >= 0) progress_.onset(onset_.theta_c());
+  progress_.step(rec);
   return go_on != 0;
 }
 
@@ -320,23 +344,18 @@ int GrowthRun::execute() {
     previous = assembler_.create_vector();
     gather_.scatter(resume_at->previous_displacement, *previous);
   }
-  auto should_stop = [this]() {
-    int local = stop_signal() != 0, any = 0;
-    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, local, Teuchos::outArg(any));
-    return any != 0;
-  };
   ContinuationResult result;
   try {
     result = continuation_.run(
-        *u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, should_stop, resume_at,
-        previous.get(), resume_at ? resume_at->previous_theta : 0.0);
+        *u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, stop_requested(*comm_),
+        resume_at, previous.get(), resume_at ? resume_at->previous_theta : 0.0);
   } catch (const std::exception& e) {
     // The .partial keeps every accepted step, the fields stored and the last checkpoint; its
     // status says what stopped the run (main's handler prints the message and exits 3).
     if (root_) recorder_->record_failure(at_theta(schema::status::failed_after, last_theta_) + ": " + e.what());
     throw;
   }
-  progress_.finish(result.status);
+  progress_.finish();
   if (stop_signal() && !result.converged) return interrupted(result, *u);
   return finish(result, *u);
 }
@@ -355,8 +374,11 @@ int GrowthRun::interrupted(const ContinuationResult& result, const Vector& u) {
 
 void GrowthRun::record_bifurcation(double theta_c) {
   Teuchos::TimeMonitor tm(*timer("bifurcation"));
-  if (root_ && !request_.quiet) std::fprintf(stderr, "following the unfolded branch for theta_bifurcation\n");
-  const BifurcationEstimate b = estimate_bifurcation(dofs_, scene_, theta_c);
+  if (root_) progress_.branch_started();
+  const BifurcationEstimate b = estimate_bifurcation(dofs_, scene_, theta_c, [this](double lo, double hi) {
+    if (root_) progress_.branch(lo, hi);
+  });
+  progress_.finish();
   if (!root_) return;
   if (b.method == schema::bifurcation_method::failed)
     std::fprintf(stderr, "gyrify run: theta_bifurcation: %s\n", b.reason.c_str());
@@ -394,7 +416,16 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
   if (result.steps > 0 && last_stored_ != last_index_) store_field(last_index_, last_theta_, u);
   double theta_c = root_ ? onset_.theta_c() : 0.0;
   Teuchos::broadcast(*comm_, 0, Teuchos::outArg(theta_c));
-  if (scene_.observables.wants("bifurcation")) record_bifurcation(theta_c);
+  if (scene_.observables.wants("bifurcation")) {
+    try {
+      record_bifurcation(theta_c);
+    } catch (const StopRequested&) {  // the schedule is done; --resume searches again
+      ContinuationResult stopped = result;
+      stopped.converged = false;
+      stopped.status = at_theta(schema::status::interrupted, result.last_theta) + " (theta_bifurcation search)";
+      return interrupted(stopped, u);
+    }
+  }
   const RunSummary s = summary(theta_c, result);
   if (root_) {
     if (!result.branch_switch_failure.empty())
@@ -407,8 +438,8 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
                  {name, std::size_t(mesh_.num_nodes()), std::size_t(mesh_.num_cells()), stored_thetas_});
     }
     if (!request_.quiet)
-      std::printf("%s: %s after %d steps (%d cuts), %.1f s\n", request_.output_path.c_str(), result.status.c_str(),
-                  result.steps, result.total_cuts, s.total_seconds);
+      std::printf("%s: %s after %d steps (%d cuts; %s), %.1f s\n", request_.output_path.c_str(), result.status.c_str(),
+                  result.steps, result.total_cuts, progress_.totals().c_str(), s.total_seconds);
   }
   return result.converged ? kExitConverged : kExitFailed;
 }
@@ -417,11 +448,15 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
 
 int run_simulation(const SimulationRequest& request) {
   const RCP<const Comm> comm = Tpetra::getDefaultComm();
+  if (already_converged(request, *comm)) return kExitConverged;
   std::optional<RunStart> start = check_request(request, *comm);
   if (!start) return kExitUsage;
-  install_stop_signals();  // main did already; a library caller may not have
+  install_stop_signals();                // main did already; a library caller may not have
+  set_stop_poll(stop_requested(*comm));  // the solvers' phases poll it (solvers/StopRequest.hpp)
   GrowthRun run(request, *start, comm);
-  return run.execute();
+  const int code = run.execute();
+  set_stop_poll({});
+  return code;
 }
 
 }  // namespace gyrify

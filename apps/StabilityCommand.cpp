@@ -10,6 +10,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
+#include "apps/Help.hpp"
 #include "apps/Provenance.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/io/ResultSchema.hpp"
@@ -18,14 +19,6 @@
 namespace gyrify {
 
 namespace {
-
-const char* kStabilityUsage =
-    "usage: gyrify stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N]\n"
-    "                        [--count K] [--points P] [-o OUT.h5]\n"
-    "  R = kappa1 / kappa0 in [0, 1) (default 0), E = E_hat L^3 / kappa0 > 0 (default 2000),\n"
-    "  G = gamma L^2 / kappa0 (default 0; --threshold: gamma_c, the buckling threshold),\n"
-    "  N Fourier wavenumbers (default 64), K lowest modes reported (default 4), P profile points\n"
-    "  (default 512), OUT.h5 (default plate_stability.h5)\n";
 
 bool number(const std::string& text, double& out) {
   char* end = nullptr;
@@ -47,7 +40,7 @@ bool parse_stability(const std::vector<std::string>& args, bool root, StabilityA
     const std::string& a = args[i];
     auto value = [&](double& v) {
       if (i + 1 >= args.size() || !number(args[i + 1], v)) {
-        if (root) std::fprintf(stderr, "gyrify stability: %s needs a number\n%s", a.c_str(), kStabilityUsage);
+        if (root) std::fprintf(stderr, "gyrify stability: %s needs a number\n%s", a.c_str(), usage_of("stability"));
         return false;
       }
       ++i;
@@ -71,7 +64,7 @@ bool parse_stability(const std::vector<std::string>& args, bool root, StabilityA
     else if (a == "-o" && i + 1 < args.size())
       s.out = args[++i];
     else {
-      if (root) std::fprintf(stderr, "gyrify stability: unknown argument '%s'\n%s", a.c_str(), kStabilityUsage);
+      if (root) std::fprintf(stderr, "gyrify stability: unknown argument '%s'\n%s", a.c_str(), usage_of("stability"));
       return false;
     }
     if (!ok) return false;
@@ -163,7 +156,7 @@ int stability_command(const std::vector<std::string>& args) {
   StabilityArguments s;
   if (!parse_stability(args, root, s)) return kExitUsage;
   if (const char* problem = stability_problem(s); *problem) {
-    if (root) std::fprintf(stderr, "gyrify stability: %s\n%s", problem, kStabilityUsage);
+    if (root) std::fprintf(stderr, "gyrify stability: %s\n%s", problem, usage_of("stability"));
     return kExitUsage;
   }
   if (!root) return kExitConverged;  // a serial computation: rank 0 does it

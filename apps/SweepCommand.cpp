@@ -16,6 +16,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
+#include "apps/Help.hpp"
 #include "apps/Provenance.hpp"
 #include "apps/Simulation.hpp"
 #include "engine/io/ResultFile.hpp"
@@ -29,18 +30,6 @@ namespace gyrify {
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* kSweepUsage =
-    "usage: gyrify sweep <action> SWEEP.yaml [options]\n"
-    "  expand SWEEP.yaml [--dry-run]     write the manifest, the point scenes and the SLURM array\n"
-    "                                    script (--dry-run: print them, write nothing)\n"
-    "  run    SWEEP.yaml [-j J] [--retry-failed] [--quiet]\n"
-    "                                    run the points here, J at a time, each under mpirun;\n"
-    "                                    done points are skipped, interrupted ones resumed\n"
-    "  status SWEEP.yaml [--all]         done / failed / running / interrupted / pending\n"
-    "  reduce SWEEP.yaml [-o OUT.h5]     the phase map (default <output>/phase_map.h5)\n"
-    "  task   SWEEP.yaml --index I [--retry-failed]\n"
-    "                                    run point I (what each array task does)\n";
 
 struct SweepArguments {
   std::string action, sweep_path, output;
@@ -190,7 +179,7 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   request.scene = p.scene;
   request.output_path = result;
   request.resume = true;
-  request.quiet = a.quiet || !isatty(STDERR_FILENO);
+  request.quiet = a.quiet;  // off a terminal: plain progress lines in the task's log (apps/ProgressLine.hpp)
   request.provenance = {{schema::attribute::sweep_path, fs::absolute(spec.path).lexically_normal().string()},
                         {schema::attribute::sweep_index, std::to_string(p.index)},
                         {schema::attribute::sweep_parameters, describe_parameters(p)}};
@@ -205,11 +194,11 @@ int sweep_command(const std::vector<std::string>& args) {
   try {
     a = parse(args);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gyrify sweep: %s\n%s", e.what(), kSweepUsage);
+    std::fprintf(stderr, "gyrify sweep: %s\n%s", e.what(), usage_of("sweep"));
     return kExitUsage;
   }
   if (!a) {
-    std::fputs(kSweepUsage, stderr);
+    std::fputs(usage_of("sweep"), stderr);
     return kExitUsage;
   }
   const bool is_task = a->action == "task";
@@ -231,7 +220,7 @@ int sweep_command(const std::vector<std::string>& args) {
       o.sweep_path = fs::absolute(a->sweep_path).lexically_normal().string();
       return run_sweep_locally(spec, points, o);
     }
-    std::fprintf(stderr, "gyrify sweep: unknown action '%s'\n%s", a->action.c_str(), kSweepUsage);
+    std::fprintf(stderr, "gyrify sweep: unknown action '%s'\n%s", a->action.c_str(), usage_of("sweep"));
     return kExitUsage;
   } catch (const SweepError& e) {
     if (root) std::fprintf(stderr, "gyrify: %s\n", e.what());

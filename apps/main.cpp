@@ -1,5 +1,5 @@
 // gyrify: growth-driven folding of a two-layer slab. Always an MPI program (plain `gyrify ...`
-// runs on one rank). Subcommands: run, check, stability.
+// runs on one rank). Subcommands: run, check, stability, sweep (apps/Help.cpp: their usage).
 #include <malloc.h>
 #include <mpi.h>
 
@@ -13,34 +13,9 @@
 #include <Tpetra_Core.hpp>
 
 #include "apps/Commands.hpp"
+#include "apps/Help.hpp"
 #include "apps/Provenance.hpp"
 #include "apps/StopSignal.hpp"
-
-namespace {
-
-const char* kUsage =
-    "usage: gyrify <command> [arguments]\n"
-    "  run   SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--from RESULT.h5 | --resume] [--quiet]\n"
-    "        [--max-memory SIZE]\n"
-    "        grow the slab through the scene's schedule and write the result file;\n"
-    "        --from starts from the last stored field (and its growth) of an earlier result;\n"
-    "        --resume continues from OUT.h5.checkpoint (written every output.checkpoint_every\n"
-    "        steps and on SIGTERM/SIGUSR1/SIGINT, after which the run exits with status 4);\n"
-    "        a scene whose estimated memory exceeds what the machine has (or SIZE: 512M, 8G)\n"
-    "        is refused before anything is computed\n"
-    "  check SCENE.yaml [--set key.path=value ...] [--max-memory SIZE]\n"
-    "        validate the scene, print it with all defaults, the mesh it gives and the memory\n"
-    "        it needs\n"
-    "  check --explain [KEY | BLOCK]\n"
-    "        what a scene key means: its type, default, allowed values and meaning (every key\n"
-    "        without an argument, every key of a block such as solver.newton with one)\n"
-    "  stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N] [-o OUT.h5]\n"
-    "        linear stability of a plate of varying rigidity on a half-space (docs/physics.md, The analytic model)\n"
-    "  sweep  expand|run|status|reduce|task SWEEP.yaml [options]\n"
-    "        a sweep over scene keys: SLURM array script, local runs, phase map (gyrify sweep)\n"
-    "  --version\n";
-
-}  // namespace
 
 // Free heap memory is returned to the system only above this much (bytes).
 constexpr int kMallocTrimThreshold = 1 << 30;
@@ -52,7 +27,7 @@ int dispatch(const std::string& command, const std::vector<std::string>& args, b
   if (command == "check") return gyrify::check_command(args);
   if (command == "stability") return gyrify::stability_command(args);
   if (command == "sweep") return gyrify::sweep_command(args);
-  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), kUsage);
+  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), gyrify::usage_of(""));
   return gyrify::kExitUsage;
 }
 
@@ -96,6 +71,11 @@ int guarded(const char* command, bool mpi, Body body) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Help first: before MPI and Kokkos read (and answer) the arguments themselves.
+  if (gyrify::asks_for_help(argc, argv)) {
+    std::fputs(gyrify::usage_of(argc > 1 ? argv[1] : ""), stdout);
+    return 0;
+  }
   // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
   if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))
     return guarded("sweep", false,
@@ -109,9 +89,9 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, kMallocTrimThreshold);
   Tpetra::ScopeGuard scope(&argc, &argv);
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
-  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
-    if (root) std::fputs(kUsage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? gyrify::kExitUsage : 0;
+  if (argc < 2) {
+    if (root) std::fputs(gyrify::usage_of(""), stderr);
+    return gyrify::kExitUsage;
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);

@@ -9,6 +9,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "solvers/SlabModelEvaluator.hpp"
+#include "solvers/StopRequest.hpp"
 
 namespace gyrify {
 
@@ -92,6 +93,10 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
   BranchSwitchRecord b;
   try {
     b = branch_switch_->after_step(u);
+  } catch (const StopRequested&) {
+    // The step stands, untested: the schedule stops at the next step boundary.
+    u.update(1.0, converged, 0.0);
+    return;
   } catch (const std::exception& e) {
     // An optional analysis: the run goes on from the converged state, without switching.
     u.update(1.0, converged, 0.0);
@@ -129,7 +134,15 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     StepRecord rec;
     rec.index = at.steps;
     const auto t0 = clock::now();
-    if (!solve_step(trial, u, first, at, rec)) {
+    bool solved = false;
+    try {
+      solved = solve_step(trial, u, first, at, rec);
+    } catch (const StopRequested&) {  // within the step: it is not accepted, u is the last that was
+      model_.set_growth(at.last_theta, rec.index);
+      at.status = at_theta(schema::status::interrupted, at.last_theta);
+      return at;
+    }
+    if (!solved) {
       if (first) at.last_theta = 0.0;  // no state converged
       return at;
     }

@@ -11,6 +11,7 @@
 
 #include "engine/scene/Scales.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
+#include "solvers/StopRequest.hpp"
 
 namespace gyrify {
 
@@ -80,6 +81,7 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
   double mu = 0.0, from = 0.0, first = mu_min;
   out.residual_history.push_back(norm);
   for (; out.iterations < scene.solver.newton.pseudo_transient_max_iterations && std::isfinite(norm);) {
+    stop_if_requested();
     if (norm <= target) break;
     if (model.refresh_couplings(u)) norm = residual_norm(model, u, *r);
     RCP<CrsMatrix> K = model.create_tangent();

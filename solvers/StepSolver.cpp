@@ -19,6 +19,7 @@
 #include "solvers/InertiaDescent.hpp"
 #include "solvers/LinearSolverSetup.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
+#include "solvers/StopRequest.hpp"
 
 namespace gyrify {
 
@@ -40,6 +41,17 @@ class ResidualHistory : public NOX::StatusTest::Generic {
 
  private:
   std::vector<double>& out_;
+};
+
+// Polls for a stop request at every iteration (throws StopRequested; solvers/StopRequest.hpp).
+class StopPollTest : public NOX::StatusTest::Generic {
+ public:
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic&, NOX::StatusTest::CheckType) override {
+    stop_if_requested();
+    return NOX::StatusTest::Unconverged;
+  }
+  NOX::StatusTest::StatusType getStatus() const override { return NOX::StatusTest::Unconverged; }
+  std::ostream& print(std::ostream& stream, int) const override { return stream; }
 };
 
 // Stops line-search Newton as soon as a tangent it factored has a negative eigenvalue (the
@@ -172,6 +184,7 @@ struct StepSolver::Impl {
                                        NOX::StatusTest::NormF::Unscaled)));
     auto all = rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     all->addStatusTest(rcp(new ResidualHistory(history)));  // first: always evaluated
+    all->addStatusTest(rcp(new StopPollTest));
     all->addStatusTest(rcp(new NOX::StatusTest::FiniteValue));
     all->addStatusTest(converged);
     all->addStatusTest(rcp(new NOX::StatusTest::MaxIters(max_iters)));

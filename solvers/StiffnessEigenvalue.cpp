@@ -19,6 +19,7 @@
 #include "engine/scene/Scales.hpp"
 #include "solvers/LinearSolverSetup.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
+#include "solvers/StopRequest.hpp"
 
 namespace gyrify {
 
@@ -102,6 +103,22 @@ double StiffnessEigenvalue::zero_tolerance(const Scene& scene) { return Scales::
 
 namespace {
 
+// Polls for a stop request at every Krylov-Schur iteration (throws StopRequested); never
+// decides otherwise (Anasazi's debug test: its Failed means "go on").
+class StopPollTest : public Anasazi::StatusTest<double, MV, OP> {
+ public:
+  Anasazi::TestStatus checkStatus(Anasazi::Eigensolver<double, MV, OP>*) override {
+    stop_if_requested();
+    return Anasazi::Failed;
+  }
+  Anasazi::TestStatus getStatus() const override { return Anasazi::Failed; }
+  std::vector<int> whichVecs() const override { return {}; }
+  int howMany() const override { return 0; }
+  void reset() override {}
+  void clearStatus() override {}
+  std::ostream& print(std::ostream& os, int) const override { return os; }
+};
+
 // The extreme eigenvalue `which` ("SR" or "LR") of the symmetric operator `op`; NaN if not
 // converged. Adds the Krylov-Schur iterations to `iterations`; its eigenvector in `vector`
 // when asked.
@@ -120,6 +137,7 @@ double extreme_eigenvalue(const RCP<const OP>& op, const RCP<MV>& x0, const char
   pl.set("Convergence Tolerance", 1e-5);
   pl.set("Verbosity", int(Anasazi::Errors));
   Anasazi::BlockKrylovSchurSolMgr<double, MV, OP> solver(problem, pl);
+  solver.setDebugStatusTest(Teuchos::rcp(new StopPollTest));
   const Anasazi::ReturnType ret = solver.solve();
   iterations += solver.getNumIters();
   const auto& sol = problem->getSolution();

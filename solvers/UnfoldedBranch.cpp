@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include <Tpetra_Vector.hpp>
 
@@ -15,6 +16,7 @@
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StepSolver.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
+#include "solvers/StopRequest.hpp"
 
 namespace gyrify {
 
@@ -36,6 +38,7 @@ class IndefinitenessProbe {
       : solver_(solver), branch_(branch), est_(est), zero_(StiffnessEigenvalue::zero_tolerance(branch)) {}
 
   bool operator()(const Vector& u, double theta) {
+    stop_if_requested();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     solver_.model().set_growth(theta, 0);
     est_.thetas.push_back(theta);
@@ -84,6 +87,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     g.stop = to;
     GrowthContinuation continuation(solver, g);
     const ContinuationResult r = continuation.run(u, {}, {});
+    if (schema::run_status(r.status) == schema::RunStatus::interrupted) throw StopRequested();
     return r.converged;
   };
 
@@ -104,7 +108,9 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
       est.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo);
       return est;
     }
-    if (indefinite(*u, theta_hi)) break;
+    const bool found = indefinite(*u, theta_hi);
+    if (search.on_probe) search.on_probe(theta_lo, theta_hi);
+    if (found) break;
     theta_lo = theta_hi;
     u_lo.update(1.0, *u, 0.0);
     if (theta_lo >= search.theta_max - 1e-12) {
@@ -121,7 +127,9 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
       est.reason = at_theta("the unfolded branch did not converge", theta_m);
       return est;
     }
-    if (indefinite(*u, theta_m)) {
+    const bool found = indefinite(*u, theta_m);
+    if (search.on_probe) search.on_probe(found ? theta_lo : theta_m, theta_m);
+    if (found) {
       theta_hi = theta_m;
     } else {
       theta_lo = theta_m;
@@ -134,14 +142,18 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   return est;
 }
 
-BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c) {
+BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c,
+                                         std::function<void(double, double)> on_probe) {
   const GrowthSpec& growth = scene.growth;
   BifurcationSearch search;
+  search.on_probe = std::move(on_probe);
   search.theta_max = std::isfinite(theta_c) ? std::min(growth.stop, theta_c + 0.25) : growth.stop;
   if (std::isfinite(theta_c))
     search.first_probe = growth.start + search.probe * std::floor((theta_c - 0.1 - growth.start) / search.probe);
   try {
     return find_bifurcation(dofs, scene, search);
+  } catch (const StopRequested&) {
+    throw;  // not a failure of the search: the run ends interrupted
   } catch (const std::exception& e) {
     BifurcationEstimate failed;
     failed.theta = std::nan("");

@@ -12,6 +12,7 @@
 // the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct BifurcationSearch {
   double theta_max = 2.5;    // follow the branch up to here at most
   double probe = 0.05;       // growth between probes
   double tolerance = 1e-3;   // width of the final bracket in theta
+  // Told after every probe: the growth the branch is known positive definite to, and the growth
+  // probed (for progress lines). Optional.
+  std::function<void(double theta_lo, double theta_probed)> on_probe;
 };
 
 // Collective over the DofMap's communicator.
@@ -48,7 +52,9 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
 // theta_c: the search goes at most a quarter of growth beyond theta_c, and probing starts a
 // little before theta_c, on the growth grid (K is positive definite until then in every case
 // seen; docs/observables.md). An optional analysis: a search that throws gives theta = NaN,
-// method schema::bifurcation_method::failed and the error as the reason. Collective.
-BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c);
+// method schema::bifurcation_method::failed and the error as the reason; a stop request
+// (StopRequested, solvers/StopRequest.hpp) is not a failure and propagates. Collective.
+BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene, double theta_c,
+                                         std::function<void(double, double)> on_probe = {});
 
 }  // namespace gyrify

@@ -56,6 +56,8 @@ gyrify_mpi_test(test_prebuckling integration integration 1 gyrify_solvers)
 gyrify_mpi_test(test_prebuckling integration integration 2 gyrify_solvers)
 gyrify_mpi_test(test_bifurcation integration integration 1 gyrify_solvers)
 gyrify_mpi_test(test_bifurcation integration integration 2 gyrify_solvers)
+gyrify_mpi_test(test_stop_request integration integration 1 gyrify_solvers)
+gyrify_mpi_test(test_stop_request integration integration 2 gyrify_solvers)
 
 # A test that runs the gyrify program (and mpirun) as separate processes: not itself an MPI
 # program (tests/integration/GyrifyProcess.hpp).

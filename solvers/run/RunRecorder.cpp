@@ -77,6 +77,21 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
   return r;
 }
 
+std::optional<std::string> finished_status(const std::string& output, const Scene& scene) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(output, ec) || std::filesystem::exists(checkpoint_path_for(output), ec))
+    return std::nullopt;
+  try {
+    const ResultReader result(output);
+    const std::string status = result.status();
+    if (schema::run_status(status) == schema::RunStatus::running) return std::nullopt;
+    if (canonical_scene_text(parse_scene(result.scene(), output)) != canonical_scene_text(scene)) return std::nullopt;
+    return status;
+  } catch (const std::exception&) {  // not a result file: the run's own output checks decide
+    return std::nullopt;
+  }
+}
+
 RunRecorder::RunRecorder(const std::string& output, bool resume)
     : file_(resume ? ResultFile(output, ResultFile::Resume{}) : ResultFile(output)) {}
 

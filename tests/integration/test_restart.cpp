@@ -26,6 +26,24 @@ output: {fields_every: 5, checkpoint_every: 4}
 observables: {compute: [contour_length, curvature, thickness, spectrum, self_intersections]}
 )";
 
+// The homogeneous slab with a theta_bifurcation search of a few seconds after its schedule.
+const char* kBifurcationScene = R"(geometry: {width: 6.0, height: 6.0, thickness: {base: 0.25, amplitude: 0.0}}
+mesh: {level: 12}
+growth: {start: 1.0, stop: 1.4, step: 0.02}
+output: {fields_every: 0}
+observables: {compute: [curvature, bifurcation]}
+)";
+
+// Waits until the file `p` holds `text`.
+bool wait_for_text(const fs::path& p, const std::string& text, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (file_bytes(p).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 bool wait_for(const fs::path& p, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (!fs::exists(p)) {
@@ -109,6 +127,49 @@ TEST_F(Restart, SigkillResumesFromTheLastPeriodicCheckpoint) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resuming kill.h5 from its checkpoint at theta = "), std::string::npos) << r.output;
   expect_same_result((work_dir() / "reference.h5").string(), (work_dir() / "kill.h5").string());
+}
+
+// A stop signal during the theta_bifurcation search (after the schedule's last step) ends the run
+// within seconds, interrupted and checkpointed; --resume searches again and ends as the
+// uninterrupted run does.
+TEST(RestartInSearch, SigtermDuringTheBifurcationSearchExitsFourAndResumes) {
+  const std::string scene = write_scene("search.yaml", kBifurcationScene).string();
+  ASSERT_EQ(run("run " + scene + " -o search_reference.h5 --quiet").exit_code, 0);
+  const pid_t pid = spawn({"run", scene, "-o", "search.h5"}, "search.log");
+  ASSERT_TRUE(wait_for_text(work_dir() / "search.log", "theta_bifurcation: following the unfolded branch", 120.0));
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 4) << file_bytes(work_dir() / "search.log");
+  const double latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  EXPECT_LT(latency, 10.0);  // a search step or one factorisation, not the rest of the search
+  EXPECT_FALSE(fs::exists(work_dir() / "search.h5"));
+  {
+    const ResultReader partial((work_dir() / "search.h5.partial").string());
+    EXPECT_EQ(partial.status(), "interrupted at theta = 1.4 (theta_bifurcation search)");
+  }
+  ASSERT_TRUE(fs::exists(work_dir() / "search.h5.checkpoint"));
+  const ProcessResult r = run("run " + scene + " -o search.h5 --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader a((work_dir() / "search_reference.h5").string()), b((work_dir() / "search.h5").string());
+  EXPECT_EQ(b.status(), "converged");
+  EXPECT_TRUE(std::isfinite(a.numeric_attribute("theta_bifurcation")));
+  EXPECT_EQ(a.numeric_attribute("theta_bifurcation"), b.numeric_attribute("theta_bifurcation"));
+  EXPECT_EQ(a.numeric_attribute("theta_c"), b.numeric_attribute("theta_c"));
+  EXPECT_EQ(a.step_series("theta"), b.step_series("theta"));
+}
+
+// Off a terminal a run writes plain progress lines: the first and last steps, every 25 steps
+// or minute in between, the search, the summary.
+TEST(RestartInSearch, ProgressLinesInALogFile) {
+  const std::string scene = write_scene("lines.yaml", kBifurcationScene).string();
+  const pid_t pid = spawn({"run", scene, "-o", "lines.h5"}, "lines.log");
+  ASSERT_EQ(wait_exit(pid), 0);
+  const std::string log = file_bytes(work_dir() / "lines.log");
+  for (const char* line :
+       {"step    0  theta 1.0000", "step   20  theta 1.4000", "theta_bifurcation: following the unfolded branch",
+        "lines.h5: converged after 21 steps (0 cuts; "})
+    EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+  EXPECT_EQ(log.find('\r'), std::string::npos) << "no terminal redraws in a log";
 }
 
 TEST_F(Restart, ResumeWithoutACheckpointStartsOverAndAnotherSceneIsRefused) {

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/io/ResultFile.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
@@ -79,6 +81,40 @@ TEST(Cli, BadOverrideNamesTheKey) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("mesh.gray_cells"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(work_dir() / "bad_override.h5"));
+}
+
+// --help and -h on the program and every command: the command's own options, on stdout, exit 0,
+// and nothing of the libraries' (Kokkos answers --help with its own 40 lines otherwise).
+TEST(Cli, HelpOnEveryCommandListsItsOptions) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--help", "gyrify <command> --help"}, {"-h", "check --explain"},
+      {"run --help", "--max-memory SIZE"},   {"run -h", "--resume"},
+      {"check --help", "--explain"},         {"stability --help", "--kappa-ratio"},
+      {"sweep --help", "--retry-failed"},    {"sweep run -h", "expand"}};
+  for (const auto& [args, expected] : cases) {
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("Kokkos"), std::string::npos) << args << "\n" << r.output;
+  }
+  // A --set value that spells --help is a value, not a request for help.
+  EXPECT_EQ(run("run --set foo=--help").exit_code, 2);
+}
+
+// --resume on a finished result says so and computes nothing (the file is left as it was).
+TEST(Cli, ResumeOfAFinishedResultComputesNothing) {
+  const fs::path scene = write_scene("finished.yaml", kSmallScene);
+  ASSERT_EQ(run("run " + scene.string() + " -o finished.h5 --quiet").exit_code, 0);
+  const std::string before = file_bytes(work_dir() / "finished.h5");
+  const ProcessResult r = run("run " + scene.string() + " -o finished.h5 --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("finished.h5: already finished (converged); nothing to resume"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(file_bytes(work_dir() / "finished.h5"), before);
+  // Another scene's result is not "finished" for this one: the run starts from the beginning.
+  const ProcessResult other = run("run " + scene.string() + " -o finished.h5 --resume --set growth.stop=1.06");
+  EXPECT_EQ(other.exit_code, 0) << other.output;
+  EXPECT_NE(other.output.find("no checkpoint, starting from the beginning"), std::string::npos) << other.output;
 }
 
 TEST(Cli, CheckPrintsResolvedSceneAndMesh) {

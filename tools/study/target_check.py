@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks tools/accuracy.py --target on scenes not used to fit it (docs/accuracy.md).
 
-  tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--levels 8:12] [-j N]
+  tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--levels 8:12] [--at-level L] [-j N]
 
 For each scene: its own refinement study (tools/accuracy.py, which gives its extrapolated
 theta_c), the setting MODEL.json chooses for it (tools/accuracy.py SCENE --model) for theta_c to
@@ -32,6 +32,7 @@ def main():
     ap.add_argument("scenes", nargs="+")
     ap.add_argument("-o", "--output", default="target_check")
     ap.add_argument("--levels", default="8:12")
+    ap.add_argument("--at-level", help="level of each scene's step and settings sweeps (tools/accuracy.py's default)")
     ap.add_argument("-j", "--jobs", default="1")
     ap.add_argument("--gyrify", default=os.path.join(os.path.dirname(TOOLS), "build", "gyrify"))
     args = ap.parse_args()
@@ -48,8 +49,9 @@ def main():
         level, step = m.groups()
         name = os.path.splitext(os.path.basename(scene))[0]
         study = os.path.join(os.path.abspath(args.output), name)
+        at_level = ["--at-level", args.at_level] if args.at_level else []
         subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--levels", args.levels, "-j", args.jobs,
-                        "--gyrify", args.gyrify], check=True, capture_output=True)
+                        "--gyrify", args.gyrify] + at_level, check=True, capture_output=True)
         v_inf = gr.PhaseMap(os.path.join(study, "mesh", "phase_map.h5")).extrapolated["theta_c"][0, 0]
         result = os.path.join(study, "chosen.h5")
         if os.path.exists(result):
