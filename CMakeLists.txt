@@ -39,7 +39,7 @@ target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
 add_library(gyrify_material STATIC engine/material/NeoHookean.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp)
+add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
 target_include_directories(gyrify_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The names of everything written for others to read (engine/io/ResultSchema.hpp): no dependency.

@@ -33,6 +33,7 @@
 #include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultSchema.hpp"
 #include "engine/io/XdmfIndex.hpp"
+#include "engine/mesh/SeamView.hpp"
 #include "engine/observables/OnsetTracker.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "solvers/GrowthContinuation.hpp"
@@ -431,11 +432,11 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
     if (!result.branch_switch_failure.empty())
       std::fprintf(stderr, "gyrify run: branch switching %s\n", result.branch_switch_failure.c_str());
     recorder_->record_summary(scene_, result, s);
-    recorder_->finish();
+    recorder_->finish(mesh_);
     if (!stored_thetas_.empty()) {
       const std::string name = std::filesystem::path(request_.output_path).filename().string();
       write_xdmf(xdmf_path_for(request_.output_path),
-                 {name, std::size_t(mesh_.num_nodes()), std::size_t(mesh_.num_cells()), stored_thetas_});
+                 {name, std::size_t(seam_view_nodes(mesh_)), std::size_t(mesh_.num_cells()), stored_thetas_});
     }
     if (!request_.quiet)
       std::printf("%s: %s after %d steps (%d cuts; %s), %.1f s\n", request_.output_path.c_str(), result.status.c_str(),

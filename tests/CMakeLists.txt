@@ -135,6 +135,17 @@ add_test(NAME accuracy_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test
                                      $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/accuracy_study)
 set_tests_properties(accuracy_study PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
 
+# The result as ParaView's default XDMF reader draws it (python3-paraview, tools/install-deps.sh).
+find_program(GYRIFY_PVPYTHON pvpython)
+if(GYRIFY_PVPYTHON)
+  add_test(NAME paraview_reader COMMAND ${GYRIFY_PVPYTHON} ${PROJECT_SOURCE_DIR}/tests/integration/test_paraview_reader.py
+                                        $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/paraview_reader)
+else()
+  add_test(NAME paraview_reader COMMAND ${CMAKE_COMMAND} -E echo "pvpython not found: run tools/install-deps.sh")
+  set_tests_properties(paraview_reader PROPERTIES WILL_FAIL TRUE)
+endif()
+set_tests_properties(paraview_reader PROPERTIES LABELS integration TIMEOUT 300)
+
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
 # outside it, no function over 80 lines, every result name from the schema, the keys explained as in
 # configs/README.md.

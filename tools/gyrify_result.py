@@ -39,6 +39,11 @@ class dataset:
     checkpoint_displacement = '/checkpoint/displacement'
     checkpoint_spectrum = '/checkpoint/spectrum'
     checkpoint_previous_displacement = '/checkpoint/previous_displacement'
+    # The seam-cut view for ParaView: one dataset per stored field k in each group (view_field_path).
+    view = '/viz'
+    view_cells = '/viz/cells'
+    view_points = '/viz/points'
+    view_displacement = '/viz/displacement'
 
 
 class step:
@@ -232,6 +237,11 @@ class plate:
     x = '/modes/x'
     profiles = '/modes/profiles'
     coefficients = '/modes/coefficients'
+
+
+def view_field_path(group, k):
+    """'/viz/points/000012': the dataset of stored field k in a view group."""
+    return f"{group}/{k:06d}"
 
 
 def step_path(name):

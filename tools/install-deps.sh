@@ -22,8 +22,10 @@ libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-de
 tests=(libgtest-dev  # tests/CMakeLists.txt: find_package(GTest REQUIRED)
   slurmctld slurmd slurm-client munge)  # tests/slurm: a single-node SLURM cluster runs a sweep
 python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
+viz=(python3-paraview  # ParaView 5.11 (pvpython, pvbatch): tests/integration/test_paraview_reader.py
+  xvfb xauth)  # an X server for pvbatch's pictures without a display (tools/render_paraview.py)
 
-wanted=("${build_tools[@]}" "${trilinos[@]}" "${libs[@]}" "${tests[@]}" "${python[@]}")
+wanted=("${build_tools[@]}" "${trilinos[@]}" "${libs[@]}" "${tests[@]}" "${python[@]}" "${viz[@]}")
 missing=()
 for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

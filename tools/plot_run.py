@@ -22,19 +22,22 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import yaml
 from matplotlib.collections import PolyCollection
+from matplotlib.patches import Patch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import gyrify_result as gr  # noqa: E402
 
-GRAY_MATTER = (0.80, 0.45, 0.45)
-WHITE_MATTER = (0.93, 0.90, 0.80)
+# The conventional colours of brain sections (also tools/render_paraview.py's).
+GRAY_MATTER = (0.50, 0.50, 0.50)
+WHITE_MATTER = (0.91, 0.89, 0.84)
 
 
-def slab_width(nodes):
-    """L_b: the reference nodes cover [0, L_b) with uniform spacing in x."""
-    xs = np.unique(np.round(nodes[:, 0], 12))
-    return float(xs[-1] + (xs[1] - xs[0]))
+def slab_width(f):
+    """L_b, the period of the slab: geometry.width of the resolved scene the result holds (the
+    columns need not be uniform: mesh.columns = follow_thickness)."""
+    return float(yaml.safe_load(gr.text(f[gr.dataset.scene][()]))["geometry"]["width"])
 
 
 def deformed_cells(f, index):
@@ -42,7 +45,7 @@ def deformed_cells(f, index):
     unwrapped, and the region of each cell."""
     X = f[gr.dataset.mesh_nodes][:]
     cells = f[gr.dataset.mesh_cells][:]
-    width = slab_width(X)
+    width = slab_width(f)
     polys = (X + f[gr.dataset.field_displacement][index])[cells]
     ref = X[cells][:, :, 0]
     seam = ref.max(axis=1) - ref.min(axis=1) > 0.5 * width
@@ -69,6 +72,9 @@ def draw_slab(ax, f, index, mesh=False, xlim=None, ylim=None):
         lo, hi = top.min(), top.max()
         ax.set_ylim(lo - 0.5 * (hi - lo) - 0.1, hi + 0.05 * (hi - lo) + 0.05)
     ax.set_aspect("equal")
+    ax.set_xlabel("x [cm]", fontsize=8)
+    ax.set_ylabel("y [cm]", fontsize=8)
+    ax.tick_params(labelsize=7)
     ax.set_title(f"theta = {f[gr.dataset.field_theta][index]:.3f}", fontsize=9)
 
 
@@ -87,6 +93,9 @@ def plot_shapes(f, indices, args, out):
     fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n), squeeze=False)
     for ax, k in zip(axes[:, 0], indices):
         draw_slab(ax, f, k, mesh=args.mesh, xlim=args.xlim, ylim=args.ylim)
+    axes[0, 0].legend(handles=[Patch(facecolor=GRAY_MATTER, label="gray matter"),
+                               Patch(facecolor=WHITE_MATTER, edgecolor="0.6", label="white matter")],
+                      fontsize=7, loc="lower right")
     fig.suptitle(f"{args.result} ({gr.text(f[gr.dataset.status][()])})", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=130)

@@ -16,6 +16,12 @@ RunStatus run_status(const std::string& text) {
   return RunStatus::failed;
 }
 
+std::string view_field_path(const char* group, std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/%06zu", k);
+  return group + std::string(name);
+}
+
 std::string at_theta(const char* what, double theta) {
   char buf[192];
   std::snprintf(buf, sizeof buf, "%s at theta = %.6g", what, theta);

@@ -37,6 +37,12 @@ inline constexpr char checkpoint[] = "/checkpoint";
 inline constexpr char checkpoint_displacement[] = "/checkpoint/displacement";
 inline constexpr char checkpoint_spectrum[] = "/checkpoint/spectrum";
 inline constexpr char checkpoint_previous_displacement[] = "/checkpoint/previous_displacement";
+// The seam-cut view for ParaView (engine/mesh/SeamView.hpp), written when a run finishes: its
+// cells, and one dataset per stored field in each group (view_field_name).
+inline constexpr char view[] = "/viz";
+inline constexpr char view_cells[] = "/viz/cells";                // [n_cells][4]
+inline constexpr char view_points[] = "/viz/points";              // <k>: [n_view_nodes][2] deformed positions
+inline constexpr char view_displacement[] = "/viz/displacement";  // <k>: [n_view_nodes][2]
 }  // namespace dataset
 
 // The series under /steps/, one value per accepted growth step.
@@ -72,6 +78,8 @@ inline constexpr char folds[] = "folds";
 
 // "/steps/<name>"
 inline std::string step_path(const std::string& name) { return std::string(dataset::steps) + "/" + name; }
+// "/viz/points/000012": the dataset of stored field k in a view group.
+std::string view_field_path(const char* group, std::size_t k);
 
 // Attributes on the root group.
 namespace attribute {

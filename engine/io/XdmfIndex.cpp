@@ -20,21 +20,6 @@ std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::stri
   return s.str();
 }
 
-// Rows [step] and column `component` (or both columns when component < 0) of
-// /fields/displacement [n_stored][n_nodes][2].
-std::string displacement_slab(const XdmfLayout& l, std::size_t step, int component) {
-  const std::size_t n = l.n_nodes, ns = l.thetas.size();
-  const std::size_t first = component < 0 ? 0 : std::size_t(component);
-  const std::size_t count = component < 0 ? 2 : 1;
-  std::ostringstream s;
-  s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << " " << count << "\">"
-    << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << step << " 0 " << first << " 1 1 1 1 " << n << " " << count
-    << "</DataItem>"
-    << hdf(l, schema::dataset::field_displacement, std::to_string(ns) + " " + std::to_string(n) + " 2", "Float", 8)
-    << "</DataItem>";
-  return s.str();
-}
-
 }  // namespace
 
 std::string xdmf_text(const XdmfLayout& l) {
@@ -49,15 +34,13 @@ std::string xdmf_text(const XdmfLayout& l) {
     x << "   <Grid Name=\"theta " << theta << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << theta << "\"/>\n"
       << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << nc << "\">"
-      << hdf(l, schema::dataset::mesh_cells, nc + " 4", "Int", 8) << "</Topology>\n"
+      << hdf(l, schema::dataset::view_cells, nc + " 4", "Int", 8) << "</Topology>\n"
       << "    <Geometry GeometryType=\"XY\">"
-      << "<DataItem ItemType=\"Function\" Function=\"$0 + $1\" Dimensions=\"" << nn << " 2\">"
-      << hdf(l, schema::dataset::mesh_nodes, nn + " 2", "Float", 8) << displacement_slab(l, k, -1)
-      << "</DataItem></Geometry>\n";
-    for (int c = 0; c < 2; ++c)
-      x << "    <Attribute Name=\"u_" << (c == 0 ? 'x' : 'y') << "\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << displacement_slab(l, k, c) << "</Attribute>\n";
-    x << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << hdf(l, schema::view_field_path(schema::dataset::view_points, k), nn + " 2", "Float", 8) << "</Geometry>\n"
+      << "    <Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"
+      << hdf(l, schema::view_field_path(schema::dataset::view_displacement, k), nn + " 2", "Float", 8)
+      << "</Attribute>\n"
+      << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
       << hdf(l, schema::dataset::mesh_region, nc, "Int", 4) << "</Attribute>\n"
       << "   </Grid>\n";
   }

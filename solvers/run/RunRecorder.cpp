@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/io/ResultSchema.hpp"
+#include "engine/mesh/SeamView.hpp"
 #include "engine/observables/StepObservables.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "engine/scene/SceneLoader.hpp"
@@ -181,6 +182,10 @@ void RunRecorder::record_failure(const std::string& status) noexcept {
   }
 }
 
-void RunRecorder::finish() { file_.finish(); }
+void RunRecorder::finish(const SlabMesh& mesh) {
+  const SeamView view = seam_view(mesh);
+  file_.write_view(view.source, view.reference, view.cells);
+  file_.finish();
+}
 
 }  // namespace gyrify

@@ -320,13 +320,16 @@ TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
   EXPECT_EQ(count("<Grid Name=\"theta "), 2u);
   EXPECT_EQ(count("<Time Value=\"1\"/>"), 1u);
   EXPECT_EQ(count("<Time Value=\"1.5\"/>"), 1u);
-  EXPECT_EQ(count("run.h5:/mesh/cells"), 2u);
+  EXPECT_EQ(count("run.h5:/viz/cells"), 2u);
   EXPECT_EQ(count("run.h5:/mesh/region"), 2u);
-  // Per step: the deformed geometry (both components) and u_x, u_y, each a hyperslab of
-  // /fields/displacement [2][6][2] starting at that step's row.
-  EXPECT_EQ(count("Dimensions=\"2 6 2\""), 6u);
-  EXPECT_EQ(count(">0 0 0 1 1 1 1 6 2<"), 1u);
-  EXPECT_EQ(count(">1 0 1 1 1 1 1 6 1<"), 1u);
+  // Per step: plain datasets of the seam-cut view (no Function, no HyperSlab: ParaView 5.11's
+  // reader crashes on the one and skips the other), named by the step's index.
+  EXPECT_EQ(count("run.h5:/viz/points/000000<"), 1u);
+  EXPECT_EQ(count("run.h5:/viz/points/000001<"), 1u);
+  EXPECT_EQ(count("run.h5:/viz/displacement/000001<"), 1u);
+  EXPECT_EQ(count("Dimensions=\"6 2\""), 4u);
+  EXPECT_EQ(count("Function"), 0u);
+  EXPECT_EQ(count("HyperSlab"), 0u);
   EXPECT_EQ(count("NumberOfElements=\"2\""), 2u);
   EXPECT_EQ(count("<"), count(">"));
   EXPECT_EQ(xdmf_path_for("out/run.h5"), "out/run.xdmf");

@@ -1,0 +1,95 @@
+#!/usr/bin/env pvpython
+"""A folded result opened with ParaView's own default reader (docs/observables.md, Opening a
+result in ParaView), headless, as a user's ParaView 5.11 (Debian's python3-paraview) opens it.
+
+  pvpython test_paraview_reader.py GYRIFY WORKDIR
+
+Runs the quickstart scene at level 10 to theta = 2.5 (folded, fields every 10 steps), opens
+OUT.xdmf with OpenDataFile (whatever reader ParaView picks for .xdmf), steps through every stored
+time and checks against the HDF5 file read independently with h5py: the reader is Xdmf3ReaderS;
+every time step is there; each has the mesh's cell count, the seam's extra nodes, the bounds of
+the deformed slab computed from /mesh and /fields/displacement with the seam unwrapped, no cell
+wider than a few columns (the periodic seam's cells would span the slab), the region of every
+cell and the displacement of every node. Exit status 0 when every check passes.
+"""
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+from paraview import servermanager
+from paraview.simple import OpenDataFile
+from vtk.util.numpy_support import vtk_to_numpy
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def expected(f, k, width):
+    """Deformed positions of the mesh's cells' nodes [n_cells][4][2], the seam unwrapped, from
+    /mesh and /fields only (independent of /viz)."""
+    X, cells = f["/mesh/nodes"][()], f["/mesh/cells"][()]
+    polys = (X + f["/fields/displacement"][k])[cells]
+    ref = X[cells][:, :, 0]
+    seam = ref.max(axis=1) - ref.min(axis=1) > 0.5 * width
+    polys[:, :, 0] += np.where((ref < 0.5 * width) & seam[:, None], width, 0.0)
+    return polys
+
+
+def main():
+    gyrify, work = sys.argv[1], sys.argv[2]
+    os.makedirs(work, exist_ok=True)
+    h5, xdmf = os.path.join(work, "folded.h5"), os.path.join(work, "folded.xdmf")
+    subprocess.run([gyrify, "run", os.path.join(REPO, "configs/scenes/quickstart.yaml"), "-o", h5, "--quiet",
+                    "--set", "mesh.level=10", "--set", "output.fields_every=10"], check=True)
+    reader = OpenDataFile(os.path.abspath(xdmf))
+    check(reader is not None and reader.GetXMLName() == "Xdmf3ReaderS",
+          f"ParaView's default reader for .xdmf: {reader.GetXMLName() if reader else None}")
+    reader.UpdatePipelineInformation()
+    times = list(reader.TimestepValues)
+    with h5py.File(h5, "r") as f:
+        thetas = f["/fields/theta"][()]
+        width = float(f["/scene"][()].decode().split("width:")[1].split()[0])
+        cells_h5, region_h5 = f["/mesh/cells"][()], f["/mesh/region"][()]
+        n_nodes = len(f["/mesh/nodes"])
+        columns = int(np.sum(np.isclose(f["/mesh/nodes"][:, 1], 0.0)))  # nodes of the bottom row
+        check(len(times) == len(thetas) and np.allclose(times, thetas), f"{len(times)} times = /fields/theta")
+        check(abs(thetas[-1] - 2.5) < 1e-9 and len(thetas) > 10, f"folded result to theta = {thetas[-1]:.6g}")
+        worst = 0.0
+        for k, t in enumerate(times):
+            reader.UpdatePipeline(t)
+            grid = servermanager.Fetch(reader)
+            points = vtk_to_numpy(grid.GetPoints().GetData())[:, :2]
+            conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+            want = expected(f, k, width)
+            got = points[conn]
+            ok = grid.GetNumberOfCells() == len(cells_h5) and grid.GetNumberOfPoints() == n_nodes + (
+                len(cells_h5) // columns + 1)
+            ok = ok and np.allclose(got, want, rtol=0, atol=1e-12)
+            b = grid.GetBounds()
+            ok = ok and np.allclose([b[0], b[1], b[2], b[3]], [want[..., 0].min(), want[..., 0].max(),
+                                                              want[..., 1].min(), want[..., 1].max()], atol=1e-12)
+            region = vtk_to_numpy(grid.GetCellData().GetArray("region"))
+            ok = ok and np.array_equal(region, region_h5)
+            u = vtk_to_numpy(grid.GetPointData().GetArray("displacement"))
+            ok = ok and np.allclose(u[:n_nodes], f["/fields/displacement"][k], rtol=0, atol=0)
+            widest = float((got[..., 0].max(axis=1) - got[..., 0].min(axis=1)).max()) / (width / columns)
+            worst = max(worst, widest)
+            if not ok or widest > 4.0:
+                check(False, f"theta = {t}: cells, nodes, positions, bounds, region, displacement, widest {widest:.2f}")
+        check(worst <= 4.0, f"every time step: the widest cell spans {worst:.2f} columns (the seam's would span "
+              f"{columns})")
+        print(f"{len(times)} time steps, {len(cells_h5)} cells, {grid.GetNumberOfPoints()} nodes; bounds at "
+              f"theta = {times[-1]}: x {b[0]:.4f} .. {b[1]:.4f}, y {b[2]:.4f} .. {b[3]:.4f} cm")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
