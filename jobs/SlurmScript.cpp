@@ -32,12 +32,16 @@ std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const 
   if (!r.partition.empty()) s += "#SBATCH --partition=" + r.partition + "\n";
   if (!r.account.empty()) s += "#SBATCH --account=" + r.account + "\n";
   if (!r.memory.empty()) s += "#SBATCH --mem=" + r.memory + "\n";
+  if (r.nodes > 0) s += "#SBATCH --nodes=" + std::to_string(r.nodes) + "\n";
+  for (const std::string& option : r.sbatch) s += "#SBATCH " + option + "\n";  // validated: one word
   s += "#SBATCH --chdir=" + workdir + "\n";
   s += "#SBATCH --output=" + logs + "/slurm-%A_%a.log\n";
   s += "#SBATCH --open-mode=append\n";
   s += "#SBATCH --requeue\n";
   s += "#SBATCH --signal=USR1@" + std::to_string(r.signal_lead) + "\n";
   s += "\n";
+  if (!r.setup.empty()) s += "# resources.setup\n";
+  for (const std::string& line : r.setup) s += line + "\n";
   s += "srun --ntasks=" + std::to_string(r.ranks) + (r.mpi.empty() ? "" : " --mpi=" + r.mpi) + " " + quoted(program) +
        " sweep task " + quoted(sweep_path) + " --index \"$SLURM_ARRAY_TASK_ID\"\n";
   s += "status=$?\n";

@@ -59,24 +59,78 @@ struct Locate {
   std::string operator()(const YAML::Node& n) const { return path + ":" + std::to_string(n.Mark().line + 1); }
 };
 
+// The sbatch options the script writes itself (from the other resources keys, or needed for
+// checkpoints and requeueing): resources.sbatch may not set them.
+const std::set<std::string> kScriptOptions = {"array",  "ntasks",   "time",   "partition", "account",
+                                              "mem",    "chdir",    "output", "open-mode", "requeue",
+                                              "signal", "job-name", "nodes",  "error",     "wrap"};
+
+// "" if `option` is an sbatch option "--name" or "--name=value" that the script may carry on an
+// #SBATCH line, else what is wrong.
+std::string sbatch_problem(const std::string& option) {
+  static const std::regex format(R"(--([a-z][a-z0-9-]*)(=([^\s'"`$\\;]+))?)");
+  std::smatch m;
+  if (!std::regex_match(option, m, format))
+    return "expected --name or --name=value (no spaces, quotes, $, ` or \\), got '" + option + "'";
+  if (kScriptOptions.count(m[1])) return "--" + std::string(m[1]) + " is written from the sweep itself (resources)";
+  return "";
+}
+
+// A list of strings, each passing `problem_of` ("" when fine).
+template <class Check>
+std::vector<std::string> string_list(const YAML::Node& x, const std::string& name, const Locate& at, Problems& problems,
+                                     Check problem_of) {
+  std::vector<std::string> out;
+  if (!x.IsSequence()) {
+    problems.add(at(x), name, "expected a list of strings, got " + kind_of(x));
+    return out;
+  }
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::string item = name + "[" + std::to_string(k) + "]";
+    if (!x[k].IsScalar()) {
+      problems.add(at(x[k]), item, "expected a string, got " + kind_of(x[k]));
+    } else if (const std::string bad = problem_of(x[k].Scalar()); !bad.empty()) {
+      problems.add(at(x[k]), item, bad);
+    } else {
+      out.push_back(x[k].Scalar());
+    }
+  }
+  return out;
+}
+
+// A line of shell for the script: one line, printable, not an #SBATCH line (those must come
+// before the first command: resources.sbatch).
+std::string setup_problem(const std::string& line) {
+  if (line.empty() || line.size() > 1000) return "expected a line of 1 to 1000 characters";
+  for (const char c : line)
+    if (c == '\n' || c == '\r' || c == '\0') return "expected one line";
+  if (line.rfind("#SBATCH", 0) == 0) return "an #SBATCH line here would be ignored; use resources.sbatch";
+  return "";
+}
+
 // The resources block (a map): each key validated, SLURM's formats and character sets included.
 void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, Problems& problems) {
-  const std::set<std::string> resource_keys = {"ranks",  "time", "partition", "account",
-                                               "memory", "mpi",  "throttle",  "signal_lead"};
+  const std::set<std::string> resource_keys = {"ranks",    "time",        "partition", "account", "memory", "mpi",
+                                               "throttle", "signal_lead", "nodes",     "setup",   "sbatch"};
   for (const auto& f : v) {
     const std::string fk = f.first.Scalar();
     const std::string name = "resources." + fk;
     const YAML::Node& x = f.second;
     if (!resource_keys.count(fk)) {
       problems.add(at(f.first), name,
-                   "unknown key (expected ranks, time, partition, account, memory, mpi, throttle or signal_lead)");
-    } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead") {
+                   "unknown key (expected ranks, time, partition, account, memory, mpi, throttle, signal_lead, nodes, "
+                   "setup or sbatch)");
+    } else if (fk == "ranks" || fk == "throttle" || fk == "signal_lead" || fk == "nodes") {
       const auto n = integer(x);
       const long long lo = fk == "ranks" ? 1 : 0;
       if (!n || *n < lo || *n > 100000)
         problems.add(at(x), name, "must be an integer in [" + std::to_string(lo) + ", 100000], got " + kind_of(x));
       else
-        (fk == "ranks" ? r.ranks : fk == "throttle" ? r.throttle : r.signal_lead) = int(*n);
+        (fk == "ranks" ? r.ranks : fk == "throttle" ? r.throttle : fk == "nodes" ? r.nodes : r.signal_lead) = int(*n);
+    } else if (fk == "setup") {
+      r.setup = string_list(x, name, at, problems, setup_problem);
+    } else if (fk == "sbatch") {
+      r.sbatch = string_list(x, name, at, problems, sbatch_problem);
     } else if (!x.IsScalar()) {
       problems.add(at(x), name, "expected a single value, got " + kind_of(x));
     } else if (fk == "time") {
@@ -93,6 +147,9 @@ void parse_resources(const YAML::Node& v, const Locate& at, SweepResources& r, P
       (fk == "partition" ? r.partition : fk == "account" ? r.account : fk == "memory" ? r.memory : r.mpi) = x.Scalar();
     }
   }
+  if (r.nodes > r.ranks)
+    problems.add(at(v), "resources.nodes",
+                 "more nodes (" + std::to_string(r.nodes) + ") than ranks (" + std::to_string(r.ranks) + ")");
 }
 
 // `scene:` a file next to the sweep file, or an inline scene (kept with its lines' offset, so that

@@ -30,10 +30,13 @@ struct SweepResources {
   std::string time = "01:00:00";  // SLURM time limit per point ([D-]HH:MM:SS)
   std::string partition;          // empty: the cluster's default
   std::string account;
-  std::string memory;     // e.g. "4G" (empty: the cluster's default)
-  std::string mpi;        // srun --mpi= plugin (e.g. pmix; empty: the cluster's default)
-  int throttle = 0;       // at most this many array tasks at once (0: no limit)
-  int signal_lead = 120;  // seconds before the time limit at which SLURM sends SIGUSR1
+  std::string memory;               // e.g. "4G" (empty: the cluster's default)
+  std::string mpi;                  // srun --mpi= plugin (e.g. pmix; empty: the cluster's default)
+  int throttle = 0;                 // at most this many array tasks at once (0: no limit)
+  int signal_lead = 120;            // seconds before the time limit at which SLURM sends SIGUSR1
+  int nodes = 1;                    // nodes per point (--nodes; 0: SLURM's choice)
+  std::vector<std::string> setup;   // shell lines run before srun (module load ..., source ...)
+  std::vector<std::string> sbatch;  // further sbatch options, "--name" or "--name=value"
 };
 
 struct SweepSpec {

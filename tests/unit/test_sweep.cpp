@@ -3,6 +3,7 @@
 // rejected sweep, including a value that makes a point's scene invalid.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,6 +30,12 @@ axes:
 output: out/product
 resources: {ranks: 2, time: "00:20:00", throttle: 5, partition: short, account: lab}
 )";
+
+// kProduct with another resources block.
+std::string replace_resources(const std::string& resources) {
+  std::string text = kProduct;
+  return text.replace(text.find("resources:"), std::string::npos, resources);
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -203,6 +210,50 @@ TEST(Sweep, SlurmScriptRunsEveryPointAsAnArrayTask) {
         "scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\""})
     EXPECT_NE(s.find(line), std::string::npos) << line;
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
+  EXPECT_NE(s.find("#SBATCH --nodes=1\n"), std::string::npos);  // a point's ranks on one node
+}
+
+// The cluster's own set-up before srun and further sbatch options, from the sweep file (so that an
+// expand does not lose hand edits); the script is valid bash (bash -n) and every #SBATCH line
+// comes before the first command, where sbatch reads them.
+TEST(Sweep, SlurmScriptCarriesSetupLinesAndFurtherOptions) {
+  const std::string extra = replace_resources(
+      "resources:\n  ranks: 4\n  nodes: 2\n  setup: ['module load openmpi/4.1 hdf5', 'source $HOME/gyrify.env']\n"
+      "  sbatch: [--constraint=haswell, --qos=long, --exclusive]\n");
+  const SweepSpec spec = parse_sweep(extra, "/data/sweeps/product.yaml");
+  const std::string s = slurm_array_script(spec, 24, "/opt/gyrify", "/data/sweeps/product.yaml", "/scratch/me");
+  for (const char* line : {"#SBATCH --nodes=2\n", "#SBATCH --constraint=haswell\n", "#SBATCH --qos=long\n",
+                           "#SBATCH --exclusive\n", "\nmodule load openmpi/4.1 hdf5\nsource $HOME/gyrify.env\nsrun "})
+    EXPECT_NE(s.find(line), std::string::npos) << line << "\n" << s;
+  const auto first_command = s.find("\nmodule load");
+  EXPECT_GT(first_command, s.rfind("#SBATCH"));
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "gyrify_test_sweep.sbatch";
+  std::ofstream(path) << s;
+  EXPECT_EQ(std::system(("bash -n " + path.string()).c_str()), 0) << s;
+  std::filesystem::remove(path);
+}
+
+TEST(Sweep, SetupAndSbatchOptionsAreValidated) {
+  const std::string base =
+      "scene: {geometry: {width: 4.0, height: 4.0, thickness: {period: 4.0}}}\n"
+      "axes:\n  - {key: mesh.level, values: [8]}\noutput: o\n";
+  EXPECT_EQ(error_of(base + "resources: {sbatch: [--time=10:00:00]}\n"),
+            "sweep.yaml:5: resources.sbatch[0]: --time is written from the sweep itself (resources)");
+  EXPECT_EQ(error_of(base + "resources: {sbatch: [\"--comment=a b\"]}\n"),
+            "sweep.yaml:5: resources.sbatch[0]: expected --name or --name=value (no spaces, quotes, $, ` or \\), got "
+            "'--comment=a b'");
+  EXPECT_EQ(error_of(base + "resources: {sbatch: [\"--qos=x;rm -rf ~\"]}\n")
+                .rfind("sweep.yaml:5: resources.sbatch[0]: expected", 0),
+            0u);
+  EXPECT_EQ(error_of(base + "resources: {sbatch: --qos=long}\n"),
+            "sweep.yaml:5: resources.sbatch: expected a list of strings, got '--qos=long'");
+  EXPECT_EQ(error_of(base + "resources: {setup: [\"#SBATCH --qos=long\"]}\n"),
+            "sweep.yaml:5: resources.setup[0]: an #SBATCH line here would be ignored; use resources.sbatch");
+  EXPECT_EQ(error_of(base + "resources: {setup: [\"a\\nb\"]}\n"),
+            "sweep.yaml:5: resources.setup[0]: expected one line");
+  EXPECT_EQ(error_of(base + "resources: {ranks: 2, nodes: 3}\n"),
+            "sweep.yaml:5: resources.nodes: more nodes (3) than ranks (2)");
+  EXPECT_EQ(error_of(base + "resources: {ranks: 8, nodes: 0, setup: [module load x], sbatch: [--qos=long]}\n"), "");
 }
 
 TEST(Sweep, PointFilesAndTheStatusOfAPointWithoutThem) {
