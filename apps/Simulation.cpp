@@ -146,12 +146,13 @@ StopPoll stop_requested(const Comm& comm) {
   };
 }
 
-// --resume on a result of this scene that already converged: says so, and the run computes
-// nothing (exit 0). One that failed is run again from the beginning. Collective.
+// --resume on a result of this scene and program version that already converged: says so, and
+// the run computes nothing (exit 0). One that failed, or of another version, is run again from
+// the beginning. Collective.
 bool already_converged(const SimulationRequest& a, const Comm& comm) {
   int done = 0;
   if (comm.getRank() == 0 && a.resume) {
-    const auto status = finished_status(a.output_path, a.scene);
+    const auto status = finished_status(a.output_path, scene_hash(a.scene, git_hash()));
     done = status && schema::run_status(*status) == schema::RunStatus::converged;
     if (done && !a.quiet) std::printf("%s: already finished (converged); nothing to resume\n", a.output_path.c_str());
   }

@@ -222,12 +222,16 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     std::fprintf(stderr, "gyrify sweep: unknown action '%s'\n%s", a->action.c_str(), usage_of("sweep"));
     return kExitUsage;
-  } catch (const SweepError& e) {
+  } catch (const SweepError& e) {  // the sweep file: nothing was computed
     if (root) std::fprintf(stderr, "gyrify: %s\n", e.what());
+    return kExitUsage;
   } catch (const std::exception& e) {
-    if (root) std::fprintf(stderr, "gyrify sweep %s: %s\n", a->action.c_str(), e.what());
+    // A failure while computing or writing: a task's goes to main's handler (one line, exit 3,
+    // and MPI_Abort with more ranks, whose other ranks would wait in a collective otherwise).
+    if (is_task) throw;
+    std::fprintf(stderr, "gyrify sweep %s: failed: %s\n", a->action.c_str(), e.what());
+    return kExitFailed;
   }
-  return kExitUsage;
 }
 
 }  // namespace gyrify

@@ -577,13 +577,15 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
 void ResultFile::write_view(const std::vector<std::int64_t>& source, const std::vector<double>& reference,
                             const std::vector<std::int64_t>& cells) {
   const std::string& file = impl_->partial;
-  if (reference.size() != 2 * source.size() || cells.size() % 4 != 0) reject(file, "write_view with inconsistent sizes");
+  if (reference.size() != 2 * source.size() || cells.size() % 4 != 0)
+    reject(file, "write_view with inconsistent sizes");
   const Handle group = open_or_create_group(impl_->id(), dataset::view, file);
   write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {cells.size() / 4, 4}, cells.data(),
                 file);
   const std::size_t stored =
-      link_exists(impl_->id(), dataset::field_theta, file)
-          ? std::size_t(extent(open_dataset(impl_->id(), dataset::field_theta, file).get(), file, dataset::field_theta)[0])
+      link_exists(impl_->id(), dataset::fields, file) && link_exists(impl_->id(), dataset::field_theta, file)
+          ? std::size_t(
+                extent(open_dataset(impl_->id(), dataset::field_theta, file).get(), file, dataset::field_theta)[0])
           : 0;
   std::vector<double> u_view(reference.size()), x_view(reference.size());
   for (std::size_t k = 0; k < stored; ++k) {

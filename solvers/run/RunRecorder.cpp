@@ -78,7 +78,7 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
   return r;
 }
 
-std::optional<std::string> finished_status(const std::string& output, const Scene& scene) {
+std::optional<std::string> finished_status(const std::string& output, const std::string& hash) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(output, ec) || std::filesystem::exists(checkpoint_path_for(output), ec))
     return std::nullopt;
@@ -86,7 +86,7 @@ std::optional<std::string> finished_status(const std::string& output, const Scen
     const ResultReader result(output);
     const std::string status = result.status();
     if (schema::run_status(status) == schema::RunStatus::running) return std::nullopt;
-    if (canonical_scene_text(parse_scene(result.scene(), output)) != canonical_scene_text(scene)) return std::nullopt;
+    if (result.string_attribute(attribute::scene_hash) != hash) return std::nullopt;
     return status;
   } catch (const std::exception&) {  // not a result file: the run's own output checks decide
     return std::nullopt;

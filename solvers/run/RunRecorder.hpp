@@ -30,9 +30,10 @@ struct Resumption {
 };
 // The checkpoint of `output`, if there is one; throws if it is of another scene.
 std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene);
-// The /status of `output` when it is a finished result of this scene (no checkpoint beside it,
-// not "running"): what --resume answers without computing anything. nullopt otherwise.
-std::optional<std::string> finished_status(const std::string& output, const Scene& scene);
+// The /status of `output` when it is a finished result (no checkpoint beside it, not "running")
+// whose scene_hash is `hash` (this scene and program version, engine/scene/SceneHash.hpp): what
+// --resume answers without computing anything. nullopt otherwise.
+std::optional<std::string> finished_status(const std::string& output, const std::string& hash);
 
 // How a finished run ended, besides the continuation's result.
 struct RunSummary {
