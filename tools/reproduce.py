@@ -2,7 +2,7 @@
 """Run one of the study's figures (docs/physics.md, The runs of the study) from the scenes in configs/paper/ and
 draw it.
 
-  tools/reproduce.py --list
+  tools/reproduce.py --list [--set key.path=value ...]
   tools/reproduce.py FIGURE [--out DIR] [--ranks N] [--set key.path=value ...] [--draw-only]
 
 Each figure names its runs (a scene of configs/paper/ plus --set overrides); a run whose result
@@ -11,7 +11,17 @@ figure resumes. Extra --set options apply to every run of the figure, e.g.
 --set mesh.level=16 on a cluster. The wavelength study (<lambda_F> against T, extrapolated in
 the mesh size) has its own tool: tools/study/wavelength_study.py. The phase map of theta_c over
 (T0, A) is a sweep (jobs/).
+
+--list prints every figure's runs with their size (DOFs, from gyrify check) and time: the
+measured wall time of a result already in DIR, otherwise an estimate on one rank,
+  t = 150 s x (DOFs / 32 538)^1.35 x (growth range / 1.5) x (3 for an uneven cortex),
+from the runs of docs/accuracy.md (the homogeneous 20 x 20 slab: 23 s at 8 192 DOFs, 150 s at
+32 538, both to theta = 2.5; the uneven T0 = 0.45, A = 0.315 one: 40 to 95 s at 7 980 DOFs,
+contact and snap-throughs making it about 3 times dearer). It is good to a factor of about 2:
+folds, contact and the theta_bifurcation search vary from scene to scene.
 """
+import re
+import yaml
 import argparse
 import os
 import subprocess
@@ -60,6 +70,45 @@ FIGURES = {
              "(0.500, 0.180), (0.367, 0.198)",
         runs=[(f"section{k}", f"brain_section_{k}.yaml", []) for k in (1, 2, 3)], draw="last_shapes"),
 }
+
+
+def run_size(scene, sets, args):
+    """(DOFs, growth range, uneven) of a run, from gyrify check."""
+    cmd = [args.gyrify, "check", os.path.join(PAPER, scene)]
+    for s in sets + (args.set or []):
+        cmd += ["--set", s]
+    text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    resolved = yaml.safe_load(text.split("\n# mesh")[0])
+    dofs = int(re.search(r"^dofs: (\d+)", text, re.M).group(1))
+    growth = resolved["growth"]
+    return dofs, growth["stop"] - growth["start"], resolved["geometry"]["thickness"]["amplitude"] > 0
+
+
+def estimated_seconds(dofs, growth_range, uneven):
+    return 150.0 * (dofs / 32538.0) ** 1.35 * (growth_range / 1.5) * (3.0 if uneven else 1.0)
+
+
+def duration(seconds):
+    return f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
+
+
+def list_figures(args):
+    for name, fig in FIGURES.items():
+        out = args.out or os.path.join(ROOT, "build", "reproduce", name)
+        lines, total, measured_all = [], 0.0, True
+        for tag, scene, sets in fig["runs"]:
+            dofs, growth_range, uneven = run_size(scene, sets, args)
+            result = os.path.join(out, f"{tag}.h5")
+            if os.path.exists(result):
+                with gr.Result(result) as r:
+                    seconds, how = r.timings().get("total", float("nan")), "measured"
+            else:
+                seconds, how, measured_all = estimated_seconds(dofs, growth_range, uneven), "estimated", False
+            total += seconds
+            lines.append(f"    {tag}: configs/paper/{scene} {' '.join('--set ' + s for s in sets)}"
+                         f"  [{dofs} DOFs, {how} {duration(seconds)}]")
+        print(f"{name}: {fig['text']}  ({'measured' if measured_all else 'about'} {duration(total)} on 1 rank)")
+        print("\n".join(lines))
 
 
 def run_all(name, fig, args):
@@ -119,10 +168,7 @@ def main():
     ap.add_argument("--draw-only", action="store_true", help="draw from the results present")
     args = ap.parse_args()
     if args.list or not args.figure:
-        for name, fig in FIGURES.items():
-            print(f"{name}: {fig['text']}")
-            for tag, scene, sets in fig["runs"]:
-                print(f"    {tag}: configs/paper/{scene} {' '.join('--set ' + s for s in sets)}")
+        list_figures(args)
         return 0
     fig = FIGURES[args.figure]
     args.out = args.out or os.path.join(ROOT, "build", "reproduce", args.figure)
