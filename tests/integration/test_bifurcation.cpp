@@ -25,22 +25,16 @@
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
 #include "solvers/UnfoldedBranch.hpp"
+#include "tests/integration/TwoWavelengthSlab.hpp"
 
 using namespace gyrify;
 
 namespace {
 
-// Homogeneous T = 0.25 slab two film-on-substrate wavelengths wide (3 cm ~ 2 x 5.96 T), the
-// unfolded branch: noise and contact off, Newton only.
+// The unfolded branch of the two-wavelength slab: noise off, Newton only.
 Scene slab() {
-  Scene s;
-  s.geometry.width = 3.0;
-  s.geometry.height = 3.0;
-  s.geometry.thickness = {0.25, 0.0, 3.0};
-  s.mesh.cells_x = 24;
-  s.mesh.gray_cells = 4;
+  Scene s = gyrify_test::two_wavelength_slab();
   s.effects.noise.enabled = false;
-  s.effects.contact.enabled = false;
   s.solver.newton.pseudo_transient = false;
   return s;
 }

@@ -20,25 +20,14 @@
 #include "solvers/StiffnessEigenvalue.hpp"
 #include "solvers/StopRequest.hpp"
 #include "solvers/UnfoldedBranch.hpp"
+#include "tests/integration/TwoWavelengthSlab.hpp"
 
 using namespace gyrify;
 
 namespace {
 
-// The homogeneous slab of test_bifurcation (two fold wavelengths, T = 0.25), with its noise.
-Scene slab() {
-  Scene s;
-  s.geometry.width = 3.0;
-  s.geometry.height = 3.0;
-  s.geometry.thickness = {0.25, 0.0, 3.0};
-  s.mesh.cells_x = 24;
-  s.mesh.gray_cells = 4;
-  s.effects.contact.enabled = false;
-  return s;
-}
-
 struct Fixture {
-  Scene scene = slab();
+  Scene scene = gyrify_test::two_wavelength_slab();  // with its noise
   SlabMesh mesh{scene};
   DofMap dofs{mesh, Tpetra::getDefaultComm()};
   Assembler assembler{dofs, scene, scene_terms(dofs, scene)};
