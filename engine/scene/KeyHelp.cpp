@@ -29,7 +29,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"mesh.cells_x",
      "Number of cells along x, when set explicitly; 0 derives it from `level`."},
     {"mesh.gray_cells",
-     "Number of cells across the cortex, in every column (so the thinnest part of the cortex gets the finest cells)."},
+     "Least number of cells across the cortex, in every column: the mesh takes max(gray_cells, ceil(T0 / dx)) of them, so that the gray cells are about square at the base thickness (dx the column width; with `columns: follow_thickness` in every column, T(x) / dx(x) being the same everywhere; `gyrify check` prints the number taken and the cells across the thinnest cortex)."},
     {"mesh.grading",
      "Ratio of the heights of successive WM cells, going down from the interface; 1 is uniform."},
     {"mesh.max_aspect",

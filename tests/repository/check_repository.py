@@ -7,6 +7,8 @@
                (engine/io/ResultSchema.hpp and its Python twin tools/gyrify_result.py)
   key_help     the meaning of every scene key that `gyrify check --explain` prints
                (engine/scene/KeyHelp.cpp) is word for word the one of configs/README.md
+  quoted       the install and run figures README.md and the quickstart scene quote are those
+               of the latest fresh-machine run recorded in docs/install.md
 
     tests/repository/check_repository.py [RULE ...]    (all rules when none is named)
 
@@ -224,8 +226,40 @@ def check_key_help():
     return problems
 
 
+# -- quoted ------------------------------------------------------------------------------------
+# The latest "- Run N ..." bullet of docs/install.md, where the fresh-machine figures are recorded.
+RUN_FIGURES = (r"- Run (?P<run>\d+) .*?exit 0 after (?P<total>\d+) s, ctest (?P<ctest>\d+) s \(unit (?P<unit>\d+), "
+               r"integration (?P<integration>\d+), stability (?P<stability>\d+), slurm (?P<slurm>\d+)\).*?"
+               r"the quickstart converged, (?P<steps>\d+) steps, (?P<cuts>\d+) cuts, (?P<seconds>[\d.]+) s")
+# Where they are quoted: (file, text with the figures' names in braces), whitespace-insensitive.
+QUOTES = [
+    ("README.md", "command (b) from scratch took {total} s"),
+    ("README.md", "(run {run} of [docs/install.md](docs/install.md): ctest {ctest} s"),
+    ("README.md", "the integration tests, {integration} s, and the stability tests, {stability} s"),
+    ("README.md", "the SLURM sweep {slurm} s"),
+    ("README.md", "{steps} steps, {cuts} step cuts, {seconds} s in the latest measurement (run {run} of"),
+    ("configs/scenes/quickstart.yaml", "{steps} steps, {cuts} cuts, {seconds} s on one core"),
+    ("configs/scenes/quickstart.yaml", "(docs/install.md, run {run})"),
+]
+
+
+def check_quoted():
+    install = " ".join((ROOT / "docs/install.md").read_text().split())
+    runs = list(re.finditer(RUN_FIGURES, install))
+    if not runs:
+        return ["docs/install.md: no '- Run N ...' bullet with the fresh-machine figures"]
+    figures = max(runs, key=lambda m: int(m.group("run"))).groupdict()
+    problems = []
+    for rel, template in QUOTES:
+        text = " ".join(re.sub(r"^# ?", "", line) for line in (ROOT / rel).read_text().splitlines())
+        text = " ".join(text.split())
+        if template.format(**figures) not in text:
+            problems.append(f"{rel}: does not say '{template.format(**figures)}' (docs/install.md, run {figures['run']})")
+    return problems
+
+
 RULES = {"references": check_references, "functions": check_functions, "schema": check_schema,
-         "key_help": check_key_help}
+         "key_help": check_key_help, "quoted": check_quoted}
 
 
 def main(argv):
