@@ -198,6 +198,7 @@ class GrowthRun {
   int interrupted(const ContinuationResult& result, const Vector& u);
   int finish(const ContinuationResult& result, const Vector& u);
   void record_bifurcation(double theta_c);
+  void write_view() const;
   RunSummary summary(double theta_c, const ContinuationResult& result);
 
   const SimulationRequest& request_;
@@ -374,6 +375,23 @@ int GrowthRun::interrupted(const ContinuationResult& result, const Vector& u) {
   return kExitInterrupted;
 }
 
+// Rank 0, after the result is finished: the ParaView view file and its XDMF index
+// (engine/io/XdmfIndex.hpp). Optional: a failure is reported in one line and costs the result
+// nothing.
+void GrowthRun::write_view() const {
+  if (stored_thetas_.empty()) return;
+  try {
+    const SeamView view = seam_view(mesh_);
+    write_view_file(request_.output_path, view.source, view.reference, view.cells);
+    const std::string name = std::filesystem::path(view_path_for(request_.output_path)).filename().string();
+    write_xdmf(xdmf_path_for(request_.output_path),
+               {name, view.source.size(), std::size_t(mesh_.num_cells()), stored_thetas_});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gyrify run: the ParaView view was not written (%s is complete): %s\n",
+                 request_.output_path.c_str(), e.what());
+  }
+}
+
 void GrowthRun::record_bifurcation(double theta_c) {
   Teuchos::TimeMonitor tm(*timer("bifurcation"));
   if (root_) progress_.branch_started();
@@ -433,12 +451,8 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
     if (!result.branch_switch_failure.empty())
       std::fprintf(stderr, "gyrify run: branch switching %s\n", result.branch_switch_failure.c_str());
     recorder_->record_summary(scene_, result, s);
-    recorder_->finish(mesh_);
-    if (!stored_thetas_.empty()) {
-      const std::string name = std::filesystem::path(request_.output_path).filename().string();
-      write_xdmf(xdmf_path_for(request_.output_path),
-                 {name, std::size_t(seam_view_nodes(mesh_)), std::size_t(mesh_.num_cells()), stored_thetas_});
-    }
+    recorder_->finish();
+    write_view();
     if (!request_.quiet)
       std::printf("%s: %s after %d steps (%d cuts; %s), %.1f s\n", request_.output_path.c_str(), result.status.c_str(),
                   result.steps, result.total_cuts, progress_.totals().c_str(), s.total_seconds);

@@ -39,9 +39,11 @@ class dataset:
     checkpoint_displacement = '/checkpoint/displacement'
     checkpoint_spectrum = '/checkpoint/spectrum'
     checkpoint_previous_displacement = '/checkpoint/previous_displacement'
-    # The seam-cut view for ParaView: one dataset per stored field k in each group (view_field_path).
+    # The view file <stem>.viz.h5 for ParaView: one dataset per stored field k in each group
+    # (view_field_path).
     view = '/viz'
     view_cells = '/viz/cells'
+    view_region = '/viz/region'
     view_points = '/viz/points'
     view_displacement = '/viz/displacement'
 

@@ -49,7 +49,9 @@ bool same_file(const fs::path& a, const std::string& b) {
 
 std::vector<std::string> output_companions(const std::string& output) {
   const std::string checkpoint = checkpoint_path_for(output), xdmf = xdmf_path_for(output);
-  return {output, output + ".partial", checkpoint, checkpoint + ".tmp", xdmf, xdmf + ".partial"};
+  const std::string view = view_path_for(output);
+  return {output, output + ".partial", checkpoint, checkpoint + ".tmp",
+          view,   view + ".partial",   xdmf,       xdmf + ".partial"};
 }
 
 std::string prepare_output_path(const std::string& output, const std::vector<std::string>& inputs) {
@@ -59,7 +61,7 @@ std::string prepare_output_path(const std::string& output, const std::vector<std
     const std::string& path = paths[k];
     for (const std::string& input : inputs)
       if (same_file(path, input)) return path + ": is the run's input " + input + "; give another -o";
-    const bool xdmf = k >= 4;  // the index and its temporary (output_companions' order)
+    const bool xdmf = k >= 6;  // the index and its temporary (output_companions' order)
     const std::string why = not_ours(path, xdmf ? std::string("<?xml") : kHdf5Signature);
     if (!why.empty()) return path + ": " + why + "; a run replaces only files it wrote itself";
   }

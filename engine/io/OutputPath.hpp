@@ -12,7 +12,8 @@
 namespace gyrify {
 
 // The paths a run writes for the result file `output`: the result, its .partial, the checkpoint
-// and its .tmp, the XDMF index and its .partial (in this order).
+// and its .tmp, the ParaView view and its .partial, the XDMF index and its .partial (in this
+// order).
 std::vector<std::string> output_companions(const std::string& output);
 
 // Why a run cannot write `output` (one line naming the path), or "" if it can; creates the

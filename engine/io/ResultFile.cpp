@@ -25,7 +25,6 @@ namespace gyrify {
 namespace dataset = schema::dataset;
 namespace attribute = schema::attribute;
 using schema::step_path;
-using schema::view_field_path;
 
 namespace {
 
@@ -574,30 +573,14 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
   impl_->flush();
 }
 
-void ResultFile::write_view(const std::vector<std::int64_t>& source, const std::vector<double>& reference,
-                            const std::vector<std::int64_t>& cells) {
+void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region) {
   const std::string& file = impl_->partial;
-  if (reference.size() != 2 * source.size() || cells.size() % 4 != 0)
-    reject(file, "write_view with inconsistent sizes");
+  if (cells.size() != 4 * region.size()) reject(file, "write_view_mesh with inconsistent sizes");
   const Handle group = open_or_create_group(impl_->id(), dataset::view, file);
-  write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {cells.size() / 4, 4}, cells.data(),
+  write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {region.size(), 4}, cells.data(),
                 file);
-  const std::size_t stored =
-      link_exists(impl_->id(), dataset::fields, file) && link_exists(impl_->id(), dataset::field_theta, file)
-          ? std::size_t(
-                extent(open_dataset(impl_->id(), dataset::field_theta, file).get(), file, dataset::field_theta)[0])
-          : 0;
-  std::vector<double> u_view(reference.size()), x_view(reference.size());
-  for (std::size_t k = 0; k < stored; ++k) {
-    const std::vector<double> u = read_row(impl_->id(), dataset::field_displacement, k, file);
-    for (std::size_t i = 0; i < source.size(); ++i)
-      for (int c = 0; c < 2; ++c) {
-        u_view[2 * i + c] = u.at(std::size_t(2 * source[i] + c));
-        x_view[2 * i + c] = reference[2 * i + c] + u_view[2 * i + c];
-      }
-    write_array(view_field_path(dataset::view_points, k), {source.size(), 2}, x_view);
-    write_array(view_field_path(dataset::view_displacement, k), {source.size(), 2}, u_view);
-  }
+  write_dataset(impl_->id(), dataset::view_region, H5T_STD_I32LE, H5T_NATIVE_INT32, {region.size()}, region.data(),
+                file);
   impl_->flush();
 }
 

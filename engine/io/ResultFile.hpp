@@ -93,11 +93,9 @@ class ResultFile {
   // Appends a displacement field (2 values per node, global order) under /fields/, and the
   // spectrum at that step when given (the same length at every call; empty = none).
   void append_field(double theta, const std::vector<double>& displacement, const std::vector<double>& spectrum = {});
-  // The seam-cut view for ParaView (engine/mesh/SeamView.hpp) under /viz: its cells (4 per cell),
-  // and for every stored field k the displacement and deformed position of each view node
-  // (view node i: mesh node source[i] at reference[2i], reference[2i+1]). Once, at the end.
-  void write_view(const std::vector<std::int64_t>& source, const std::vector<double>& reference,
-                  const std::vector<std::int64_t>& cells);
+  // The cells (4 per cell) and regions of the seam-cut view for ParaView (engine/io/XdmfIndex.hpp,
+  // write_view_file), /viz/cells and /viz/region.
+  void write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region);
   void write_timings(const std::map<std::string, double>& seconds);
   // Appends the residual norms of the solve that ended accepted step `step` under /newton/.
   void append_newton_history(int step, const std::vector<double>& residuals);

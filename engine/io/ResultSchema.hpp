@@ -37,10 +37,12 @@ inline constexpr char checkpoint[] = "/checkpoint";
 inline constexpr char checkpoint_displacement[] = "/checkpoint/displacement";
 inline constexpr char checkpoint_spectrum[] = "/checkpoint/spectrum";
 inline constexpr char checkpoint_previous_displacement[] = "/checkpoint/previous_displacement";
-// The seam-cut view for ParaView (engine/mesh/SeamView.hpp), written when a run finishes: its
-// cells, and one dataset per stored field in each group (view_field_name).
+// The view file "<stem>.viz.h5" for ParaView (engine/io/XdmfIndex.hpp), written once the result
+// is finished: the seam-cut mesh (engine/mesh/SeamView.hpp) and one dataset per stored field in
+// each group (view_field_path).
 inline constexpr char view[] = "/viz";
 inline constexpr char view_cells[] = "/viz/cells";                // [n_cells][4]
+inline constexpr char view_region[] = "/viz/region";              // [n_cells] 0 white, 1 gray matter
 inline constexpr char view_points[] = "/viz/points";              // <k>: [n_view_nodes][2] deformed positions
 inline constexpr char view_displacement[] = "/viz/displacement";  // <k>: [n_view_nodes][2]
 }  // namespace dataset

@@ -2,13 +2,11 @@
 
 namespace gyrify {
 
-std::int64_t seam_view_nodes(const SlabMesh& mesh) { return mesh.num_nodes() + mesh.ny() + 1; }
-
 SeamView seam_view(const SlabMesh& mesh) {
   SeamView v;
   const std::int64_t n = mesh.num_nodes();
   const int nx = mesh.nx(), rows = mesh.ny() + 1;
-  v.source.reserve(std::size_t(seam_view_nodes(mesh)));
+  v.source.reserve(std::size_t(n + rows));
   v.reference.reserve(2 * v.source.capacity());
   for (std::int64_t k = 0; k < n; ++k) {
     const auto p = mesh.node_position(k);
@@ -25,8 +23,7 @@ SeamView seam_view(const SlabMesh& mesh) {
   v.cells.reserve(std::size_t(4 * mesh.num_cells()));
   for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
     const bool seam = c % nx == nx - 1;
-    for (const std::int64_t k : mesh.cell_nodes(c))
-      v.cells.push_back(seam && k % nx == 0 ? n + k / nx : k);
+    for (const std::int64_t k : mesh.cell_nodes(c)) v.cells.push_back(seam && k % nx == 0 ? n + k / nx : k);
   }
   return v;
 }

@@ -3,8 +3,7 @@
 // stretches the seam's cells across the whole slab. The view repeats the nodes of column 0 once
 // more at x + L_b and gives the seam's cells those copies: every cell is then drawn where it is,
 // and the view's nodes carry the mesh's displacement (a copy that of its source node). Written
-// to the result file's /viz group for ParaView (ResultFile::write_view, engine/io/XdmfIndex.hpp,
-// docs/observables.md).
+// to the view file OUT.viz.h5 for ParaView (engine/io/XdmfIndex.hpp, docs/observables.md).
 #pragma once
 
 #include <cstdint>
@@ -21,7 +20,5 @@ struct SeamView {
 };
 
 SeamView seam_view(const SlabMesh& mesh);
-// Its number of nodes: the mesh's and a copy of each node of column 0.
-std::int64_t seam_view_nodes(const SlabMesh& mesh);
 
 }  // namespace gyrify

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "engine/io/ResultSchema.hpp"
-#include "engine/mesh/SeamView.hpp"
 #include "engine/observables/StepObservables.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "engine/scene/SceneLoader.hpp"
@@ -182,10 +181,6 @@ void RunRecorder::record_failure(const std::string& status) noexcept {
   }
 }
 
-void RunRecorder::finish(const SlabMesh& mesh) {
-  const SeamView view = seam_view(mesh);
-  file_.write_view(view.source, view.reference, view.cells);
-  file_.finish();
-}
+void RunRecorder::finish() { file_.finish(); }
 
 }  // namespace gyrify

@@ -65,9 +65,8 @@ class RunRecorder {
   void set_status(const std::string& status);
   // The status of a run that an exception stopped; never throws (the disk may be full).
   void record_failure(const std::string& status) noexcept;
-  // Writes the seam-cut view of the stored fields for ParaView (engine/mesh/SeamView.hpp) and
-  // renames the .partial file to the output (engine/io/ResultFile.hpp).
-  void finish(const SlabMesh& mesh);
+  // Renames the .partial file to the output (engine/io/ResultFile.hpp).
+  void finish();
 
  private:
   ResultFile file_;

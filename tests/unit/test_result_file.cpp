@@ -321,7 +321,7 @@ TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
   EXPECT_EQ(count("<Time Value=\"1\"/>"), 1u);
   EXPECT_EQ(count("<Time Value=\"1.5\"/>"), 1u);
   EXPECT_EQ(count("run.h5:/viz/cells"), 2u);
-  EXPECT_EQ(count("run.h5:/mesh/region"), 2u);
+  EXPECT_EQ(count("run.h5:/viz/region"), 2u);
   // Per step: plain datasets of the seam-cut view (no Function, no HyperSlab: ParaView 5.11's
   // reader crashes on the one and skips the other), named by the step's index.
   EXPECT_EQ(count("run.h5:/viz/points/000000<"), 1u);
@@ -334,4 +334,5 @@ TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
   EXPECT_EQ(count("<"), count(">"));
   EXPECT_EQ(xdmf_path_for("out/run.h5"), "out/run.xdmf");
   EXPECT_EQ(xdmf_path_for("run.hdf5"), "run.hdf5.xdmf");
+  EXPECT_EQ(view_path_for("out/run.h5"), "out/run.viz.h5");
 }
