@@ -8,13 +8,11 @@
 #include <limits>
 
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/UnfoldedBranch.hpp"
 
 namespace gyrify {
 
 namespace {
-// How far the theta_bifurcation search follows the unfolded branch past theta_c
-// (estimate_bifurcation, solvers/UnfoldedBranch.cpp).
-constexpr double kBranchBeyondOnset = 0.25;
 
 std::string seconds(double s) {
   char text[32];
@@ -41,14 +39,20 @@ double ProgressLine::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-double ProgressLine::seconds_left(double theta) const {
+// Seconds per unit growth over the window (NaN while it holds no growth).
+double ProgressLine::window_rate() const {
   double growth = 0.0, spent = 0.0;
   for (const auto& [dg, dt] : window_) growth += dg, spent += dt;
-  if (!(growth > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  double left = std::max(stop_ - theta, 0.0) * spent / growth;
+  return growth > 0.0 ? spent / growth : std::numeric_limits<double>::quiet_NaN();
+}
+
+double ProgressLine::seconds_left(double theta) const {
+  const double recent = window_rate();
+  if (!std::isfinite(recent)) return recent;
+  double left = std::max(stop_ - theta, 0.0) * recent;
   if (branch_) {
     const double end = std::isfinite(theta_c_) ? std::min(stop_, theta_c_ + kBranchBeyondOnset) : stop_;
-    const double rate = cheapest_rate_ > 0.0 ? cheapest_rate_ : spent / growth;
+    const double rate = cheapest_rate_ > 0.0 ? cheapest_rate_ : recent;
     left += std::max(end - start_, 0.0) * rate;
   }
   return left;
@@ -73,9 +77,8 @@ void ProgressLine::step(const StepRecord& rec) {
   window_.emplace_back(rec.increment, rec.wall_seconds);
   if (int(window_.size()) > kWindow) window_.pop_front();
   if (int(window_.size()) == kWindow) {
-    double growth = 0.0, spent = 0.0;
-    for (const auto& [dg, dt] : window_) growth += dg, spent += dt;
-    if (growth > 0.0 && (cheapest_rate_ == 0.0 || spent / growth < cheapest_rate_)) cheapest_rate_ = spent / growth;
+    const double rate = window_rate();
+    if (std::isfinite(rate) && (cheapest_rate_ == 0.0 || rate < cheapest_rate_)) cheapest_rate_ = rate;
   }
   char text[200];
   std::snprintf(text, sizeof text, "step %4d  theta %.4f  Newton %2d  Krylov %4d  cuts %d%s  elapsed %s  left ~%s",

@@ -3,15 +3,15 @@
 //    elapsed, estimated time left), redrawn at every step and during the theta_bifurcation
 //    search;
 //  * anything else (a log file, a SLURM log, a sweep point's log): one plain line every
-//    kLineSteps accepted steps or kLineSeconds, whichever comes first (and at the first and
-//    last steps), one when the
+//    kLineSteps accepted steps or kLineSeconds, whichever comes first (and at step 0 and at
+//    growth.stop), one when the
 //    theta_bifurcation search starts; the run's summary line (apps/Simulation.cpp) on stdout.
 // Silent with --quiet and on every rank but 0.
 //
 // The time left is learnt from the steps' own cost: the remaining growth at the cost per unit
 // growth of the last kWindow steps (past the folding onset a step costs several times one
 // before it), plus the theta_bifurcation search to come, estimated as the unfolded branch's
-// length (from growth.start to theta_c + 0.25, solvers/UnfoldedBranch.hpp) at the cheapest cost
+// length (from growth.start to theta_c + kBranchBeyondOnset, solvers/UnfoldedBranch.hpp) at the cheapest cost
 // per unit growth seen (the unfolded, pre-onset regime; the bisection adds little).
 #pragma once
 
@@ -45,6 +45,7 @@ class ProgressLine {
  private:
   enum class Mode { quiet, terminal, log };
   double elapsed() const;
+  double window_rate() const;
   double seconds_left(double theta) const;
   void line(const std::string& text, bool forced);
 

@@ -199,6 +199,8 @@ class GrowthRun {
   int finish(const ContinuationResult& result, const Vector& u);
   void record_bifurcation(double theta_c);
   void write_view() const;
+  bool schedule_ended(const RunCheckpoint* at) const;
+  ContinuationResult follow_schedule(Vector& u, const Vector* previous, const RunCheckpoint* resume_at);
   RunSummary summary(double theta_c, const ContinuationResult& result);
 
   const SimulationRequest& request_;
@@ -347,20 +349,41 @@ int GrowthRun::execute() {
     previous = assembler_.create_vector();
     gather_.scatter(resume_at->previous_displacement, *previous);
   }
-  ContinuationResult result;
+  const ContinuationResult result = follow_schedule(*u, previous.get(), resume_at);
+  progress_.finish();
+  if (schema::run_status(result.status) == schema::RunStatus::interrupted) return interrupted(result, *u);
+  return finish(result, *u);
+}
+
+// The growth schedule, from the start or from the checkpoint. A failure is recorded in the
+// .partial, which keeps every accepted step, the fields stored and the last checkpoint (main's
+// handler prints the message and exits 3). Collective.
+ContinuationResult GrowthRun::follow_schedule(Vector& u, const Vector* previous, const RunCheckpoint* resume_at) {
+  if (schedule_ended(resume_at)) {  // only what follows the schedule is left (theta_bifurcation)
+    ContinuationResult result;
+    static_cast<ScheduleState&>(result) = *resume_at;
+    result.converged = true;
+    result.status = schema::status::converged;
+    return result;
+  }
   try {
-    result = continuation_.run(
-        *u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, stop_requested(*comm_),
-        resume_at, previous.get(), resume_at ? resume_at->previous_theta : 0.0);
+    return continuation_.run(
+        u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, stop_requested(*comm_),
+        resume_at, previous, resume_at ? resume_at->previous_theta : 0.0);
   } catch (const std::exception& e) {
-    // The .partial keeps every accepted step, the fields stored and the last checkpoint; its
-    // status says what stopped the run (main's handler prints the message and exits 3).
     if (root_) recorder_->record_failure(at_theta(schema::status::failed_after, last_theta_) + ": " + e.what());
     throw;
   }
-  progress_.finish();
-  if (stop_signal() && !result.converged) return interrupted(result, *u);
-  return finish(result, *u);
+}
+
+// Whether a resumed run's schedule had already ended at its checkpoint (growth.stop_after_onset
+// reached; the checkpoint was then written by a stop in the theta_bifurcation search): it must
+// not grow another step. Collective.
+bool GrowthRun::schedule_ended(const RunCheckpoint* at) const {
+  const int after = scene_.growth.stop_after_onset;
+  int ended = at && after > 0 && root_ && onset_.steps_past_onset() >= after;
+  Teuchos::broadcast(*comm_, 0, Teuchos::outArg(ended));
+  return ended != 0;
 }
 
 // Interrupted between steps: keep the last accepted state for --resume. The result file stays
@@ -379,6 +402,10 @@ int GrowthRun::interrupted(const ContinuationResult& result, const Vector& u) {
 // (engine/io/XdmfIndex.hpp). Optional: a failure is reported in one line and costs the result
 // nothing.
 void GrowthRun::write_view() const {
+  // An earlier run's view would show that run's fields: gone first (checked as this program's
+  // files by prepare_output_path).
+  remove_own_temporary(view_path_for(request_.output_path));
+  remove_own_temporary(xdmf_path_for(request_.output_path));
   if (stored_thetas_.empty()) return;
   try {
     const SeamView view = seam_view(mesh_);
@@ -440,6 +467,7 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
     try {
       record_bifurcation(theta_c);
     } catch (const StopRequested&) {  // the schedule is done; --resume searches again
+      progress_.finish();
       ContinuationResult stopped = result;
       stopped.converged = false;
       stopped.status = at_theta(schema::status::interrupted, result.last_theta) + " (theta_bifurcation search)";
@@ -467,12 +495,10 @@ int run_simulation(const SimulationRequest& request) {
   if (already_converged(request, *comm)) return kExitConverged;
   std::optional<RunStart> start = check_request(request, *comm);
   if (!start) return kExitUsage;
-  install_stop_signals();                // main did already; a library caller may not have
-  set_stop_poll(stop_requested(*comm));  // the solvers' phases poll it (solvers/StopRequest.hpp)
+  install_stop_signals();                           // main did already; a library caller may not have
+  const StopPollScope poll(stop_requested(*comm));  // the solvers' phases poll it
   GrowthRun run(request, *start, comm);
-  const int code = run.execute();
-  set_stop_poll({});
-  return code;
+  return run.execute();
 }
 
 }  // namespace gyrify

@@ -42,6 +42,7 @@ std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const 
   s += "\n";
   if (!r.setup.empty()) s += "# resources.setup\n";
   for (const std::string& line : r.setup) s += line + "\n";
+  if (!r.setup.empty()) s += "\n";
   s += "srun --ntasks=" + std::to_string(r.ranks) + (r.mpi.empty() ? "" : " --mpi=" + r.mpi) + " " + quoted(program) +
        " sweep task " + quoted(sweep_path) + " --index \"$SLURM_ARRAY_TASK_ID\"\n";
   s += "status=$?\n";

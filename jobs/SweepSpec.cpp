@@ -61,9 +61,9 @@ struct Locate {
 
 // The sbatch options the script writes itself (from the other resources keys, or needed for
 // checkpoints and requeueing): resources.sbatch may not set them.
-const std::set<std::string> kScriptOptions = {"array",  "ntasks",   "time",   "partition", "account",
-                                              "mem",    "chdir",    "output", "open-mode", "requeue",
-                                              "signal", "job-name", "nodes",  "error",     "wrap"};
+const std::set<std::string> kScriptOptions = {"array", "ntasks", "time",      "partition",   "account",    "mem",
+                                              "chdir", "output", "open-mode", "requeue",     "signal",     "job-name",
+                                              "nodes", "error",  "wrap",      "mem-per-cpu", "mem-per-gpu"};
 
 // "" if `option` is an sbatch option "--name" or "--name=value" that the script may carry on an
 // #SBATCH line, else what is wrong.
@@ -72,7 +72,12 @@ std::string sbatch_problem(const std::string& option) {
   std::smatch m;
   if (!std::regex_match(option, m, format))
     return "expected --name or --name=value (no spaces, quotes, $, ` or \\), got '" + option + "'";
-  if (kScriptOptions.count(m[1])) return "--" + std::string(m[1]) + " is written from the sweep itself (resources)";
+  // sbatch takes any unambiguous abbreviation (--tim= is --time=): a name that begins one of the
+  // script's own options is refused too.
+  const std::string name = m[1];
+  for (const std::string& own : kScriptOptions)
+    if (own.rfind(name, 0) == 0)
+      return "--" + name + (own == name ? "" : " (--" + own + ")") + " is written from the sweep itself (resources)";
   return "";
 }
 
@@ -104,7 +109,8 @@ std::string setup_problem(const std::string& line) {
   if (line.empty() || line.size() > 1000) return "expected a line of 1 to 1000 characters";
   for (const char c : line)
     if (c == '\n' || c == '\r' || c == '\0') return "expected one line";
-  if (line.rfind("#SBATCH", 0) == 0) return "an #SBATCH line here would be ignored; use resources.sbatch";
+  if (line.rfind("#SBATCH", 0) == 0) return "an #SBATCH line belongs in resources.sbatch (validated there)";
+  if (line.back() == '\\') return "ends in a backslash, which would join it to the srun line";
   return "";
 }
 

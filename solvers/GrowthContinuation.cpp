@@ -33,6 +33,7 @@ GrowthContinuation::GrowthContinuation(StepSolver& solver, const GrowthSpec& gro
     : model_(solver.model()),
       previous_(model_.create_vector()),
       scratch_(model_.create_vector()),
+      converged_(model_.create_vector()),
       solver_(solver),
       growth_(growth) {}
 
@@ -94,9 +95,7 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
   try {
     b = branch_switch_->after_step(u);
   } catch (const StopRequested&) {
-    // The step stands, untested: the schedule stops at the next step boundary.
-    u.update(1.0, converged, 0.0);
-    return;
+    throw;  // not a failure of the test: the step is not accepted (next_state)
   } catch (const std::exception& e) {
     // An optional analysis: the run goes on from the converged state, without switching.
     u.update(1.0, converged, 0.0);
@@ -107,10 +106,24 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
   rec.negative_eigenvalue = b.eigenvalue;
   rec.branch_switched = b.switched;
   if (b.switched) {
-    has_previous_ = false;  // the secant through the old branch points nowhere useful
     const std::string method = rec.outcome.method;
     accumulate(rec.outcome, b.descent);
     rec.outcome.method = method;
+  }
+}
+
+bool GrowthContinuation::next_state(Vector& trial, const Vector& u, bool first, ContinuationResult& at,
+                                    StepRecord& rec) {
+  const double increment = at.next_increment;
+  try {
+    if (!solve_step(trial, u, first, at, rec)) return false;
+    converged_->update(1.0, trial, 0.0);
+    test_branch(trial, *converged_, rec.theta, at, rec);
+    return true;
+  } catch (const StopRequested&) {  // nothing of the step is kept: the schedule as it was
+    at.next_increment = increment;
+    model_.set_growth(at.last_theta, rec.index);
+    throw;
   }
 }
 
@@ -136,9 +149,8 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     const auto t0 = clock::now();
     bool solved = false;
     try {
-      solved = solve_step(trial, u, first, at, rec);
-    } catch (const StopRequested&) {  // within the step: it is not accepted, u is the last that was
-      model_.set_growth(at.last_theta, rec.index);
+      solved = next_state(trial, u, first, at, rec);
+    } catch (const StopRequested&) {  // u is the last accepted state
       at.status = at_theta(schema::status::interrupted, at.last_theta);
       return at;
     }
@@ -147,8 +159,8 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       return at;
     }
     if (!first) remember(u, at.last_theta);
+    if (rec.branch_switched) has_previous_ = false;  // the secant through the old branch points nowhere useful
     u.update(1.0, trial, 0.0);
-    test_branch(u, trial, rec.theta, at, rec);
     rec.increment = rec.theta - at.last_theta;
     rec.energy = model_.energy(u);
     rec.min_det_F = model_.min_det_F(u);

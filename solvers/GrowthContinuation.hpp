@@ -81,11 +81,14 @@ class GrowthContinuation {
   // Solves the step from `at`, cutting the increment until it converges; false (with the status
   // set) below growth.min_step. `trial` ends at the converged state, rec.theta at its growth.
   bool solve_step(Vector& trial, const Vector& u, bool first, ContinuationResult& at, StepRecord& rec);
-  // Tests the accepted state u for stability and switches branch if asked (solver.branch_switching).
+  // Tests the converged state u for stability and switches branch if asked (solver.branch_switching).
   void test_branch(Vector& u, const Vector& converged, double theta, ContinuationResult& at, StepRecord& rec);
+  // The next state on `trial`: the step solved and tested; false when it would not converge. A
+  // stop request inside propagates with the schedule as it was (its increment included).
+  bool next_state(Vector& trial, const Vector& u, bool first, ContinuationResult& at, StepRecord& rec);
 
   SlabModelEvaluator& model_;
-  RCP<Vector> previous_, scratch_;
+  RCP<Vector> previous_, scratch_, converged_;
   double previous_theta_ = 0.0;
   bool has_previous_ = false;
   BranchSwitch* branch_switch_ = nullptr;

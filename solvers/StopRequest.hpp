@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 namespace gyrify {
 
@@ -22,5 +23,13 @@ void set_stop_poll(StopPoll poll);
 
 // Throws StopRequested when the poll says stop. Collective.
 void stop_if_requested();
+
+// Sets the poll for its lifetime (none after it, also when an exception ends it).
+struct StopPollScope {
+  explicit StopPollScope(StopPoll poll) { set_stop_poll(std::move(poll)); }
+  ~StopPollScope() { set_stop_poll({}); }
+  StopPollScope(const StopPollScope&) = delete;
+  StopPollScope& operator=(const StopPollScope&) = delete;
+};
 
 }  // namespace gyrify

@@ -147,7 +147,7 @@ BifurcationEstimate estimate_bifurcation(const DofMap& dofs, const Scene& scene,
   const GrowthSpec& growth = scene.growth;
   BifurcationSearch search;
   search.on_probe = std::move(on_probe);
-  search.theta_max = std::isfinite(theta_c) ? std::min(growth.stop, theta_c + 0.25) : growth.stop;
+  search.theta_max = std::isfinite(theta_c) ? std::min(growth.stop, theta_c + kBranchBeyondOnset) : growth.stop;
   if (std::isfinite(theta_c))
     search.first_probe = growth.start + search.probe * std::floor((theta_c - 0.1 - growth.start) / search.probe);
   try {

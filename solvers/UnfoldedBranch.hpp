@@ -47,6 +47,9 @@ struct BifurcationSearch {
 // Collective over the DofMap's communicator.
 BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search);
 
+// How far past theta_c the run's search follows the unfolded branch (estimate_bifurcation).
+constexpr double kBranchBeyondOnset = 0.25;
+
 // The run's theta_bifurcation once its theta_c is known (NaN: not reached). The unfolded branch
 // needs following only past the bifurcation, which comes before the folds are deep enough for
 // theta_c: the search goes at most a quarter of growth beyond theta_c, and probing starts a

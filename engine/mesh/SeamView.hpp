@@ -2,7 +2,7 @@
 // column of cells joins column nx - 1 to column 0), so a viewer that draws the cells as given
 // stretches the seam's cells across the whole slab. The view repeats the nodes of column 0 once
 // more at x + L_b and gives the seam's cells those copies: every cell is then drawn where it is,
-// and the view's nodes carry the mesh's displacement (a copy that of its source node). Written
+// and the view's nodes carry the mesh's displacement (a copy carries its source node's). Written
 // to the view file OUT.viz.h5 for ParaView (engine/io/XdmfIndex.hpp, docs/observables.md).
 #pragma once
 

@@ -73,17 +73,20 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
 
 // The ParaView view (OUT.viz.h5 and OUT.xdmf, written after the result is finished) is optional:
 // with room for the result but not for the view, the run ends converged (exit 0) with its result
-// complete, one line saying why the view is missing, and no file of the view left behind.
+// complete, one line saying why the view is missing, and no file of the view left behind (not
+// even the earlier run's, which would show that run's fields).
 TEST(Failures, AViewWithoutRoomCostsTheResultNothing) {
   const fs::path dir = work_dir() / "no_room_for_view";
   fs::create_directories(dir);
   const fs::path scene = dir / "scene.yaml";
   std::ofstream(scene) << kScene;
-  const ProcessResult first = run("run " + scene.string() + " -o " + (dir / "full.h5").string() + " --quiet");
-  ASSERT_EQ(first.exit_code, 0) << first.output;
-  ASSERT_TRUE(fs::exists(dir / "full.viz.h5"));
-  const std::size_t limit_kib = fs::file_size(dir / "full.h5") / 1024 + 64;
   const std::string out = (dir / "result.h5").string();
+  const ProcessResult first = run("run " + scene.string() + " -o " + out + " --quiet");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(fs::exists(dir / "result.viz.h5"));
+  ASSERT_TRUE(fs::exists(dir / "result.xdmf"));
+  const std::vector<double> stored = ResultReader(out).field_thetas();
+  const std::size_t limit_kib = fs::file_size(out) / 1024 + 64;
   const std::string cmd = "cd " + dir.string() + " && ulimit -f " + std::to_string(limit_kib) +
                           " && PMIX_MCA_gds=hash " + GYRIFY_BINARY + " run " + scene.string() + " -o " + out +
                           " --quiet 2>&1";
@@ -97,7 +100,7 @@ TEST(Failures, AViewWithoutRoomCostsTheResultNothing) {
   EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
   EXPECT_NE(output.find("the ParaView view was not written (" + out + " is complete)"), std::string::npos) << output;
   EXPECT_EQ(ResultReader(out).status(), "converged");
-  EXPECT_EQ(ResultReader(out).field_thetas(), ResultReader((dir / "full.h5").string()).field_thetas());
+  EXPECT_EQ(ResultReader(out).field_thetas(), stored);
   for (const char* name : {"result.viz.h5", "result.viz.h5.partial", "result.xdmf", "result.xdmf.partial"})
     EXPECT_FALSE(fs::exists(dir / name)) << name;
 }

@@ -26,10 +26,10 @@ output: {fields_every: 5, checkpoint_every: 4}
 observables: {compute: [contour_length, curvature, thickness, spectrum, self_intersections]}
 )";
 
-// The homogeneous slab with a theta_bifurcation search of a few seconds after its schedule.
+// The homogeneous slab with a theta_bifurcation search of a few seconds after its schedule (the
+// growth block is the test's).
 const char* kBifurcationScene = R"(geometry: {width: 6.0, height: 6.0, thickness: {base: 0.25, amplitude: 0.0}}
 mesh: {level: 12}
-growth: {start: 1.0, stop: 1.4, step: 0.02}
 output: {fields_every: 0}
 observables: {compute: [curvature, bifurcation]}
 )";
@@ -133,7 +133,12 @@ TEST_F(Restart, SigkillResumesFromTheLastPeriodicCheckpoint) {
 // within seconds, interrupted and checkpointed; --resume searches again and ends as the
 // uninterrupted run does.
 TEST(RestartInSearch, SigtermDuringTheBifurcationSearchExitsFourAndResumes) {
-  const std::string scene = write_scene("search.yaml", kBifurcationScene).string();
+  // The schedule ends two steps after theta_c (growth.stop_after_onset), before growth.stop: the
+  // resumed run must not grow another step after it.
+  const std::string scene = write_scene("search.yaml", std::string(kBifurcationScene) +
+                                                           "growth: {start: 1.0, stop: 1.6, step: 0.02, "
+                                                           "stop_after_onset: 2}\n")
+                                .string();
   ASSERT_EQ(run("run " + scene + " -o search_reference.h5 --quiet").exit_code, 0);
   const pid_t pid = spawn({"run", scene, "-o", "search.h5"}, "search.log");
   ASSERT_TRUE(wait_for_text(work_dir() / "search.log", "theta_bifurcation: following the unfolded branch", 120.0));
@@ -145,7 +150,9 @@ TEST(RestartInSearch, SigtermDuringTheBifurcationSearchExitsFourAndResumes) {
   EXPECT_FALSE(fs::exists(work_dir() / "search.h5"));
   {
     const ResultReader partial((work_dir() / "search.h5.partial").string());
-    EXPECT_EQ(partial.status(), "interrupted at theta = 1.4 (theta_bifurcation search)");
+    const std::string status = partial.status();
+    EXPECT_EQ(status.rfind("interrupted at theta = 1.", 0), 0u) << status;
+    EXPECT_NE(status.find(" (theta_bifurcation search)"), std::string::npos) << status;
   }
   ASSERT_TRUE(fs::exists(work_dir() / "search.h5.checkpoint"));
   const ProcessResult r = run("run " + scene + " -o search.h5 --resume --quiet");
@@ -155,13 +162,16 @@ TEST(RestartInSearch, SigtermDuringTheBifurcationSearchExitsFourAndResumes) {
   EXPECT_TRUE(std::isfinite(a.numeric_attribute("theta_bifurcation")));
   EXPECT_EQ(a.numeric_attribute("theta_bifurcation"), b.numeric_attribute("theta_bifurcation"));
   EXPECT_EQ(a.numeric_attribute("theta_c"), b.numeric_attribute("theta_c"));
-  EXPECT_EQ(a.step_series("theta"), b.step_series("theta"));
+  EXPECT_EQ(a.step_series("theta"), b.step_series("theta"));  // no step grown after the schedule ended
+  EXPECT_LT(a.step_series("theta").back(), 1.6 - 1e-9);
 }
 
 // Off a terminal a run writes plain progress lines: the first and last steps, every 25 steps
 // or minute in between, the search, the summary.
 TEST(RestartInSearch, ProgressLinesInALogFile) {
-  const std::string scene = write_scene("lines.yaml", kBifurcationScene).string();
+  const std::string scene =
+      write_scene("lines.yaml", std::string(kBifurcationScene) + "growth: {start: 1.0, stop: 1.4, step: 0.02}\n")
+          .string();
   const pid_t pid = spawn({"run", scene, "-o", "lines.h5"}, "lines.log");
   ASSERT_EQ(wait_exit(pid), 0);
   const std::string log = file_bytes(work_dir() / "lines.log");

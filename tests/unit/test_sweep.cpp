@@ -223,7 +223,7 @@ TEST(Sweep, SlurmScriptCarriesSetupLinesAndFurtherOptions) {
   const SweepSpec spec = parse_sweep(extra, "/data/sweeps/product.yaml");
   const std::string s = slurm_array_script(spec, 24, "/opt/gyrify", "/data/sweeps/product.yaml", "/scratch/me");
   for (const char* line : {"#SBATCH --nodes=2\n", "#SBATCH --constraint=haswell\n", "#SBATCH --qos=long\n",
-                           "#SBATCH --exclusive\n", "\nmodule load openmpi/4.1 hdf5\nsource $HOME/gyrify.env\nsrun "})
+                           "#SBATCH --exclusive\n", "\nmodule load openmpi/4.1 hdf5\nsource $HOME/gyrify.env\n\nsrun "})
     EXPECT_NE(s.find(line), std::string::npos) << line << "\n" << s;
   const auto first_command = s.find("\nmodule load");
   EXPECT_GT(first_command, s.rfind("#SBATCH"));
@@ -248,7 +248,11 @@ TEST(Sweep, SetupAndSbatchOptionsAreValidated) {
   EXPECT_EQ(error_of(base + "resources: {sbatch: --qos=long}\n"),
             "sweep.yaml:5: resources.sbatch: expected a list of strings, got '--qos=long'");
   EXPECT_EQ(error_of(base + "resources: {setup: [\"#SBATCH --qos=long\"]}\n"),
-            "sweep.yaml:5: resources.setup[0]: an #SBATCH line here would be ignored; use resources.sbatch");
+            "sweep.yaml:5: resources.setup[0]: an #SBATCH line belongs in resources.sbatch (validated there)");
+  EXPECT_EQ(error_of(base + "resources: {setup: [\"module load foo \\\\\"]}\n"),
+            "sweep.yaml:5: resources.setup[0]: ends in a backslash, which would join it to the srun line");
+  EXPECT_EQ(error_of(base + "resources: {sbatch: [--tim=10:00:00]}\n"),
+            "sweep.yaml:5: resources.sbatch[0]: --tim (--time) is written from the sweep itself (resources)");
   EXPECT_EQ(error_of(base + "resources: {setup: [\"a\\nb\"]}\n"),
             "sweep.yaml:5: resources.setup[0]: expected one line");
   EXPECT_EQ(error_of(base + "resources: {ranks: 2, nodes: 3}\n"),
