@@ -28,6 +28,27 @@ effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
 output: {fields_every: 1, checkpoint_every: 3}
 )";
 
+// `gyrify run SCENE -o OUT --quiet` in `dir` under `ulimit -f LIMIT_KIB` (PMIx kept off files,
+// which MPI_Init needs): whether it exited, its exit code, its stdout + stderr.
+struct LimitedRun {
+  bool exited;
+  int exit_code;
+  std::string output;
+};
+LimitedRun run_limited(const fs::path& dir, std::size_t limit_kib, const fs::path& scene, const std::string& out) {
+  const std::string cmd = "cd " + dir.string() + " && ulimit -f " + std::to_string(limit_kib) +
+                          " && PMIX_MCA_gds=hash " + GYRIFY_BINARY + " run " + scene.string() + " -o " + out +
+                          " --quiet 2>&1";
+  FILE* pipe = popen(("bash -c '" + cmd + "'").c_str(), "r");
+  LimitedRun r{false, -1, ""};
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int wait_status = pclose(pipe);
+  r.exited = WIFEXITED(wait_status);
+  if (r.exited) r.exit_code = WEXITSTATUS(wait_status);
+  return r;
+}
+
 }  // namespace
 
 TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
@@ -43,15 +64,9 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   // The same run with room for 60 % of that result (PMIx kept off files, which MPI_Init needs).
   const std::size_t limit_kib = earlier.size() * 6 / 10 / 1024;
   const std::string out = (dir / "limited.h5").string();
-  std::string cmd = "cd " + dir.string() + " && ulimit -f " + std::to_string(limit_kib) + " && PMIX_MCA_gds=hash " +
-                    GYRIFY_BINARY + " run " + scene.string() + " -o " + out + " --quiet 2>&1";
-  FILE* pipe = popen(("bash -c '" + cmd + "'").c_str(), "r");
-  std::string output;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-  const int wait_status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(wait_status)) << output;
-  EXPECT_EQ(WEXITSTATUS(wait_status), 3) << output;
+  const auto [exited, exit_code, output] = run_limited(dir, limit_kib, scene, out);
+  ASSERT_TRUE(exited) << output;
+  EXPECT_EQ(exit_code, 3) << output;
   EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
   EXPECT_NE(output.find("gyrify run: failed: "), std::string::npos) << output;
   EXPECT_NE(output.find("File too large"), std::string::npos) << output;
@@ -87,16 +102,9 @@ TEST(Failures, AViewWithoutRoomCostsTheResultNothing) {
   ASSERT_TRUE(fs::exists(dir / "result.xdmf"));
   const std::vector<double> stored = ResultReader(out).field_thetas();
   const std::size_t limit_kib = fs::file_size(out) / 1024 + 64;
-  const std::string cmd = "cd " + dir.string() + " && ulimit -f " + std::to_string(limit_kib) +
-                          " && PMIX_MCA_gds=hash " + GYRIFY_BINARY + " run " + scene.string() + " -o " + out +
-                          " --quiet 2>&1";
-  FILE* pipe = popen(("bash -c '" + cmd + "'").c_str(), "r");
-  std::string output;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-  const int wait_status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(wait_status)) << output;
-  EXPECT_EQ(WEXITSTATUS(wait_status), 0) << output;
+  const auto [exited, exit_code, output] = run_limited(dir, limit_kib, scene, out);
+  ASSERT_TRUE(exited) << output;
+  EXPECT_EQ(exit_code, 0) << output;
   EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
   EXPECT_NE(output.find("the ParaView view was not written (" + out + " is complete)"), std::string::npos) << output;
   EXPECT_EQ(ResultReader(out).status(), "converged");
