@@ -73,7 +73,7 @@ int check_command(const std::vector<std::string>& args) {
   try {
     size = mesh_size(*scene);
   } catch (const MeshTooLarge& e) {
-    std::fprintf(stderr, "gyrify check: %s: mesh: %s (mesh.level, mesh.cells_x, geometry)\n", a.scene_path.c_str(),
+    std::fprintf(stderr, "gyrify check: %s: mesh: %s (mesh.level, mesh.cells_x, mesh.cells_across, geometry)\n", a.scene_path.c_str(),
                  e.what());
     return kExitUsage;
   }

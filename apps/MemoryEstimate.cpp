@@ -121,7 +121,7 @@ std::string scene_fit_problem(const Scene& scene, int ranks, int ranks_here, dou
   try {
     size = mesh_size(scene);
   } catch (const MeshTooLarge& e) {
-    return std::string("mesh: ") + e.what() + " (mesh.level, mesh.cells_x, geometry)";
+    return std::string("mesh: ") + e.what() + " (mesh.level, mesh.cells_x, mesh.cells_across, geometry)";
   }
   return memory_problem(estimate_memory(scene, size, ranks), ranks_here, budget > 0.0 ? budget : available_memory());
 }

@@ -77,25 +77,32 @@ double a_value(const SweepPoint& p, bool by_fraction) {
   return A / T0;
 }
 
-// The sweep's refinement axis: mesh.level or mesh.cells_x (finer: larger), growth.step (finer:
-// smaller), or "" when none varies.
+// The sweep's refinement axis: mesh.cells_across, mesh.level or mesh.cells_x (finer: larger),
+// growth.step (finer: smaller), or "" when none varies.
 std::string resolution_key(const SweepSpec& spec) {
   for (const SweepAxis& a : spec.axes)
-    if (a.key == "mesh.level" || a.key == "mesh.cells_x" || a.key == "growth.step") return a.key;
+    if (a.key == "mesh.cells_across" || a.key == "mesh.level" || a.key == "mesh.cells_x" || a.key == "growth.step")
+      return a.key;
   return "";
 }
 
 // The point's place on the refinement axis, increasing from the coarsest to the finest.
 double resolution_of(const SweepPoint& p, const std::string& key) {
+  if (key == "mesh.cells_across") return double(p.scene.mesh.cells_across);
   if (key == "mesh.level") return double(p.scene.mesh.level);
   if (key == "mesh.cells_x") return double(p.scene.mesh.cells_x);
   if (key == "growth.step") return -p.scene.growth.step;
   return 0.0;
 }
 
-// What the extrapolation calls h: the column width L_b / nx for a mesh axis, the increment for growth.step.
+// What the extrapolation calls h: for mesh.cells_across the size of the square cells across the
+// thinnest cortex, (T0 - A) / k; the column width L_b / nx for the other mesh axes; the increment
+// for growth.step.
 double cell_size_of(const SweepPoint& p, const std::string& key, const MeshSize& size) {
-  return key == "growth.step" ? p.scene.growth.step : p.scene.geometry.width / size.nx;
+  const ThicknessSpec& t = p.scene.geometry.thickness;
+  if (key == "growth.step") return p.scene.growth.step;
+  if (key == "mesh.cells_across") return (t.base - t.amplitude) / p.scene.mesh.cells_across;
+  return p.scene.geometry.width / size.nx;
 }
 
 // The map being reduced: its axes and, per (resolution, T0, A, seed) slot or (resolution, T0, A)

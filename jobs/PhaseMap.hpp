@@ -18,7 +18,7 @@
 //   /point_index             [nT][nA][nS]  the point's index in the manifest (-1: no point)
 //   attributes: sweep_path, sweep_text, git_hash, date, points, points_done, points_failed,
 //               points_missing, failures (one line per failed point with its reason)
-// With a refinement axis (mesh.level or mesh.cells_x, or growth.step; nR values) the datasets
+// With a refinement axis (mesh.cells_across, mesh.level or mesh.cells_x, or growth.step; nR values) the datasets
 // above are the finest mesh's (or smallest step's), and each quantity also has /<q>_by_resolution [nR][nT][nA] (seed
 // means),
 // /<q>_per_seed_by_resolution [nR][nT][nA][nS] and its extrapolation to the refined mesh

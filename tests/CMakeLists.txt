@@ -147,9 +147,9 @@ endif()
 set_tests_properties(paraview_reader PROPERTIES LABELS integration TIMEOUT 300)
 
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
-# outside it, no function over 80 lines, every result name from the schema, the keys explained as in
+# outside it, every file named in it tracked, no function over 80 lines, every result name from the schema, the keys explained as in
 # configs/README.md, the fresh-machine figures quoted as docs/install.md records them.
-foreach(rule references functions schema key_help quoted)
+foreach(rule references paths functions schema key_help quoted)
   add_test(NAME repository_${rule} COMMAND /usr/bin/python3
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})
   set_tests_properties(repository_${rule} PROPERTIES LABELS unit)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """What accuracy costs in time, for one scene (docs/accuracy.md).
 
-  tools/accuracy.py SCENE.yaml [-o DIR] [--levels 10:15] [--at-level L] [--steps 0.02,0.01,0.005]
+  tools/accuracy.py SCENE.yaml [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [--steps 0.02,0.01,0.005]
                     [--newton 1e-6,1e-10] [--krylov 1e-4,1e-8] [--contact 0.25] [-j N]
                     [--set KEY=VALUE]... [--target QUANTITY=ERROR]...
   tools/accuracy.py [SCENE.yaml] --model DIR/model.json --target QUANTITY=ERROR...
@@ -9,9 +9,11 @@
 Runs the scene as three sweeps (gyrify sweep run; a rerun skips the points that are done), all
 with the band-limited perturbation (effects.noise.kind: band_limited, the same field on every
 mesh) unless --set says otherwise:
-  DIR/mesh.yaml      one point per mesh.level (--levels FROM:TO);
-  DIR/step.yaml      at one level (--at-level, default the second finest), one per growth.step;
-  DIR/settings.yaml  at that level, each point changing one setting from its default: the Newton
+  DIR/mesh.yaml      one point per mesh.cells_across (--cells: square cells, k of them across the
+                     thinnest cortex, so that every mesh refines both directions; mesh.level
+                     refines the columns alone until they are narrower than T0 / gray_cells);
+  DIR/step.yaml      at one mesh (--at-cells, default the middle one), one per growth.step;
+  DIR/settings.yaml  at that mesh, each point changing one setting from its default: the Newton
                      and Krylov tolerances and the contact distance.
 `gyrify sweep reduce` extrapolates every quantity of the first two to the refined mesh and to the
 vanishing step (jobs/Extrapolation.hpp: value, error estimate, observed order, method).
@@ -21,18 +23,18 @@ order; per run its settings, each quantity with its error against the extrapolat
 and CPU time, peak memory, DOFs, Newton and Krylov totals), DIR/pareto_<quantity>.png (error
 against wall time, the Pareto front drawn) and DIR/model.json (the fitted models).
 
-Error model of a setting (level, step): C h^p + D step^q + S + E, with C, p from the mesh
+Error model of a setting (k, step): C k^-p + D step^q + S + E, with C, p from the mesh
 sweep (p its observed order, or 1 where it fell back to the linear rule), D, q likewise from the
 step sweep, S the largest change any tolerance or contact setting made, E the errors of the two
 extrapolations themselves; a quantity without a model (a run did not reach it) is promised
 nothing. Quantities at the last step (wavelength, thickness_ratio, folds) compare like with like
-only when every run ends at growth.stop (no growth.stop_after_onset). Cost model: wall = W (cells / cells_W)^a (step_W / step)^b, W the run at
-the settings level, a and b fitted to the runs. --target QUANTITY=ERROR prints the cheapest
-(level, step), up to two levels beyond the study, predicted to meet every target, with the
-predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
-models and runs nothing: for SCENE, if given (a scene of the same class), with its own cell size
-per level measured against its base thickness (the mesh error depends on h / T0) and its own
-cell counts.
+only when every run ends at growth.stop (no growth.stop_after_onset). Cost model: wall =
+W (cells / cells_W)^a (step_W / step)^b, W the run at the settings mesh, a and b fitted to the
+runs. --target QUANTITY=ERROR prints the cheapest (k, step), k up to twice the study's finest,
+predicted to meet every target, with the predicted error and time, and the --set line for
+gyrify run; --model reuses a stored study's models and runs nothing: for SCENE, if given (a
+scene of the same class), with its own cell counts (the mesh error depends on the cells across
+the thinnest cortex alone, by scale invariance, so the mesh term carries over).
 
 Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
 Exit status: 0, or 1 when no setting is predicted to meet the targets.
@@ -66,12 +68,17 @@ def numbers(text):
     return [float(v) for v in text.split(",") if v]
 
 
+def integers(text):
+    return [int(v) for v in text.split(",") if v]
+
+
 def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene", nargs="?")
     ap.add_argument("-o", "--output", help="study folder (default accuracy/<scene name>)")
-    ap.add_argument("--levels", default="10:15", help="mesh levels FROM:TO (default 10:15)")
-    ap.add_argument("--at-level", type=int, help="level of the step and settings sweeps (default: the second finest)")
+    ap.add_argument("--cells", type=integers, default=[2, 3, 4, 6, 8],
+                    help="mesh.cells_across of the mesh sweep: square cells across the thinnest cortex (default 2,3,4,6,8)")
+    ap.add_argument("--at-cells", type=int, help="mesh.cells_across of the step and settings sweeps (default: the middle one)")
     ap.add_argument("--steps", type=numbers, default=[0.02, 0.01, 0.005], help="growth increments (default 0.02,0.01,0.005)")
     ap.add_argument("--newton", type=numbers, default=[1e-6, 1e-10], help="Newton tolerances besides the default")
     ap.add_argument("--krylov", type=numbers, default=[1e-4, 1e-8], help="Krylov tolerances besides the default")
@@ -82,11 +89,12 @@ def parse_args(argv):
     ap.add_argument("--model", help="a stored study's model.json: predict from it, run nothing")
     ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
     args = ap.parse_args(argv)
-    lo, _, hi = args.levels.partition(":")
-    args.levels = list(range(int(lo), int(hi or lo) + 1))
-    if not args.model and (args.scene is None or len(args.levels) < 3 or len(args.steps) < 3):
-        ap.error("a scene and at least three levels and three steps are needed (an order needs three values)")
-    args.at_level = args.at_level or args.levels[-2]
+    args.cells = sorted(set(args.cells))
+    if not args.model and (args.scene is None or len(args.cells) < 3 or len(args.steps) < 3):
+        ap.error("a scene and at least three meshes and three steps are needed (an order needs three values)")
+    if args.cells[0] < 2:
+        ap.error("--cells: at least 2 cells across the cortex")
+    args.at_cells = args.at_cells or args.cells[len(args.cells) // 2]
     args.targets = {}
     for t in args.target:
         q, _, e = t.partition("=")
@@ -114,17 +122,17 @@ def sweep_text(scene, overrides, axes, output, combine="product"):
 def write_sweeps(args, defaults):
     """The three sweep files; returns {name: path}."""
     os.makedirs(args.output, exist_ok=True)
-    base = {"effects.noise.kind": "band_limited", "output.fields_every": 0}
+    base = {"effects.noise.kind": "band_limited", "output.fields_every": 0, "mesh.cells_x": 0}
     base.update(s.partition("=")[::2] for s in args.set)
-    at_level = dict(base, **{"mesh.level": args.at_level})
+    at_mesh = dict(base, **{"mesh.cells_across": args.at_cells})
     # settings: one point per changed value, every other axis at the scene's value (zip)
     changes = [("newton", v) for v in args.newton] + [("krylov", v) for v in args.krylov] + \
               [("contact", v) for v in args.contact]
     settings_axes = [(SETTING_KEYS[name], [v if n == name else defaults[name] for n, v in changes])
                      for name in ("newton", "krylov", "contact")]
-    sweeps = {"mesh": (base, [("mesh.level", args.levels)], "product"),
-              "step": (at_level, [("growth.step", args.steps)], "product"),
-              "settings": (at_level, settings_axes, "zip")}
+    sweeps = {"mesh": (base, [("mesh.cells_across", args.cells)], "product"),
+              "step": (at_mesh, [("growth.step", args.steps)], "product"),
+              "settings": (at_mesh, settings_axes, "zip")}
     paths = {}
     for name, (overrides, axes, combine) in sweeps.items():
         paths[name] = os.path.join(args.output, name + ".yaml")
@@ -151,17 +159,18 @@ def scene_values(args):
     return {name: lookup(scene, key) for name, key in SETTING_KEYS.items()}
 
 
+def candidates(model):
+    """The meshes --target chooses from: k from the study's coarsest to twice its finest."""
+    ks = [int(k) for k in model["cells_of"]]
+    return list(range(min(ks), 2 * max(ks) + 1))
+
+
 def adapt(model, args):
-    """A stored study's model for another scene of its class: by scale invariance the mesh error
-    depends on h / T0, so the scene's own cell size per level enters as h T0_study / T0_scene, and
-    its own cell counts enter the cost."""
-    levels = sorted(int(k) for k in model["h_of_level"])
-    h_of, cells_of = {}, {}
-    for level in range(levels[0], levels[-1] + 3):
-        scene, nx, cells = checked_scene(args, f"mesh.level={level}")
-        h_of[str(level)] = scene["geometry"]["width"] / nx * model["T0"] / scene["geometry"]["thickness"]["base"]
-        cells_of[str(level)] = cells
-    return dict(model, h_of_level=h_of, cells_of_level=cells_of)
+    """A stored study's model for another scene of its class: by scale invariance (lengths in
+    units of the thinnest cortex) the mesh error depends on k alone, so only the scene's own cell
+    counts enter, through the cost."""
+    cells_of = {str(k): checked_scene(args, "mesh.cells_x=0", f"mesh.cells_across={k}")[2] for k in candidates(model)}
+    return dict(model, cells_of=cells_of)
 
 
 def lookup(tree, dotted):
@@ -197,7 +206,7 @@ def run_row(scene_path, path, study):
             scene = yaml.safe_load(f)
         row = {k: math.nan for k in ("cells", "dofs", "wall_s", "cpu_s", "peak_MB", "newton_iterations",
                                      "krylov_iterations") + tuple(QUANTITIES)}
-        row.update({"study": study, "level": scene["mesh"]["level"], "status": "missing"})
+        row.update({"study": study, "k": scene["mesh"]["cells_across"], "status": "missing"})
         row.update({name: lookup(scene, key) for name, key in SETTING_KEYS.items()})
         return row
     with gr.Result(path) as r:
@@ -207,7 +216,7 @@ def run_row(scene_path, path, study):
             s = r.steps(name)
             return float(s[-1]) if len(s) and gr.run_status(r.status) == gr.status.converged else math.nan
 
-        row = {"study": study, "level": scene["mesh"]["level"], "status": r.status,
+        row = {"study": study, "k": scene["mesh"]["cells_across"], "status": r.status,
                "cells": int(r.file[gr.dataset.mesh_cells].shape[0]),
                "dofs": 2 * int(np.count_nonzero(r.mesh()[0][:, 1] > 0.0)),  # the bottom row is clamped
                "theta_c": r.theta_c, "theta_bifurcation": r.theta_bifurcation,
@@ -224,12 +233,11 @@ def run_row(scene_path, path, study):
 
 
 def extrapolation(sweep_folder):
-    """Per quantity: extrapolated value, error, order, method; and the h of each refinement value."""
+    """Per quantity: extrapolated value, error, order, method."""
     pm = gr.PhaseMap(os.path.join(sweep_folder, "phase_map.h5"))
-    ref = {q: {"value": float(pm.extrapolated[q][0, 0]), "error": float(pm.error[q][0, 0]),
-               "order": float(pm.order[q][0, 0]), "method": METHOD_NAMES.get(int(pm.method[q][0, 0]), "?")}
-           for q in QUANTITIES}
-    return ref, {float(v): float(h) for v, h in zip(pm.resolution, pm.h[:, 0, 0])}
+    return {q: {"value": float(pm.extrapolated[q][0, 0]), "error": float(pm.error[q][0, 0]),
+                "order": float(pm.order[q][0, 0]), "method": METHOD_NAMES.get(int(pm.method[q][0, 0]), "?")}
+            for q in QUANTITIES}
 
 
 # ---------------------------------------------------------------- models
@@ -244,21 +252,21 @@ def power_fit(x, y):
 
 
 def error_term(ref, finest_h, finest_value):
-    """[C, p] of C h^p through the finest value and the extrapolated one (p = 1 when linear)."""
+    """[C, p] of C h^p through the finest value and the extrapolated one (p = 1 when linear); h is
+    1 / k for the mesh (the cell size in units of the thinnest cortex), the increment for the step."""
     p = ref["order"] if ref["method"] == "richardson" else 1.0
     if not (math.isfinite(ref["value"]) and math.isfinite(finest_value)):
         return None
     return [abs(finest_value - ref["value"]) / finest_h ** p, p]
 
 
-def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults, T0):
-    mesh = sorted((r for r in rows if r["study"] == "mesh"), key=lambda r: r["level"])
+def fit_model(rows, mesh_ref, step_ref, at_cells, defaults):
+    mesh = sorted((r for r in rows if r["study"] == "mesh"), key=lambda r: r["k"])
     steps = sorted((r for r in rows if r["study"] == "step"), key=lambda r: -r["step"])
     base = next(r for r in steps if r["step"] == defaults["step"]) if any(
         r["step"] == defaults["step"] for r in steps) else steps[-1]
-    model = {"at_level": at_level, "base_step": base["step"], "T0": T0, "quantities": {},
-             "h_of_level": {str(r["level"]): mesh_h[float(r["level"])] for r in mesh},
-             "cells_of_level": {str(r["level"]): r["cells"] for r in mesh},
+    model = {"at_cells": at_cells, "base_step": base["step"], "quantities": {},
+             "cells_of": {str(r["k"]): r["cells"] for r in mesh},
              "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
                       "cells_exponent": (power_fit([r["cells"] for r in mesh[-3:]], [r["wall_s"] for r in mesh[-3:]])
                                          or [0, 1])[1],
@@ -269,24 +277,24 @@ def fit_model(rows, mesh_ref, mesh_h, step_ref, at_level, defaults, T0):
                               or [0.0])
         model["quantities"][q] = {
             "extrapolated": mesh_ref[q]["value"], "error": mesh_ref[q]["error"], "step_error": step_ref[q]["error"],
-            "mesh": error_term(mesh_ref[q], mesh_h[float(mesh[-1]["level"])], mesh[-1][q]),
+            "mesh": error_term(mesh_ref[q], 1.0 / mesh[-1]["k"], mesh[-1][q]),
             "step": error_term(step_ref[q], steps[-1]["step"], steps[-1][q]),
             "settings_effect": settings_effect if math.isfinite(settings_effect) else 0.0}
     return model
 
 
-def level_size(model, level):
-    """(h, cells) of a level: from the study, or beyond it 2x cells and h / sqrt 2 per level."""
-    if str(level) in model["h_of_level"]:
-        return model["h_of_level"][str(level)], model["cells_of_level"][str(level)]
-    finest = max(int(k) for k in model["h_of_level"])
-    return (model["h_of_level"][str(finest)] * 2.0 ** (-(level - finest) / 2),
-            model["cells_of_level"][str(finest)] * 2.0 ** (level - finest))
+def cells_of(model, k):
+    """The cells of mesh k: known (the study, or gyrify check), else scaled as k^2 from the
+    nearest known one (square cells refine both directions)."""
+    if str(k) in model["cells_of"]:
+        return model["cells_of"][str(k)]
+    known = min((int(j) for j in model["cells_of"]), key=lambda j: abs(j - k))
+    return model["cells_of"][str(known)] * (k / known) ** 2
 
 
-def predict(model, level, step):
-    """(predicted error per quantity, predicted wall seconds on one rank) at (level, step)."""
-    h, cells = level_size(model, level)
+def predict(model, k, step):
+    """(predicted error per quantity, predicted wall seconds on one rank) at (k, step)."""
+    h, cells = 1.0 / k, cells_of(model, k)
     errors = {}
     for q, m in model["quantities"].items():
         # Without a model of a term (a quantity some run did not reach) nothing is promised.
@@ -301,13 +309,12 @@ def predict(model, level, step):
 
 
 def choose(model, targets):
-    levels = sorted(int(k) for k in model["h_of_level"])
     best = None
-    for level in range(levels[0], levels[-1] + 3):
+    for k in candidates(model):
         for step in CANDIDATE_STEPS:
-            errors, wall = predict(model, level, step)
+            errors, wall = predict(model, k, step)
             if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[3]):
-                best = (level, step, errors, wall)
+                best = (k, step, errors, wall)
     return best
 
 
@@ -315,14 +322,15 @@ def print_choice(model, targets):
     best = choose(model, targets)
     wanted = ", ".join(f"{q} to {t:g}" for q, t in targets.items())
     if best is None:
-        print(f"no setting up to two levels beyond the study is predicted to give {wanted}")
+        print(f"no setting up to twice the study's finest mesh is predicted to give {wanted}")
         return 1
-    level, step, errors, wall = best
-    print(f"cheapest settings predicted to give {wanted}: mesh.level {level}, growth.step {step:g}")
+    k, step, errors, wall = best
+    print(f"cheapest settings predicted to give {wanted}: mesh.cells_across {k}, growth.step {step:g}")
     for q in targets:
         print(f"  {q}: predicted error {errors[q]:.3g} (target {targets[q]:g})")
     print(f"  predicted wall time: {wall:.3g} s on 1 rank")
-    print(f"  --set effects.noise.kind=band_limited --set mesh.level={level} --set growth.step={step:g}")
+    print(f"  --set effects.noise.kind=band_limited --set mesh.cells_x=0 --set mesh.cells_across={k} "
+          f"--set growth.step={step:g}")
     return 0
 
 
@@ -338,7 +346,7 @@ def pareto(points):
     return front
 
 
-COLUMNS = ["study", "level", "cells", "dofs", "step", "newton", "krylov", "contact"]
+COLUMNS = ["study", "k", "cells", "dofs", "step", "newton", "krylov", "contact"]
 COSTS = ["wall_s", "cpu_s", "peak_MB", "newton_iterations", "krylov_iterations", "status"]
 
 
@@ -398,12 +406,11 @@ def main(argv):
         gyrify(args, "sweep", "run", sweeps[name], "-j", str(args.jobs), "--quiet")
     for name in ("mesh", "step"):
         gyrify(args, "sweep", "reduce", sweeps[name])
-    mesh_ref, mesh_h = extrapolation(os.path.join(args.output, "mesh"))
-    step_ref, _ = extrapolation(os.path.join(args.output, "step"))
+    mesh_ref = extrapolation(os.path.join(args.output, "mesh"))
+    step_ref = extrapolation(os.path.join(args.output, "step"))
     rows = [run_row(scene, result, name) for name in ("mesh", "step", "settings")
             for scene, result in sweep_results(os.path.join(args.output, name))]
-    T0 = float(gr.PhaseMap(os.path.join(args.output, "mesh", "phase_map.h5")).T0[0])
-    model = fit_model(rows, mesh_ref, mesh_h, step_ref, args.at_level, defaults, T0)
+    model = fit_model(rows, mesh_ref, step_ref, args.at_cells, defaults)
     with open(os.path.join(args.output, "model.json"), "w") as f:
         json.dump(model, f, indent=1)
     write_tables(args.output, args.scene, rows, mesh_ref)

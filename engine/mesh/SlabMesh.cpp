@@ -30,6 +30,9 @@ std::vector<double> white_heights(double h, double h_max, double depth, double g
   return heights;
 }
 
+// mesh.cells_across, when set, is also the least number of gray cells (mesh.gray_cells is not used).
+int least_gray_cells(const MeshSpec& m) { return m.cells_across > 0 ? m.cells_across : m.gray_cells; }
+
 int rows_or_throw(double rows, const char* what) {
   if (!(rows <= kMaxRows)) throw MeshTooLarge(std::string("the ") + what + " would need more than 2^20 rows of cells");
   return int(rows);
@@ -94,7 +97,7 @@ GradedRows graded_rows(const Scene& scene, int nx) {
   const auto& m = scene.mesh;
   GradedRows rows;
   rows.per_width = thickness_per_width(scene, nx);
-  rows.n_gray = std::max(m.gray_cells, rows_or_throw(std::ceil(rows.per_width - 1e-9), "cortex"));
+  rows.n_gray = std::max(least_gray_cells(m), rows_or_throw(std::ceil(rows.per_width - 1e-9), "cortex"));
   const double T_min = g.thickness.base - g.thickness.amplitude, T_max = g.thickness.base + g.thickness.amplitude;
   const double w_uniform = g.width / nx, blend_depth = std::max(largest_shift(scene) / kMaxTilt, 1e-300);
   double filled = 0.0;
@@ -138,7 +141,7 @@ ColumnLayout column_layout(const Scene& scene, int nx) {
   ColumnLayout layout;
   const double gray_rows = std::ceil(g.thickness.base / dx - 1e-9);
   if (!(gray_rows <= kMaxRows)) throw MeshTooLarge("the cortex would need more than 2^20 rows of square cells");
-  layout.n_gray = std::max(m.gray_cells, int(gray_rows));
+  layout.n_gray = std::max(least_gray_cells(m), int(gray_rows));
   const double depth = g.height - g.thickness.base;
   const double T_min = g.thickness.base - g.thickness.amplitude;
   const double h_max = m.max_aspect * dx * depth / (g.height - T_min);
@@ -178,9 +181,28 @@ int columns_for_level(const Scene& scene, int level) {
   return best;
 }
 
+// Square cells, k = mesh.cells_across of them across the thinnest cortex. Uniform columns: the
+// fewest with L_b / nx <= T_min / k (then ceil(T0 / dx) >= k T0 / T_min gray rows). Columns that
+// follow the thickness: the most with T(x) / dx(x) <= k, so that the cortex has exactly k rows of
+// cells at most as high as they are wide (graded_rows).
+int columns_for_cells_across(const Scene& scene) {
+  const auto& t = scene.geometry.thickness;
+  const int k = scene.mesh.cells_across;
+  const double nx = follows_thickness(scene) ? std::floor(k / thickness_per_width(scene, 1) + 1e-9)
+                                             : std::ceil(k * scene.geometry.width / (t.base - t.amplitude) - 1e-9);
+  if (!(nx <= kMaxRows)) throw MeshTooLarge("the cortex would need more than 2^20 columns of square cells");
+  return std::max(4, int(nx));
+}
+
+int columns_of(const Scene& scene) {
+  if (scene.mesh.cells_x > 0) return scene.mesh.cells_x;
+  if (scene.mesh.cells_across > 0) return columns_for_cells_across(scene);
+  return columns_for_level(scene, scene.mesh.level);
+}
+
 MeshSize mesh_size(const Scene& scene) {
   MeshSize size;
-  size.nx = scene.mesh.cells_x > 0 ? scene.mesh.cells_x : columns_for_level(scene, scene.mesh.level);
+  size.nx = columns_of(scene);
   const MeshRows rows = mesh_rows(scene, size.nx);
   size.n_gray = rows.n_gray;
   size.n_white = rows.n_white;

@@ -23,11 +23,13 @@ struct GeometrySpec {
   ThicknessSpec thickness;
 };
 
-// Either `level` (about 2^level cells in all) or `cells_x` (cells along x) sets the resolution;
-// the vertical distribution follows from gray_cells, grading and max_aspect.
+// One of `cells_across` (square cells, that many across the thinnest cortex), `cells_x` (cells
+// along x) or `level` (about 2^level cells in all) sets the resolution; the vertical distribution
+// follows from gray_cells (or cells_across), grading and max_aspect.
 struct MeshSpec {
-  int level = 12;           // used when cells_x == 0
+  int level = 12;           // used when cells_x == 0 and cells_across == 0
   int cells_x = 0;          // explicit cells along x (0 = derive from level)
+  int cells_across = 0;     // square cells across the thinnest cortex (0 = off)
   int gray_cells = 4;       // minimum cells across the cortex (every column has the same count)
   double grading = 1.2;     // ratio of successive WM cell heights, going down
   double max_aspect = 8.0;  // bound on WM cell height / width

@@ -98,7 +98,8 @@ std::vector<Key> keys_of(Scene& s) {
       {"geometry.thickness.amplitude", &g.thickness.amplitude, at_least(0), {}},
       {"geometry.thickness.period", &g.thickness.period, above(0), {}},
       {"mesh.level", &m.level, closed(4, 24), {}},
-      {"mesh.cells_x", &m.cells_x, at_least(0), {}},  // 0 or >= 4: check_relations
+      {"mesh.cells_x", &m.cells_x, at_least(0), {}},              // 0 or >= 4: check_relations
+      {"mesh.cells_across", &m.cells_across, closed(0, 64), {}},  // 0 or >= 2: check_relations
       {"mesh.gray_cells", &m.gray_cells, closed(2, 64), {}},
       {"mesh.grading", &m.grading, closed(1, 2), {}},
       {"mesh.max_aspect", &m.max_aspect, closed(1, 100), {}},
@@ -513,6 +514,11 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   if (s.mesh.cells_x != 0 && s.mesh.cells_x < 4)
     report({"mesh.cells_x"},
            "must be 0 (resolution from mesh.level) or >= 4 (got " + std::to_string(s.mesh.cells_x) + ")");
+  if (s.mesh.cells_across == 1) report({"mesh.cells_across"}, "must be 0 (off) or >= 2 (got 1)");
+  if (s.mesh.cells_across > 0 && s.mesh.cells_x > 0)
+    report({"mesh.cells_across", "mesh.cells_x"},
+           "set one of them: cells_across (" + std::to_string(s.mesh.cells_across) +
+               ") fixes the columns itself, cells_x (" + std::to_string(s.mesh.cells_x) + ") would contradict it");
   if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");

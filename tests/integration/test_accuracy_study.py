@@ -21,7 +21,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import gyrify_result as gr  # noqa: E402
 
-# A 2 x 2 slab with a cortex of T0 = 0.2, A = 0.1: folds at theta ~ 1.25, 5 meshes of 270 to 4100 cells.
+# A 2 x 2 slab with a cortex of T0 = 0.2, A = 0.1: folds at theta ~ 1.25, 5 meshes of 640 to 6720 cells
+# (2 to 8 square cells across the thinnest cortex).
 SCENE = os.path.join(ROOT, "configs", "accuracy", "tiny_fit.yaml")
 TARGET = 0.04
 
@@ -31,7 +32,7 @@ def main(gyrify, work):
     scene = SCENE
     out = os.path.join(work, "study")
     tool = [sys.executable, os.path.join(ROOT, "tools", "accuracy.py"), "--gyrify", gyrify]
-    run = subprocess.run(tool + [scene, "-o", out, "--levels", "8:12", "-j", "2", "--target", f"theta_c={TARGET}"],
+    run = subprocess.run(tool + [scene, "-o", out, "--cells", "2,3,4,6,8", "-j", "2", "--target", f"theta_c={TARGET}"],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
     problems = []
@@ -51,21 +52,21 @@ def main(gyrify, work):
     if not abs(fitted - order) <= 0.5:
         problems.append(f"reported order {order:.3f} is not within 0.5 of the fitted {fitted:.3f}")
 
-    chosen = re.search(r"--set mesh.level=(\d+) --set growth.step=([0-9.e-]+)", run.stdout)
+    chosen = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", run.stdout)
     if not chosen:
         problems.append("--target printed no setting:\n" + run.stdout)
     else:
-        level, step = chosen.groups()
+        k, step = chosen.groups()
         result = os.path.join(work, "chosen.h5")
         if os.path.exists(result):
             os.remove(result)
         check = subprocess.run([gyrify, "run", scene, "-o", result, "--quiet", "--set", "effects.noise.kind=band_limited",
-                                "--set", f"mesh.level={level}", "--set", f"growth.step={step}",
+                                "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}",
                                 "--set", "output.fields_every=0"], capture_output=True, text=True)
         assert check.returncode == 0, check.stderr
         with gr.Result(result) as r:
             actual = abs(r.theta_c - v_inf)
-        print(f"--target theta_c={TARGET}: level {level}, step {step}: actual error {actual:.4f}")
+        print(f"--target theta_c={TARGET}: cells_across {k}, step {step}: actual error {actual:.4f}")
         if not actual <= TARGET:
             problems.append(f"the chosen setting misses the target: error {actual:.4f} > {TARGET}")
         for scene_arg in ([], [scene]):  # the stored model alone, and adapted to the same scene

@@ -2,6 +2,8 @@
 """Rules of the repository that a reader relies on, checked on the committed tree:
 
   references   nothing points to a file outside the repository (the physics is docs/physics.md)
+  paths        every repository file the docs, configs, tools and sources name is tracked (a file
+               only on one machine, e.g. caught by a .gitignore pattern, is absent from a clone)
   functions    no function in apps/, solvers/, engine/ or jobs/ longer than MAX_FUNCTION_LINES
   schema       no result dataset or attribute name spelled outside the schema
                (engine/io/ResultSchema.hpp and its Python twin tools/gyrify_result.py)
@@ -44,6 +46,23 @@ def check_references():
         for number, line in enumerate((ROOT / rel).read_text(errors="replace").splitlines(), 1):
             if OUTSIDE.search(line):
                 problems.append(f"{rel}:{number}: points outside the repository: {line.strip()[:80]}")
+    return problems
+
+
+# -- paths -------------------------------------------------------------------------------------
+NAMED_PATH = re.compile(r"(?<![\w/.-])((?:apps|configs|docs|engine|jobs|solvers|tests|tools|\.ci)/[\w./+-]*\w"
+                        r"\.(?:yaml|py|md|cpp|hpp|sh|png|txt|cmake))\b")
+
+
+def check_paths():
+    tracked = set(tracked_files())
+    problems = []
+    for rel in sorted(tracked):
+        if rel.suffix not in {".md", ".cpp", ".hpp", ".py", ".sh", ".yaml", ".txt"}:
+            continue
+        for number, line in enumerate((ROOT / rel).read_text(errors="replace").splitlines(), 1):
+            problems += [f"{rel}:{number}: names {m.group(1)}, which git does not track"
+                         for m in NAMED_PATH.finditer(line) if pathlib.Path(m.group(1)) not in tracked]
     return problems
 
 
@@ -258,7 +277,7 @@ def check_quoted():
     return problems
 
 
-RULES = {"references": check_references, "functions": check_functions, "schema": check_schema,
+RULES = {"references": check_references, "paths": check_paths, "functions": check_functions, "schema": check_schema,
          "key_help": check_key_help, "quoted": check_quoted}
 
 

@@ -153,6 +153,33 @@ TEST(SlabMesh, ColumnsFollowTheThickness) {
   EXPECT_GT(double(uniform.num_cells()) / mesh.num_cells(), 3.0);
 }
 
+// mesh.cells_across = k: square cells, k across the thinnest cortex, whatever the level says.
+TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
+  Scene h;  // homogeneous: nx = k L_b / T0 columns, k gray rows, every gray cell square
+  h.geometry.thickness = {0.25, 0.0, 10.0};
+  h.mesh.cells_across = 3;
+  h.mesh.level = 20;
+  const SlabMesh square(h);
+  EXPECT_EQ(square.nx(), 120);
+  EXPECT_EQ(square.n_gray(), 3);
+
+  Scene u = uneven_scene(20);  // uniform columns: dx <= (T0 - A) / k, the fewest such
+  u.mesh.cells_across = 4;
+  const SlabMesh uniform(u);
+  const double T_min = 0.45 - 0.315, dx = uniform.width() / uniform.nx();
+  EXPECT_LE(dx, T_min / 4);
+  EXPECT_GT(uniform.width() / (uniform.nx() - 1), T_min / 4);
+  EXPECT_EQ(uniform.n_gray(), int(std::ceil(0.45 / dx)));
+
+  Scene g = u;  // following columns: exactly k rows, cells at most as high as wide, nearly square
+  g.mesh.columns = "follow_thickness";
+  const SlabMesh graded(g);
+  EXPECT_EQ(graded.n_gray(), 4);
+  EXPECT_GE(graded.min_column_width(), T_min / 4 * (1 - 1e-3));
+  EXPECT_LT(graded.min_column_width(), T_min / 4 * (1 + 2.0 / graded.nx()) * (1 + 1e-3));
+  EXPECT_LT(graded.num_cells(), uniform.num_cells() / 2) << "the thin cortex alone asks for narrow columns";
+}
+
 // With a uniform thickness the columns have nothing to follow: the mesh is the uniform one.
 TEST(SlabMesh, ColumnsFollowingAUniformThicknessAreUniform) {
   Scene s;

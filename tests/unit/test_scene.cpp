@@ -27,6 +27,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.geometry.thickness.period, b.geometry.thickness.period);
   EXPECT_EQ(a.mesh.level, b.mesh.level);
   EXPECT_EQ(a.mesh.cells_x, b.mesh.cells_x);
+  EXPECT_EQ(a.mesh.cells_across, b.mesh.cells_across);
   EXPECT_EQ(a.mesh.gray_cells, b.mesh.gray_cells);
   EXPECT_EQ(a.mesh.grading, b.mesh.grading);
   EXPECT_EQ(a.mesh.max_aspect, b.mesh.max_aspect);
@@ -235,6 +236,13 @@ TEST(SceneRoundTrip, AllKeysNonDefault) {
   expect_same_scene(parse_scene(resolved_yaml(s), "resolved"), s);
 }
 
+// mesh.cells_across cannot go into kFullScene beside cells_x (one of the two): its own round trip.
+TEST(SceneRoundTrip, CellsAcross) {
+  const Scene s = parse_scene("mesh: {cells_across: 5, gray_cells: 7}\n", "across.yaml");
+  EXPECT_EQ(s.mesh.cells_across, 5);
+  expect_same_scene(parse_scene(resolved_yaml(s), "resolved"), s);
+}
+
 TEST(SceneRoundTrip, Defaults) {
   const Scene s;
   expect_same_scene(parse_scene(resolved_yaml(s), "resolved"), s);
@@ -382,6 +390,11 @@ TEST(SceneErrors, PeriodMustDivideWidth) {
 TEST(SceneErrors, OtherRangesAndNames) {
   EXPECT_EQ(error_of("mesh:\n  cells_x: 2\n"),
             "bad.yaml:2: mesh.cells_x: must be 0 (resolution from mesh.level) or >= 4 (got 2)");
+  EXPECT_EQ(error_of("mesh:\n  cells_across: 1\n"), "bad.yaml:2: mesh.cells_across: must be 0 (off) or >= 2 (got 1)");
+  EXPECT_EQ(error_of("mesh:\n  cells_across: 65\n"), "bad.yaml:2: mesh.cells_across: must be in [0, 64] (got 65)");
+  EXPECT_EQ(error_of("mesh:\n  cells_x: 100\n  cells_across: 4\n"),
+            "bad.yaml:3: mesh.cells_across: set one of them: cells_across (4) fixes the columns itself, cells_x (100) "
+            "would contradict it");
   EXPECT_EQ(error_of("solver:\n  linear:\n    tolerance: 1\n"),
             "bad.yaml:3: solver.linear.tolerance: must be in (0, 1) (got 1)");
   EXPECT_EQ(error_of("solver:\n  linear:\n    method: gmress\n"),
@@ -554,7 +567,7 @@ TEST(SceneFiles, ErrorsNameTheFile) {
 TEST(SceneKeys, EveryKeyIsExplained) {
   const std::vector<KeyDescription> keys = scene_keys();
   const std::string resolved = resolved_yaml(Scene{});
-  EXPECT_EQ(keys.size(), 52u);
+  EXPECT_EQ(keys.size(), 53u);
   for (const KeyDescription& k : keys) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_FALSE(k.type.empty()) << k.path;

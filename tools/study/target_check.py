@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks tools/accuracy.py --target on scenes not used to fit it (docs/accuracy.md).
 
-  tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--levels 8:12] [--at-level L] [-j N]
+  tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [-j N]
 
 For each scene: its own refinement study (tools/accuracy.py, which gives its extrapolated
 theta_c), the setting MODEL.json chooses for it (tools/accuracy.py SCENE --model) for theta_c to
@@ -31,33 +31,33 @@ def main():
     ap.add_argument("target", type=float)
     ap.add_argument("scenes", nargs="+")
     ap.add_argument("-o", "--output", default="target_check")
-    ap.add_argument("--levels", default="8:12")
-    ap.add_argument("--at-level", help="level of each scene's step and settings sweeps (tools/accuracy.py's default)")
+    ap.add_argument("--cells", default="2,3,4,6,8", help="mesh.cells_across of each scene's own study")
+    ap.add_argument("--at-cells", help="mesh of each scene's step and settings sweeps (tools/accuracy.py's default)")
     ap.add_argument("-j", "--jobs", default="1")
     ap.add_argument("--gyrify", default=os.path.join(os.path.dirname(TOOLS), "build", "gyrify"))
     args = ap.parse_args()
-    print("| scene | chosen level, step | target | predicted | actual | chosen run [s] | cheapest study run meeting it [s] |")
+    print("| scene | chosen cells_across, step | target | predicted | actual | chosen run [s] | cheapest study run meeting it [s] |")
     print("|---|---|---|---|---|---|---|")
     worst = 0
     for scene in args.scenes:
         chosen = subprocess.run([sys.executable, ACCURACY, scene, "--model", args.model, "--target",
                                  f"theta_c={args.target}", "--gyrify", args.gyrify], capture_output=True, text=True).stdout
-        m = re.search(r"--set mesh.level=(\d+) --set growth.step=([0-9.e-]+)", chosen)
+        m = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", chosen)
         predicted = re.search(r"theta_c: predicted error ([0-9.e-]+)", chosen)
         if not m:
             sys.exit(f"{scene}: the model chose no setting:\n" + chosen)
-        level, step = m.groups()
+        k, step = m.groups()
         name = os.path.splitext(os.path.basename(scene))[0]
         study = os.path.join(os.path.abspath(args.output), name)
-        at_level = ["--at-level", args.at_level] if args.at_level else []
-        subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--levels", args.levels, "-j", args.jobs,
-                        "--gyrify", args.gyrify] + at_level, check=True, capture_output=True)
+        at_cells = ["--at-cells", args.at_cells] if args.at_cells else []
+        subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--cells", args.cells, "-j", args.jobs,
+                        "--gyrify", args.gyrify] + at_cells, check=True, capture_output=True)
         v_inf = gr.PhaseMap(os.path.join(study, "mesh", "phase_map.h5")).extrapolated["theta_c"][0, 0]
         result = os.path.join(study, "chosen.h5")
         if os.path.exists(result):
             os.remove(result)
         subprocess.run([args.gyrify, "run", scene, "-o", result, "--quiet", "--set", "effects.noise.kind=band_limited",
-                        "--set", f"mesh.level={level}", "--set", f"growth.step={step}", "--set", "output.fields_every=0"],
+                        "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}", "--set", "output.fields_every=0"],
                        check=True)
         with gr.Result(result) as r:
             actual, wall = abs(r.theta_c - v_inf), r.timings()["total"]
@@ -65,7 +65,7 @@ def main():
             meeting = [float(row["wall_s"]) for row in csv.DictReader(f)
                        if math.isfinite(float(row["theta_c"])) and abs(float(row["theta_c"]) - v_inf) <= args.target]
         cheapest = min(meeting) if meeting else math.nan
-        print(f"| {name} | {level}, {step} | {args.target} | {predicted.group(1)} | {actual:.4f} | {wall:.2f} | "
+        print(f"| {name} | {k}, {step} | {args.target} | {predicted.group(1)} | {actual:.4f} | {wall:.2f} | "
               f"{cheapest:.2f} |")
         worst = max(worst, 0 if actual <= args.target else 1)
     return worst
