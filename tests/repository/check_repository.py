@@ -247,8 +247,10 @@ def check_key_help():
 
 # -- quoted ------------------------------------------------------------------------------------
 # The latest "- Run N ..." bullet of docs/install.md, where the fresh-machine figures are recorded.
-RUN_FIGURES = (r"- Run (?P<run>\d+) .*?exit 0 after (?P<total>\d+) s, ctest (?P<ctest>\d+) s \(unit (?P<unit>\d+), "
-               r"integration (?P<integration>\d+), stability (?P<stability>\d+), slurm (?P<slurm>\d+)\).*?"
+# Within one bullet: the gaps never cross the next "- Run N".
+WITHIN = r"(?:(?!- Run \d).)*?"
+RUN_FIGURES = (r"- Run (?P<run>\d+) " + WITHIN + r"exit 0 after (?P<total>\d+) s, ctest (?P<ctest>\d+) s \(unit (?P<unit>\d+), "
+               r"integration (?P<integration>\d+), stability (?P<stability>\d+), slurm (?P<slurm>\d+)\)" + WITHIN +
                r"the quickstart converged, (?P<steps>\d+) steps, (?P<cuts>\d+) cuts, (?P<seconds>[\d.]+) s")
 # Where they are quoted: (file, text with the figures' names in braces), whitespace-insensitive.
 QUOTES = [

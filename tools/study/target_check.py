@@ -2,13 +2,15 @@
 """Checks tools/accuracy.py --target on scenes not used to fit it (docs/accuracy.md).
 
   tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [-j N]
+                               [--set KEY=VALUE]...
 
 For each scene: its own refinement study (tools/accuracy.py, which gives its extrapolated
 theta_c), the setting MODEL.json chooses for it (tools/accuracy.py SCENE --model) for theta_c to
 TARGET, a run with that setting, and the
 cheapest run of the scene's own study whose theta_c is within TARGET of the extrapolated value.
 Prints per scene: target, predicted error, actual error, the chosen run's wall time and that of
-the cheapest run of the study meeting the target.
+the cheapest run of the study meeting the target. --set applies to every run (the studies and
+the chosen one), e.g. growth.stop_after_onset=3 when only theta_c is checked.
 """
 import argparse
 import csv
@@ -34,10 +36,12 @@ def main():
     ap.add_argument("--cells", default="2,3,4,6,8", help="mesh.cells_across of each scene's own study")
     ap.add_argument("--at-cells", help="mesh of each scene's step and settings sweeps (tools/accuracy.py's default)")
     ap.add_argument("-j", "--jobs", default="1")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--gyrify", default=os.path.join(os.path.dirname(TOOLS), "build", "gyrify"))
     args = ap.parse_args()
-    print("| scene | chosen cells_across, step | target | predicted | actual | chosen run [s] | cheapest study run meeting it [s] |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scene | chosen cells_across, step | target | predicted | actual | chosen run [s] | "
+          "cheapest study run meeting it [s] | cost ratio |")
+    print("|---|---|---|---|---|---|---|---|")
     worst = 0
     for scene in args.scenes:
         chosen = subprocess.run([sys.executable, ACCURACY, scene, "--model", args.model, "--target",
@@ -50,14 +54,16 @@ def main():
         name = os.path.splitext(os.path.basename(scene))[0]
         study = os.path.join(os.path.abspath(args.output), name)
         at_cells = ["--at-cells", args.at_cells] if args.at_cells else []
+        sets = sum((["--set", kv] for kv in args.set), [])
         subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--cells", args.cells, "-j", args.jobs,
-                        "--gyrify", args.gyrify] + at_cells, check=True, capture_output=True)
+                        "--gyrify", args.gyrify] + at_cells + sets, check=True, capture_output=True)
         v_inf = gr.PhaseMap(os.path.join(study, "mesh", "phase_map.h5")).extrapolated["theta_c"][0, 0]
         result = os.path.join(study, "chosen.h5")
         if os.path.exists(result):
             os.remove(result)
         subprocess.run([args.gyrify, "run", scene, "-o", result, "--quiet", "--set", "effects.noise.kind=band_limited",
-                        "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}", "--set", "output.fields_every=0"],
+                        "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}",
+                        "--set", "output.fields_every=0"] + sets,
                        check=True)
         with gr.Result(result) as r:
             actual, wall = abs(r.theta_c - v_inf), r.timings()["total"]
@@ -66,7 +72,7 @@ def main():
                        if math.isfinite(float(row["theta_c"])) and abs(float(row["theta_c"]) - v_inf) <= args.target]
         cheapest = min(meeting) if meeting else math.nan
         print(f"| {name} | {k}, {step} | {args.target} | {predicted.group(1)} | {actual:.4f} | {wall:.2f} | "
-              f"{cheapest:.2f} |")
+              f"{cheapest:.2f} | {wall / cheapest:.2f} |")
         worst = max(worst, 0 if actual <= args.target else 1)
     return worst
 
