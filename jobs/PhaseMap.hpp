@@ -23,10 +23,9 @@
 // means),
 // /<q>_per_seed_by_resolution [nR][nT][nA][nS] and its extrapolation to the refined mesh
 // (jobs/Extrapolation.hpp) /<q>_extrapolated, _error, _order, _method [nT][nA]; with /resolution
-// [nR], /h and /cells [nR][nT][nA] (L_b / nx, or the growth step, and the cell count) and
-// /status_by_resolution [nR][nT][nA][nS].
-// A value is NaN where the point is not done, or where its run did not reach it (theta_c when
-// <C^2> never reached the threshold). The file is written under .partial and renamed.
+// [nR], /h and /cells [nR][nT][nA] ((T0 - A) / k for cells_across, else L_b / nx, or the growth step; the cell count)
+// and /status_by_resolution [nR][nT][nA][nS]. A value is NaN where the point is not done, or where its run did not
+// reach it (theta_c when <C^2> never reached the threshold). The file is written under .partial and renamed.
 #pragma once
 
 #include <string>
