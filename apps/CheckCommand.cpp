@@ -73,8 +73,8 @@ int check_command(const std::vector<std::string>& args) {
   try {
     size = mesh_size(*scene);
   } catch (const MeshTooLarge& e) {
-    std::fprintf(stderr, "gyrify check: %s: mesh: %s (mesh.level, mesh.cells_x, mesh.cells_across, geometry)\n", a.scene_path.c_str(),
-                 e.what());
+    std::fprintf(stderr, "gyrify check: %s: mesh: %s (mesh.level, mesh.cells_x, mesh.cells_across, geometry)\n",
+                 a.scene_path.c_str(), e.what());
     return kExitUsage;
   }
   const MemoryEstimate memory = estimate_memory(*scene, size, 1);
@@ -85,6 +85,10 @@ int check_command(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   const SlabMesh mesh(*scene);
+  if (const std::string bad = mesh_problem(mesh, *scene); !bad.empty()) {
+    std::fprintf(stderr, "gyrify check: %s: %s\n", a.scene_path.c_str(), bad.c_str());
+    return kExitUsage;
+  }
   const ThicknessField T(scene->geometry.thickness);
   std::printf("# scene %s (valid), with every default filled in:\n%s\n", a.scene_path.c_str(),
               resolved_yaml(*scene).c_str());

@@ -311,4 +311,20 @@ double SlabMesh::max_aspect_ratio(Region region) const {
   return worst;
 }
 
+std::int64_t SlabMesh::inverted_cells() const {
+  std::int64_t inverted = 0;
+  for (std::int64_t c = 0; c < num_cells(); ++c) {
+    const auto X = cell_coords(c);
+    bool bad = false;
+    for (int a = 0; a < 4; ++a) {
+      const int b = (a + 1) % 4, d = (a + 3) % 4;
+      const double cross =
+          (X[2 * b] - X[2 * a]) * (X[2 * d + 1] - X[2 * a + 1]) - (X[2 * b + 1] - X[2 * a + 1]) * (X[2 * d] - X[2 * a]);
+      bad = bad || !(cross > 0.0);
+    }
+    inverted += bad ? 1 : 0;
+  }
+  return inverted;
+}
+
 }  // namespace gyrify

@@ -180,6 +180,23 @@ TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
   EXPECT_LT(graded.num_cells(), uniform.num_cells() / 2) << "the thin cortex alone asks for narrow columns";
 }
 
+// Columns that follow a cortex that thickens steeply (0.02 to 0.38 cm over a period of 2 cm) shear
+// white cells past inversion; inverted_cells finds them (gyrify check and run refuse such a mesh).
+// Uniform columns, and the same thickness ratio over a period of 10 cm, have none.
+TEST(SlabMesh, InvertedCellsAreFound) {
+  Scene s;
+  s.geometry = {2.0, 2.0, {0.2, 0.18, 2.0}};
+  s.mesh.cells_across = 2;
+  s.mesh.columns = "follow_thickness";
+  EXPECT_GT(SlabMesh(s).inverted_cells(), 0);
+  s.mesh.columns = "uniform";
+  EXPECT_EQ(SlabMesh(s).inverted_cells(), 0);
+  Scene deep = uneven_scene(13);
+  deep.geometry.thickness = {0.1, 0.09, 10.0};
+  deep.mesh.columns = "follow_thickness";
+  EXPECT_EQ(SlabMesh(deep).inverted_cells(), 0);
+}
+
 // With a uniform thickness the columns have nothing to follow: the mesh is the uniform one.
 TEST(SlabMesh, ColumnsFollowingAUniformThicknessAreUniform) {
   Scene s;
