@@ -30,8 +30,9 @@ extrapolations themselves; a quantity without a model (a run did not reach it) i
 nothing. Quantities at the last step (wavelength, thickness_ratio, folds) compare like with like
 only when every run ends at growth.stop (no growth.stop_after_onset). Cost model: wall =
 W (cells / cells_W)^a (step_W / step)^b, W the run at the settings mesh, a and b fitted to the
-runs. --target QUANTITY=ERROR prints the cheapest (k, step), k up to twice the study's finest,
-predicted to meet every target, with the predicted error and time, and the --set line for
+runs. --target QUANTITY=ERROR prints the cheapest (k, step), k up to twice the study's finest and
+the step one of those the step sweep measured, predicted to meet every target, with the
+predicted error and time, and the --set line for
 gyrify run; --model reuses a stored study's models and runs nothing: for SCENE, if given (a
 scene of the same class), with its own cell counts (the mesh error depends on the cells across
 the thinnest cortex alone, by scale invariance, so the mesh term carries over).
@@ -59,7 +60,6 @@ QUANTITIES = gr.phase_map.quantities
 # The settings the study varies besides the mesh and their scene keys (defaults: configs/README.md).
 SETTING_KEYS = {"step": "growth.step", "newton": "solver.newton.abs_tolerance",
                 "krylov": "solver.linear.tolerance", "contact": "effects.contact.distance"}
-CANDIDATE_STEPS = (0.04, 0.02, 0.01, 0.005, 0.0025)
 METHOD_NAMES = {gr.extrapolation_method.none: "none", gr.extrapolation_method.richardson: "richardson",
                 gr.extrapolation_method.linear: "linear"}
 
@@ -112,7 +112,8 @@ def parse_args(argv):
 
 def sweep_text(scene, overrides, axes, output, combine="product"):
     lines = [f"scene: {json.dumps(os.path.abspath(scene))}", "set:"]
-    lines += [f"  {k}: {v}" for k, v in overrides.items()]
+    # A value is YAML as --set takes it; a flow list ("[curvature]") goes in quoted, as one value.
+    lines += [f"  {k}: {json.dumps(v) if str(v).startswith('[') else v}" for k, v in overrides.items()]
     lines.append("axes:")
     lines += [f"  - {{key: {k}, values: [{', '.join(repr(v) for v in values)}]}}" for k, values in axes]
     lines += [f"combine: {combine}", f"output: {json.dumps(output)}"]
@@ -265,7 +266,9 @@ def fit_model(rows, mesh_ref, step_ref, at_cells, defaults):
     steps = sorted((r for r in rows if r["study"] == "step"), key=lambda r: -r["step"])
     base = next(r for r in steps if r["step"] == defaults["step"]) if any(
         r["step"] == defaults["step"] for r in steps) else steps[-1]
-    model = {"at_cells": at_cells, "base_step": base["step"], "quantities": {},
+    # --target chooses among the measured increments only: beyond them the step term does not hold
+    # (at 0.04 a homogeneous cortex passes its snap within one step; theta_c moved by up to 0.02).
+    model = {"at_cells": at_cells, "base_step": base["step"], "steps": sorted(r["step"] for r in steps), "quantities": {},
              "cells_of": {str(r["k"]): r["cells"] for r in mesh},
              "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
                       "cells_exponent": (power_fit([r["cells"] for r in mesh[-3:]], [r["wall_s"] for r in mesh[-3:]])
@@ -311,7 +314,7 @@ def predict(model, k, step):
 def choose(model, targets):
     best = None
     for k in candidates(model):
-        for step in CANDIDATE_STEPS:
+        for step in model["steps"]:
             errors, wall = predict(model, k, step)
             if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[3]):
                 best = (k, step, errors, wall)

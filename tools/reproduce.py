@@ -15,9 +15,10 @@ the mesh size) has its own tool: tools/study/wavelength_study.py. The phase map 
 --list prints every figure's runs with their size (DOFs, from gyrify check) and time: the
 measured wall time of a result already in DIR, otherwise an estimate on one rank,
   t = 150 s x (DOFs / 32 538)^1.35 x (growth range / 1.5) x (3 for an uneven cortex),
-from the runs of docs/accuracy.md (the homogeneous 20 x 20 slab: 23 s at 8 192 DOFs, 150 s at
-32 538, both to theta = 2.5; the uneven T0 = 0.45, A = 0.315 one: 40 to 95 s at 7 980 DOFs,
-contact and snap-throughs making it about 3 times dearer). It is good to a factor of about 2:
+from measured runs (the homogeneous 20 x 20 slab: 23 s at 8 192 DOFs, 150 s at 32 538, both to
+theta = 2.5, and 140 s of CPU at 32 640 DOFs on square cells, docs/accuracy.md; the uneven
+T0 = 0.45, A = 0.315 one: 40 to 95 s at 7 980 DOFs, contact and snap-throughs making it about 3
+times dearer). It is good to a factor of about 2:
 folds, contact and the theta_bifurcation search vary from scene to scene.
 """
 import re
