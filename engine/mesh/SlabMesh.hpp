@@ -75,7 +75,7 @@ class SlabMesh {
   double max_aspect_ratio(Region region) const;
   // Cells with a corner whose two edges turn clockwise (a non-positive corner Jacobian): 0 for
   // uniform columns; columns that follow a cortex that thickens steeply (A = 0.9 T0 with
-  // L_t = 10 T0, or A = 0.7 T0 with L_t = 5.6 T0) shear white cells past it (docs/accuracy.md).
+  // L_t <= 20 T0, or A = 0.7 T0 with L_t = 5.6 T0) shear white cells past it (docs/accuracy.md).
   std::int64_t inverted_cells() const;
 
  private:
