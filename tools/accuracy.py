@@ -32,10 +32,10 @@ only when every run ends at growth.stop (no growth.stop_after_onset). Cost model
 W (cells / cells_W)^a (step_W / step)^b, W the run at the settings mesh, a and b fitted to the
 runs. --target QUANTITY=ERROR prints the cheapest (k, step), k up to twice the study's finest and
 the step one of those the step sweep measured, predicted to meet every target, with the
-predicted error and time, and the --set line for
-gyrify run; --model reuses a stored study's models and runs nothing: for SCENE, if given (a
-scene of the same class), with its own cell counts (the mesh error depends on the cells across
-the thinnest cortex alone, by scale invariance, so the mesh term carries over).
+predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
+models and runs nothing: for SCENE, if given (a scene of the same class), with its own cell
+counts (the mesh error depends on the cells across the thinnest cortex alone, by scale
+invariance, so the mesh term carries over; docs/accuracy.md shows how far that holds).
 
 Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
 Exit status: 0, or 1 when no setting is predicted to meet the targets.
@@ -162,8 +162,7 @@ def scene_values(args):
 
 def candidates(model):
     """The meshes --target chooses from: k from the study's coarsest to twice its finest."""
-    ks = [int(k) for k in model["cells_of"]]
-    return list(range(min(ks), 2 * max(ks) + 1))
+    return list(range(min(model["study_k"]), 2 * max(model["study_k"]) + 1))
 
 
 def adapt(model, args):
@@ -269,7 +268,7 @@ def fit_model(rows, mesh_ref, step_ref, at_cells, defaults):
     # --target chooses among the measured increments only: beyond them the step term does not hold
     # (at 0.04 a homogeneous cortex passes its snap within one step; theta_c moved by up to 0.02).
     model = {"at_cells": at_cells, "base_step": base["step"], "steps": sorted(r["step"] for r in steps), "quantities": {},
-             "cells_of": {str(r["k"]): r["cells"] for r in mesh},
+             "study_k": [r["k"] for r in mesh], "cells_of": {str(r["k"]): r["cells"] for r in mesh},
              "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
                       "cells_exponent": (power_fit([r["cells"] for r in mesh[-3:]], [r["wall_s"] for r in mesh[-3:]])
                                          or [0, 1])[1],
