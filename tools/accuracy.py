@@ -143,15 +143,14 @@ def write_sweeps(args, defaults):
 
 
 def checked_scene(args, *extra):
-    """(the resolved scene, its mesh's columns and cells) from gyrify check, with --set and `extra`."""
+    """(the resolved scene, its mesh's cell count) from gyrify check, with --set and `extra`."""
     cmd = [args.gyrify, "check", args.scene] + sum((["--set", s] for s in args.set + list(extra)), [])
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode != 0:
         sys.exit(f"tools/accuracy.py: {' '.join(cmd)}: {out.stderr.strip() or out.stdout.strip()}")
     text, mesh = out.stdout.split("# mesh")[:2]
     scene = yaml.safe_load("\n".join(line for line in text.splitlines() if not line.startswith("#")))
-    cells, nx = re.search(r"cells: (\d+)\s+\((\d+) along x", mesh).groups()
-    return scene, int(nx), int(cells)
+    return scene, int(re.search(r"cells: (\d+)", mesh).group(1))
 
 
 def scene_values(args):
@@ -169,7 +168,7 @@ def adapt(model, args):
     """A stored study's model for another scene of its class: by scale invariance (lengths in
     units of the thinnest cortex) the mesh error depends on k alone, so only the scene's own cell
     counts enter, through the cost."""
-    cells_of = {str(k): checked_scene(args, "mesh.cells_x=0", f"mesh.cells_across={k}")[2] for k in candidates(model)}
+    cells_of = {str(k): checked_scene(args, "mesh.cells_x=0", f"mesh.cells_across={k}")[1] for k in candidates(model)}
     return dict(model, cells_of=cells_of)
 
 
