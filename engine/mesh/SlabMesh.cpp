@@ -40,23 +40,42 @@ int rows_or_throw(double rows, const char* what) {
 
 // Columns that follow the thickness: the gray cells of every column are as high as the column
 // is wide (at least mesh.gray_cells of them). Below the interface the columns blend back to
-// uniform ones: node row k stands at x = (1 - b_k) x_uniform + b_k x_graded (a blend of two
-// increasing sequences, so x stays increasing along a row), with b falling linearly from 1 at the
-// interface to 0 at the depth M / kMaxTilt under the thinnest cortex, M = max |x_graded - x_uniform|
-// (or less than 0 at the bottom of a shallower slab): the column lines lean at most kMaxTilt from
-// the vertical. The white cells under the thinnest
+// uniform ones: a white node at depth d under its column's interface stands at
+// x = (1 - b) x_uniform + b x_graded, b = max(0, 1 - d / D_b), D_b = M / tilt with
+// M = max |x_graded - x_uniform|, so the column lines lean at most `tilt` from the vertical
+// (b may stay above 0 at the bottom of a shallow slab; column_tilt). The white cells under the thinnest
 // cortex start at T_min / n_gray, grow by `grading` and stay within max_aspect of their width;
 // those under the thickest start at T_max / n_gray, with the ratio that fills its depth in as
 // many rows. Every column's rows are the blend of the two layouts (as fractions of its depth) by
-// its thickness, so rows never cross and change smoothly from column to column.
+// its thickness, so rows never cross. Where the cortex thickens steeply the two layouts put the
+// same row at depths far apart, and the rows would climb faster than the leaning columns allow
+// (a row as steep as 1 / kMaxTilt makes a cell flat; past it, inverted): the thick layout is then
+// drawn towards the thin one until no row's slope from the blend exceeds kMaxRowSlope.
 constexpr double kMaxTilt = 0.5;
+constexpr double kMaxRowSlope = 1.0;
+constexpr double kMaxShear = 0.7;  // tilt x row slope: a cell's corner stays >= about 17 degrees
 
 struct GradedRows {
   int n_gray = 0, n_white = 0;
   double per_width = 0.0;           // T(x) / column width at the interface
-  std::vector<double> blend;        // b_k, k = 0 (the interface) .. n_white (the bottom)
+  double blend_depth = 0.0;         // D_b: the depth at which the columns are uniform
   std::vector<double> thin, thick;  // white cell heights / depth, from the interface down
 };
+
+// How far below the interface the graded columns stand closer to the uniform ones, which are
+// narrower than the graded ones under the thick cortex by up to T_max / sqrt(T0^2 - A^2)
+// (ColumnPositions.hpp): a slope along a row grows by as much there.
+double narrower(const ThicknessSpec& t) {
+  return std::max(1.0, (t.base + t.amplitude) / std::sqrt(t.base * t.base - t.amplitude * t.amplitude));
+}
+
+// The lean of the white column lines: at most kMaxTilt, and less where the rows are steep (the
+// interface's slope, up to 2 pi A / L_t, and the blend of the layouts', up to kMaxRowSlope), so
+// that tilt x row slope <= kMaxShear.
+double column_tilt(const ThicknessSpec& t) {
+  const double interface_slope = 2.0 * M_PI * t.amplitude / t.period;
+  return std::min(kMaxTilt, kMaxShear / (narrower(t) * interface_slope + kMaxRowSlope));
+}
 
 // The largest distance between a graded and a uniform column, sampled.
 double largest_shift(const Scene& scene) {
@@ -92,6 +111,8 @@ std::vector<double> fractions(std::vector<double> heights, double filled) {
   return heights;
 }
 
+void limit_row_slopes(const Scene& scene, GradedRows& rows);
+
 GradedRows graded_rows(const Scene& scene, int nx) {
   const auto& g = scene.geometry;
   const auto& m = scene.mesh;
@@ -99,7 +120,8 @@ GradedRows graded_rows(const Scene& scene, int nx) {
   rows.per_width = thickness_per_width(scene, nx);
   rows.n_gray = std::max(least_gray_cells(m), rows_or_throw(std::ceil(rows.per_width - 1e-9), "cortex"));
   const double T_min = g.thickness.base - g.thickness.amplitude, T_max = g.thickness.base + g.thickness.amplitude;
-  const double w_uniform = g.width / nx, blend_depth = std::max(largest_shift(scene) / kMaxTilt, 1e-300);
+  const double w_uniform = g.width / nx,
+               blend_depth = std::max(largest_shift(scene) / column_tilt(g.thickness), 1e-300);
   double filled = 0.0;
   const auto thin = white_layout(m, T_min / rows.n_gray, g.height - T_min, w_uniform, T_min / rows.per_width,
                                  blend_depth, m.grading, 0, filled);
@@ -116,15 +138,30 @@ GradedRows graded_rows(const Scene& scene, int nx) {
     layout(r);
     (filled < depth ? lo : hi) = r;
   }
-  const auto thick = layout(0.5 * (lo + hi));
-  rows.thick = fractions(thick, filled);
-  double d = 0.0;
-  rows.blend.push_back(1.0);
-  for (double f : rows.thin) {
-    d += f * (g.height - T_min);
-    rows.blend.push_back(std::max(0.0, 1.0 - d / blend_depth));
-  }
+  rows.thick = fractions(layout(0.5 * (lo + hi)), filled);
+  rows.blend_depth = blend_depth;
+  limit_row_slopes(scene, rows);
   return rows;
+}
+
+// Row j of a column of thickness t sits at the depth (H - t) c_j under its interface, c_j the
+// blend by gamma = (t - T_min) / (T_max - T_min) of the two layouts' cumulative fractions; its
+// slope from the blend is (H - t) (c_thick,j - c_thin,j) dgamma/dx, dgamma/dx <= pi / L_t along
+// the graded columns, and by `narrower` more below the interface. Where that exceeds kMaxRowSlope
+// the thick fractions become (1 - beta) thin + beta thick.
+void limit_row_slopes(const Scene& scene, GradedRows& rows) {
+  const auto& g = scene.geometry;
+  const auto& t = g.thickness;
+  double c_thin = 0.0, c_thick = 0.0, apart = 0.0;
+  for (std::size_t j = 0; j < rows.thin.size(); ++j) {
+    c_thin += rows.thin[j];
+    c_thick += rows.thick[j];
+    apart = std::max(apart, std::abs(c_thick - c_thin));
+  }
+  const double slope = (g.height - (t.base - t.amplitude)) * apart * M_PI / t.period * narrower(t);
+  if (!(slope > kMaxRowSlope)) return;
+  const double beta = kMaxRowSlope / slope;
+  for (std::size_t j = 0; j < rows.thin.size(); ++j) rows.thick[j] = (1.0 - beta) * rows.thin[j] + beta * rows.thick[j];
 }
 
 }  // namespace
@@ -267,10 +304,13 @@ void SlabMesh::place_graded(const Scene& scene) {
     place_column(i, t, heights);
   }
   xw_.assign(std::size_t(n_white_) * nx_, 0.0);  // node rows 0 .. n_white - 1
-  for (int j = 0; j < n_white_; ++j) {
-    const double b = rows.blend[std::size_t(n_white_ - j)];
-    for (int i = 0; i < nx_; ++i) xw_[std::size_t(j) * nx_ + i] = (1.0 - b) * (width_ * i / nx_) + b * x_[i];
-  }
+  for (int j = 0; j < n_white_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t node = std::size_t(j) * nx_ + i;
+      const double depth = y_[std::size_t(n_white_) * nx_ + i] - y_[node];
+      const double b = std::max(0.0, 1.0 - depth / rows.blend_depth);
+      xw_[node] = (1.0 - b) * (width_ * i / nx_) + b * x_[i];
+    }
 }
 
 std::array<double, 2> SlabMesh::node_position(std::int64_t node) const {

@@ -37,7 +37,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"mesh.max_aspect",
      "Upper bound on WM cell height / cell width, which stops the geometric coarsening from producing needle cells."},
     {"mesh.columns",
-     "`uniform`: columns of equal width L_b / nx. `follow_thickness`: column widths proportional to the local thickness T(x), so that every column has the same number of cells per local thickness and the thin cortex gets as many cells across as the thick one at a fraction of the columns (docs/accuracy.md); below the cortex the columns turn back to uniform ones with depth. With amplitude 0 both are uniform. A cortex that thickens steeply (A = 0.9 T0 over a period L_t of 20 T0 or less, or A = 0.7 T0 over 5.6 T0) makes following columns shear white cells past inversion: `gyrify check` and `run` refuse such a mesh (use `uniform`)."},
+     "`uniform`: columns of equal width L_b / nx. `follow_thickness`: column widths proportional to the local thickness T(x), so that every column has the same number of cells per local thickness and the thin cortex gets as many cells across as the thick one at a fraction of the columns (docs/accuracy.md); below the cortex the columns turn back to uniform ones with depth. With amplitude 0 both are uniform. Where the cortex thickens steeply the white rows are flattened and the columns lean less, so that no cell's corner falls below about 10 degrees (tested down to periods of 2 T0 with A = 0.95 T0)."},
     {"materials.gray.E",
      "Young modulus of the cortex (relative)."},
     {"materials.gray.nu",

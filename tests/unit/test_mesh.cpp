@@ -180,21 +180,51 @@ TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
   EXPECT_LT(graded.num_cells(), uniform.num_cells() / 2) << "the thin cortex alone asks for narrow columns";
 }
 
-// Columns that follow a cortex that thickens steeply (0.02 to 0.38 cm over a period of 2 cm) shear
-// white cells past inversion; inverted_cells finds them (gyrify check and run refuse such a mesh).
-// Uniform columns, and the same thickness ratio over a period of 10 cm, have none.
-TEST(SlabMesh, InvertedCellsAreFound) {
+// The smallest corner sine of the mesh's cells (1 for rectangles, <= 0 for an inverted cell).
+double smallest_corner_sine(const SlabMesh& mesh) {
+  double worst = 1.0;
+  for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+    const auto X = mesh.cell_coords(c);
+    for (int a = 0; a < 4; ++a) {
+      const int b = (a + 1) % 4, d = (a + 3) % 4;
+      const double ux = X[2 * b] - X[2 * a], uy = X[2 * b + 1] - X[2 * a + 1];
+      const double vx = X[2 * d] - X[2 * a], vy = X[2 * d + 1] - X[2 * a + 1];
+      worst = std::min(worst, (ux * vy - uy * vx) / std::hypot(ux, uy) / std::hypot(vx, vy));
+    }
+  }
+  return worst;
+}
+
+// Columns that follow a cortex that thickens steeply keep every cell's corners above 10 degrees
+// over the study's range and beyond (T0 0.1 to 0.5 cm, A up to 0.95 T0, periods down to 2 T0, a
+// shallow slab; the bound of SlabMesh.cpp, tilt x row slope <= 0.7, gives about 11 degrees).
+// Before the rows were limited, 0.02 to 0.38 cm over 2 cm sheared 60 of 2 025 cells past
+// inversion, and the phase map's corner, 0.05 to 0.95 cm over 10 cm, 41 of 2 821. Even a period
+// as short as the thickness is not inverted (inverted_cells, which gyrify check and run still
+// ask, finds none).
+TEST(SlabMesh, SteepCortexKeepsTheCellsUpright) {
+  struct Case {
+    double width, height, T0, A, period;
+    int k;
+  };
+  for (const Case& c :
+       {Case{2.0, 10.0, 0.2, 0.18, 2.0, 2}, Case{10.0, 10.0, 0.5, 0.45, 10.0, 2}, Case{2.5, 10.0, 0.3, 0.27, 2.5, 3},
+        Case{1.0, 10.0, 0.5, 0.475, 1.0, 4}, Case{2.5, 10.0, 0.1, 0.09, 2.5, 3}, Case{2.0, 2.0, 0.2, 0.18, 2.0, 2}}) {
+    Scene s;
+    s.geometry = {c.width, c.height, {c.T0, c.A, c.period}};
+    s.mesh.cells_across = c.k;
+    s.mesh.columns = "follow_thickness";
+    const SlabMesh mesh(s);
+    EXPECT_EQ(mesh.inverted_cells(), 0) << c.T0 << " +- " << c.A << " over " << c.period;
+    EXPECT_GT(smallest_corner_sine(mesh), std::sin(10.0 * M_PI / 180.0))
+        << c.T0 << " +- " << c.A << " over " << c.period;
+  }
   Scene s;
-  s.geometry = {2.0, 2.0, {0.2, 0.18, 2.0}};
+  s.geometry = {0.5, 10.0, {0.5, 0.475, 0.5}};
   s.mesh.cells_across = 2;
   s.mesh.columns = "follow_thickness";
-  EXPECT_GT(SlabMesh(s).inverted_cells(), 0);
-  s.mesh.columns = "uniform";
   EXPECT_EQ(SlabMesh(s).inverted_cells(), 0);
-  Scene deep = uneven_scene(13);
-  deep.geometry.thickness = {0.1, 0.09, 10.0};
-  deep.mesh.columns = "follow_thickness";
-  EXPECT_EQ(SlabMesh(deep).inverted_cells(), 0);
+  EXPECT_GT(smallest_corner_sine(SlabMesh(s)), 0.0);
 }
 
 // With a uniform thickness the columns have nothing to follow: the mesh is the uniform one.
