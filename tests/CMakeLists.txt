@@ -134,6 +134,9 @@ set_tests_properties(slurm_requeue PROPERTIES LABELS "slurm;slow" TIMEOUT 3600)
 add_test(NAME accuracy_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/integration/test_accuracy_study.py
                                      $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/accuracy_study)
 set_tests_properties(accuracy_study PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
+add_test(NAME phase_map_pipeline COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/integration/test_phase_map_pipeline.py
+                                         $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/phase_map_pipeline)
+set_tests_properties(phase_map_pipeline PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
 
 # The result as ParaView's default XDMF reader draws it (python3-paraview, tools/install-deps.sh).
 find_program(GYRIFY_PVPYTHON pvpython)
