@@ -4,7 +4,7 @@
   tools/accuracy.py SCENE.yaml [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [--steps 0.02,0.01,0.005]
                     [--newton 1e-6,1e-10] [--krylov 1e-4,1e-8] [--contact 0.25] [-j N]
                     [--set KEY=VALUE]... [--target QUANTITY=ERROR]...
-  tools/accuracy.py [SCENE.yaml] --model DIR/model.json --target QUANTITY=ERROR...
+  tools/accuracy.py [SCENE.yaml] --model DIR/model.json [--model ...] --target QUANTITY=ERROR...
 
 Runs the scene as three sweeps (gyrify sweep run; a rerun skips the points that are done), all
 with the band-limited perturbation (effects.noise.kind: band_limited, the same field on every
@@ -35,7 +35,9 @@ the step one of those the step sweep measured, predicted to meet every target, w
 predicted error and time, and the --set line for gyrify run; --model reuses a stored study's
 models and runs nothing: for SCENE, if given (a scene of the same class), with its own cell
 counts (the mesh error depends on the cells across the thinnest cortex alone, by scale
-invariance, so the mesh term carries over; docs/accuracy.md shows how far that holds).
+invariance, so the mesh term carries over; docs/accuracy.md shows how far that holds). Several
+--model make a class model: at every (k, step) it predicts the largest error and the longest
+time of its members.
 
 Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
 Exit status: 0, or 1 when no setting is predicted to meet the targets.
@@ -86,7 +88,8 @@ def parse_args(argv):
     ap.add_argument("-j", "--jobs", type=int, default=1, help="points at once (default 1)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="for every point")
     ap.add_argument("--target", action="append", default=[], metavar="QUANTITY=ERROR")
-    ap.add_argument("--model", help="a stored study's model.json: predict from it, run nothing")
+    ap.add_argument("--model", action="append", default=[],
+                    help="a stored study's model.json: predict from it, run nothing (several: the class envelope)")
     ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
     args = ap.parse_args(argv)
     args.cells = sorted(set(args.cells))
@@ -159,17 +162,18 @@ def scene_values(args):
     return {name: lookup(scene, key) for name, key in SETTING_KEYS.items()}
 
 
-def candidates(model):
-    """The meshes --target chooses from: k from the study's coarsest to twice its finest."""
-    return list(range(min(model["study_k"]), 2 * max(model["study_k"]) + 1))
+def candidates(models):
+    """The meshes --target chooses from: k from the studies' coarsest to twice their finest."""
+    study_k = sum((m["study_k"] for m in models), [])
+    return list(range(min(study_k), 2 * max(study_k) + 1))
 
 
-def adapt(model, args):
-    """A stored study's model for another scene of its class: by scale invariance (lengths in
+def adapt(models, args):
+    """Stored studies' models for another scene of their class: by scale invariance (lengths in
     units of the thinnest cortex) the mesh error depends on k alone, so only the scene's own cell
     counts enter, through the cost."""
-    cells_of = {str(k): checked_scene(args, "mesh.cells_x=0", f"mesh.cells_across={k}")[1] for k in candidates(model)}
-    return dict(model, cells_of=cells_of)
+    cells_of = {str(k): checked_scene(args, "mesh.cells_x=0", f"mesh.cells_across={k}")[1] for k in candidates(models)}
+    return [dict(m, cells_of=cells_of) for m in models]
 
 
 def lookup(tree, dotted):
@@ -309,18 +313,26 @@ def predict(model, k, step):
     return errors, wall
 
 
-def choose(model, targets):
+def predict_class(models, k, step):
+    """The class envelope: per quantity the largest predicted error of the members, and the
+    longest predicted time."""
+    predictions = [predict(m, k, step) for m in models]
+    return ({q: max(p[0][q] for p in predictions) for q in predictions[0][0]}, max(p[1] for p in predictions))
+
+
+def choose(models, targets):
     best = None
-    for k in candidates(model):
-        for step in model["steps"]:
-            errors, wall = predict(model, k, step)
+    steps = sorted(set.intersection(*(set(m["steps"]) for m in models)))
+    for k in candidates(models):
+        for step in steps:
+            errors, wall = predict_class(models, k, step)
             if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[3]):
                 best = (k, step, errors, wall)
     return best
 
 
-def print_choice(model, targets):
-    best = choose(model, targets)
+def print_choice(models, targets):
+    best = choose(models, targets)
     wanted = ", ".join(f"{q} to {t:g}" for q, t in targets.items())
     if best is None:
         print(f"no setting up to twice the study's finest mesh is predicted to give {wanted}")
@@ -398,9 +410,11 @@ def plot_pareto(output, rows, ref):
 def main(argv):
     args = parse_args(argv)
     if args.model:
-        with open(args.model) as f:
-            model = json.load(f)
-        return print_choice(adapt(model, args) if args.scene else model, args.targets)
+        models = []
+        for path in args.model:
+            with open(path) as f:
+                models.append(json.load(f))
+        return print_choice(adapt(models, args) if args.scene else models, args.targets)
     defaults = scene_values(args)
     sweeps = write_sweeps(args, defaults)
     for name in ("mesh", "step", "settings"):
@@ -417,7 +431,7 @@ def main(argv):
     write_tables(args.output, args.scene, rows, mesh_ref)
     plot_pareto(args.output, rows, mesh_ref)
     print(f"tools/accuracy.py: {args.output}/accuracy.md, accuracy.csv, pareto_*.png, model.json")
-    return print_choice(model, args.targets) if args.targets else 0
+    return print_choice([model], args.targets) if args.targets else 0
 
 
 if __name__ == "__main__":

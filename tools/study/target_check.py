@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Checks tools/accuracy.py --target on scenes not used to fit it (docs/accuracy.md).
 
-  tools/study/target_check.py MODEL.json TARGET SCENE.yaml... [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [-j N]
-                               [--set KEY=VALUE]...
+  tools/study/target_check.py TARGET SCENE.yaml... --model MODEL.json [--model ...] [-o DIR]
+                               [--cells 2,3,4,6,8] [--at-cells K] [-j N] [--set KEY=VALUE]...
 
-For each scene: its own refinement study (tools/accuracy.py, which gives its extrapolated
-theta_c), the setting MODEL.json chooses for it (tools/accuracy.py SCENE --model) for theta_c to
-TARGET, a run with that setting, and the
-cheapest run of the scene's own study whose theta_c is within TARGET of the extrapolated value.
+For each scene: its own refinement study DIR/<scene name> (tools/accuracy.py, which gives its
+extrapolated theta_c), the setting the models choose for it (tools/accuracy.py SCENE --model ...,
+the class envelope of several) for theta_c to TARGET, a run with that setting, and the cheapest
+run of the scene's own study whose theta_c is within TARGET of the extrapolated value. A model
+that is the scene's own study's (DIR/<scene name>/model.json) is left out for that scene, so
+the models of all check scenes' studies may be given: each scene is then checked against the
+others (leave one out).
 Prints per scene: target, predicted error, actual error, the chosen run's wall time and that of
 the cheapest run of the study meeting the target. --set applies to every run (the studies and
 the chosen one), e.g. growth.stop_after_onset=3 when only theta_c is checked.
@@ -29,9 +32,9 @@ ACCURACY = os.path.join(TOOLS, "accuracy.py")
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("model")
     ap.add_argument("target", type=float)
     ap.add_argument("scenes", nargs="+")
+    ap.add_argument("--model", action="append", required=True, help="a stored study's model.json")
     ap.add_argument("-o", "--output", default="target_check")
     ap.add_argument("--cells", default="2,3,4,6,8", help="mesh.cells_across of each scene's own study")
     ap.add_argument("--at-cells", help="mesh of each scene's step and settings sweeps (tools/accuracy.py's default)")
@@ -44,15 +47,19 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     worst = 0
     for scene in args.scenes:
-        chosen = subprocess.run([sys.executable, ACCURACY, scene, "--model", args.model, "--target",
-                                 f"theta_c={args.target}", "--gyrify", args.gyrify], capture_output=True, text=True).stdout
-        m = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", chosen)
-        predicted = re.search(r"theta_c: predicted error ([0-9.e-]+)", chosen)
-        if not m:
-            sys.exit(f"{scene}: the model chose no setting:\n" + chosen)
-        k, step = m.groups()
         name = os.path.splitext(os.path.basename(scene))[0]
         study = os.path.join(os.path.abspath(args.output), name)
+        own = os.path.join(study, "model.json")
+        models = sum((["--model", m] for m in args.model if os.path.abspath(m) != own), [])
+        chosen = subprocess.run([sys.executable, ACCURACY, scene, *models, "--target", f"theta_c={args.target}",
+                                 "--gyrify", args.gyrify], capture_output=True, text=True).stdout
+        m = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", chosen)
+        predicted = re.search(r"theta_c: predicted error ([0-9.e-]+)", chosen)
+        if not m:  # no setting is predicted to meet the target: nothing to check, a failed check
+            print(f"| {name} | none predicted to meet it | {args.target} | | | | | |")
+            worst = 1
+            continue
+        k, step = m.groups()
         at_cells = ["--at-cells", args.at_cells] if args.at_cells else []
         sets = sum((["--set", kv] for kv in args.set), [])
         subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--cells", args.cells, "-j", args.jobs,
