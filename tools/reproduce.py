@@ -1,16 +1,19 @@
 #!/usr/bin/python3
-"""Run one of the study's figures (docs/physics.md, The runs of the study) from the scenes in configs/paper/ and
-draw it.
+"""Run one of the study's figures (docs/physics.md, The runs of the study; docs/study.md) and draw it.
 
   tools/reproduce.py --list [--set key.path=value ...]
   tools/reproduce.py FIGURE [--out DIR] [--ranks N] [--set key.path=value ...] [--draw-only]
 
-Each figure names its runs (a scene of configs/paper/ plus --set overrides); a run whose result
-file is already in DIR (default build/reproduce/FIGURE) is not run again, so an interrupted
-figure resumes. Extra --set options apply to every run of the figure, e.g.
---set mesh.level=16 on a cluster. The wavelength study (<lambda_F> against T, extrapolated in
-the mesh size) has its own tool: tools/study/wavelength_study.py. The phase map of theta_c over
-(T0, A) is a sweep (jobs/).
+Each figure is one of three kinds, and prints its expected run time before it starts:
+  runs   a scene of configs/paper/ per run, plus --set overrides; a run whose result file is
+         already in DIR (default build/reproduce/FIGURE) is not run again, so an interrupted
+         figure resumes; extra --set options apply to every run (e.g. --set mesh.level=16 on a
+         cluster);
+  sweep  a sweep file of configs/sweeps/, run in DIR (gyrify sweep run -j RANKS, which skips
+         the points that are done) and reduced; the figure is drawn from its phase map;
+  plate  the plate model (gyrify stability through tools/plot_stability.py), seconds.
+A finished figure is redrawn from the stored results without recomputing (and --draw-only
+never computes).
 
 --list prints every figure's runs with their size (DOFs, from gyrify check) and time: the
 measured wall time of a result already in DIR, otherwise an estimate on one rank,
@@ -70,7 +73,20 @@ FIGURES = {
         text="the three shapes the study compares with brain sections: (T0, A) = (0.189, 0.102), "
              "(0.500, 0.180), (0.367, 0.198)",
         runs=[(f"section{k}", f"brain_section_{k}.yaml", []) for k in (1, 2, 3)], draw="last_shapes"),
+    "wavelength": dict(
+        text="the homogeneous <lambda> at theta = 2.5 against T0, extrapolated to the refined mesh with "
+             "its error bars, beside the study's 6.04 T0 and the analytic 5.96 T0",
+        sweep="wavelength_refinement.yaml", expected_s=32 * 60, draw="wavelength"),
+    "phase_map": dict(
+        text="theta_c over (T0, A/T0) refined on three meshes and extrapolated, with error bars "
+             "(the sub-map that runs here; configs/sweeps/phase_map_paper.yaml is the full one)",
+        sweep="phase_map_paper_sub.yaml", expected_s=25 * 60, draw="phase_map"),
+    "plate_modes": dict(
+        text="the plate model's critical modes and the modes below the threshold", plate=True, expected_s=30,
+        draw="plate"),
 }
+SWEEPS = os.path.join(ROOT, "configs", "sweeps")
+STUDY_SLOPE = 6.04  # the study's fit <lambda> = 6.04 T (docs/physics.md)
 
 
 def run_size(scene, sets, args):
@@ -93,23 +109,54 @@ def duration(seconds):
     return f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
 
 
+def expected_time(name, fig, args):
+    """(seconds, 'measured' | 'about', lines per run) of a figure: its stored runs' times, an
+    estimate for the others (runs), or the time measured for the figure (sweep, plate)."""
+    if "runs" not in fig:
+        done = os.path.exists(figure_png(name, fig, args))
+        return fig["expected_s"], ("stored, redrawn in seconds" if done else "about"), []
+    out = args.out or os.path.join(ROOT, "build", "reproduce", name)
+    lines, total, measured_all = [], 0.0, True
+    for tag, scene, sets in fig["runs"]:
+        dofs, growth_range, uneven = run_size(scene, sets, args)
+        result = os.path.join(out, f"{tag}.h5")
+        if os.path.exists(result):
+            with gr.Result(result) as r:
+                seconds, how = r.timings().get("total", float("nan")), "measured"
+        else:
+            seconds, how, measured_all = estimated_seconds(dofs, growth_range, uneven), "estimated", False
+        total += seconds
+        lines.append(f"    {tag}: configs/paper/{scene} {' '.join('--set ' + s for s in sets)}"
+                     f"  [{dofs} DOFs, {how} {duration(seconds)}]")
+    return total, ("measured" if measured_all else "about"), lines
+
+
 def list_figures(args):
     for name, fig in FIGURES.items():
-        out = args.out or os.path.join(ROOT, "build", "reproduce", name)
-        lines, total, measured_all = [], 0.0, True
-        for tag, scene, sets in fig["runs"]:
-            dofs, growth_range, uneven = run_size(scene, sets, args)
-            result = os.path.join(out, f"{tag}.h5")
-            if os.path.exists(result):
-                with gr.Result(result) as r:
-                    seconds, how = r.timings().get("total", float("nan")), "measured"
-            else:
-                seconds, how, measured_all = estimated_seconds(dofs, growth_range, uneven), "estimated", False
-            total += seconds
-            lines.append(f"    {tag}: configs/paper/{scene} {' '.join('--set ' + s for s in sets)}"
-                         f"  [{dofs} DOFs, {how} {duration(seconds)}]")
-        print(f"{name}: {fig['text']}  ({'measured' if measured_all else 'about'} {duration(total)} on 1 rank)")
-        print("\n".join(lines))
+        seconds, how, lines = expected_time(name, fig, args)
+        source = f"  [configs/sweeps/{fig['sweep']}]" if "sweep" in fig else ""
+        print(f"{name}: {fig['text']}  ({how} {duration(seconds)} on 1 rank){source}")
+        if lines:
+            print("\n".join(lines))
+
+
+def figure_png(name, fig, args):
+    out = args.out or os.path.join(ROOT, "build", "reproduce", name)
+    return os.path.join(out, f"{name}.png")
+
+
+def run_sweep(fig, args):
+    """Runs (unless --draw-only) and reduces the figure's sweep in args.out; its phase map."""
+    sweep = os.path.join(SWEEPS, fig["sweep"])
+    if not args.draw_only:
+        cmd = [args.gyrify, "sweep", "run", sweep, "-j", str(args.ranks), "--quiet"]
+        print(" ".join(cmd), flush=True)
+        subprocess.call(cmd, cwd=args.out)  # failed points stay NaN in the map
+        subprocess.run([args.gyrify, "sweep", "reduce", sweep], cwd=args.out, check=True)
+    with open(sweep) as f:
+        output = yaml.safe_load(f)["output"]
+    path = os.path.join(args.out, output, "phase_map.h5")
+    return path if os.path.exists(path) else None
 
 
 def run_all(name, fig, args):
@@ -155,6 +202,47 @@ def draw(name, fig, results, args):
             figure.tight_layout()
             figure.savefig(png, dpi=120)
             plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))
+    elif fig["draw"] == "wavelength":
+        draw_wavelength(results, png)
+    elif fig["draw"] == "phase_map":
+        subprocess.run([sys.executable, os.path.join(ROOT, "tools", "plot_phase_map.py"), results,
+                        "-o", png[:-len(".png")]], check=True)
+        os.replace(png[:-len(".png")] + "_map.png", png)
+    print(png)
+
+
+def draw_wavelength(path, png):
+    """<lambda>(2.5) / T0 per T0: each mesh, the extrapolation with its error bar, the weighted line
+    through the origin, the study's 6.04 T and the analytic 5.96 T."""
+    from study.wavelength_study import FILM_SUBSTRATE_SLOPE
+    m = gr.PhaseMap(path)
+    T0, lam, err = m.T0, m.extrapolated["wavelength"][:, 0], m.error["wavelength"][:, 0]
+    ok = np.isfinite(lam) & np.isfinite(err) & (err > 0)
+    slope = np.sum(lam[ok] * T0[ok] / err[ok] ** 2) / np.sum(T0[ok] ** 2 / err[ok] ** 2)
+    slope_err = 1.0 / np.sqrt(np.sum(T0[ok] ** 2 / err[ok] ** 2))
+    figure, ax = plt.subplots(figsize=(6.4, 4.4))
+    for r, k in enumerate(m.resolution):
+        ax.plot(T0, m.by_resolution["wavelength"][r, :, 0], "o", ms=4, alpha=0.5, label=f"k = {k:g}")
+    ax.errorbar(T0, lam, yerr=err, fmt="s", color="k", capsize=3, label="extrapolated")
+    t = np.linspace(0, 1.05 * T0.max(), 50)
+    ax.plot(t, slope * t, "k-", lw=0.8, label=f"fit ({slope:.2f} +- {slope_err:.2f}) T0")
+    ax.plot(t, STUDY_SLOPE * t, "--", lw=0.8, label=f"study {STUDY_SLOPE} T0")
+    ax.plot(t, FILM_SUBSTRATE_SLOPE * t, ":", lw=0.8, label=f"analytic {FILM_SUBSTRATE_SLOPE:.2f} T0")
+    ax.set(xlabel="T0 [cm]", ylabel="<lambda> at theta = 2.5 [cm]", xlim=(0, None), ylim=(0, None))
+    ax.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(png, dpi=120)
+    print(f"<lambda>(2.5) = ({slope:.3f} +- {slope_err:.3f}) T0 (weighted line through the origin)")
+
+
+def draw_plate(args, png):
+    """tools/plot_stability.py into args.out (its report section in args.out/plate_stability.md)."""
+    report = os.path.join(args.out, "plate_stability.md")
+    with open(report, "w") as f:
+        f.write("<!-- plate:begin -->\n<!-- plate:end -->\n")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "plot_stability.py"), "--gyrify", args.gyrify,
+                    "--out", args.out, "--report", report], check=True, stdout=subprocess.DEVNULL)
+    os.replace(os.path.join(args.out, "img", "plate_critical_modes.png"), png)
     print(png)
 
 
@@ -172,9 +260,14 @@ def main():
         list_figures(args)
         return 0
     fig = FIGURES[args.figure]
+    seconds, how, _ = expected_time(args.figure, fig, args)
+    print(f"{args.figure}: {fig['text']}\nexpected run time: {how} {duration(seconds)} on 1 rank", flush=True)
     args.out = args.out or os.path.join(ROOT, "build", "reproduce", args.figure)
     os.makedirs(args.out, exist_ok=True)
-    results = run_all(args.figure, fig, args)
+    if "plate" in fig:
+        draw_plate(args, figure_png(args.figure, fig, args))
+        return 0
+    results = run_sweep(fig, args) if "sweep" in fig else run_all(args.figure, fig, args)
     if not results:
         print("no results to draw", file=sys.stderr)
         return 1

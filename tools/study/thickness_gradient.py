@@ -1,0 +1,221 @@
+#!/usr/bin/env python3
+"""Does the thickness gradient, or only the ratio of the thickest to the thinnest cortex, set the
+onset? (docs/study.md, The study's conjecture)
+
+  tools/study/thickness_gradient.py [-o DIR] [--T0 0.3] [--width 20] [--periods 2.5,5,10,20]
+        [--ratio-fraction 0.6] [--gradient 0.0848] [--cells 2,3,4] [--seeds 1,2] [-j N]
+        [--draw-only] [--gyrify PATH]
+
+Two families of uneven cortices T(x) = T0 + A sin(2 pi x / L_t), from
+configs/paper/inhomogeneous.yaml on a slab of width L_b holding a whole number of periods (on a
+slab only one period wide, L_b = L_t, a short period holds one or two fold wavelengths, and the
+fit of the folds to the slab moved theta_c by 0.065 between two seeds at L_t = 2.5 cm):
+  fixed ratio     A = ratio-fraction x T0 for every period: T_max / T_min fixed, the largest
+                  gradient 2 pi A / L_t falling as the period grows;
+  fixed gradient  A = gradient x L_t / (2 pi): the largest gradient fixed, the ratio growing
+                  with the period (the default gradient puts A = 0.9 T0 at L_t = 20 cm);
+and the homogeneous cortex (A = 0) as the anchor. Each cortex is one sweep (DIR/<family>/L<L_t>.yaml:
+columns that follow the thickness, the band-limited perturbation, three steps past theta_c), refined
+by mesh.cells_across over --cells and run for every seed; `gyrify sweep reduce` extrapolates
+theta_c to the refined mesh with its error (jobs/Extrapolation.hpp). A rerun skips points that
+are done; --draw-only reads what is there.
+
+The plate model's prediction for the same cortices (gyrify stability, docs/plate_stability.md):
+a plate of rigidity kappa0 + kappa1 sin(2 pi x / L_t) with kappa1 / kappa0 = (3a + a^3) / (1 + 3a^2),
+a = A / T0 (the extremes of kappa ~ T^3), on a half-space whose E_hat makes the homogeneous
+plate's wavelength the film-on-substrate 5.96 T0 (E_hat L_t^3 / kappa0 = 2 (2 pi L_t / 5.96 T0)^3);
+its onset relative to the homogeneous plate, gamma_c / gamma_c(0), stands beside the simulations'
+(theta_c - 1) / (theta_c(A = 0) - 1) (the compression grows with theta - 1).
+
+Writes DIR/thickness_gradient.md (per cortex: period, A / T0, ratio, gradient, theta_c per mesh,
+extrapolated +- error, seed spread, the two relative onsets), DIR/thickness_gradient.png (theta_c
+against the ratio and against the gradient; the relative onsets against each other) and the
+fits of theta_c = c0 + c1 ln(ratio) + c2 gradient and of each variable alone, weighted by the
+error bars, with chi^2 per degree of freedom: a model whose chi^2 is near 1 explains the onset
+within the error bars.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, TOOLS)
+import gyrify_result as gr  # noqa: E402
+from study.wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
+
+ROOT = os.path.dirname(TOOLS)
+SCENE = os.path.join(ROOT, "configs", "paper", "inhomogeneous.yaml")
+FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0, "effects.noise.kind": "band_limited",
+         "growth.stop_after_onset": 3, "output.fields_every": 0}
+
+
+def numbers(text):
+    return [float(v) for v in text.split(",") if v]
+
+
+def cortices(args):
+    """(family, L_t, A) of every cortex of the study."""
+    out = [("homogeneous", args.width, 0.0)]
+    out += [("fixed_ratio", L, args.ratio_fraction * args.T0) for L in args.periods]
+    out += [("fixed_gradient", L, args.gradient * L / (2 * math.pi)) for L in args.periods]
+    return out
+
+
+def sweep_file(args, family, L, A):
+    folder = os.path.join(args.output, family)
+    os.makedirs(folder, exist_ok=True)
+    path = os.path.join(folder, f"L{L:g}.yaml")
+    sets = dict(FIXED, **{"geometry.width": args.width, "geometry.thickness.period": L, "geometry.thickness.base": args.T0,
+                          "geometry.thickness.amplitude": round(A, 6)})
+    text = [f"scene: \"{SCENE}\"", "set:"] + [f"  {k}: {v}" for k, v in sets.items()]
+    text += ["axes:", f"  - {{key: mesh.cells_across, values: [{', '.join(str(int(k)) for k in args.cells)}]}}",
+             f"  - {{key: effects.noise.seed, values: [{', '.join(str(int(s)) for s in args.seeds)}]}}",
+             "combine: product", f"output: \"{os.path.splitext(path)[0]}\""]
+    with open(path, "w") as f:
+        f.write("\n".join(text) + "\n")
+    return path
+
+
+def gyrify(args, *words):
+    cmd = [args.gyrify, *words]
+    print("$", " ".join(cmd), flush=True)
+    code = subprocess.run(cmd).returncode
+    if code not in (0, gr.exit_code.failed):  # failed points count as NaN (gyrify sweep status)
+        sys.exit(f"tools/study/thickness_gradient.py: {' '.join(cmd)} exited with {code}")
+
+
+def measure(args, family, L, A):
+    """One cortex's row: its parameters, theta_c per mesh, extrapolated value, error, seed spread."""
+    pm = gr.PhaseMap(os.path.join(args.output, family, f"L{L:g}", "phase_map.h5"))
+    T0 = args.T0
+    return {"family": family, "L_t": L, "A_over_T0": A / T0, "ratio": (T0 + A) / (T0 - A),
+            "gradient": 2 * math.pi * A / L, "by_k": [float(v) for v in pm.by_resolution["theta_c"][:, 0, 0]],
+            "theta_c": float(pm.extrapolated["theta_c"][0, 0]), "error": float(pm.error["theta_c"][0, 0]),
+            "method": int(pm.method["theta_c"][0, 0]), "spread": float(pm.std["theta_c"][0, 0])}
+
+
+def plate_onset(args, L, A):
+    """gamma_c / gamma_c(homogeneous) of the plate standing in for the cortex (module text)."""
+    a = A / args.T0
+    E_hat = 2.0 * (2.0 * math.pi * L / (FILM_SUBSTRATE_SLOPE * args.T0)) ** 3
+    modes = max(64, int(16 * L / (FILM_SUBSTRATE_SLOPE * args.T0)))
+
+    def gamma_c(ratio):
+        out = os.path.join(args.output, "plate.h5")
+        subprocess.run([args.gyrify, "stability", "--kappa-ratio", f"{ratio:.12g}", "--E-hat", f"{E_hat:.12g}",
+                        "--modes", str(modes), "--threshold", "-o", out], check=True, capture_output=True)
+        with h5py.File(out, "r") as f:
+            return float(f.attrs[gr.plate.gamma_c])
+
+    return gamma_c((3 * a + a ** 3) / (1 + 3 * a ** 2)) / gamma_c(0.0)
+
+
+def fit(rows, columns):
+    """Weighted least squares of theta_c on [1, columns...]: (coefficients, their errors, chi^2/dof)."""
+    X = np.array([[1.0] + [c(r) for c in columns] for r in rows])
+    y = np.array([r["theta_c"] for r in rows])
+    w = 1.0 / np.array([max(r["error"], 1e-4) ** 2 + (r["spread"] if math.isfinite(r["spread"]) else 0) ** 2
+                        for r in rows])
+    A = X * np.sqrt(w)[:, None]
+    coef, *_ = np.linalg.lstsq(A, y * np.sqrt(w), rcond=None)
+    cov = np.linalg.inv(A.T @ A)
+    chi2 = float(np.sum(w * (X @ coef - y) ** 2))
+    dof = max(len(rows) - len(coef), 1)
+    return coef, np.sqrt(np.diag(cov)), chi2 / dof
+
+
+MODELS = {"ln(ratio) and gradient": [lambda r: math.log(r["ratio"]), lambda r: r["gradient"]],
+          "ln(ratio) alone": [lambda r: math.log(r["ratio"])],
+          "gradient alone": [lambda r: r["gradient"]]}
+
+
+def report(args, rows):
+    good = [r for r in rows if math.isfinite(r["theta_c"]) and math.isfinite(r["error"])]
+    lines = ["| family | L_t [cm] | A / T0 | T_max / T_min | 2 pi A / L_t | theta_c per k (" +
+             ", ".join(str(int(k)) for k in args.cells) + ") | extrapolated | seed spread | "
+             "(theta_c - 1) / (theta_c,hom - 1) | plate gamma_c / gamma_c,hom |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['family']} | {r['L_t']:g} | {r['A_over_T0']:.3f} | {r['ratio']:.2f} | {r['gradient']:.4f} | "
+                     + ", ".join(f"{v:.4f}" for v in r["by_k"]) + f" | {r['theta_c']:.4f} +- {r['error']:.4f} | "
+                     f"{r['spread']:.4f} | {r['relative']:.3f} | {r['plate']:.3f} |")
+    lines += ["", "| model | coefficients (c0, ...) | chi^2 / dof |", "|---|---|---|"]
+    for name, columns in MODELS.items():
+        if len(good) > len(columns) + 1:
+            coef, err, chi = fit(good, columns)
+            lines.append(f"| theta_c = c0 + {name} | " + ", ".join(f"{c:.4f} +- {e:.4f}" for c, e in zip(coef, err))
+                         + f" | {chi:.2f} |")
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(args.output, "thickness_gradient.md"), "w") as f:
+        f.write(text)
+    print(text)
+    draw(args, good)
+
+
+def draw(args, rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    for family, marker in (("homogeneous", "s"), ("fixed_ratio", "o"), ("fixed_gradient", "^")):
+        sel = [r for r in rows if r["family"] == family]
+        axes[2].plot([r["plate"] for r in sel], [r["relative"] for r in sel], marker, label=family.replace("_", " "))
+        for ax, x in zip(axes[:2], ("ratio", "gradient")):
+            ax.errorbar([r[x] for r in sel], [r["theta_c"] for r in sel],
+                        yerr=[math.hypot(r["error"], r["spread"] if math.isfinite(r["spread"]) else 0) for r in sel],
+                        fmt=marker, capsize=3, label=family.replace("_", " "))
+            for r in sel:
+                ax.annotate(f"{r['L_t']:g}", (r[x], r["theta_c"]), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    axes[0].set(xscale="log", xlabel="T_max / T_min", ylabel="theta_c (extrapolated)")
+    axes[1].set(xlabel="largest thickness gradient 2 pi A / L_t")
+    axes[2].plot([0, 1], [0, 1], "k:", lw=0.8)
+    axes[2].set(xlabel="plate: gamma_c / gamma_c,hom", ylabel="simulation: (theta_c - 1) / (theta_c,hom - 1)")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"T0 = {args.T0:g} cm; labels: the period L_t [cm]", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.output, "thickness_gradient.png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("-o", "--output", default="thickness_gradient")
+    ap.add_argument("--T0", type=float, default=0.3)
+    ap.add_argument("--width", type=float, default=20.0, help="L_b [cm], a whole number of every period")
+    ap.add_argument("--periods", type=numbers, default=[2.5, 5, 10, 20], help="L_t [cm] of both families")
+    ap.add_argument("--ratio-fraction", type=float, default=0.6, help="A / T0 of the fixed-ratio family")
+    ap.add_argument("--gradient", type=float, default=0.0848, help="2 pi A / L_t of the fixed-gradient family")
+    ap.add_argument("--cells", type=numbers, default=[2, 3, 4])
+    ap.add_argument("--seeds", type=numbers, default=[1, 2])
+    ap.add_argument("-j", "--jobs", default="1")
+    ap.add_argument("--draw-only", action="store_true")
+    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    args = ap.parse_args()
+    args.output = os.path.abspath(args.output)
+    if len(args.cells) < 2:
+        ap.error("--cells: at least two meshes (an extrapolation needs two)")
+    for family, L, A in cortices(args):
+        if abs(args.width / L - round(args.width / L)) > 1e-9:
+            ap.error(f"--periods: L_b = {args.width:g} cm is not a whole number of periods of {L:g} cm")
+        if not A < args.T0:
+            ap.error(f"{family}, L_t = {L:g}: A = {A:.3g} cm is not below T0 = {args.T0:g} cm")
+    rows = []
+    for family, L, A in cortices(args):
+        path = sweep_file(args, family, L, A)
+        if not args.draw_only:
+            gyrify(args, "sweep", "run", path, "-j", args.jobs, "--quiet")
+            gyrify(args, "sweep", "reduce", path)
+        rows.append(dict(measure(args, family, L, A), plate=plate_onset(args, L, A)))
+    homogeneous = rows[0]["theta_c"]
+    for r in rows:
+        r["relative"] = (r["theta_c"] - 1.0) / (homogeneous - 1.0)
+    report(args, rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
