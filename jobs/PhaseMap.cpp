@@ -176,11 +176,14 @@ void read_point(const SweepSpec& spec, const SweepPoint& p, std::size_t n_points
     ++sum.failed;
     m.failures += "point " + std::to_string(p.index) + " (" + describe_parameters(p) + "): " + st.detail + "\n";
   }
-  if (st.state != PointState::done) return;
-  ++sum.done;
+  if (st.state != PointState::done && st.state != PointState::failed) return;
+  // theta_c and theta_bifurcation stand once reached, whatever happened later in the run; the
+  // last step's values are the state at growth.stop only for a run that got there.
   const ResultReader r(result);
   m.theta_c[slot] = attribute_or_nan(r, schema::attribute::theta_c);
   m.theta_b[slot] = attribute_or_nan(r, schema::attribute::theta_bifurcation);
+  if (st.state != PointState::done) return;
+  ++sum.done;
   m.wavelength[slot] = last_step_value(r, schema::step::mean_wavelength);
   m.thickness_ratio[slot] =
       last_step_value(r, schema::step::sulcal_thickness) / last_step_value(r, schema::step::gyral_thickness);

@@ -25,7 +25,9 @@
 // (jobs/Extrapolation.hpp) /<q>_extrapolated, _error, _order, _method [nT][nA]; with /resolution
 // [nR], /h and /cells [nR][nT][nA] ((T0 - A) / k for cells_across, else L_b / nx, or the growth step; the cell count)
 // and /status_by_resolution [nR][nT][nA][nS]. A value is NaN where the point is not done, or where its run did not
-// reach it (theta_c when <C^2> never reached the threshold). The file is written under .partial and renamed.
+// reach it (theta_c when <C^2> never reached the threshold); a failed point keeps the theta_c and theta_bifurcation
+// it reached before it failed (the last step's quantities are NaN there). The file is written under .partial and
+// renamed.
 #pragma once
 
 #include <string>

@@ -159,4 +159,31 @@ output: failing
       << map.string_attribute("failures");
 }
 
+// A point that fails after its onset keeps the theta_c it reached (and its state at the stop is
+// NaN): no Newton step may be cut and pseudo-transient continuation is off, so the snap past the
+// onset (theta_c 1.282) ends the run at theta = 1.6.
+TEST(SweepReduce, AFailedPointKeepsTheThetaCItReached) {
+  const std::string text = R"(scene:
+  geometry: {width: 2.0, height: 2.0, thickness: {base: 0.1, amplitude: 0.0, period: 2.0}}
+  mesh: {cells_x: 40, gray_cells: 2}
+  growth: {start: 1.0, stop: 2.0, step: 0.02, min_step: 0.02}
+  solver: {newton: {max_iterations: 6, pseudo_transient: false}}
+  observables: {compute: [curvature, spectrum]}
+  output: {fields_every: 0}
+axes:
+  - {key: effects.noise.seed, values: [1]}
+output: late_failure
+)";
+  const std::string sweep = write_scene("late_failure.yaml", text).string();
+  EXPECT_EQ(run("sweep run " + sweep).exit_code, 3);
+  ASSERT_EQ(run("sweep reduce " + sweep).exit_code, 0);
+  const ResultReader point((work_dir() / "late_failure" / "points" / "0000.h5").string());
+  EXPECT_NE(point.status().find("failed at theta"), std::string::npos) << point.status();
+  const ResultReader map((work_dir() / "late_failure" / "phase_map.h5").string());
+  EXPECT_EQ(map.numeric_attribute("points_failed"), 1.0);
+  EXPECT_EQ(map.array("/theta_c")[0], point.numeric_attribute("theta_c"));
+  EXPECT_GT(map.array("/theta_c")[0], 1.2);
+  EXPECT_TRUE(std::isnan(map.array("/wavelength")[0]));
+}
+
 }  // namespace
