@@ -245,7 +245,7 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
                 scene_.observables.wants("bifurcation")),
-      onset_(scene_.observables.curvature_threshold),
+      onset_(scene_.observables.curvature_threshold, scene_.observables.onset_interpolation == "geometric"),
       last_theta_(scene_.growth.start) {
   if (scene_.solver.branch_switching) {
     branch_switch_ = std::make_unique<BranchSwitch>(solver_, scene_);

@@ -10,7 +10,8 @@ namespace gyrify {
 
 class OnsetTracker {
  public:
-  explicit OnsetTracker(double threshold) : threshold_(threshold) {}
+  // geometric: interpolate the crossing in log <C^2> (observables.onset_interpolation).
+  OnsetTracker(double threshold, bool geometric) : threshold_(threshold), geometric_(geometric) {}
   // One accepted step (in growth order).
   void add(double theta, double mean_sq_curvature);
   // Accepted steps after the one that reached the threshold; -1 until one has.
@@ -20,6 +21,7 @@ class OnsetTracker {
 
  private:
   double threshold_;
+  bool geometric_;
   std::vector<double> thetas_, curvatures_;
   int onset_index_ = -1;
 };

@@ -291,12 +291,15 @@ int count_folds(const SurfaceGeometry& g) {
   return folds;
 }
 
-double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold) {
+double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold,
+                      bool geometric) {
   if (theta.size() != series.size()) throw std::invalid_argument("first_crossing: theta and series differ in size");
   for (std::size_t i = 0; i < series.size(); ++i) {
     if (!reaches_threshold(series[i], threshold)) continue;  // also skips NaN
     if (i == 0 || series[i] == threshold || !std::isfinite(series[i - 1])) return theta[i];
-    const double f = (threshold - series[i - 1]) / (series[i] - series[i - 1]);
+    const bool logs = geometric && series[i - 1] > 0.0 && std::isfinite(series[i]);
+    const double f = logs ? std::log(threshold / series[i - 1]) / std::log(series[i] / series[i - 1])
+                          : (threshold - series[i - 1]) / (series[i] - series[i - 1]);
     return theta[i - 1] + f * (theta[i] - theta[i - 1]);
   }
   return kNaN;

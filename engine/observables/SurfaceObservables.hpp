@@ -73,12 +73,15 @@ int count_folds(const SurfaceGeometry& g);
 // the nodes i = part (mod parts), the others 0.
 std::vector<double> surface_thickness(const SurfaceGeometry& g, const SurfaceShare& share = {});
 
-// theta_c: the first growth at which series reaches threshold (series >= threshold), linearly
-// interpolated between the step before and the step that reaches it; theta[0] if series[0]
-// already does; NaN if never (or empty). Non-finite samples never count as reaching it; if the
-// sample before the crossing is not finite, the crossing step's theta is returned.
-// Throws std::invalid_argument if the sizes differ.
-double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold);
+// theta_c: the first growth at which series reaches threshold (series >= threshold), interpolated
+// between the step before and the step that reaches it: linearly in the series, or (geometric)
+// linearly in its logarithm where both samples are positive, which is exact for a series that
+// grows exponentially between the two steps (docs/accuracy.md, The increment and theta_c);
+// theta[0] if series[0] already does; NaN if never (or empty). Non-finite samples never count as
+// reaching it; if the sample before the crossing is not finite, the crossing step's theta is
+// returned. Throws std::invalid_argument if the sizes differ.
+double first_crossing(const std::vector<double>& theta, const std::vector<double>& series, double threshold,
+                      bool geometric = false);
 // Whether one sample reaches the threshold: value >= threshold (false for NaN, true for +inf).
 inline bool reaches_threshold(double value, double threshold) { return value >= threshold; }
 

@@ -119,7 +119,9 @@ constexpr KeyHelp kKeyHelp[] = {
     {"observables.compute",
      "The observable groups to compute; a group not listed is never computed (and costs nothing). `curvature`: /steps/mean_sq_curvature and theta_c. `thickness`: /steps/{mean,sulcal,gyral}_thickness. `spectrum`: /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum. `self_intersections`: /steps/self_intersections. `folds`: /steps/folds, the number of sulci (minima of the top surface deeper than the crests on either side by a tenth of its height range and by a quarter of the mean cortical thickness). `bifurcation`: theta_bifurcation, from a second, noise-free continuation of the unfolded branch (docs/observables.md); the costliest group. Example: `compute: [curvature, spectrum]`."},
     {"observables.curvature_threshold",
-     "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated linearly between steps. The study found the same picture for thresholds 1 to 3."},
+     "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated between steps (`onset_interpolation`). The study found the same picture for thresholds 1 to 3."},
+    {"observables.onset_interpolation",
+     "How theta_c is placed between the step before the threshold and the step that reaches it. `linear`: linearly in <C^2> (the study's). `geometric`: linearly in log <C^2>, exact for a <C^2> that grows exponentially between the two steps; where <C^2> shoots up over a few steps (a snap, an uneven cortex) linear interpolation puts theta_c early by a fraction of the step, and geometric removes most of that (docs/accuracy.md, The increment and theta_c)."},
 };
 // clang-format on
 

@@ -148,7 +148,8 @@ struct ObservablesSpec {
     return false;
   }
   std::vector<std::string> compute = all();
-  double curvature_threshold = 2.0;  // theta_c: growth at which <C^2> first reaches this [cm^-2]
+  double curvature_threshold = 2.0;            // theta_c: growth at which <C^2> first reaches this [cm^-2]
+  std::string onset_interpolation = "linear";  // theta_c between steps: linear or geometric (in log <C^2>)
 };
 
 struct Scene {

@@ -145,6 +145,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"output.checkpoint_every", &s.output.checkpoint_every, at_least(0), {}},
       {"observables.compute", &s.observables.compute, {}, ObservablesSpec::all()},
       {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
+      {"observables.onset_interpolation", &s.observables.onset_interpolation, {}, {"linear", "geometric"}},
   };
 }
 

@@ -285,6 +285,26 @@ TEST(FirstCrossing, InterpolatesLinearlyBetweenSteps) {
   EXPECT_DOUBLE_EQ(first_crossing(theta, c2, 1.5), 1.5625);
 }
 
+// Geometric interpolation is exact where <C^2> grows exponentially between the steps, as it does on
+// the way to an onset; linear interpolation puts the crossing early there, by a fraction of the
+// step that does not shrink relative to it (first order in the step).
+TEST(FirstCrossing, GeometricIsExactForExponentialGrowth) {
+  const double rate = 40.0, exact = 1.2 + std::log(2.0 / 0.1) / rate;  // 0.1 exp(40 (theta - 1.2))
+  for (const double step : {0.02, 0.01, 0.005}) {
+    std::vector<double> theta, c2;
+    for (double t = 1.0; t < 1.4; t += step) {
+      theta.push_back(t);
+      c2.push_back(0.1 * std::exp(rate * (t - 1.2)));
+    }
+    EXPECT_NEAR(first_crossing(theta, c2, 2.0, true), exact, 1e-12) << step;
+    const double early = exact - first_crossing(theta, c2, 2.0);
+    EXPECT_GT(early, 0.0) << step;
+    EXPECT_LT(early, step) << step;
+  }
+  // Where a sample is not positive it falls back to the linear rule.
+  EXPECT_DOUBLE_EQ(first_crossing({1.0, 1.5}, {0.0, 4.0}, 2.0, true), 1.25);
+}
+
 TEST(FirstCrossing, ExactlyAtASample) {
   const std::vector<double> theta{1.0, 1.01, 1.02, 1.03};
   const std::vector<double> c2{0.1, 0.7, 2.0, 4.0};

@@ -68,6 +68,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.effects.contact.distance, b.effects.contact.distance);
   EXPECT_EQ(a.effects.contact.stiffness, b.effects.contact.stiffness);
   EXPECT_EQ(a.observables.curvature_threshold, b.observables.curvature_threshold);
+  EXPECT_EQ(a.observables.onset_interpolation, b.observables.onset_interpolation);
 }
 
 // Every key, each with a value different from its default.
@@ -132,6 +133,7 @@ observables:
     - spectrum
     - curvature
   curvature_threshold: 1.5
+  onset_interpolation: geometric
 )";
 
 // The message of the SceneError that parsing `yaml` (named bad.yaml) throws; "" if none.
@@ -220,6 +222,7 @@ TEST(SceneParse, AllKeys) {
   EXPECT_TRUE(s.observables.wants("curvature"));
   EXPECT_FALSE(s.observables.wants("thickness"));
   EXPECT_EQ(s.observables.curvature_threshold, 1.5);
+  EXPECT_EQ(s.observables.onset_interpolation, "geometric");
   EXPECT_EQ(s.source_text, kFullScene);
 }
 
@@ -567,7 +570,7 @@ TEST(SceneFiles, ErrorsNameTheFile) {
 TEST(SceneKeys, EveryKeyIsExplained) {
   const std::vector<KeyDescription> keys = scene_keys();
   const std::string resolved = resolved_yaml(Scene{});
-  EXPECT_EQ(keys.size(), 53u);
+  EXPECT_EQ(keys.size(), 54u);
   for (const KeyDescription& k : keys) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_FALSE(k.type.empty()) << k.path;
