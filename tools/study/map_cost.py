@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """What a sweep costs, point by point, from runs like its own (docs/study.md, The phase map).
 
-  tools/study/map_cost.py SWEEP.yaml --measured RESULT.h5 [RESULT.h5 ...] [--gyrify PATH]
+  tools/study/map_cost.py SWEEP.yaml --measured RESULT.h5 [RESULT.h5 ...] [--exponent B] [--gyrify PATH]
 
 Fits wall = a cells^b (one rank) to the measured result files (each: its mesh's cell count and
-its total wall time; they should be runs like the sweep's: the same stop and observables), then
+its total wall time; they should be runs like the sweep's: the same stop and observables; with
+--exponent, b is given and a fitted, to see how far a prediction beyond the measured meshes
+depends on it), then
 asks `gyrify check` for the cell count and estimated memory of every distinct mesh of the sweep
 (the seed does not change it) and prints per point the predicted core-seconds, and for the whole
 sweep the core-hours (one rank per point), the largest point and a SLURM plan: array size, time
@@ -76,12 +78,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep")
     ap.add_argument("--measured", nargs="+", required=True)
+    ap.add_argument("--exponent", type=float, help="b of wall = a cells^b, given instead of fitted")
     ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
     args = ap.parse_args()
     cells, wall = measured(args.measured)
     if len(cells) < 2:
         sys.exit("tools/study/map_cost.py: need at least two converged measured runs")
-    b, log_a = np.polyfit(np.log(cells), np.log(wall), 1)
+    if args.exponent is None:
+        b, log_a = np.polyfit(np.log(cells), np.log(wall), 1)
+    else:
+        b, log_a = args.exponent, float(np.mean(np.log(wall) - args.exponent * np.log(cells)))
     print(f"fit over {len(cells)} runs ({int(cells.min())} to {int(cells.max())} cells): "
           f"wall = {math.exp(log_a):.3g} s x cells^{b:.3f} on one rank")
     spec, rows = points(args)

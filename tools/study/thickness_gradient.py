@@ -115,12 +115,17 @@ def plate_onset(args, L, A):
     return gamma_c((3 * a + a ** 3) / (1 + 3 * a ** 2)) / gamma_c(0.0)
 
 
-def fit(rows, columns):
-    """Weighted least squares of theta_c on [1, columns...]: (coefficients, their errors, chi^2/dof)."""
+def bar(r, value):
+    """The error bar of a row's value: the seeds' spread, and for the extrapolated value its error."""
+    spread = r["spread"] if math.isfinite(r["spread"]) else 0.0
+    return math.hypot(r["error"], spread) if value == "theta_c" else max(spread, 1e-4)
+
+
+def fit(rows, columns, value):
+    """Weighted least squares of `value` on [1, columns...]: (coefficients, their errors, chi^2/dof)."""
     X = np.array([[1.0] + [c(r) for c in columns] for r in rows])
-    y = np.array([r["theta_c"] for r in rows])
-    w = 1.0 / np.array([max(r["error"], 1e-4) ** 2 + (r["spread"] if math.isfinite(r["spread"]) else 0) ** 2
-                        for r in rows])
+    y = np.array([r[value] for r in rows])
+    w = 1.0 / np.array([bar(r, value) ** 2 for r in rows])
     A = X * np.sqrt(w)[:, None]
     coef, *_ = np.linalg.lstsq(A, y * np.sqrt(w), rcond=None)
     cov = np.linalg.inv(A.T @ A)
@@ -138,18 +143,21 @@ def report(args, rows):
     good = [r for r in rows if math.isfinite(r["theta_c"]) and math.isfinite(r["error"])]
     lines = ["| family | L_t [cm] | A / T0 | T_max / T_min | 2 pi A / L_t | theta_c per k (" +
              ", ".join(str(int(k)) for k in args.cells) + ") | extrapolated | seed spread | "
-             "(theta_c - 1) / (theta_c,hom - 1) | plate gamma_c / gamma_c,hom |",
+             "(theta_c - 1) / (theta_c,hom - 1): extrapolated, finest | plate gamma_c / gamma_c,hom |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['family']} | {r['L_t']:g} | {r['A_over_T0']:.3f} | {r['ratio']:.2f} | {r['gradient']:.4f} | "
                      + ", ".join(f"{v:.4f}" for v in r["by_k"]) + f" | {r['theta_c']:.4f} +- {r['error']:.4f} | "
-                     f"{r['spread']:.4f} | {r['relative']:.3f} | {r['plate']:.3f} |")
-    lines += ["", "| model | coefficients (c0, ...) | chi^2 / dof |", "|---|---|---|"]
-    for name, columns in MODELS.items():
-        if len(good) > len(columns) + 1:
-            coef, err, chi = fit(good, columns)
-            lines.append(f"| theta_c = c0 + {name} | " + ", ".join(f"{c:.4f} +- {e:.4f}" for c, e in zip(coef, err))
-                         + f" | {chi:.2f} |")
+                     f"{r['spread']:.4f} | {r['relative']:.3f}, {r['relative_finest']:.3f} | {r['plate']:.3f} |")
+    for value, what in (("theta_c", "extrapolated, bars: extrapolation error and seeds' spread"),
+                        ("finest", f"finest mesh k = {int(args.cells[-1])}, bars: the seeds' spread")):
+        lines += ["", f"Fits to theta_c ({what}):", "", "| model | coefficients (c0, c1, ...) | chi^2 / dof |",
+                  "|---|---|---|"]
+        for name, columns in MODELS.items():
+            if len(good) > len(columns) + 1:
+                coef, err, chi = fit(good, columns, value)
+                lines.append(f"| theta_c = c0 + {name} | " + ", ".join(f"{c:.4f} +- {e:.4f}" for c, e in zip(coef, err))
+                             + f" | {chi:.2f} |")
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.output, "thickness_gradient.md"), "w") as f:
         f.write(text)
@@ -164,18 +172,22 @@ def draw(args, rows):
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     for family, marker in (("homogeneous", "s"), ("fixed_ratio", "o"), ("fixed_gradient", "^")):
         sel = [r for r in rows if r["family"] == family]
-        axes[2].plot([r["plate"] for r in sel], [r["relative"] for r in sel], marker, label=family.replace("_", " "))
+        axes[2].plot([r["plate"] for r in sel], [r["relative_finest"] for r in sel], marker, label=family.replace("_", " "))
         for ax, x in zip(axes[:2], ("ratio", "gradient")):
-            ax.errorbar([r[x] for r in sel], [r["theta_c"] for r in sel],
-                        yerr=[math.hypot(r["error"], r["spread"] if math.isfinite(r["spread"]) else 0) for r in sel],
-                        fmt=marker, capsize=3, label=family.replace("_", " "))
+            line = ax.errorbar([r[x] for r in sel], [r["theta_c"] for r in sel],
+                               yerr=[bar(r, "theta_c") for r in sel], fmt=marker, capsize=3,
+                               label=family.replace("_", " ") + ", extrapolated")
+            ax.errorbar([r[x] for r in sel], [r["finest"] for r in sel], yerr=[bar(r, "finest") for r in sel],
+                        fmt=marker, mfc="none", color=line[0].get_color(), capsize=2,
+                        label=f"finest mesh, k = {int(args.cells[-1])}")
             for r in sel:
                 ax.annotate(f"{r['L_t']:g}", (r[x], r["theta_c"]), textcoords="offset points", xytext=(4, 4), fontsize=7)
-    axes[0].set(xscale="log", xlabel="T_max / T_min", ylabel="theta_c (extrapolated)")
+    axes[0].set(xscale="log", xlabel="T_max / T_min", ylabel="theta_c")
     axes[1].set(xlabel="largest thickness gradient 2 pi A / L_t")
     axes[2].plot([0, 1], [0, 1], "k:", lw=0.8)
-    axes[2].set(xlabel="plate: gamma_c / gamma_c,hom", ylabel="simulation: (theta_c - 1) / (theta_c,hom - 1)")
-    axes[0].legend(fontsize=8)
+    axes[2].set(xlabel="plate: gamma_c / gamma_c,hom",
+                ylabel=f"simulation, k = {int(args.cells[-1])}: (theta_c - 1) / (theta_c,hom - 1)")
+    axes[0].legend(fontsize=7)
     fig.suptitle(f"T0 = {args.T0:g} cm; labels: the period L_t [cm]", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(args.output, "thickness_gradient.png"), dpi=120)
@@ -210,9 +222,10 @@ def main():
             gyrify(args, "sweep", "run", path, "-j", args.jobs, "--quiet")
             gyrify(args, "sweep", "reduce", path)
         rows.append(dict(measure(args, family, L, A), plate=plate_onset(args, L, A)))
-    homogeneous = rows[0]["theta_c"]
     for r in rows:
-        r["relative"] = (r["theta_c"] - 1.0) / (homogeneous - 1.0)
+        r["finest"] = r["by_k"][-1]
+        r["relative"] = (r["theta_c"] - 1.0) / (rows[0]["theta_c"] - 1.0)
+        r["relative_finest"] = (r["finest"] - 1.0) / (rows[0]["by_k"][-1] - 1.0)
     report(args, rows)
     return 0
 
