@@ -149,10 +149,12 @@ def run_sweep(fig, args):
     """Runs (unless --draw-only) and reduces the figure's sweep in args.out; its phase map."""
     sweep = os.path.join(SWEEPS, fig["sweep"])
     if not args.draw_only:
-        cmd = [args.gyrify, "sweep", "run", sweep, "-j", str(args.ranks), "--quiet"]
-        print(" ".join(cmd), flush=True)
-        subprocess.call(cmd, cwd=args.out)  # failed points stay NaN in the map
-        subprocess.run([args.gyrify, "sweep", "reduce", sweep], cwd=args.out, check=True)
+        for cmd in ([args.gyrify, "sweep", "run", sweep, "-j", str(args.ranks), "--quiet"],
+                    [args.gyrify, "sweep", "reduce", sweep]):
+            print(" ".join(cmd), flush=True)
+            code = subprocess.call(cmd, cwd=args.out)
+            if code not in (0, gr.exit_code.failed):  # failed points stay NaN in the map
+                sys.exit(f"tools/reproduce.py: {' '.join(cmd)} exited with {code}")
     with open(sweep) as f:
         output = yaml.safe_load(f)["output"]
     path = os.path.join(args.out, output, "phase_map.h5")

@@ -49,11 +49,11 @@ int rows_or_throw(double rows, const char* what) {
 // many rows. Every column's rows are the blend of the two layouts (as fractions of its depth) by
 // its thickness, so rows never cross. Where the cortex thickens steeply the two layouts put the
 // same row at depths far apart, and the rows would climb faster than the leaning columns allow
-// (a row as steep as 1 / kMaxTilt makes a cell flat; past it, inverted): the thick layout is then
+// (a row as steep as 1 / tilt makes a cell flat; past it, inverted): the thick layout is then
 // drawn towards the thin one until no row's slope from the blend exceeds kMaxRowSlope.
 constexpr double kMaxTilt = 0.5;
 constexpr double kMaxRowSlope = 1.0;
-constexpr double kMaxShear = 0.7;  // tilt x row slope: a cell's corner stays >= about 17 degrees
+constexpr double kMaxShear = 0.7;  // tilt x row slope; the corners stayed >= 11.5 degrees (docs/accuracy.md)
 
 struct GradedRows {
   int n_gray = 0, n_white = 0;
