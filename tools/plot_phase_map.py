@@ -104,8 +104,8 @@ def main():
     ax.set_xlabel(a_label)
     ax.set_ylabel(LABELS[q])
     ax.legend(fontsize=8)
-    ax.set_title(("extrapolated to the refined mesh (wide caps: its error; thin: with the seeds' spread; "
-                  "dashed: the finest mesh; dots: its %d seeds)" if refined else
+    ax.set_title(("extrapolated to the refined mesh (wide caps: its error; thin: with the seeds' spread)\n"
+                  "dashed: the finest mesh; dots: its %d seeds" if refined else
                   "cuts at fixed T0 (dots: the %d seeds, bars: their standard deviation)") % nS, fontsize=7 if refined else 9)
     fig.tight_layout()
     fig.savefig(prefix + "_cuts.png", dpi=130)

@@ -80,7 +80,7 @@ FIGURES = {
     "phase_map": dict(
         text="theta_c over (T0, A/T0) refined on three meshes and extrapolated, with error bars "
              "(the sub-map that runs here; configs/sweeps/phase_map_paper.yaml is the full one)",
-        sweep="phase_map_paper_sub.yaml", expected_s=25 * 60, draw="phase_map"),
+        sweep="phase_map_paper_sub.yaml", expected_s=7 * 60, draw="phase_map"),
     "plate_modes": dict(
         text="the plate model's critical modes and the modes below the threshold", plate=True, expected_s=30,
         draw="plate"),
