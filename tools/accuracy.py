@@ -414,6 +414,9 @@ def main(argv):
         for path in args.model:
             with open(path) as f:
                 models.append(json.load(f))
+            if "study_k" not in models[-1]:
+                sys.exit(f"tools/accuracy.py: {path} was written by an older tools/accuracy.py; rerun its study "
+                         "(the points that are done are not run again)")
         return print_choice(adapt(models, args) if args.scene else models, args.targets)
     defaults = scene_values(args)
     sweeps = write_sweeps(args, defaults)
