@@ -85,8 +85,9 @@ int check_command(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   const SlabMesh mesh(*scene);
-  if (const std::string bad = mesh_problem(mesh, *scene); !bad.empty()) {
-    std::fprintf(stderr, "gyrify check: %s: %s\n", a.scene_path.c_str(), bad.c_str());
+  if (const std::int64_t inverted = mesh.inverted_cells(); inverted > 0) {  // none found since the rows are limited
+    std::fprintf(stderr, "gyrify check: %s: mesh: %lld of %lld cells are inverted; use mesh.columns: uniform\n",
+                 a.scene_path.c_str(), static_cast<long long>(inverted), static_cast<long long>(mesh.num_cells()));
     return kExitUsage;
   }
   const ThicknessField T(scene->geometry.thickness);

@@ -9,7 +9,6 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/mesh/ColumnPositions.hpp"
 #include "solvers/LinearRoute.hpp"
 
 namespace gyrify {
@@ -117,19 +116,6 @@ std::string memory_problem(const MemoryEstimate& estimate, int ranks_here, doubl
          " is available; use a coarser mesh, more nodes, or --max-memory SIZE to override";
 }
 
-std::string mesh_problem(const SlabMesh& mesh, const Scene& scene) {
-  const std::int64_t inverted = mesh.inverted_cells();
-  if (inverted == 0) return "";
-  const auto& g = scene.geometry;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "the cortex runs from %g to %g cm over a period of %g cm",
-                g.thickness.base - g.thickness.amplitude, g.thickness.base + g.thickness.amplitude, g.thickness.period);
-  return "mesh: " + std::to_string(inverted) + " of " + std::to_string(mesh.num_cells()) +
-         " cells are inverted: columns that follow the thickness shear the white cells where the cortex thickens "
-         "steeply (" +
-         buf + "); use mesh.columns: uniform";
-}
-
 std::string scene_fit_problem(const Scene& scene, int ranks, int ranks_here, double budget) {
   MeshSize size;
   try {
@@ -137,10 +123,7 @@ std::string scene_fit_problem(const Scene& scene, int ranks, int ranks_here, dou
   } catch (const MeshTooLarge& e) {
     return std::string("mesh: ") + e.what() + " (mesh.level, mesh.cells_x, mesh.cells_across, geometry)";
   }
-  const std::string memory =
-      memory_problem(estimate_memory(scene, size, ranks), ranks_here, budget > 0.0 ? budget : available_memory());
-  if (!memory.empty() || !follows_thickness(scene)) return memory;
-  return mesh_problem(SlabMesh(scene), scene);
+  return memory_problem(estimate_memory(scene, size, ranks), ranks_here, budget > 0.0 ? budget : available_memory());
 }
 
 }  // namespace gyrify

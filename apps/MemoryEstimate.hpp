@@ -32,12 +32,9 @@ std::string format_bytes(double bytes);
 // Why a run of `ranks_here` processes of `estimate` each cannot be given `budget` bytes, or "".
 std::string memory_problem(const MemoryEstimate& estimate, int ranks_here, double budget);
 
-// Why the mesh cannot be computed on: some of its cells are inverted (SlabMesh::inverted_cells), or "".
-std::string mesh_problem(const SlabMesh& mesh, const Scene& scene);
-
 // Why the scene cannot run here on `ranks` processes, `ranks_here` of them on this machine, with
 // `budget` bytes (0: available_memory()): its mesh exceeds the mesh arithmetic's bounds or the
-// memory, or is inverted (mesh_problem; only columns that follow the thickness can be); "" if it fits.
+// memory; "" if it fits.
 std::string scene_fit_problem(const Scene& scene, int ranks, int ranks_here, double budget);
 
 }  // namespace gyrify

@@ -74,8 +74,8 @@ class SlabMesh {
   // (flat cells where the cortex is thinnest).
   double max_aspect_ratio(Region region) const;
   // Cells with a corner whose two edges turn clockwise (a non-positive corner Jacobian): 0 for
-  // uniform columns; columns that follow a cortex that thickens steeply (A = 0.9 T0 with
-  // L_t <= 20 T0, or A = 0.7 T0 with L_t = 5.6 T0) shear white cells past it (docs/accuracy.md).
+  // uniform columns, and for following columns since their rows and leans are limited (down to
+  // periods of 2 T0 at A = 0.95 T0; docs/accuracy.md, Steep cortices on following columns).
   std::int64_t inverted_cells() const;
 
  private:

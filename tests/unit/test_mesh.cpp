@@ -200,8 +200,8 @@ double smallest_corner_sine(const SlabMesh& mesh) {
 // shallow slab; the bound of SlabMesh.cpp, tilt x row slope <= 0.7, gives about 11 degrees).
 // Before the rows were limited, 0.02 to 0.38 cm over 2 cm sheared 60 of 2 025 cells past
 // inversion, and the phase map's corner, 0.05 to 0.95 cm over 10 cm, 41 of 2 821. Even a period
-// as short as the thickness is not inverted (inverted_cells, which gyrify check and run still
-// ask, finds none).
+// as short as the thickness is not inverted (inverted_cells, which gyrify check still asks,
+// finds none).
 TEST(SlabMesh, SteepCortexKeepsTheCellsUpright) {
   struct Case {
     double width, height, T0, A, period;
