@@ -113,9 +113,9 @@ def expected_time(name, fig, args):
     """(seconds, 'measured' | 'about', lines per run) of a figure: its stored runs' times, an
     estimate for the others (runs), or the time measured for the figure (sweep, plate)."""
     if "runs" not in fig:
-        done = os.path.exists(figure_png(name, fig, args))
+        done = os.path.exists(figure_png(name, args))
         return fig["expected_s"], ("stored, redrawn in seconds" if done else "about"), []
-    out = args.out or os.path.join(ROOT, "build", "reproduce", name)
+    out = figure_dir(name, args)
     lines, total, measured_all = [], 0.0, True
     for tag, scene, sets in fig["runs"]:
         dofs, growth_range, uneven = run_size(scene, sets, args)
@@ -140,9 +140,13 @@ def list_figures(args):
             print("\n".join(lines))
 
 
-def figure_png(name, fig, args):
-    out = args.out or os.path.join(ROOT, "build", "reproduce", name)
-    return os.path.join(out, f"{name}.png")
+def figure_dir(name, args):
+    """Where a figure's results and picture go: --out, else build/reproduce/FIGURE."""
+    return args.out or os.path.join(ROOT, "build", "reproduce", name)
+
+
+def figure_png(name, args):
+    return os.path.join(figure_dir(name, args), f"{name}.png")
 
 
 def run_sweep(fig, args):
@@ -264,10 +268,10 @@ def main():
     fig = FIGURES[args.figure]
     seconds, how, _ = expected_time(args.figure, fig, args)
     print(f"{args.figure}: {fig['text']}\nexpected run time: {how} {duration(seconds)} on 1 rank", flush=True)
-    args.out = args.out or os.path.join(ROOT, "build", "reproduce", args.figure)
+    args.out = figure_dir(args.figure, args)
     os.makedirs(args.out, exist_ok=True)
     if "plate" in fig:
-        draw_plate(args, figure_png(args.figure, fig, args))
+        draw_plate(args, figure_png(args.figure, args))
         return 0
     results = run_sweep(fig, args) if "sweep" in fig else run_all(args.figure, fig, args)
     if not results:

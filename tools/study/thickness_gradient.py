@@ -46,6 +46,7 @@ import numpy as np
 TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, TOOLS)
 import gyrify_result as gr  # noqa: E402
+from accuracy import sweep_text  # noqa: E402
 from study.wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
 
 ROOT = os.path.dirname(TOOLS)
@@ -72,12 +73,9 @@ def sweep_file(args, family, L, A):
     path = os.path.join(folder, f"L{L:g}.yaml")
     sets = dict(FIXED, **{"geometry.width": args.width, "geometry.thickness.period": L, "geometry.thickness.base": args.T0,
                           "geometry.thickness.amplitude": round(A, 6)})
-    text = [f"scene: \"{SCENE}\"", "set:"] + [f"  {k}: {v}" for k, v in sets.items()]
-    text += ["axes:", f"  - {{key: mesh.cells_across, values: [{', '.join(str(int(k)) for k in args.cells)}]}}",
-             f"  - {{key: effects.noise.seed, values: [{', '.join(str(int(s)) for s in args.seeds)}]}}",
-             "combine: product", f"output: \"{os.path.splitext(path)[0]}\""]
+    axes = [("mesh.cells_across", [int(k) for k in args.cells]), ("effects.noise.seed", [int(s) for s in args.seeds])]
     with open(path, "w") as f:
-        f.write("\n".join(text) + "\n")
+        f.write(sweep_text(SCENE, sets, axes, os.path.splitext(path)[0]))
     return path
 
 
