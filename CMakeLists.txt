@@ -30,11 +30,15 @@ target_include_directories(trilinos_iface SYSTEM INTERFACE
 target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CXX)
 
 # --- one library per folder of engine/, jobs/ and solvers/ (docs/architecture.md) ------------------
-# Trilinos-free (compile fast): scene, material, mesh, observables, the result schema.
+# Trilinos-free (compile fast): files, scene, material, mesh, observables, the result schema.
+# Reading inputs and writing outputs without following links (engine/files/SafeFiles.hpp): POSIX only.
+add_library(gyrify_files STATIC engine/files/SafeFiles.cpp)
+target_include_directories(gyrify_files PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp engine/scene/YamlChecks.cpp
   engine/scene/KeyHelp.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
+target_link_libraries(gyrify_scene PUBLIC gyrify_files yaml-cpp)
 
 add_library(gyrify_material STATIC engine/material/NeoHookean.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
@@ -54,7 +58,7 @@ target_link_libraries(gyrify_observables PUBLIC gyrify_mesh gyrify_schema)
 
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_io PUBLIC gyrify_schema hdf5::hdf5 MPI::MPI_C)
+target_link_libraries(gyrify_io PUBLIC gyrify_files gyrify_schema hdf5::hdf5 MPI::MPI_C)
 
 # The plate stability model (docs/physics.md, The analytic model): dense LAPACK through Teuchos, no Tpetra.
 add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)

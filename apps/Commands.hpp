@@ -12,6 +12,7 @@ namespace gyrify {
 using schema::ExitCode;
 using schema::kExitConverged;
 using schema::kExitFailed;
+using schema::kExitIncomplete;
 using schema::kExitInterrupted;
 using schema::kExitUsage;
 

@@ -66,6 +66,10 @@ const char* kProgramUsage =
 
 }  // namespace
 
+bool is_command(const std::string& name) {
+  return name == "run" || name == "check" || name == "stability" || name == "sweep";
+}
+
 const char* usage_of(const std::string& command) {
   if (command == "run") return kRunUsage;
   if (command == "check") return kCheckUsage;

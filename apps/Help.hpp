@@ -5,6 +5,9 @@
 
 namespace gyrify {
 
+// Whether `name` is one of the program's commands (run, check, stability, sweep).
+bool is_command(const std::string& name);
+
 // The usage of `command` (run, check, stability, sweep), or of the whole program for any other.
 const char* usage_of(const std::string& command);
 

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 
@@ -19,6 +18,8 @@
 #include "apps/Help.hpp"
 #include "apps/Provenance.hpp"
 #include "apps/Simulation.hpp"
+#include "engine/files/SafeFiles.hpp"
+#include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "jobs/LocalRunner.hpp"
 #include "jobs/PhaseMap.hpp"
@@ -111,9 +112,7 @@ int expand(const SweepArguments& a, const SweepSpec& spec, const std::vector<Swe
     return 0;
   }
   write_manifest(spec, points, git_hash());
-  std::ofstream(script_path.string() + ".tmp") << script;
-  fs::rename(script_path.string() + ".tmp", script_path);
-  fs::permissions(script_path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  write_file_replacing(script_path.string(), script, 0755);
   std::printf("%zu points: %s/manifest.yaml, %s/points/, %s\nsubmit with: sbatch %s\n", points.size(),
               spec.output.c_str(), spec.output.c_str(), script_path.c_str(), script_path.c_str());
   return 0;
@@ -141,6 +140,10 @@ int status(const SweepArguments& a, const SweepSpec& spec, const std::vector<Swe
 
 int reduce(const SweepArguments& a, const SweepSpec& spec, const std::vector<SweepPoint>& points) {
   const std::string out = a.output.empty() ? (fs::path(spec.output) / "phase_map.h5").string() : a.output;
+  if (const std::string problem = prepare_output_path(out, {spec.path}); !problem.empty()) {
+    std::fprintf(stderr, "gyrify sweep reduce: %s\n", problem.c_str());
+    return kExitUsage;
+  }
   const PhaseMapSummary s = reduce_phase_map(spec, points, out, git_hash(), now_utc());
   std::printf("%s: %zu points, %zu done, %zu failed, %zu missing\n", out.c_str(), s.points, s.done, s.failed,
               s.missing);
@@ -173,7 +176,7 @@ int task(const SweepArguments& a, const SweepSpec& spec, const std::vector<Sweep
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(decision));
   if (decision == 1) return kExitConverged;
   if (decision == 2) return kExitFailed;
-  if (decision == 3) return kExitUsage;
+  if (decision == 3) return kExitIncomplete;
   if (root) fs::create_directories(fs::path(result).parent_path());
   SimulationRequest request;
   request.scene = p.scene;
@@ -206,6 +209,9 @@ int sweep_command(const std::vector<std::string>& args) {
   try {
     const SweepSpec spec = load_sweep(a->sweep_path);
     const std::vector<SweepPoint> points = expand_sweep(spec, git_hash());
+    const bool writes = a->action != "status" && !(a->action == "expand" && a->dry_run);
+    if (const std::string problem = writes ? sweep_paths_problem(spec, points.size()) : ""; !problem.empty())
+      throw SweepError(problem);
     if (a->action == "expand") return expand(*a, spec, points);
     if (a->action == "status") return status(*a, spec, points);
     if (a->action == "reduce") return reduce(*a, spec, points);

@@ -2,7 +2,10 @@
 // runs on one rank). Subcommands: run, check, stability, sweep (apps/Help.cpp: their usage).
 #include <malloc.h>
 #include <mpi.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -22,13 +25,30 @@ constexpr int kMallocTrimThreshold = 1 << 30;
 
 namespace {
 
+int unknown_command(const std::string& command) {
+  std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), gyrify::usage_of(""));
+  return gyrify::kExitUsage;
+}
+
 int dispatch(const std::string& command, const std::vector<std::string>& args, bool root) {
   if (command == "run") return gyrify::run_command(args);
   if (command == "check") return gyrify::check_command(args);
   if (command == "stability") return gyrify::stability_command(args);
   if (command == "sweep") return gyrify::sweep_command(args);
-  if (root) std::fprintf(stderr, "gyrify: unknown command '%s'\n%s", command.c_str(), gyrify::usage_of(""));
-  return gyrify::kExitUsage;
+  return root ? unknown_command(command) : gyrify::kExitUsage;
+}
+
+// Why the folder for temporary files cannot serve (TMPDIR set to a file, a missing or read-only
+// folder), or "": Open MPI keeps its session files there and would otherwise end the program
+// with its own banner and exit code before gyrify could say anything.
+std::string temporary_folder_problem() {
+  const char* dir = std::getenv("TMPDIR");
+  if (dir == nullptr || *dir == '\0') return "";
+  struct stat s {};
+  if (::stat(dir, &s) != 0) return std::string("TMPDIR=") + dir + ": " + std::strerror(errno);
+  if (!S_ISDIR(s.st_mode)) return std::string("TMPDIR=") + dir + ": is not a directory";
+  if (::access(dir, W_OK | X_OK) != 0) return std::string("TMPDIR=") + dir + ": cannot write: " + std::strerror(errno);
+  return "";
 }
 
 // The one handler of every command: whatever escapes it (a full disk, memory exhausted, a solver
@@ -73,8 +93,15 @@ int guarded(const char* command, bool mpi, Body body) {
 int main(int argc, char** argv) {
   // Help first: before MPI and Kokkos read (and answer) the arguments themselves.
   if (gyrify::asks_for_help(argc, argv)) {
-    std::fputs(gyrify::usage_of(argc > 1 ? argv[1] : ""), stdout);
+    const std::string command = argc > 1 ? argv[1] : "";
+    if (!command.empty() && command[0] != '-' && !gyrify::is_command(command)) return unknown_command(command);
+    std::fputs(gyrify::usage_of(command), stdout);
     return 0;
+  }
+  if (const std::string problem = temporary_folder_problem(); !problem.empty()) {
+    std::fprintf(stderr, "gyrify: %s (the folder for temporary files; unset it or name a writable folder)\n",
+                 problem.c_str());
+    return gyrify::kExitUsage;
   }
   // A sweep's driver starts and watches runs (mpirun children): it must not be an MPI process.
   if (argc >= 2 && !std::strcmp(argv[1], "sweep") && !(argc >= 3 && !std::strcmp(argv[2], "task")))

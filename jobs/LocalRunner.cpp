@@ -2,18 +2,22 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <map>
 #include <sstream>
 #include <thread>
 
+#include "engine/files/SafeFiles.hpp"
 #include "jobs/PointStatus.hpp"
 
 namespace gyrify {
@@ -44,12 +48,17 @@ pid_t start_point(const SweepPoint& p, const SweepSpec& spec, std::size_t count,
   if (pid != 0) return pid;
   // child
   prctl(PR_SET_PDEATHSIG, SIGUSR1);
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd >= 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    close(fd);
+  // The log, never through a symbolic link, locked while the point runs (the lock lives as long as
+  // the open file, which mpirun inherits): a second runner of the same sweep leaves it alone.
+  const int fd = open_for_append(log);
+  if (fd < 0) {
+    std::fprintf(stderr, "gyrify sweep run: %s: %s\n", log.c_str(), std::strerror(errno));
+    _exit(schema::kExitUsage);
   }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) _exit(schema::kExitIncomplete);  // another runner has it
+  dup2(fd, STDOUT_FILENO);
+  dup2(fd, STDERR_FILENO);
+  close(fd);
   if (geteuid() == 0) {  // Open MPI refuses root unless told
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
@@ -98,8 +107,10 @@ std::deque<std::size_t> plan(const SweepSpec& spec, const std::vector<SweepPoint
 }
 
 // Counts a finished point by its files (and exit code); prints what went wrong, if anything.
-void reap(const SweepSpec& spec, const std::vector<SweepPoint>& points, std::size_t i, int wait_status, bool print,
-          bool on_terminal, RunnerCounts& c) {
+// `stopping`: the runner asked its points to stop (a point still loading its libraries then ends
+// by the signal itself, before it could catch it).
+void reap(const SweepSpec& spec, const std::vector<SweepPoint>& points, std::size_t i, int wait_status, bool stopping,
+          bool print, bool on_terminal, RunnerCounts& c) {
   const std::size_t n = points.size();
   const PointStatus s = point_status(point_result(spec, int(i), n), points[i].hash);
   const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
@@ -108,8 +119,10 @@ void reap(const SweepSpec& spec, const std::vector<SweepPoint>& points, std::siz
     ++c.done, ++c.finished_here;
   else if (s.state == PointState::failed)
     ++c.failed, ++c.finished_here, problem = s.detail;
-  else if (code == schema::kExitInterrupted)
-    ++c.interrupted;  // checkpointed: the next run resumes it
+  else if (code == schema::kExitIncomplete)
+    ++c.elsewhere;  // its log is another runner's, or its result another process's
+  else if (code == schema::kExitInterrupted || (stopping && code == 128 + SIGUSR1))
+    ++c.interrupted;  // checkpointed, or stopped while still loading (nothing written): rerun resumes it
   else
     ++c.broken, problem = "ended with exit code " + std::to_string(code) + " and no result (" +
                           point_stem(spec, int(i), n) + ".log)";
@@ -149,7 +162,7 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
   const auto t0 = clock::now();
   bool stopping = false;
   auto last_draw = clock::now() - std::chrono::seconds(10);
-  while (!queue.empty() || !running.empty()) {
+  while ((!stopping && !queue.empty()) || !running.empty()) {  // a stop leaves the queue pending
     if (g_stop && !stopping) {
       stopping = true;
       for (const auto& [pid, i] : running) kill(pid, SIGUSR1);  // checkpoint and exit
@@ -167,7 +180,7 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
     if (pid > 0 && running.count(pid)) {
       const std::size_t i = running[pid];
       running.erase(pid);
-      reap(spec, points, i, status, !o.quiet, show, c);
+      reap(spec, points, i, status, stopping, !o.quiet, show, c);
       continue;
     }
     if (show && clock::now() - last_draw > std::chrono::milliseconds(500)) {
@@ -184,8 +197,12 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
         "sweep %s: %zu/%zu done (%zu skipped as done before), %zu failed, %zu interrupted, %zu without result, "
         "%zu not started; %.1f s\n",
         spec.name.c_str(), c.done, n, c.skipped, c.failed, c.interrupted, c.broken, queue.size(), elapsed);
+  if (c.elsewhere && !o.quiet)
+    std::fprintf(stderr, "sweep %s: %zu points are being run by another process; run again when it ends\n",
+                 spec.name.c_str(), c.elsewhere);
   if (stopping || c.interrupted) return schema::kExitInterrupted;
-  return c.failed || c.broken ? schema::kExitFailed : schema::kExitConverged;
+  if (c.failed || c.broken) return schema::kExitFailed;
+  return c.elsewhere ? schema::kExitIncomplete : schema::kExitConverged;
 }
 
 }  // namespace gyrify

@@ -23,7 +23,9 @@ struct LocalRunOptions {
 };
 
 // Returns schema::kExitConverged when every point is done, kExitFailed when some failed (or
-// ended without a result), kExitInterrupted when interrupted.
+// ended without a result), kExitInterrupted when interrupted (the running points checkpoint, the
+// queued ones stay pending), kExitIncomplete when nothing failed but some points are being run by
+// another process (another runner or a SLURM task).
 int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& points, const LocalRunOptions& options);
 
 }  // namespace gyrify

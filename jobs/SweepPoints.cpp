@@ -4,10 +4,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "engine/files/SafeFiles.hpp"
+#include "engine/io/OutputPath.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "engine/scene/SceneLoader.hpp"
 
@@ -118,6 +119,24 @@ std::string point_stem(const SweepSpec& spec, int index, std::size_t points) {
   return (std::filesystem::path(spec.output) / "points" / name).string();
 }
 
+std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points) {
+  namespace fs = std::filesystem;
+  const fs::path root(spec.output);
+  std::vector<std::string> paths;
+  for (const char* name : {"manifest.yaml", "manifest.yaml.tmp", "sweep.sbatch", "sweep.sbatch.tmp", "phase_map.h5"})
+    paths.push_back((root / name).string());
+  for (const std::string& companion : output_companions((root / "phase_map.h5").string())) paths.push_back(companion);
+  for (std::size_t i = 0; i < points; ++i) {
+    const std::string stem = point_stem(spec, int(i), points);
+    for (const char* suffix : {".yaml", ".yaml.tmp", ".log"}) paths.push_back(stem + suffix);
+    for (const std::string& companion : output_companions(stem + ".h5")) paths.push_back(companion);
+  }
+  for (const std::string& path : paths)
+    if (std::string why = symbolic_link_below(spec.output, path); !why.empty())
+      return why + " inside the sweep's output " + spec.output + ": a sweep writes only its own files there";
+  return "";
+}
+
 void write_manifest(const SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& version) {
   namespace fs = std::filesystem;
   fs::create_directories(fs::path(spec.output) / "points");
@@ -140,15 +159,11 @@ void write_manifest(const SweepSpec& spec, const std::vector<SweepPoint>& points
     // The point's scene as a file of its own (written only when it changed, so that its time
     // stamp tells when the point was last redefined).
     const std::string text = resolved_yaml(p.scene);
-    std::ifstream old(stem + ".yaml");
-    std::ostringstream old_text;
-    old_text << old.rdbuf();
-    if (old_text.str() != text) std::ofstream(stem + ".yaml") << text;
+    const FileText old_text = read_regular_file(stem + ".yaml", kMaxSceneBytes);
+    if (old_text.text != text) write_file_replacing(stem + ".yaml", text);
   }
   out << YAML::EndSeq << YAML::EndMap;
-  const fs::path manifest = fs::path(spec.output) / "manifest.yaml";
-  std::ofstream(manifest.string() + ".tmp") << out.c_str() << "\n";
-  fs::rename(manifest.string() + ".tmp", manifest);
+  write_file_replacing((fs::path(spec.output) / "manifest.yaml").string(), std::string(out.c_str()) + "\n");
 }
 
 }  // namespace gyrify

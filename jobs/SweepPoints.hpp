@@ -36,7 +36,13 @@ inline std::string point_result(const SweepSpec& spec, int index, std::size_t po
 // "k1=v1, k2=v2" for messages and the progress display.
 std::string describe_parameters(const SweepPoint& point);
 
-// Writes the manifest and the point scene files (creating the folders).
+// Why a sweep may not write under its output folder, or "": some level below it that it writes
+// (points/, the manifest, the SLURM script, the phase map, every point's scene, log, result and
+// their companions) is a symbolic link, which would lead its writes outside the folder
+// (docs/safety.md). The output folder itself may be reached through links of the user's.
+std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points);
+
+// Writes the manifest and the point scene files (creating the folders), never through a link.
 void write_manifest(const SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& version);
 
 }  // namespace gyrify

@@ -8,12 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <regex>
 #include <set>
-#include <sstream>
 
+#include "engine/files/SafeFiles.hpp"
+#include "engine/scene/SceneLoader.hpp"
 #include "engine/scene/YamlChecks.hpp"
 
 namespace gyrify {
@@ -164,13 +164,11 @@ void parse_scene_entry(const YAML::Node& key, const YAML::Node& v, const std::st
                        SweepSpec& spec, Problems& problems) {
   if (v.IsScalar()) {
     const std::filesystem::path p = std::filesystem::path(at.path).parent_path() / v.Scalar();
-    std::ifstream in(p);
-    if (!in) {
-      problems.add(at(key), "scene", "cannot open the scene file " + p.string());
+    FileText file = read_regular_file(p.string(), kMaxSceneBytes);
+    if (!file.problem.empty()) {
+      problems.add(at(key), "scene", "cannot open the scene file " + p.string() + ": " + file.problem);
     } else {
-      std::ostringstream s;
-      s << in.rdbuf();
-      spec.scene_text = s.str();
+      spec.scene_text = std::move(file.text);
       spec.scene_origin = p.lexically_normal().string();
     }
     return;
@@ -412,11 +410,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path) {
 }
 
 SweepSpec load_sweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SweepError(path + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), path);
+  const FileText file = read_regular_file(path, kMaxSceneBytes);
+  if (!file.problem.empty()) throw SweepError(path + ": " + file.problem);
+  return parse_sweep(file.text, path);
 }
 
 }  // namespace gyrify

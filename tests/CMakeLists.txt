@@ -87,6 +87,7 @@ gyrify_mpi_test(test_contact unit unit 2 gyrify_effects)
 gyrify_process_test(test_onset integration)
 gyrify_process_test(test_restart integration)
 gyrify_process_test(test_sweep_resume integration)
+gyrify_process_test(test_sweep_safety integration)
 
 # Level 16 (about 130k DOFs) is left to the `slow` label.
 gyrify_process_executable(test_krylov_levels)

@@ -159,6 +159,7 @@ class exit_code:
     usage = 2
     failed = 3
     interrupted = 4
+    incomplete = 5
 
 
 class point_state:

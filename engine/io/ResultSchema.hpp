@@ -174,9 +174,10 @@ std::string at_theta(const char* what, double theta);
 // ---- process exit codes ------------------------------------------------------------------------
 enum ExitCode : int {
   kExitConverged = 0,
-  kExitUsage = 2,       // bad command line or invalid scene: nothing was computed
-  kExitFailed = 3,      // a step would not converge, or the computation failed (memory, disk, a library)
-  kExitInterrupted = 4  // a signal stopped the run; the result file says where
+  kExitUsage = 2,        // bad command line or invalid scene: nothing was computed
+  kExitFailed = 3,       // a step would not converge, or the computation failed (memory, disk, a library)
+  kExitInterrupted = 4,  // a signal stopped the run; the result file says where
+  kExitIncomplete = 5    // a sweep: nothing failed here, but points still run in another process
 };
 
 // ---- the phase map of a sweep (gyrify sweep reduce) -----------------------------------------------

@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -22,6 +21,7 @@
 #include <sstream>
 #include <variant>
 
+#include "engine/files/SafeFiles.hpp"
 #include "engine/scene/KeyHelp.hpp"
 #include "engine/scene/YamlChecks.hpp"
 
@@ -38,9 +38,8 @@ using yaml_check::scalar_problem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Input limits (configs/README.md): a scene is a few hundred bytes; these only stop input that
-// no scene needs before it costs memory or time.
-constexpr std::size_t kMaxSceneBytes = 1 << 20;
+// Input limits (configs/README.md) beside kMaxSceneBytes: these too only stop input that no
+// scene needs before it costs memory or time.
 constexpr std::size_t kMaxOverrideBytes = 4096;
 constexpr std::size_t kMaxKeyLength = 64;  // the longest key path of the table is 45 characters
 constexpr std::size_t kMaxListLength = 64;
@@ -576,16 +575,9 @@ KeyDescription description_of(const Key& key) {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || !std::filesystem::is_regular_file(path)) throw SceneError(path + ": cannot open");
-  std::error_code error;
-  const auto bytes = std::filesystem::file_size(path, error);
-  if (!error && bytes > kMaxSceneBytes)
-    throw SceneError(path + ": " + std::to_string(bytes) + " bytes: a scene file is at most " +
-                     std::to_string(kMaxSceneBytes) + " bytes");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  FileText file = read_regular_file(path, kMaxSceneBytes);
+  if (!file.problem.empty()) throw SceneError(path + ": " + file.problem);
+  return std::move(file.text);
 }
 
 }  // namespace

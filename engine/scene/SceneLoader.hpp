@@ -23,7 +23,12 @@ struct SceneError : std::runtime_error {
 // Reads the YAML file at `path`, applies `overrides` ("key.path=value", e.g. "mesh.level=14",
 // "effects.noise.enabled=false"; the value is read as YAML), validates, and returns the scene
 // with defaults filled in. Sets source_path = path and source_text = the file as read.
-// Throws SceneError ("<path>: cannot open" when the file cannot be read).
+// Throws SceneError ("<path>: why" when it is not a regular file of at most kMaxSceneBytes that
+// can be read: a FIFO or a device is refused without waiting on it).
+// The longest scene (or sweep) file read (configs/README.md, input limits): a scene is a few hundred
+// bytes; this only stops input that no scene needs before it costs memory or time.
+inline constexpr std::size_t kMaxSceneBytes = 1 << 20;
+
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Same from YAML text; `origin` names the text in messages (e.g. "<string>").

@@ -2,6 +2,7 @@
 // program, so it may start mpirun), in a scratch folder per test process.
 #pragma once
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,8 +36,9 @@ inline fs::path write_scene(const std::string& name, const std::string& text) {
   return p;
 }
 
-inline ProcessResult run(const std::string& args, int ranks = 1) {
-  std::string cmd = "cd " + work_dir().string() + " && ";
+// `environment`: assignments put before the command ("TMPDIR=/x").
+inline ProcessResult run(const std::string& args, int ranks = 1, const std::string& environment = "") {
+  std::string cmd = "cd " + work_dir().string() + " && " + environment + (environment.empty() ? "" : " ");
   if (ranks > 1) cmd += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
   cmd += std::string(GYRIFY_BINARY) + " " + args + " 2>&1";
   ProcessResult r{0, ""};
@@ -70,6 +72,19 @@ inline int wait_exit(pid_t pid) {
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// Exit code of a spawned process that must end within `seconds`; if it does not, it is killed
+// (with its process group's mpirun children left to their own stop) and -1000 is returned.
+inline int wait_exit_within(pid_t pid, double seconds) {
+  for (int k = 0; k < int(seconds * 20); ++k) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    usleep(50000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return -1000;
 }
 
 // The whole content of a file ("" if it cannot be read).

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -99,6 +100,30 @@ TEST(Cli, HelpOnEveryCommandListsItsOptions) {
   }
   // A --set value that spells --help is a value, not a request for help.
   EXPECT_EQ(run("run --set foo=--help").exit_code, 2);
+}
+
+// An unknown command is a usage error with --help too (exit 2, the program's usage on stderr),
+// as without it.
+TEST(Cli, AnUnknownCommandIsRefusedWithHelpToo) {
+  for (const std::string args : {"frobnicate --help", "frobnicate -h", "frobnicate"}) {
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("gyrify: unknown command 'frobnicate'"), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+// TMPDIR naming a file (or a missing folder) is one line and exit 2 before MPI starts, not Open
+// MPI's banner and its exit code.
+TEST(Cli, AnUnusableTemporaryFolderIsRefusedBeforeMpiStarts) {
+  const fs::path scene = write_scene("tmpdir.yaml", kSmallScene);
+  std::ofstream(work_dir() / "tmpdir_file") << "not a folder\n";
+  for (const std::string& tmpdir : {(work_dir() / "tmpdir_file").string(), (work_dir() / "no_such_dir").string()}) {
+    const ProcessResult r = run("run " + scene.string() + " -o tmpdir.h5", 1, "TMPDIR=" + tmpdir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(r.output.rfind("gyrify: TMPDIR=" + tmpdir + ": ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(work_dir() / "tmpdir.h5.partial"));
+  }
 }
 
 // --resume on a finished result says so and computes nothing (the file is left as it was).

@@ -3,6 +3,7 @@
 #include "engine/scene/SceneLoader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -507,7 +508,7 @@ TEST(SceneFiles, OversizedFileIsRefusedUnread) {
     load_scene(path);
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": 2097173 bytes: a scene file is at most 1048576 bytes");
+    EXPECT_EQ(std::string(e.what()), path + ": 2097173 bytes: at most 1048576 bytes are read");
   }
   std::remove(path.c_str());
 }
@@ -517,7 +518,28 @@ TEST(SceneFiles, MissingFile) {
     load_scene("/nonexistent/scene.yaml");
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/scene.yaml: cannot open");
+    EXPECT_STREQ(e.what(), "/nonexistent/scene.yaml: cannot open: No such file or directory");
+  }
+}
+
+// A FIFO (or a device, or a folder) given as the scene is refused at once: opening a FIFO for
+// reading would wait for a writer, and no stop signal would end that wait.
+TEST(SceneFiles, AFifoIsRefusedWithoutBlocking) {
+  const std::string path = ::testing::TempDir() + "gyrify_scene_fifo.yaml";
+  std::remove(path.c_str());
+  ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  try {
+    load_scene(path);
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": is a FIFO (named pipe), not a regular file");
+  }
+  std::remove(path.c_str());
+  try {
+    load_scene(::testing::TempDir());
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(": is a directory"), std::string::npos) << e.what();
   }
 }
 

@@ -2,6 +2,7 @@
 // A as a fraction of T0, ranges, the SLURM array script, and the file:line of every kind of
 // rejected sweep, including a value that makes a point's scene invalid.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -258,6 +259,33 @@ TEST(Sweep, SetupAndSbatchOptionsAreValidated) {
   EXPECT_EQ(error_of(base + "resources: {ranks: 2, nodes: 3}\n"),
             "sweep.yaml:5: resources.nodes: more nodes (3) than ranks (2)");
   EXPECT_EQ(error_of(base + "resources: {ranks: 8, nodes: 0, setup: [module load x], sbatch: [--qos=long]}\n"), "");
+}
+
+// A FIFO given as the sweep file, or as its scene file, is refused at once (it would block).
+TEST(Sweep, AFifoIsRefusedWithoutBlocking) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "gyrify_sweep_fifo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "pipe.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    load_sweep(fifo.string());
+    FAIL() << "no SweepError";
+  } catch (const SweepError& e) {
+    EXPECT_EQ(std::string(e.what()), fifo.string() + ": is a FIFO (named pipe), not a regular file");
+  }
+  std::ofstream(dir / "sweep.yaml") << "scene: pipe.yaml\naxes:\n  - {key: mesh.level, values: [8]}\noutput: o\n";
+  try {
+    load_sweep((dir / "sweep.yaml").string());
+    FAIL() << "no SweepError";
+  } catch (const SweepError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1: scene: cannot open the scene file " + fifo.string() +
+                                         ": is a FIFO (named pipe), not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Sweep, PointFilesAndTheStatusOfAPointWithoutThem) {
