@@ -124,6 +124,7 @@ class attribute:
     checkpoint_steps = 'checkpoint_steps'
     checkpoint_cuts = 'checkpoint_cuts'
     checkpoint_previous_theta = 'checkpoint_previous_theta'
+    checksum = 'checksum'
 
 
 class timing:
@@ -150,6 +151,7 @@ class status:
     failed = 'failed'
     failed_after = 'failed after the step'
     interrupted = 'interrupted'
+    failed_to_finish = 'failed to finish'
 
 
 class exit_code:

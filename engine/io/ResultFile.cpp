@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <hdf5.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,7 +19,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/io/Hdf5Support.hpp"
 #include "engine/io/OutputPath.hpp"
+#include "engine/io/ResultChecksums.hpp"
 
 namespace gyrify {
 
@@ -26,86 +29,14 @@ namespace dataset = schema::dataset;
 namespace attribute = schema::attribute;
 using schema::step_path;
 
+using namespace hdf5;
+
 namespace {
 
 constexpr hsize_t kStepChunk = 256;
 constexpr hsize_t kMaxNodesPerChunk = 65536;
 constexpr unsigned kDeflateLevel = 1;
-
-// Owns one HDF5 identifier and closes it with the matching H5*close function.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-
-  Handle() = default;
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  ~Handle() { close(); }
-  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
-  Handle& operator=(Handle&& other) noexcept {
-    if (this != &other) {
-      close();
-      id_ = std::exchange(other.id_, H5I_INVALID_HID);
-      closer_ = other.closer_;
-    }
-    return *this;
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-
-  hid_t get() const { return id_; }
-  bool is_open() const { return id_ >= 0; }
-  // Closes now; returns the status of the H5*close call (0 if nothing was open).
-  herr_t close() {
-    const herr_t status = id_ >= 0 ? closer_(id_) : 0;
-    id_ = H5I_INVALID_HID;
-    return status;
-  }
-
- private:
-  hid_t id_ = H5I_INVALID_HID;
-  Closer closer_ = nullptr;
-};
-
-void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-
-herr_t keep_innermost(unsigned n, const H5E_error2_t* error, void* text) {
-  if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(text) = error->desc;
-  return 0;
-}
-
-// The most specific message on HDF5's error stack (which is cleared).
-std::string hdf5_error_text() {
-  std::string text;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &text);
-  H5Eclear2(H5E_DEFAULT);
-  return text;
-}
-
-[[noreturn]] void fail(const std::string& file, const std::string& operation) {
-  std::string message = file + ": " + operation + " failed";
-  const std::string detail = hdf5_error_text();
-  if (!detail.empty()) message += " (" + detail + ")";
-  throw std::runtime_error(message);
-}
-
-[[noreturn]] void reject(const std::string& file, const std::string& reason) {
-  throw std::runtime_error(file + ": " + reason);
-}
-
-void check(herr_t status, const std::string& file, const std::string& operation) {
-  if (status < 0) fail(file, operation);
-}
-
-Handle checked(hid_t id, Handle::Closer closer, const std::string& file, const std::string& operation) {
-  if (id < 0) fail(file, operation);
-  return Handle(id, closer);
-}
-
-bool link_exists(hid_t loc, const std::string& name, const std::string& file) {
-  const htri_t exists = H5Lexists(loc, name.c_str(), H5P_DEFAULT);
-  if (exists < 0) fail(file, "look up " + name);
-  return exists > 0;
-}
+constexpr hsize_t kMaxChunkBytes = hsize_t(1) << 30;  // HDF5 takes chunks below 4 GiB
 
 void check_name(const std::string& file, const std::string& kind, const std::string& name) {
   if (name.empty() || name == "." || name.find('/') != std::string::npos) {
@@ -156,12 +87,39 @@ Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t spac
                  "create dataset " + name);
 }
 
-// (Re)writes a fixed-size dataset; an existing dataset of that name is replaced.
+bool deflate_available() {
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
+  unsigned config = 0;
+  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
+  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
+}
+
+// The creation properties of a chunked dataset: chunks of shape `chunk`, checksummed by HDF5
+// (Fletcher32: a damaged chunk fails to read), compressed when asked and available.
+Handle chunked_properties(const std::vector<hsize_t>& chunk, bool compress, const std::string& file,
+                          const std::string& name) {
+  Handle plist = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
+  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file, "set chunk size of " + name);
+  if (compress && deflate_available()) check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "compress " + name);
+  check(H5Pset_fletcher32(plist.get()), file, "set the checksum filter of " + name);
+  return plist;
+}
+
+// (Re)writes a fixed-size dataset; an existing dataset of that name is replaced. One that holds
+// values is a single chunk (or rows of at most kMaxChunkBytes), so that it is checksummed too.
 void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                    const std::vector<hsize_t>& dims, const void* data, const std::string& file) {
   delete_if_exists(loc, name, file);
   const Handle space = dims.empty() ? scalar_space(file) : simple_space(dims, dims, file);
-  const Handle dataset = create_dataset(loc, name, file_type, space.get(), H5P_DEFAULT, file);
+  const bool chunked = !dims.empty() && H5Sget_simple_extent_npoints(space.get()) > 0;
+  Handle plist;
+  if (chunked) {
+    std::vector<hsize_t> chunk = dims;
+    const hsize_t row_bytes = hsize_t(H5Sget_simple_extent_npoints(space.get())) / dims[0] * H5Tget_size(file_type);
+    chunk[0] = std::clamp<hsize_t>(kMaxChunkBytes / std::max<hsize_t>(row_bytes, 1), 1, dims[0]);
+    plist = chunked_properties(chunk, false, file, name);
+  }
+  const Handle dataset = create_dataset(loc, name, file_type, space.get(), chunked ? plist.get() : H5P_DEFAULT, file);
   if (H5Sget_simple_extent_npoints(space.get()) == 0) return;
   check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file, "write dataset " + name);
 }
@@ -183,13 +141,6 @@ void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t 
   check(H5Awrite(attribute.get(), mem_type, data), file, "write attribute " + name);
 }
 
-bool deflate_available() {
-  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
-  unsigned config = 0;
-  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
-  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
-}
-
 // Empty dataset of rows of shape `row` (row[0] is ignored) whose first dimension grows by
 // append_row, stored in chunks of shape `chunk` (default: `row`; each dimension at most row's).
 Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t> row, bool compress,
@@ -200,11 +151,7 @@ Handle create_extendible(hid_t loc, const std::string& name, std::vector<hsize_t
   dims[0] = 0;
   max_dims[0] = H5S_UNLIMITED;
   const Handle space = simple_space(dims, max_dims, file);
-  const Handle plist = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
-  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file, "set chunk size of " + name);
-  if (compress && deflate_available()) {
-    check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "set compression of " + name);
-  }
+  const Handle plist = chunked_properties(chunk, compress, file, name);
   return create_dataset(loc, name, H5T_IEEE_F64LE, space.get(), plist.get(), file);
 }
 
@@ -367,9 +314,21 @@ struct ResultFile::Impl {
   std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
   std::size_t n_modes = 0;              // spectrum length, fixed by the first append_field
 
+  dev_t device = 0;  // of the .partial file as created: a moved folder leaves another (or none)
+  ino_t inode = 0;
+
   hid_t id() const {
     if (!file.is_open()) reject(partial, "result file already finished");
     return file.get();
+  }
+  void remember_identity() {
+    struct stat st {};
+    if (::stat(partial.c_str(), &st) != 0) fail(partial, "stat");
+    device = st.st_dev, inode = st.st_ino;
+  }
+  bool still_at_its_path() const {
+    struct stat st {};
+    return ::stat(partial.c_str(), &st) == 0 && st.st_dev == device && st.st_ino == inode;
   }
   void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
   void fix_node_count(std::size_t n) {
@@ -422,16 +381,17 @@ bool result_being_written(const std::string& result_path) {
 }
 
 ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  silence_hdf5_errors();
+  silence_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
   if (locked_by_another_process(impl_->partial)) reject(impl_->partial, "another run is writing this file");
   impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                         impl_->partial, "create file");
+  impl_->remember_identity();
 }
 
 ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique<Impl>()) {
-  silence_hdf5_errors();
+  silence_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
   const std::string checkpoint = checkpoint_path_for(path);
@@ -441,6 +401,7 @@ ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique
   if (error) reject(checkpoint, "cannot copy to " + impl_->partial + ": " + error.message());
   impl_->file =
       checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, impl_->partial, "open file");
+  impl_->remember_identity();
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->partial;
   for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
@@ -498,7 +459,7 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
                   state.spectrum.data(), temporary);
     write_dataset(group.get(), dataset::checkpoint_previous_displacement, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                   {state.previous_displacement.size()}, state.previous_displacement.data(), temporary);
-    check(H5Fflush(copy.get(), H5F_SCOPE_GLOBAL), temporary, "flush");
+    seal_checksums(copy.get(), temporary);
   }
 }
 
@@ -644,17 +605,40 @@ void ResultFile::set_status(const std::string& status) {
 }
 
 void ResultFile::finish() {
+  const std::string& file = impl_->partial;
   impl_->flush();
-  check(impl_->file.close(), impl_->partial, "close file");
+  if (!impl_->still_at_its_path()) {  // the folder was moved or removed: the open file is elsewhere
+    const std::string why = "its folder was moved or removed while the run wrote it";
+    set_status(std::string(schema::status::failed_to_finish) + ": " + why);
+    check(impl_->file.close(), file, "close file");
+    reject(file, "cannot finish the result: " + why);
+  }
+  check(impl_->file.close(), file, "close file");
+  // Sealed from what the file holds, read back: a result that does not read back is not finished.
+  try {
+    Handle reopened = checked(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "reopen file");
+    seal_checksums(reopened.get(), file);
+    check(reopened.close(), file, "close file");
+  } catch (const std::exception& e) {
+    reject(file, std::string("the result does not read back, so it is not finished: ") + e.what());
+  }
   // A rerun replaces an earlier result (a regular file, prepare_output_path): rename does so
   // atomically, and fails where the path became a directory meanwhile.
-  if (std::rename(impl_->partial.c_str(), impl_->path.c_str()) != 0) {
-    reject(impl_->partial, "rename to " + impl_->path + " failed: " + std::strerror(errno));
+  if (std::rename(file.c_str(), impl_->path.c_str()) != 0) {
+    reject(file, "rename to " + impl_->path + " failed: " + std::strerror(errno));
   }
   std::remove(checkpoint_path_for(impl_->path).c_str());
 }
 
 const std::string& ResultFile::path() const { return impl_->path; }
+
+std::string result_file_damage(const std::string& path) {
+  silence_errors();
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) return "cannot be opened (" + error_text() + ")";
+  const Handle file(id, H5Fclose);
+  return find_damage(file.get(), path);
+}
 
 // ---- ResultReader ----------------------------------------------------------------------------
 
@@ -664,7 +648,7 @@ struct ResultReader::Impl {
 };
 
 ResultReader::ResultReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  silence_hdf5_errors();
+  silence_errors();
   impl_->path = path;
   impl_->file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path, "open file");
 }

@@ -27,6 +27,9 @@
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
 // leaves only the .partial file.
 //
+// Every group and dataset of a finished file (and of a checkpoint) carries a checksum, and every
+// chunked dataset HDF5's Fletcher32 filter (engine/io/ResultChecksums.hpp).
+//
 // Checkpoint "<path>.checkpoint": a copy of the .partial file as it was after an accepted step,
 // plus what a run needs to continue from there (written atomically: under "<path>.checkpoint.tmp",
 // then renamed):
@@ -63,6 +66,12 @@ std::string checkpoint_path_for(const std::string& result_path);  // "<path>.che
 // True while a process has "<result_path>.partial" open for writing (HDF5's file lock; not
 // detectable when HDF5_USE_FILE_LOCKING=FALSE).
 bool result_being_written(const std::string& result_path);
+
+// "" if every group and dataset of the file at `path` (a result, a checkpoint, a view or a phase
+// map, finished by this program) reads back and matches the checksum written when it was
+// finished; else what is damaged ("/steps/theta: its checksum does not match ...";
+// engine/io/ResultChecksums.hpp).
+std::string result_file_damage(const std::string& path);
 
 struct MeshArrays {
   std::vector<double> nodes;         // 2 per node
@@ -109,8 +118,11 @@ class ResultFile {
   // Writes "<path>.checkpoint": the file as it is now plus `state` (see the layout above), through
   // "<path>.checkpoint.tmp", which a failed write removes (the earlier checkpoint stays).
   void write_checkpoint(const RunCheckpoint& state);
-  // Flushes, closes and renames "<path>.partial" to <path>; removes "<path>.checkpoint" (the
-  // run has ended, converged or failed).
+  // Flushes and closes "<path>.partial", reopens it to write the checksum of everything it holds
+  // as read back (a file that does not read back is not finished: throws), and renames it to
+  // <path>; removes "<path>.checkpoint" (the run has ended, converged or failed). Throws, with the
+  // status "failed to finish: ..." written, if the .partial file is no longer at its path (its
+  // folder moved away during the run).
   void finish();
 
   const std::string& path() const;

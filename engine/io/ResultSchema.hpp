@@ -131,6 +131,9 @@ inline constexpr char checkpoint_increment[] = "checkpoint_increment";
 inline constexpr char checkpoint_steps[] = "checkpoint_steps";
 inline constexpr char checkpoint_cuts[] = "checkpoint_cuts";
 inline constexpr char checkpoint_previous_theta[] = "checkpoint_previous_theta";
+// On every group and dataset of a finished result, view, phase map or checkpoint
+// (engine/io/ResultChecksums.hpp): 16 hex digits of the FNV-1a 64 hash of its contents.
+inline constexpr char checksum[] = "checksum";
 }  // namespace attribute
 
 // The datasets under /timings/ (seconds): the program's phases, then "term_<name>" per enabled
@@ -158,6 +161,7 @@ inline constexpr char converged[] = "converged";
 inline constexpr char failed[] = "failed";                       // "failed at theta = ..." (a step would not converge)
 inline constexpr char failed_after[] = "failed after the step";  // "... at theta = ...: what" (an error)
 inline constexpr char interrupted[] = "interrupted";             // "interrupted at theta = ..." (a signal)
+inline constexpr char failed_to_finish[] = "failed to finish";   // "...: why" (moved away, does not read back)
 }  // namespace status
 
 // The values of the attribute bifurcation_method: how theta_bifurcation was found.

@@ -60,6 +60,8 @@ const char* theta_c_reason(const Scene& scene, double theta_c) {
 std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene) {
   const std::string path = checkpoint_path_for(output);
   if (!std::filesystem::exists(path)) return std::nullopt;
+  if (const std::string damage = result_file_damage(path); !damage.empty())
+    throw std::runtime_error(path + ": the checkpoint is damaged: " + damage + " (remove it to start over)");
   const ResultReader ck(path);
   if (canonical_scene_text(parse_scene(ck.scene(), path)) != canonical_scene_text(scene))
     throw std::runtime_error(path + ": the checkpoint is of another scene (remove it to start over)");
@@ -86,6 +88,7 @@ std::optional<std::string> finished_status(const std::string& output, const std:
     const std::string status = result.status();
     if (schema::run_status(status) == schema::RunStatus::running) return std::nullopt;
     if (result.string_attribute(attribute::scene_hash) != hash) return std::nullopt;
+    if (!result_file_damage(output).empty()) return std::nullopt;  // damaged: computed again
     return status;
   } catch (const std::exception&) {  // not a result file: the run's own output checks decide
     return std::nullopt;

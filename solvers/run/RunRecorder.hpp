@@ -28,11 +28,12 @@ struct Resumption {
   std::vector<double> stored_thetas;       // /fields/theta so far
   std::string resumed_at;                  // the earlier resumptions
 };
-// The checkpoint of `output`, if there is one; throws if it is of another scene.
+// The checkpoint of `output`, if there is one; throws if it is damaged (result_file_damage) or of
+// another scene.
 std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene);
 // The /status of `output` when it is a finished result (no checkpoint beside it, not "running")
-// whose scene_hash is `hash` (this scene and program version, engine/scene/SceneHash.hpp): what
-// --resume answers without computing anything. nullopt otherwise.
+// whose scene_hash is `hash` (this scene and program version, engine/scene/SceneHash.hpp) and
+// that reads back undamaged: what --resume answers without computing anything. nullopt otherwise.
 std::optional<std::string> finished_status(const std::string& output, const std::string& hash);
 
 // How a finished run ended, besides the continuation's result.

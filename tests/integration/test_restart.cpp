@@ -4,12 +4,16 @@
 // as the uninterrupted run: every step series, field, Newton history and result attribute equal
 // to the last bit (the continuation is deterministic for a given number of ranks).
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "engine/io/ResultFile.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
@@ -62,8 +66,8 @@ void expect_same_vector(const std::vector<double>& a, const std::vector<double>&
     }
 }
 
-// Everything but timings and wall-clock series.
-void expect_same_result(const std::string& reference, const std::string& resumed) {
+// Everything but timings and wall-clock series (`resumed`: the second was resumed).
+void expect_same_result(const std::string& reference, const std::string& resumed, bool was_resumed = true) {
   const ResultReader a(reference), b(resumed);
   EXPECT_EQ(a.status(), "converged");
   EXPECT_EQ(b.status(), "converged");
@@ -81,7 +85,9 @@ void expect_same_result(const std::string& reference, const std::string& resumed
   for (const char* attr : {"theta_c", "accepted_steps", "step_cuts", "last_converged_theta"})
     EXPECT_EQ(a.numeric_attribute(attr), b.numeric_attribute(attr)) << attr;
   EXPECT_EQ(a.string_attribute("scene_hash"), b.string_attribute("scene_hash"));
-  EXPECT_NO_THROW(b.string_attribute("resumed_at"));
+  if (was_resumed) {
+    EXPECT_NO_THROW(b.string_attribute("resumed_at"));
+  }
 }
 
 class Restart : public ::testing::Test {
@@ -180,6 +186,119 @@ TEST(RestartInSearch, ProgressLinesInALogFile) {
         "lines.h5: converged after 21 steps (0 cuts; "})
     EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
   EXPECT_EQ(log.find('\r'), std::string::npos) << "no terminal redraws in a log";
+}
+
+// Where the stored bytes of `dataset` begin in the file, and how many there are (its first chunk,
+// or its contiguous data).
+std::pair<haddr_t, hsize_t> stored_bytes(const std::string& path, const std::string& dataset) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(file, dataset.c_str(), H5P_DEFAULT);
+  std::pair<haddr_t, hsize_t> where{H5Dget_offset(d), H5Dget_storage_size(d)};
+  if (where.first == HADDR_UNDEF) {  // chunked
+    const hid_t space = H5Dget_space(d);
+    std::vector<hsize_t> offset(std::size_t(H5Sget_simple_extent_ndims(space)));
+    unsigned mask = 0;
+    H5Dget_chunk_info(d, space, 0, offset.data(), &mask, &where.first, &where.second);
+    H5Sclose(space);
+  }
+  H5Dclose(d);
+  H5Fclose(file);
+  return where;
+}
+
+// Flips the bits of one byte in the middle of `dataset`'s stored bytes.
+void damage(const fs::path& path, const std::string& dataset) {
+  const auto [address, size] = stored_bytes(path.string(), dataset);
+  ASSERT_NE(address, HADDR_UNDEF) << dataset;
+  ASSERT_GT(size, 0u) << dataset;
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekg(std::streamoff(address + size / 2));
+  const char byte = char(f.get());
+  f.seekp(std::streamoff(address + size / 2));
+  f.put(char(~byte));
+}
+
+// One damaged byte anywhere in a checkpoint (a step series, a stored field, the restart state, a
+// string, an attribute) and --resume refuses it with exit 2, naming the damaged object; the
+// result is not written. The undamaged copy still resumes to the uninterrupted result.
+TEST_F(Restart, ADamagedCheckpointIsRefusedNamingWhatIsDamaged) {
+  const pid_t pid = spawn({"run", scene_, "-o", "damaged.h5", "--quiet"}, "damaged.log");
+  const auto holds_a_field = [](const fs::path& p) {
+    try {
+      return fs::exists(p) && !ResultReader(p.string()).field_thetas().empty();
+    } catch (const std::exception&) {  // renamed over while read
+      return false;
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!holds_a_field(work_dir() / "damaged.h5.checkpoint") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGTERM);
+  ASSERT_EQ(wait_exit(pid), 4);
+  const fs::path checkpoint = work_dir() / "damaged.h5.checkpoint", intact = work_dir() / "intact.checkpoint";
+  fs::copy_file(checkpoint, intact, fs::copy_options::overwrite_existing);
+  ASSERT_GT(ResultReader(intact.string()).field_thetas().size(), 0u);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"/steps/mean_sq_curvature", "/steps/mean_sq_curvature: cannot be read"},
+      {"/fields/displacement", "/fields/displacement: cannot be read"},
+      {"/checkpoint/displacement", "/checkpoint/displacement: cannot be read"},
+      {"/status", "/status: its checksum does not match"},
+      {"", "/: its checksum does not match"}};  // the attribute checkpoint_theta, rewritten
+  for (const auto& [dataset, expected] : cases) {
+    fs::copy_file(intact, checkpoint, fs::copy_options::overwrite_existing);
+    if (dataset.empty()) {
+      const hid_t file = H5Fopen(checkpoint.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      const hid_t a = H5Aopen(file, "checkpoint_theta", H5P_DEFAULT);
+      const double theta = 1.01;
+      H5Awrite(a, H5T_NATIVE_DOUBLE, &theta);
+      H5Aclose(a);
+      H5Fclose(file);
+    } else {
+      damage(checkpoint, dataset);
+    }
+    const ProcessResult r = run("run " + scene_ + " -o damaged.h5 --resume --quiet");
+    EXPECT_EQ(r.exit_code, 2) << dataset << "\n" << r.output;
+    EXPECT_NE(r.output.find("damaged.h5.checkpoint: the checkpoint is damaged: " + expected), std::string::npos)
+        << dataset << "\n"
+        << r.output;
+    EXPECT_FALSE(fs::exists(work_dir() / "damaged.h5")) << dataset;
+  }
+  fs::copy_file(intact, checkpoint, fs::copy_options::overwrite_existing);
+  const ProcessResult r = run("run " + scene_ + " -o damaged.h5 --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_result((work_dir() / "reference.h5").string(), (work_dir() / "damaged.h5").string());
+  EXPECT_EQ(gyrify::result_file_damage((work_dir() / "damaged.h5").string()), "");
+}
+
+// A finished result reads back with its checksums; a damaged one is not taken as finished by
+// --resume (it is computed again).
+TEST_F(Restart, ADamagedResultIsComputedAgainByResume) {
+  const fs::path result = work_dir() / "redo.h5";
+  fs::copy_file(work_dir() / "reference.h5", result, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(gyrify::result_file_damage(result.string()), "");
+  EXPECT_NE(run("run " + scene_ + " -o redo.h5 --resume").output.find("already finished"), std::string::npos);
+  damage(result, "/steps/energy");
+  EXPECT_NE(gyrify::result_file_damage(result.string()).find("/steps/energy: cannot be read"), std::string::npos);
+  const ProcessResult r = run("run " + scene_ + " -o redo.h5 --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("already finished"), std::string::npos) << r.output;
+  expect_same_result((work_dir() / "reference.h5").string(), result.string(), false);
+}
+
+// The result's folder moved away during the run: the run cannot put the result in place, and the
+// file it wrote (now in the moved folder) does not say converged.
+TEST_F(Restart, AResultWhoseFolderMovedIsNotLabelledConverged) {
+  fs::create_directories(work_dir() / "moving");
+  const pid_t pid =
+      spawn({"run", scene_, "-o", "moving/moved.h5", "--quiet", "--set", "output.checkpoint_every=0"}, "moved.log");
+  ASSERT_TRUE(wait_for(work_dir() / "moving" / "moved.h5.partial", 60.0));
+  fs::rename(work_dir() / "moving", work_dir() / "moved_away");
+  EXPECT_EQ(wait_exit(pid), 3) << file_bytes(work_dir() / "moved.log");
+  EXPECT_NE(file_bytes(work_dir() / "moved.log").find("its folder was moved or removed while the run wrote it"),
+            std::string::npos)
+      << file_bytes(work_dir() / "moved.log");
+  const ResultReader moved((work_dir() / "moved_away" / "moved.h5.partial").string());
+  EXPECT_EQ(moved.status().rfind("failed to finish: ", 0), 0u) << moved.status();
 }
 
 TEST_F(Restart, ResumeWithoutACheckpointStartsOverAndAnotherSceneIsRefused) {
