@@ -314,21 +314,42 @@ struct ResultFile::Impl {
   std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
   std::size_t n_modes = 0;              // spectrum length, fixed by the first append_field
 
-  dev_t device = 0;  // of the .partial file as created: a moved folder leaves another (or none)
-  ino_t inode = 0;
+  // The run's lock of its .partial file (flock, exclusive), taken before the file is created or
+  // replaced and held while this object lives, across HDF5's closing and reopening of the file
+  // at checkpoints: a second run is refused before it could truncate the first one's file. HDF5's
+  // own locking is off for this file (file_access()); readers' shared locks still conflict.
+  int lock = -1;
 
+  ~Impl() {
+    if (lock >= 0) ::close(lock);
+  }
   hid_t id() const {
     if (!file.is_open()) reject(partial, "result file already finished");
     return file.get();
   }
-  void remember_identity() {
-    struct stat st {};
-    if (::stat(partial.c_str(), &st) != 0) fail(partial, "stat");
-    device = st.st_dev, inode = st.st_ino;
+  void lock_partial() {
+    lock = ::open(partial.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (lock < 0) reject(partial, std::string("cannot open: ") + std::strerror(errno));
+    if (::flock(lock, LOCK_EX | LOCK_NB) != 0) {
+      ::close(lock);
+      lock = -1;
+      reject(partial, "another process holds this file (a run writing it, or a program reading it)");
+    }
   }
+  Handle file_access() const {
+    Handle fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, partial, "create file access list");
+    check(H5Pset_file_locking(fapl.get(), false, true), partial, "leave the locking to the run");
+    return fapl;
+  }
+  Handle open_partial() const {
+    return checked(H5Fopen(partial.c_str(), H5F_ACC_RDWR, file_access().get()), H5Fclose, partial, "open file");
+  }
+  // Whether the .partial path still names the file this run locked (its folder not moved away).
   bool still_at_its_path() const {
-    struct stat st {};
-    return ::stat(partial.c_str(), &st) == 0 && st.st_dev == device && st.st_ino == inode;
+    struct stat here {
+    }, locked{};
+    return ::stat(partial.c_str(), &here) == 0 && ::fstat(lock, &locked) == 0 && here.st_dev == locked.st_dev &&
+           here.st_ino == locked.st_ino;
   }
   void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
   void fix_node_count(std::size_t n) {
@@ -363,9 +384,7 @@ struct ResultFile::Impl {
 
 namespace {
 
-// True if another process holds the HDF5 lock of `path` (a run writing it). HDF5 takes an
-// flock when it opens a file, but H5Fcreate with H5F_ACC_TRUNC truncates before it tries the
-// lock, so a second run to the same output would destroy the first one's file: ask first.
+// True if another process holds the lock of `path` (a run writing it: ResultFile::Impl::lock).
 bool locked_by_another_process(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) return false;  // absent (or unreadable: H5Fcreate reports that)
@@ -384,10 +403,9 @@ ResultFile::ResultFile(const std::string& path) : impl_(std::make_unique<Impl>()
   silence_errors();
   impl_->path = path;
   impl_->partial = path + ".partial";
-  if (locked_by_another_process(impl_->partial)) reject(impl_->partial, "another run is writing this file");
-  impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                        impl_->partial, "create file");
-  impl_->remember_identity();
+  impl_->lock_partial();
+  impl_->file = checked(H5Fcreate(impl_->partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, impl_->file_access().get()),
+                        H5Fclose, impl_->partial, "create file");
 }
 
 ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique<Impl>()) {
@@ -395,13 +413,11 @@ ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique
   impl_->path = path;
   impl_->partial = path + ".partial";
   const std::string checkpoint = checkpoint_path_for(path);
-  if (locked_by_another_process(impl_->partial)) reject(impl_->partial, "another run is writing this file");
+  impl_->lock_partial();
   std::error_code error;
   std::filesystem::copy_file(checkpoint, impl_->partial, std::filesystem::copy_options::overwrite_existing, error);
   if (error) reject(checkpoint, "cannot copy to " + impl_->partial + ": " + error.message());
-  impl_->file =
-      checked(H5Fopen(impl_->partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, impl_->partial, "open file");
-  impl_->remember_identity();
+  impl_->file = impl_->open_partial();
   const hid_t id = impl_->file.get();
   const std::string& file = impl_->partial;
   for (const char* name : kCheckpointAttributes) check(H5Adelete(id, name), file, std::string("delete ") + name);
@@ -443,7 +459,7 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
   check(impl_->file.close(), file, "close file");
   std::error_code error;
   std::filesystem::copy_file(file, temporary, std::filesystem::copy_options::overwrite_existing, error);
-  impl_->file = checked(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "reopen file");
+  impl_->file = impl_->open_partial();
   if (error) reject(temporary, "cannot write the checkpoint: " + error.message());
   {
     const Handle copy =
@@ -616,7 +632,7 @@ void ResultFile::finish() {
   check(impl_->file.close(), file, "close file");
   // Sealed from what the file holds, read back: a result that does not read back is not finished.
   try {
-    Handle reopened = checked(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "reopen file");
+    Handle reopened = impl_->open_partial();
     seal_checksums(reopened.get(), file);
     check(reopened.close(), file, "close file");
   } catch (const std::exception& e) {
@@ -627,6 +643,7 @@ void ResultFile::finish() {
   if (std::rename(file.c_str(), impl_->path.c_str()) != 0) {
     reject(file, "rename to " + impl_->path + " failed: " + std::strerror(errno));
   }
+  ::close(std::exchange(impl_->lock, -1));  // finished: readers may open it
   std::remove(checkpoint_path_for(impl_->path).c_str());
 }
 

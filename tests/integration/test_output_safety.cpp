@@ -5,8 +5,11 @@
 // with exit 2 and one line naming the path, and is left exactly as it was.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -107,6 +110,30 @@ TEST(Cli, MissingOutputDirectoryIsCreatedAndARerunReplacesItsOwnResult) {
     EXPECT_TRUE(fs::is_regular_file(out));
     EXPECT_TRUE(fs::is_regular_file(dir / "new" / "deeper" / "r.xdmf"));
     EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  }
+}
+
+// A .partial file another process holds (a reader, as h5py holds an open file, or a writer) is
+// neither truncated nor written: the run ends with exit 2 and one line saying so, not HDF5's
+// "unable to lock file" text.
+TEST(Cli, APartialFileHeldByAnotherProcessIsLeftAlone) {
+  const fs::path dir = work_dir() / "held";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.yaml";
+  std::ofstream(scene) << kScene;
+  const fs::path partial = dir / "r.h5.partial";
+  const std::string bytes = std::string("\x89HDF\r\n\x1a\n", 8) + "held by a reader";
+  std::ofstream(partial, std::ios::binary) << bytes;
+  for (const int kind : {LOCK_SH, LOCK_EX}) {
+    const int fd = open(partial.c_str(), O_RDONLY);
+    ASSERT_EQ(flock(fd, kind | LOCK_NB), 0);
+    const ProcessResult r = run("run " + scene.string() + " -o " + (dir / "r.h5").string() + " --quiet");
+    close(fd);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("r.h5.partial: another process holds this file"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("unable to lock"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(file_bytes(partial), bytes);
   }
 }
 

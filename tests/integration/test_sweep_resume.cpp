@@ -3,8 +3,10 @@
 // them SIGUSR1 when the runner dies); the rerun must not recompute the points already done
 // (their result files are untouched), must finish the rest, and the reduced phase map must equal
 // that of a sweep that ran without interruption, to the last bit.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 
 #include <chrono>
 #include <cmath>
@@ -43,10 +45,21 @@ std::vector<fs::path> finished(const std::string& output) {
   return done;
 }
 
+// Whether a point's log is held by the runner's child (mpirun, which outlives the point's run by
+// a moment): the next runner leaves such a point alone.
+bool log_held(const fs::path& log) {
+  const int fd = open(log.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool held = flock(fd, LOCK_SH | LOCK_NB) != 0;
+  close(fd);
+  return held;
+}
+
 bool any_running(const std::string& output) {
-  for (int i = 0; i < 8; ++i)
-    if (gyrify::result_being_written((work_dir() / output / "points" / ("000" + std::to_string(i) + ".h5")).string()))
-      return true;
+  for (int i = 0; i < 8; ++i) {
+    const fs::path stem = work_dir() / output / "points" / ("000" + std::to_string(i));
+    if (gyrify::result_being_written(stem.string() + ".h5") || log_held(stem.string() + ".log")) return true;
+  }
   return false;
 }
 
@@ -68,7 +81,7 @@ TEST(SweepResume, KilledRunnerResumesWithoutRecomputingAndReducesToTheSameMap) {
   const std::vector<fs::path> done_before = finished("interrupted");
   ASSERT_GE(done_before.size(), 2u);
   ASSERT_LT(done_before.size(), 8u) << "the sweep finished before it could be interrupted";
-  // The orphaned points checkpoint and stop on their own.
+  // The orphaned points checkpoint and stop on their own (and their mpirun ends).
   while (any_running("interrupted") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_FALSE(any_running("interrupted"));

@@ -262,7 +262,10 @@ TEST_F(ResultFileTest, SecondWriterToTheSameFileIsRefusedAndTheFirstIsKept) {
       ResultFile second(path_);
       code = 1;  // must not get here
     } catch (const std::runtime_error& e) {
-      code = std::string(e.what()).find("another run is writing this file") != std::string::npos ? 0 : 2;
+      code = std::string(e.what()).find(
+                 "another process holds this file (a run writing it, or a program reading it)") != std::string::npos
+                 ? 0
+                 : 2;
     }
     _exit(code);
   }
