@@ -85,9 +85,8 @@ int check_command(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   const SlabMesh mesh(*scene);
-  if (const std::int64_t inverted = mesh.inverted_cells(); inverted > 0) {  // none found since the rows are limited
-    std::fprintf(stderr, "gyrify check: %s: mesh: %lld of %lld cells are inverted; use mesh.columns: uniform\n",
-                 a.scene_path.c_str(), static_cast<long long>(inverted), static_cast<long long>(mesh.num_cells()));
+  if (const std::string why = mesh_problem(mesh); !why.empty()) {
+    std::fprintf(stderr, "gyrify check: %s: mesh: %s\n", a.scene_path.c_str(), why.c_str());
     return kExitUsage;
   }
   const ThicknessField T(scene->geometry.thickness);

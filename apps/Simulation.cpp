@@ -340,6 +340,10 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
 }
 
 int GrowthRun::execute() {
+  if (const std::string why = mesh_problem(mesh_); !why.empty()) {  // the same refusal as gyrify check's
+    if (root_) std::fprintf(stderr, "gyrify run: %s: mesh: %s\n", scene_.source_path.c_str(), why.c_str());
+    return kExitUsage;
+  }
   if (!open_result()) return kExitUsage;
   setup_tm_.reset();
   RCP<Vector> u = assembler_.create_vector(), previous;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "engine/mesh/ColumnPositions.hpp"
@@ -365,6 +366,27 @@ std::int64_t SlabMesh::inverted_cells() const {
     inverted += bad ? 1 : 0;
   }
   return inverted;
+}
+
+std::string mesh_problem(const SlabMesh& mesh) {
+  for (std::int64_t n = 0; n < mesh.num_nodes(); ++n) {
+    const auto p = mesh.node_position(n);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+      return "node coordinates are not finite numbers (the geometry is too large for double precision)";
+  }
+  if (const std::int64_t inverted = mesh.inverted_cells(); inverted > 0)
+    return std::to_string(inverted) + " of " + std::to_string(mesh.num_cells()) +
+           " cells are inverted; use mesh.columns: uniform";
+  const double aspect = std::max(mesh.max_aspect_ratio(Region::White), mesh.max_aspect_ratio(Region::Gray));
+  if (aspect > kMaxCellAspectRatio) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "cells stretched %.3g : 1, more than the %.0e a run can solve accurately (geometry.width, "
+                  "mesh.cells_x, mesh.level, mesh.max_aspect)",
+                  aspect, kMaxCellAspectRatio);
+    return text;
+  }
+  return "";
 }
 
 }  // namespace gyrify

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/scene/Scene.hpp"
@@ -109,5 +110,15 @@ struct MeshRows {
 MeshRows mesh_rows(const Scene& scene, int nx);
 // Number of columns whose total cell count is closest to 2^level.
 int columns_for_level(const Scene& scene, int level);
+
+// The most stretched cell a run accepts (height/width or width/height): the stiffness of a Q1
+// cell of aspect ratio r spans r^2 between its stiff and soft directions, and beyond 1e4 that
+// leaves too few of double precision's 16 digits to the equilibrium (the shipped meshes reach 100).
+inline constexpr double kMaxCellAspectRatio = 1e4;
+
+// Why no run can compute on `mesh`, or "": coordinates that are not finite numbers (geometry too
+// large for the arithmetic), inverted cells, or cells stretched beyond kMaxCellAspectRatio. What
+// `gyrify check` and `gyrify run` both refuse (exit 2) before anything is computed.
+std::string mesh_problem(const SlabMesh& mesh);
 
 }  // namespace gyrify

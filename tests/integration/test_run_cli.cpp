@@ -126,6 +126,23 @@ TEST(Cli, AnUnusableTemporaryFolderIsRefusedBeforeMpiStarts) {
   }
 }
 
+// A mesh no run can compute on (a slab too wide for double precision, or cells stretched beyond
+// kMaxCellAspectRatio) is refused by run and check alike, with the same line and exit 2, before
+// anything is computed.
+TEST(Cli, AMeshNoRunCanComputeOnIsRefusedByRunAndCheck) {
+  const fs::path scene = write_scene("too_wide.yaml", kSmallScene);
+  for (const std::string width : {"1e308", "1e6"}) {
+    const ProcessResult ran = run("run " + scene.string() + " -o too_wide.h5 --set geometry.width=" + width);
+    const ProcessResult checked = run("check " + scene.string() + " --set geometry.width=" + width);
+    EXPECT_EQ(ran.exit_code, 2) << width << "\n" << ran.output;
+    EXPECT_EQ(checked.exit_code, 2) << width << "\n" << checked.output;
+    const std::string why = checked.output.substr(checked.output.find(": mesh: "));
+    EXPECT_NE(ran.output.find(why), std::string::npos) << ran.output << "\n" << checked.output;
+    EXPECT_FALSE(fs::exists(work_dir() / "too_wide.h5.partial"));
+    EXPECT_FALSE(fs::exists(work_dir() / "too_wide.h5"));
+  }
+}
+
 // --resume on a finished result says so and computes nothing (the file is left as it was).
 TEST(Cli, ResumeOfAFinishedResultComputesNothing) {
   const fs::path scene = write_scene("finished.yaml", kSmallScene);
