@@ -157,3 +157,11 @@ foreach(rule references paths functions schema key_help quoted)
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})
   set_tests_properties(repository_${rule} PROPERTIES LABELS unit)
 endforeach()
+
+# The one rule of the Python tools (tests/repository/check_tools.py, tools/README.md): the rule on
+# the tree, every tool under a Python without numpy (one line and exit 2, never a traceback), the
+# package installed offline into a venv (skipped, exit 77, without python3-venv and python3-pip).
+foreach(rule rule without_modules package)
+  add_test(NAME python_tools_${rule} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/repository/check_tools.py ${rule})
+  set_tests_properties(python_tools_${rule} PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What accuracy costs in time, for one scene (docs/accuracy.md).
 
   tools/accuracy.py SCENE.yaml [-o DIR] [--cells 2,3,4,6,8] [--at-cells K] [--steps 0.02,0.01,0.005]
@@ -51,13 +51,15 @@ import re
 import subprocess
 import sys
 
-import numpy as np
-import yaml
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from . import gyrify_result as gr  # noqa: E402
+from ._require import add_gyrify_option, pyplot, require  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import gyrify_result as gr  # noqa: E402
+np, yaml, _ = require("numpy", "yaml", "h5py")
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 QUANTITIES = gr.phase_map.quantities
 # The settings the study varies besides the mesh and their scene keys (defaults: configs/README.md).
 SETTING_KEYS = {"step": "growth.step", "newton": "solver.newton.abs_tolerance",
@@ -90,7 +92,7 @@ def parse_args(argv):
     ap.add_argument("--target", action="append", default=[], metavar="QUANTITY=ERROR")
     ap.add_argument("--model", action="append", default=[],
                     help="a stored study's model.json: predict from it, run nothing (several: the class envelope)")
-    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(ap)
     args = ap.parse_args(argv)
     args.cells = sorted(set(args.cells))
     if not args.model and (args.scene is None or len(args.cells) < 3 or len(args.steps) < 3):
@@ -385,9 +387,7 @@ def write_tables(output, scene, rows, ref):
 
 
 def plot_pareto(output, rows, ref):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     for q in QUANTITIES:
         pts = [(r["wall_s"], abs(r[q] - ref[q]["value"])) for r in rows]
         if not any(math.isfinite(e) and e > 0 for _, e in pts):
@@ -407,8 +407,10 @@ def plot_pareto(output, rows, ref):
         plt.close(fig)
 
 
-def main(argv):
+def main(argv=None):
     args = parse_args(argv)
+    if not args.model:
+        require("matplotlib")  # for the pictures at the end of the study, checked before it runs
     if args.model:
         models = []
         for path in args.model:
@@ -438,4 +440,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(main())

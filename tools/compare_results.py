@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Compares two gyrify result files entry by entry: every dataset and attribute must be identical,
 apart from what differs between two runs of the same scene on the same machine by nature (wall
 and CPU times, the date, the host, the version and the scene's path).
@@ -9,10 +9,16 @@ Exit 0 when identical, 1 with one line per difference otherwise. Used to check t
 restructuring of the code leaves results bit for bit unchanged.
 """
 import argparse
+import os
 import sys
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from ._require import require  # noqa: E402
+
+h5py, np = require("h5py", "numpy")
 
 # Entries that record the machine and the moment, not the physics.
 VOLATILE = {

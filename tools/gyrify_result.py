@@ -7,9 +7,10 @@ header entry for entry. Change both together.
     import gyrify_result as gr
     with gr.Result("quickstart.h5") as r:
         print(r.theta_c, r.status, r.steps(gr.step.mean_sq_curvature)[-1])
+
+The names need nothing beyond Python; the readers need h5py and numpy, imported where they are
+used (a tool asks for them first, through tools/_require.py).
 """
-import h5py
-import numpy as np
 
 
 class dataset:
@@ -262,6 +263,7 @@ def first_crossing(theta, series, threshold):
     """theta_c's rule (engine/observables/SurfaceObservables.hpp): the first growth at which
     series >= threshold, interpolated linearly from the step before; theta[0] if the first
     sample reaches it; NaN if none does."""
+    import numpy as np
     theta, series = np.asarray(theta, float), np.asarray(series, float)
     for i, value in enumerate(series):
         if not value >= threshold:
@@ -273,6 +275,11 @@ def first_crossing(theta, series, threshold):
     return float("nan")
 
 
+def _empty():
+    import numpy as np
+    return np.array([])
+
+
 def text(value):
     """An HDF5 string (bytes or str) as str."""
     return value.decode() if isinstance(value, bytes) else str(value)
@@ -282,6 +289,7 @@ class Result:
     """A run's result file (or its .partial / .checkpoint), read-only."""
 
     def __init__(self, path):
+        import h5py
         self.path = path
         self.file = h5py.File(path, "r")
 
@@ -301,7 +309,7 @@ class Result:
     def steps(self, name):
         """The /steps/<name> series (empty if the run did not record it)."""
         path = step_path(name)
-        return self.file[path][()] if path in self.file else np.array([])
+        return self.file[path][()] if path in self.file else _empty()
 
     @property
     def scene(self):
@@ -321,7 +329,7 @@ class Result:
 
     @property
     def field_thetas(self):
-        return self.file[dataset.field_theta][()] if dataset.field_theta in self.file else np.array([])
+        return self.file[dataset.field_theta][()] if dataset.field_theta in self.file else _empty()
 
     def displacement(self, k):
         """The k-th stored displacement field, [n_nodes][2]."""
@@ -341,6 +349,7 @@ class PhaseMap:
     """A sweep's phase map: axes, per-quantity means over seeds and their spread, point states."""
 
     def __init__(self, path):
+        import h5py
         with h5py.File(path, "r") as f:
             self.T0 = f[phase_map.T0][()]
             self.A = f[phase_map.A][()]

@@ -21,7 +21,8 @@ libs=(libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libyaml-cpp-de
                         # the reference BLAS; serial: all parallelism is MPI)
 tests=(libgtest-dev  # tests/CMakeLists.txt: find_package(GTest REQUIRED)
   slurmctld slurmd slurm-client munge)  # tests/slurm: a single-node SLURM cluster runs a sweep
-python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
+python=(python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
+  python3-venv python3-pip python3-setuptools python3-wheel)  # the tools as a package in a venv (tools/README.md)
 viz=(python3-paraview  # ParaView 5.11 (pvpython, pvbatch): tests/integration/test_paraview_reader.py
   xvfb xauth)  # an X server for pvbatch's pictures without a display (tools/render_paraview.py)
 

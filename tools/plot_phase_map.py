@@ -20,14 +20,15 @@ import argparse
 import os
 import sys
 
-import matplotlib
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from . import gyrify_result as gr  # noqa: E402
+from ._require import pyplot, require  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import gyrify_result as gr  # noqa: E402
+np, _ = require("numpy", "h5py")
+plt = pyplot()
 
 LABELS = {"theta_c": r"$\theta_c$", "theta_bifurcation": r"$\theta_{\rm bifurcation}$",
           "wavelength": r"$\langle\lambda_F\rangle$ [cm]", "thickness_ratio": "sulcal / gyral thickness",

@@ -16,18 +16,16 @@ import math
 import os
 import sys
 
-import h5py
-import matplotlib
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from . import gyrify_result as gr  # noqa: E402
+from ._require import pyplot, require  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
-import yaml
-from matplotlib.collections import PolyCollection
-from matplotlib.patches import Patch
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import gyrify_result as gr  # noqa: E402
+h5py, np, yaml, collections, patches = require("h5py", "numpy", "yaml", "matplotlib.collections",
+                                               "matplotlib.patches")
+plt = pyplot()
 
 # The conventional colours of brain sections (also tools/render_paraview.py's).
 GRAY_MATTER = (0.50, 0.50, 0.50)
@@ -62,7 +60,7 @@ def draw_slab(ax, f, index, mesh=False, xlim=None, ylim=None):
     for shift in (-width, 0.0, width):
         moved = polys.copy()
         moved[:, :, 0] += shift
-        ax.add_collection(PolyCollection(moved, facecolors=colours, edgecolors="k" if mesh else "face",
+        ax.add_collection(collections.PolyCollection(moved, facecolors=colours, edgecolors="k" if mesh else "face",
                                          linewidths=0.1 if mesh else 0.2))
     top = polys[region == 1][:, :, 1]
     ax.set_xlim(*(xlim or (0.0, width)))
@@ -93,8 +91,8 @@ def plot_shapes(f, indices, args, out):
     fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n), squeeze=False)
     for ax, k in zip(axes[:, 0], indices):
         draw_slab(ax, f, k, mesh=args.mesh, xlim=args.xlim, ylim=args.ylim)
-    axes[0, 0].legend(handles=[Patch(facecolor=GRAY_MATTER, label="gray matter"),
-                               Patch(facecolor=WHITE_MATTER, edgecolor="0.6", label="white matter")],
+    axes[0, 0].legend(handles=[patches.Patch(facecolor=GRAY_MATTER, label="gray matter"),
+                               patches.Patch(facecolor=WHITE_MATTER, edgecolor="0.6", label="white matter")],
                       fontsize=7, loc="lower right")
     fig.suptitle(f"{args.result} ({gr.text(f[gr.dataset.status][()])})", fontsize=10)
     fig.tight_layout()

@@ -18,12 +18,17 @@ import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from . import gyrify_result as gr  # noqa: E402
+from ._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import gyrify_result as gr  # noqa: E402
+h5py, np = require("h5py", "numpy")
+plt = pyplot()
+
+ROOT = checkout()
 BEGIN, END = "<!-- plate:begin -->", "<!-- plate:end -->"
 RATIOS = (0.0, 0.3, 0.5, 0.7, 0.9)
 
@@ -53,16 +58,13 @@ def localised_pair(x, h0, h1):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(ap)
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "plate"))
     ap.add_argument("--report", default=os.path.join(ROOT, "docs", "plate_stability.md"))
     ap.add_argument("--E-hat", dest="E_hat", type=float, default=2000.0)
     ap.add_argument("--modes", type=int, default=64)
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     rows = []
     fig, axes = plt.subplots(len(RATIOS), 1, figsize=(7, 1.6 * len(RATIOS)), sharex=True)

@@ -24,25 +24,24 @@ T0 = 0.45, A = 0.315 one: 40 to 95 s at 7 980 DOFs, contact and snap-throughs ma
 times dearer). It is good to a factor of about 2:
 folds, contact and the theta_bifurcation search vary from scene to scene.
 """
-import re
-import yaml
 import argparse
 import os
+import re
 import subprocess
 import sys
 
-import h5py
-import matplotlib
+if not __package__:  # run as a file: import its folder as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.realpath(__file__))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder)
+from . import gyrify_result as gr  # noqa: E402
+from ._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
+h5py, np, yaml = require("h5py", "numpy", "yaml")
+plt = pyplot()
+from . import plot_run  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import gyrify_result as gr  # noqa: E402
-import plot_run  # noqa: E402
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = checkout()
 PAPER = os.path.join(ROOT, "configs", "paper")
 
 
@@ -220,7 +219,7 @@ def draw(name, fig, results, args):
 def draw_wavelength(path, png):
     """<lambda>(2.5) / T0 per T0: each mesh, the extrapolation with its error bar, the weighted line
     through the origin, the study's 6.04 T and the analytic 5.96 T."""
-    from study.wavelength_study import FILM_SUBSTRATE_SLOPE
+    from .study.wavelength_study import FILM_SUBSTRATE_SLOPE
     m = gr.PhaseMap(path)
     T0, lam, err = m.T0, m.extrapolated["wavelength"][:, 0], m.error["wavelength"][:, 0]
     ok = np.isfinite(lam) & np.isfinite(err) & (err > 0)
@@ -259,7 +258,7 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--ranks", type=int, default=1)
     ap.add_argument("--set", action="append", help="override for every run (repeatable)")
-    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(ap)
     ap.add_argument("--draw-only", action="store_true", help="draw from the results present")
     args = ap.parse_args()
     if args.list or not args.figure:

@@ -14,7 +14,7 @@ given by mesh.cells_x such as tools/bench/w12_slab.yaml).
 usage: tools/bench/growth_bench.py [--scene configs/scenes/quickstart.yaml] [--levels 12 14 16 |
                                    --cells-x 360 560 1000]
                                    [--ranks 1 2] [--methods direct gmres] [--stop 1.1]
-                                   [--set key=value ...] [--work /tmp/gyrify-bench]
+                                   [--set key=value ...] [--work /tmp/gyrify-bench] [--gyrify PATH]
 """
 import argparse
 import os
@@ -22,10 +22,15 @@ import re
 import subprocess
 import sys
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".bench"
+from .._require import add_gyrify_option, checkout, require  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+h5py, np = require("h5py", "numpy")
+
+ROOT = checkout()
 
 
 def run_one(args, level, ranks, method):
@@ -35,7 +40,7 @@ def run_one(args, level, ranks, method):
     cmd = ["/usr/bin/time", "-v"]
     if ranks > 1:
         cmd += ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
-    cmd += [os.path.join(ROOT, "build", "gyrify"), "run", args.scene, "-o", out, "--quiet",
+    cmd += [args.gyrify, "run", args.scene, "-o", out, "--quiet",
             "--set", f"mesh.{key}={value}", "--set", f"growth.stop={args.stop}",
             "--set", f"solver.linear.method={method}"]
     for s in args.set:
@@ -86,6 +91,7 @@ def main():
     ap.add_argument("--stop", type=float, default=1.1)
     ap.add_argument("--set", action="append", default=[], help="extra scene override")
     ap.add_argument("--work", default="/tmp/gyrify-bench")
+    add_gyrify_option(ap)
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     resolutions = [("cells_x", c) for c in args.cells_x] if args.cells_x else [("level", l) for l in args.levels]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What a sweep costs, point by point, from runs like its own (docs/study.md, The phase map).
 
   tools/study/map_cost.py SWEEP.yaml --measured RESULT.h5 [RESULT.h5 ...] [--exponent B] [--gyrify PATH]
@@ -20,14 +20,14 @@ import re
 import subprocess
 import sys
 
-import numpy as np
-import yaml
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, require  # noqa: E402
 
-TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, TOOLS)
-import gyrify_result as gr  # noqa: E402
-
-ROOT = os.path.dirname(TOOLS)
+np, yaml, _ = require("numpy", "yaml", "h5py")
 
 
 def measured(paths):
@@ -79,7 +79,7 @@ def main():
     ap.add_argument("sweep")
     ap.add_argument("--measured", nargs="+", required=True)
     ap.add_argument("--exponent", type=float, help="b of wall = a cells^b, given instead of fitted")
-    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(ap)
     args = ap.parse_args()
     cells, wall = measured(args.measured)
     if len(cells) < 2:

@@ -19,14 +19,17 @@ import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import gyrify_result as gr  # noqa: E402
-import plot_run  # noqa: E402
+h5py, np = require("h5py", "numpy")
+from .. import plot_run  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = checkout()
 CASES = os.path.join(ROOT, "configs", "stability")
 BEGIN, END = "<!-- suite:begin -->", "<!-- suite:end -->"
 
@@ -124,7 +127,7 @@ def report(args):
 
 
 def draw(f, name):
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(10, 3))
     plot_run.draw_slab(ax, f, -1)
     ax.set_title(f"{name}: theta = {f['fields/theta'][-1]:.3f} ({gr.text(f['status'][()])})", fontsize=9)
@@ -137,7 +140,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["run", "report"])
     p.add_argument("cases", nargs="*")
-    p.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(p)
     p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "stability"))
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "stability.md"))
     p.add_argument("--ranks", type=int, default=1)

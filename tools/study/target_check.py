@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Checks tools/accuracy.py --target on scenes not used to fit it (docs/accuracy.md).
 
   tools/study/target_check.py TARGET SCENE.yaml... --model MODEL.json [--model ...] [-o DIR]
@@ -23,11 +23,16 @@ import re
 import subprocess
 import sys
 
-TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, TOOLS)
-import gyrify_result as gr  # noqa: E402
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, require  # noqa: E402
 
-ACCURACY = os.path.join(TOOLS, "accuracy.py")
+require("h5py", "numpy", "yaml")  # gyrify_result's readers here, and tools/accuracy.py, run from here
+
+ACCURACY = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "accuracy.py")
 
 
 def main():
@@ -40,7 +45,7 @@ def main():
     ap.add_argument("--at-cells", help="mesh of each scene's step and settings sweeps (tools/accuracy.py's default)")
     ap.add_argument("-j", "--jobs", default="1")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    ap.add_argument("--gyrify", default=os.path.join(os.path.dirname(TOOLS), "build", "gyrify"))
+    add_gyrify_option(ap)
     args = ap.parse_args()
     print("| scene | chosen cells_across, step | target | predicted | actual | chosen run [s] | "
           "cheapest study run meeting it [s] | cost ratio |")

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Does the thickness gradient, or only the ratio of the thickest to the thinnest cortex, set the
 onset? (docs/study.md, The study's conjecture)
 
@@ -40,16 +40,18 @@ import os
 import subprocess
 import sys
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, TOOLS)
-import gyrify_result as gr  # noqa: E402
-from accuracy import sweep_text  # noqa: E402
-from study.wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
+h5py, np, _, _ = require("h5py", "numpy", "yaml", "matplotlib")
+from ..accuracy import sweep_text  # noqa: E402
+from .wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
 
-ROOT = os.path.dirname(TOOLS)
+ROOT = checkout()
 SCENE = os.path.join(ROOT, "configs", "paper", "inhomogeneous.yaml")
 FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0, "effects.noise.kind": "band_limited",
          "growth.stop_after_onset": 3, "output.fields_every": 0}
@@ -164,9 +166,7 @@ def report(args, rows):
 
 
 def draw(args, rows):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     for family, marker in (("homogeneous", "s"), ("fixed_ratio", "o"), ("fixed_gradient", "^")):
         sel = [r for r in rows if r["family"] == family]
@@ -203,7 +203,7 @@ def main():
     ap.add_argument("--seeds", type=numbers, default=[1, 2])
     ap.add_argument("-j", "--jobs", default="1")
     ap.add_argument("--draw-only", action="store_true")
-    ap.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(ap)
     args = ap.parse_args()
     args.output = os.path.abspath(args.output)
     if len(args.cells) < 2:

@@ -24,21 +24,26 @@ report (tables, figure) between the markers of docs/wavelength.md.
   tools/study/wavelength_study.py all                  # both
 """
 import argparse
+import math
 import os
 import re
 import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import gyrify_result as gr  # noqa: E402
+h5py, np = require("h5py", "numpy")
+
+ROOT = checkout()
 SCENE = os.path.join(ROOT, "configs", "paper", "homogeneous.yaml")
 BEGIN, END = "<!-- study:begin -->", "<!-- study:end -->"
-FILM_SUBSTRATE_SLOPE = np.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96
+FILM_SUBSTRATE_SLOPE = math.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96
 
 
 def run_name(T, c, tag=""):
@@ -293,9 +298,7 @@ def report(args):
 
 
 def plot(args, rows, box, c_end):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for T, colour in zip(sorted({m["T"] for m in rows}), ("C0", "C1", "C2")):
         ms = [m for m in rows if m["T"] == T]
@@ -337,7 +340,7 @@ def plot(args, rows, box, c_end):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["run", "report", "all"])
-    p.add_argument("--gyrify", default=os.path.join(ROOT, "build", "gyrify"))
+    add_gyrify_option(p)
     p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "wavelength"))
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "wavelength.md"))
     p.add_argument("--ranks", type=int, default=1)
