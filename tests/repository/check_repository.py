@@ -283,13 +283,15 @@ RULES = {"references": check_references, "paths": check_paths, "functions": chec
          "key_help": check_key_help, "quoted": check_quoted}
 
 
-def main(argv):
-    names = argv or list(RULES)
-    unknown = [n for n in names if n not in RULES]
+def main(argv, rules=RULES):
+    """Runs the rules named in argv (all when none is), one line per problem; tests/repository/
+    check_tools.py runs its own rules through it."""
+    names = argv or list(rules)
+    unknown = [n for n in names if n not in rules]
     if unknown:
-        print(f"unknown rule {unknown[0]} (rules: {', '.join(RULES)})")
+        print(f"unknown rule {unknown[0]} (rules: {', '.join(rules)})")
         return 2
-    problems = [p for n in names for p in RULES[n]()]
+    problems = [p for n in names for p in rules[n]()]
     for p in problems:
         print(p)
     print(f"{len(problems)} problem(s) in {', '.join(names)}")

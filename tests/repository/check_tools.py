@@ -29,6 +29,8 @@ import sys
 import tempfile
 import tomllib
 
+import check_repository
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
 INTERPRETER = "#!/usr/bin/python3"
@@ -38,8 +40,7 @@ SKIPPED = 77
 
 
 def tracked_python():
-    listing = subprocess.run(["git", "ls-files", "tools"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
-    return [pathlib.Path(p) for p in listing.splitlines() if p.endswith(".py") and (ROOT / p).is_file()]
+    return [rel for rel in check_repository.tracked_files() if rel.parts[0] == "tools" and rel.suffix == ".py"]
 
 
 def is_tool(rel):
@@ -301,19 +302,5 @@ def check_package():
 
 RULES = {"rule": check_rule, "without_modules": check_without_modules, "package": check_package}
 
-
-def main(argv):
-    names = argv or list(RULES)
-    unknown = [n for n in names if n not in RULES]
-    if unknown:
-        print(f"unknown rule {unknown[0]} (rules: {', '.join(RULES)})")
-        return 2
-    problems = [p for n in names for p in RULES[n]()]
-    for p in problems:
-        print(p)
-    print(f"{len(problems)} problem(s) in {', '.join(names)}")
-    return 1 if problems else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(check_repository.main(sys.argv[1:], RULES))
