@@ -153,8 +153,13 @@ def bare_python(folder):
     return os.path.join(folder, "bin", "python")
 
 
+# The environment of every run: without the variables that would hand a venv's Python modules
+# from elsewhere.
+CLEAN = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "PYTHONUSERBASE", "GYRIFY")}
+
+
 def run(cmd, cwd, env=None):
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=60, env=env)
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=60, env=env or CLEAN)
 
 
 def check_without_modules():
@@ -253,8 +258,8 @@ def gyrify_found(python, work, env):
 
 def check_package():
     problems = []
-    pip = ["-m", "pip", "install", "--no-build-isolation", "--no-index", "--no-deps", "--quiet"]
-    env = dict(os.environ, PIP_DISABLE_PIP_VERSION_CHECK="1", PIP_NO_INPUT="1")
+    pip = ["-m", "pip", "install", "--no-build-isolation", "--no-index", "--no-deps", "--no-cache-dir", "--quiet"]
+    env = dict(CLEAN, PIP_DISABLE_PIP_VERSION_CHECK="1", PIP_NO_INPUT="1")
     if not project():
         return ["pyproject.toml: none, so there is no package to install (tools/README.md)"]
     with tempfile.TemporaryDirectory() as work:
@@ -280,7 +285,6 @@ def check_package():
             f.write("#!/bin/sh\n")
         os.chmod(os.path.join(fake, "gyrify"), 0o755)
         on_path = dict(env, PATH=fake + os.pathsep + env.get("PATH", ""))
-        on_path.pop("GYRIFY", None)
         if gyrify_found(python, work, on_path) != os.path.join(fake, "gyrify"):
             problems.append("installed copy: gyrify on PATH is not the default gyrify program")
         if gyrify_found(python, work, dict(on_path, GYRIFY="/opt/gyrify/bin/gyrify")) != "/opt/gyrify/bin/gyrify":
