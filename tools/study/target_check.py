@@ -30,7 +30,7 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, require  # noqa: E402
 
-require("h5py", "numpy", "yaml")  # gyrify_result's readers here, and tools/accuracy.py, run from here
+require("h5py", "numpy", "yaml")  # for gyrify_result's readers and for tools/accuracy.py, which this runs
 
 ACCURACY = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "accuracy.py")
 
