@@ -202,6 +202,15 @@ void parse_scene_entry(const YAML::Node& key, const YAML::Node& v, const std::st
   spec.scene_origin = kInlineScene;
 }
 
+// A value of `set:` or of an axis as the text of a --set override: a scalar as written, a list
+// (or a map) in YAML's flow form, so that they take every value a scene takes.
+std::string override_value(const YAML::Node& v) {
+  if (v.IsScalar()) return v.Scalar();
+  YAML::Emitter flow;
+  flow << YAML::Flow << v;
+  return flow.c_str();
+}
+
 // `set:` key.path: value pairs applied to every point.
 void parse_set(const YAML::Node& key, const YAML::Node& v, const Locate& at, SweepSpec& spec, Problems& problems) {
   if (!v.IsMap()) {
@@ -209,11 +218,11 @@ void parse_set(const YAML::Node& key, const YAML::Node& v, const Locate& at, Swe
     return;
   }
   for (const auto& s : v) {
-    if (!s.second.IsScalar()) {
-      problems.add(at(s.first), "set." + s.first.Scalar(), "expected a single value, got " + kind_of(s.second));
+    if (s.second.IsNull()) {
+      problems.add(at(s.first), "set." + s.first.Scalar(), "has no value");
       continue;
     }
-    spec.fixed.push_back(s.first.Scalar() + "=" + s.second.Scalar());
+    spec.fixed.push_back(s.first.Scalar() + "=" + override_value(s.second));
     spec.fixed_where.push_back(at(s.first));
   }
 }
@@ -295,10 +304,10 @@ std::optional<SweepAxis> parse_axis(const YAML::Node& a, std::size_t i, const Lo
     return std::nullopt;
   }
   for (const auto& x : vals) {
-    if (!x.IsScalar())
-      problems.add(at(x), name + ".values", "expected single values, got " + kind_of(x));
+    if (x.IsNull())
+      problems.add(at(x), name + ".values", "a value is missing");
     else
-      axis.values.push_back(x.Scalar());
+      axis.values.push_back(override_value(x));
   }
   return axis;
 }

@@ -117,8 +117,7 @@ def parse_args(argv):
 
 def sweep_text(scene, overrides, axes, output, combine="product"):
     lines = [f"scene: {json.dumps(os.path.abspath(scene))}", "set:"]
-    # A value is YAML as --set takes it; a flow list ("[curvature]") goes in quoted, as one value.
-    lines += [f"  {k}: {json.dumps(v) if str(v).startswith('[') else v}" for k, v in overrides.items()]
+    lines += [f"  {k}: {v}" for k, v in overrides.items()]  # YAML as --set takes it (a flow list too)
     lines.append("axes:")
     lines += [f"  - {{key: {k}, values: [{', '.join(repr(v) for v in values)}]}}" for k, values in axes]
     lines += [f"combine: {combine}", f"output: {json.dumps(output)}"]

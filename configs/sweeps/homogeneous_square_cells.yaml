@@ -10,7 +10,7 @@ set:
   effects.noise.kind: band_limited
   growth.stop_after_onset: 3
   output.fields_every: 0
-  observables.compute: "[curvature]"
+  observables.compute: [curvature]
 axes:
   - {key: mesh.cells_across, values: [2, 3, 4, 6, 8]}
 output: sweeps/homogeneous_square_cells

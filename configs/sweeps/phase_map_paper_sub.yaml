@@ -16,7 +16,7 @@ set:
   mesh.cells_x: 0
   effects.noise.kind: band_limited
   growth.stop_after_onset: 3
-  observables.compute: "[curvature]"
+  observables.compute: [curvature]
   output.fields_every: 0
   output.checkpoint_every: 10
 axes:

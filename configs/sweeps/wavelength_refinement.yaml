@@ -8,7 +8,7 @@ scene: ../scenes/homogeneous.yaml
 set:
   effects.noise.kind: band_limited
   output.fields_every: 0
-  observables.compute: "[curvature, thickness, spectrum, folds]"
+  observables.compute: [curvature, thickness, spectrum, folds]
 axes:
   - {key: geometry.thickness.base, values: [0.5, 0.4, 0.3, 0.2, 0.1]}
   - {key: mesh.cells_across, values: [2, 3, 4]}

@@ -261,6 +261,40 @@ TEST(Sweep, SetupAndSbatchOptionsAreValidated) {
   EXPECT_EQ(error_of(base + "resources: {ranks: 8, nodes: 0, setup: [module load x], sbatch: [--qos=long]}\n"), "");
 }
 
+// `set:` and axis values take every value a scene takes, lists included, as --set does.
+TEST(Sweep, SetAndAxisValuesTakeLists) {
+  const SweepSpec spec = parse_sweep(R"(scene: {geometry: {width: 4.0, height: 4.0, thickness: {period: 4.0}}}
+set: {observables.compute: [curvature, spectrum], effects.noise.seed: 3}
+axes:
+  - {key: mesh.level, values: [8, 9]}
+  - {key: observables.compute, values: [[curvature], [curvature, thickness]]}
+output: o
+)",
+                                     "sweep.yaml");
+  const std::vector<SweepPoint> points = expand_sweep(spec, "test");
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[0].scene.effects.noise.seed, 3);
+  EXPECT_EQ(value_of(points[1], "observables.compute"), "[curvature, thickness]");
+  EXPECT_TRUE(points[0].scene.observables.wants("curvature"));
+  EXPECT_FALSE(points[0].scene.observables.wants("spectrum"));  // the axis overrides set:
+  EXPECT_TRUE(points[1].scene.observables.wants("thickness"));
+  const SweepSpec only_set = parse_sweep(R"(scene: {geometry: {width: 4.0, height: 4.0, thickness: {period: 4.0}}}
+set: {observables.compute: [curvature, spectrum]}
+axes:
+  - {key: mesh.level, values: [8]}
+output: o
+)",
+                                         "sweep.yaml");
+  const SweepPoint p = expand_sweep(only_set, "test").front();
+  EXPECT_TRUE(p.scene.observables.wants("spectrum"));
+  EXPECT_FALSE(p.scene.observables.wants("thickness"));
+  // A value the scene does not take is still refused, at its line.
+  EXPECT_NE(error_of("scene: {geometry: {width: 4.0, height: 4.0, thickness: {period: 4.0}}}\n"
+                     "set: {observables.compute: [curvatures]}\naxes:\n  - {key: mesh.level, values: [8]}\noutput: o\n")
+                .find("sweep.yaml:2: "),
+            std::string::npos);
+}
+
 // A FIFO given as the sweep file, or as its scene file, is refused at once (it would block).
 TEST(Sweep, AFifoIsRefusedWithoutBlocking) {
   namespace fs = std::filesystem;
