@@ -36,7 +36,7 @@ add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneH
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC yaml-cpp)
 
-add_library(gyrify_material STATIC engine/material/NeoHookean.cpp)
+add_library(gyrify_material STATIC engine/material/NeoHookean.cpp engine/material/CauchyStress.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
@@ -62,7 +62,7 @@ target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_plate PUBLIC trilinos_iface)
 
 # Tpetra: the distributed DOFs, the terms of the energy and their sum.
-add_library(gyrify_dofs STATIC engine/dofs/DofMap.cpp engine/dofs/RootGather.cpp)
+add_library(gyrify_dofs STATIC engine/dofs/DofMap.cpp engine/dofs/RootGather.cpp engine/dofs/CellGather.cpp)
 target_include_directories(gyrify_dofs PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
 target_link_libraries(gyrify_dofs PUBLIC gyrify_mesh trilinos_iface ${METIS_LIBRARY})
 
@@ -94,7 +94,7 @@ target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # The run layer: probe, recorder (the last stage: step -> observables -> result file).
-add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/RunRecorder.cpp)
+add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/StressProbe.cpp solvers/run/RunRecorder.cpp)
 target_link_libraries(gyrify_run PUBLIC gyrify_solvers gyrify_observables gyrify_io)
 
 # --- the program ---------------------------------------------------------------------------------

@@ -40,6 +40,7 @@
 #include "solvers/StopRequest.hpp"
 #include "solvers/UnfoldedBranch.hpp"
 #include "solvers/run/RunRecorder.hpp"
+#include "solvers/run/StressProbe.hpp"
 #include "solvers/run/SurfaceProbe.hpp"
 
 namespace gyrify {
@@ -217,6 +218,7 @@ class GrowthRun {
   StepSolver solver_;
   RootGather gather_;
   SurfaceProbe probe_;
+  StressProbe stress_;
   GrowthContinuation continuation_;
   const SurfaceContactTerm* contact_;  // nullptr without contact
   std::unique_ptr<BranchSwitch> branch_switch_;
@@ -241,6 +243,7 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       solver_(assembler_, scene_),
       gather_(dofs_),
       probe_(mesh_, dofs_, scene_.observables),
+      stress_(assembler_),
       continuation_(solver_, scene_.growth),
       contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
@@ -297,8 +300,9 @@ bool GrowthRun::open_result() {
 }
 
 void GrowthRun::store_field(int index, double theta, const Vector& u) {
-  const std::vector<double> field = gather_.displacement(u);  // collective
-  if (root_) recorder_->append_field(theta, field, spectrum_);
+  const std::vector<double> field = gather_.displacement(u);             // collective
+  const StressFields stress = stress_.observe(u, Growth{theta, index});  // collective
+  if (root_) recorder_->append_field(theta, field, spectrum_, stress);
   stored_thetas_.push_back(theta);
   last_stored_ = index;
 }

@@ -26,6 +26,13 @@ class dataset:
     field_theta = '/fields/theta'
     field_displacement = '/fields/displacement'
     field_spectrum = '/fields/spectrum'
+    # The stress state of every cell at each stored field, at the cell's centre:
+    # [n_stored][n_cells][4] sigma_xx, sigma_yy, sigma_xy, sigma_zz; the others [n_stored][n_cells].
+    field_cauchy_stress = '/fields/cauchy_stress'
+    field_pressure = '/fields/pressure'
+    field_von_mises = '/fields/von_mises'
+    field_elastic_J = '/fields/elastic_J'
+    field_growth = '/fields/growth'
     bifurcation = '/bifurcation'
     bifurcation_theta = '/bifurcation/theta'
     bifurcation_negative_eigenvalue = '/bifurcation/negative_eigenvalue'
@@ -46,6 +53,11 @@ class dataset:
     view_region = '/viz/region'
     view_points = '/viz/points'
     view_displacement = '/viz/displacement'
+    view_cauchy_stress = '/viz/cauchy_stress'  # [n_cells][6] xx, yy, zz, xy, 0, 0 (VTK's order)
+    view_pressure = '/viz/pressure'
+    view_von_mises = '/viz/von_mises'
+    view_elastic_J = '/viz/elastic_J'
+    view_growth = '/viz/growth'
 
 
 class step:
@@ -131,7 +143,7 @@ class timing:
 
     term_prefix = 'term_'
     phases = ("total", "setup", "energy", "assemble_residual", "assemble_jacobian", "bifurcation",
-              "direct_analysis", "direct_factorization", "direct_solve")
+              "direct_analysis", "direct_factorization", "direct_solve", "stress_fields")
 
 
 class bifurcation_method:

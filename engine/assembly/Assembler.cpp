@@ -160,6 +160,10 @@ double Assembler::min_det_F(const Vector& u, const Growth& g) const {
   return global;
 }
 
+std::vector<CellStress> Assembler::cell_stresses(const Vector& u, const Growth& g) const {
+  return elastic_->cell_stresses(state(u, g));
+}
+
 bool Assembler::update_couplings(const Vector& u) {
   const AssemblyState s = state(u, Growth{});  // couplings are a matter of positions alone
   std::vector<std::pair<std::int64_t, std::int64_t>> extra;

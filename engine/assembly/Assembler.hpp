@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/assembly/AssemblyTerm.hpp"
+#include "engine/assembly/QuadElement.hpp"
 #include "engine/dofs/DofMap.hpp"
 
 namespace gyrify {
@@ -28,6 +29,9 @@ class Assembler {
   bool residual(const Vector& u, const Growth& g, Vector& r) const;  // false if a cell is inverted (r = +inf there)
   void jacobian(const Vector& u, const Growth& g, CrsMatrix& K) const;
   double min_det_F(const Vector& u, const Growth& g) const;
+  // The stress state at the centre of each cell this rank counts (DofMap::counted_cells, in
+  // that order): each cell once over all ranks.
+  std::vector<CellStress> cell_stresses(const Vector& u, const Growth& g) const;
 
   // Rebuilds the Jacobian's graph if the terms' couplings beyond the cells (contact pairs near
   // each other at state u) changed; returns true if it did. Matrices made before stay valid

@@ -52,8 +52,7 @@ CellVector ElasticGrowthTerm::gather(const Cell& c, const double* u) const {
 
 void ElasticGrowthTerm::evaluate(const Cell& c, const AssemblyState& s, unsigned request,
                                  QuadElementResult& out) const {
-  const GrowthTensor growth{c.gray ? s.theta : 1.0};
-  evaluate_quad(c.X, gather(c, s.u), c.gray ? gray_ : white_, growth, request, out);
+  evaluate_quad(c.X, gather(c, s.u), law(c), growth(c, s), request, out);
 }
 
 double ElasticGrowthTerm::energy(const AssemblyState& s) const {
@@ -111,6 +110,13 @@ double ElasticGrowthTerm::min_det_F(const AssemblyState& s) const {
     m = std::min(m, res.min_J);
   }
   return m;
+}
+
+std::vector<CellStress> ElasticGrowthTerm::cell_stresses(const AssemblyState& s) const {
+  std::vector<CellStress> out;
+  for (const Cell& c : cells_)
+    if (c.counted) out.push_back(cell_stress(c.X, gather(c, s.u), law(c), growth(c, s)));
+  return out;
 }
 
 }  // namespace gyrify

@@ -24,6 +24,8 @@ class ElasticGrowthTerm : public AssemblyTerm {
 
   // Smallest det F over the Gauss points of the local cells.
   double min_det_F(const AssemblyState& s) const;
+  // The stress state of each cell this rank counts, in the order of DofMap::counted_cells.
+  std::vector<CellStress> cell_stresses(const AssemblyState& s) const;
 
  private:
   struct Cell {
@@ -36,6 +38,8 @@ class ElasticGrowthTerm : public AssemblyTerm {
     bool counted = false;  // this rank counts its energy
   };
   CellVector gather(const Cell& c, const double* u) const;
+  GrowthTensor growth(const Cell& c, const AssemblyState& s) const { return {c.gray ? s.theta : 1.0}; }
+  const NeoHookean& law(const Cell& c) const { return c.gray ? gray_ : white_; }
   void evaluate(const Cell& c, const AssemblyState& s, unsigned request, QuadElementResult& out) const;
 
   std::vector<Cell> cells_;

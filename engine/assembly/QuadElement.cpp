@@ -24,7 +24,8 @@ constexpr double kEtaNode[4] = {-1.0, -1.0, 1.0, 1.0};
 constexpr double kXiGauss[4] = {-kGauss, kGauss, kGauss, -kGauss};
 constexpr double kEtaGauss[4] = {-kGauss, -kGauss, kGauss, kGauss};
 
-// Reference shape gradients dN_a/dxi, dN_a/deta at the Gauss points.
+// Reference shape gradients dN_a/dxi, dN_a/deta at the Gauss points, and at the cell centre
+// (xi = eta = 0: dN_a/dxi = xi_a / 4, dN_a/deta = eta_a / 4).
 struct RefGrad {
   double d[4][4][2] = {};  // [q][a][xi/eta]
 };
@@ -41,21 +42,36 @@ constexpr RefGrad make_ref_grad() {
 
 constexpr RefGrad kRef = make_ref_grad();
 
-// Jacobian determinant j of the reference map at Gauss point q and, if dN != nullptr,
-// the physical shape gradients dN[a][J] = dN_a/dX_J.
-inline double reference_map(const CellCoords& X, int q, double (*dN)[2]) {
+struct CentreGrad {
+  double d[4][2] = {};  // [a][xi/eta]
+};
+
+constexpr CentreGrad make_centre_grad() {
+  CentreGrad c;
+  for (int a = 0; a < 4; ++a) {
+    c.d[a][0] = 0.25 * kXiNode[a];
+    c.d[a][1] = 0.25 * kEtaNode[a];
+  }
+  return c;
+}
+
+constexpr CentreGrad kCentre = make_centre_grad();
+
+// Jacobian determinant j of the reference map at the point whose reference shape gradients are
+// d[a] and, if dN != nullptr, the physical shape gradients dN[a][J] = dN_a/dX_J there.
+inline double reference_map(const CellCoords& X, const double (*d)[2], double (*dN)[2]) {
   double x_xi = 0.0, x_eta = 0.0, y_xi = 0.0, y_eta = 0.0;
   for (int a = 0; a < 4; ++a) {
-    x_xi += X[2 * a] * kRef.d[q][a][0];
-    x_eta += X[2 * a] * kRef.d[q][a][1];
-    y_xi += X[2 * a + 1] * kRef.d[q][a][0];
-    y_eta += X[2 * a + 1] * kRef.d[q][a][1];
+    x_xi += X[2 * a] * d[a][0];
+    x_eta += X[2 * a] * d[a][1];
+    y_xi += X[2 * a + 1] * d[a][0];
+    y_eta += X[2 * a + 1] * d[a][1];
   }
   const double j = x_xi * y_eta - x_eta * y_xi;
   if (dN != nullptr) {
     const double inv_j = 1.0 / j;
     for (int a = 0; a < 4; ++a) {
-      const double dxi = kRef.d[q][a][0], deta = kRef.d[q][a][1];
+      const double dxi = d[a][0], deta = d[a][1];
       dN[a][0] = (y_eta * dxi - y_xi * deta) * inv_j;
       dN[a][1] = (x_xi * deta - x_eta * dxi) * inv_j;
     }
@@ -63,11 +79,24 @@ inline double reference_map(const CellCoords& X, int q, double (*dN)[2]) {
   return j;
 }
 
+// H = grad u = sum_a u_a (x) dN_a/dX, row-major {xx, xy, yx, yy}.
+inline Mat2 displacement_gradient(const double (*dN)[2], const CellVector& u) {
+  Mat2 H{};
+  for (int a = 0; a < 4; ++a) {
+    const double ux = u[2 * a], uy = u[2 * a + 1];
+    H[0] += ux * dN[a][0];
+    H[1] += ux * dN[a][1];
+    H[2] += uy * dN[a][0];
+    H[3] += uy * dN[a][1];
+  }
+  return H;
+}
+
 }  // namespace
 
 double quad_area(const CellCoords& X) {
   double area = 0.0;
-  for (int q = 0; q < 4; ++q) area += reference_map(X, q, nullptr);
+  for (int q = 0; q < 4; ++q) area += reference_map(X, kRef.d[q], nullptr);
   return area;
 }
 
@@ -75,7 +104,7 @@ std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
   std::array<QuadPoint, 4> points;
   for (int q = 0; q < 4; ++q) {
     QuadPoint& p = points[q];
-    p.weight = reference_map(X, q, nullptr);
+    p.weight = reference_map(X, kRef.d[q], nullptr);
     for (int a = 0; a < 4; ++a) {
       p.N[a] = 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]);
       p.x += p.N[a] * X[2 * a];
@@ -87,11 +116,11 @@ std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
 
 namespace {
 
-// Kinematics at the 4 Gauss points: j_q, dN_a/dX_J and H = grad u ([q][xx, xy, yx, yy]).
+// Kinematics at the 4 Gauss points: j_q, dN_a/dX_J and H = grad u.
 struct GaussKinematics {
   double dN[4][4][2];
   double j[4];
-  double H[4][4];
+  Mat2 H[4];
 };
 
 // Fills k; sets out.min_J and out.valid (false: inverted or degenerate somewhere).
@@ -100,20 +129,9 @@ void kinematics(const CellCoords& X, const CellVector& u, GaussKinematics& k, Qu
   double min_J = kInf;
   bool valid = true;
   for (int q = 0; q < 4; ++q) {
-    k.j[q] = reference_map(X, q, k.dN[q]);
-    double hxx = 0.0, hxy = 0.0, hyx = 0.0, hyy = 0.0;
-    for (int a = 0; a < 4; ++a) {
-      const double ux = u[2 * a], uy = u[2 * a + 1];
-      hxx += ux * k.dN[q][a][0];
-      hxy += ux * k.dN[q][a][1];
-      hyx += uy * k.dN[q][a][0];
-      hyy += uy * k.dN[q][a][1];
-    }
-    k.H[q][0] = hxx;
-    k.H[q][1] = hxy;
-    k.H[q][2] = hyx;
-    k.H[q][3] = hyy;
-    const double J = 1.0 + (hxx + hyy + (hxx * hyy - hxy * hyx));
+    k.j[q] = reference_map(X, kRef.d[q], k.dN[q]);
+    const Mat2& H = k.H[q] = displacement_gradient(k.dN[q], u);
+    const double J = 1.0 + (H[0] + H[3] + (H[0] * H[3] - H[1] * H[2]));
     if (!(k.j[q] > 0.0) || !std::isfinite(J)) {
       // Degenerate/clockwise reference cell or non-finite input: report as inverted.
       valid = false;
@@ -186,14 +204,11 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& l
 
   const double theta = growth.theta;
   const double inv_theta = 1.0 / theta;
-  const double one_minus_theta = 1.0 - theta;
   double W = 0.0;
   double r[8] = {};
   double K[64] = {};
   for (int q = 0; q < 4; ++q) {
-    const double* H = k.H[q];
-    const Mat2 H_e = {(H[0] + one_minus_theta) * inv_theta, H[1], H[2] * inv_theta, H[3]};  // F F_g^-1 - I
-    const NeoHookeanPoint m = law.at(H_e, parts);
+    const NeoHookeanPoint m = law.at(growth.elastic_H(k.H[q]), parts);
     const double s = k.j[q] * theta;  // w_q j_q J_g
     if (want_W) W += s * m.energy;
     if (!(want_r || want_K)) continue;
@@ -209,6 +224,16 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& l
   if (want_r)
     for (int i = 0; i < 8; ++i) out.residual[i] = r[i];
   if (want_K) mirror_tangent(K, out.tangent);
+}
+
+Mat2 centre_gradient(const CellCoords& X, const CellVector& u) {
+  double dN[4][2];
+  reference_map(X, kCentre.d, dN);
+  return displacement_gradient(dN, u);
+}
+
+CellStress cell_stress(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth) {
+  return {cauchy_stress(law, growth.elastic_H(centre_gradient(X, u))), growth.J()};
 }
 
 }  // namespace gyrify

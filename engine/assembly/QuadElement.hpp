@@ -11,6 +11,7 @@
 
 #include <array>
 
+#include "engine/material/CauchyStress.hpp"
 #include "engine/material/GrowthTensor.hpp"
 #include "engine/material/NeoHookean.hpp"
 
@@ -46,5 +47,18 @@ struct QuadPoint {
   std::array<double, 4> N{};
 };
 std::array<QuadPoint, 4> quad_points(const CellCoords& X);
+
+// H = grad u at the cell centre (xi = eta = 0), row-major {xx, xy, yx, yy}.
+Mat2 centre_gradient(const CellCoords& X, const CellVector& u);
+
+// The stress state of a cell, evaluated at its centre (xi = eta = 0), one value per cell: for a
+// parallelogram the gradient there is the cell's mean, and the spurious shear that the bilinear
+// element's bending mode carries at the Gauss points vanishes there (the element's Barlow
+// point). docs/observables.md, Stress fields.
+struct CellStress {
+  CauchyStress cauchy;  // of F_e = F F_g^-1 at the centre
+  double J_g = 1.0;     // det F_g of the cell (theta in the gray matter, 1 in the white)
+};
+CellStress cell_stress(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth);
 
 }  // namespace gyrify

@@ -349,6 +349,14 @@ double read_attribute(hid_t loc, const std::string& name, const std::string& fil
   return value;
 }
 
+// The stress fields of one value per cell (StressFields), by dataset.
+using CellSeries = std::vector<double> StressFields::*;
+const std::pair<const char*, CellSeries> kCellScalars[] = {{dataset::field_pressure, &StressFields::pressure},
+                                                           {dataset::field_von_mises, &StressFields::von_mises},
+                                                           {dataset::field_elastic_J, &StressFields::elastic_J},
+                                                           {dataset::field_growth, &StressFields::growth}};
+constexpr std::size_t kStressComponents = 4;  // sigma_xx, sigma_yy, sigma_xy, sigma_zz
+
 const char* const kCheckpointAttributes[] = {attribute::checkpoint_theta, attribute::checkpoint_increment,
                                              attribute::checkpoint_steps, attribute::checkpoint_cuts,
                                              attribute::checkpoint_previous_theta};
@@ -366,6 +374,8 @@ struct ResultFile::Impl {
   std::vector<std::string> step_names;  // fixed by the first append_step
   std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
   std::size_t n_modes = 0;              // spectrum length, fixed by the first append_field
+  std::size_t n_cells = 0;              // fixed by write_mesh or the first append_field with stress
+  bool has_stress = false;              // whether the fields carry stress, fixed by the first append_field
 
   hid_t id() const {
     if (!file.is_open()) reject(partial, "result file already finished");
@@ -399,6 +409,25 @@ struct ResultFile::Impl {
     create_extendible(group.get(), dataset::field_displacement, {1, n_nodes, 2}, true, partial,
                       {1, nodes_per_chunk, 2});
     if (n_modes > 0) create_extendible(group.get(), dataset::field_spectrum, {1, n_modes}, true, partial);
+    if (!has_stress) return;
+    const hsize_t cells_per_chunk = std::min<hsize_t>(n_cells, kMaxNodesPerChunk);
+    create_extendible(group.get(), dataset::field_cauchy_stress, {1, n_cells, kStressComponents}, true, partial,
+                      {1, cells_per_chunk, kStressComponents});
+    for (const auto& [name, series] : kCellScalars)
+      create_extendible(group.get(), name, {1, n_cells}, true, partial, {1, cells_per_chunk});
+  }
+  // The stress fields of one call agree with the mesh (or the first call) and with the file.
+  void check_stress(const StressFields& stress, bool first) {
+    if (first) {
+      has_stress = !stress.empty();
+      if (n_cells == 0) n_cells = stress.cauchy_stress.size() / kStressComponents;
+    }
+    if (stress.empty() != !has_stress) reject(partial, "append_field with stress fields at some calls only");
+    if (!has_stress) return;
+    bool sizes = stress.cauchy_stress.size() == kStressComponents * n_cells;
+    for (const auto& [name, series] : kCellScalars) sizes = sizes && (stress.*series).size() == n_cells;
+    if (!sizes)
+      reject(partial, "append_field with stress fields of another cell count than " + std::to_string(n_cells));
   }
 };
 
@@ -450,11 +479,14 @@ ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique
   if (link_exists(id, dataset::mesh, file)) {
     const Handle nodes = open_dataset(id, dataset::mesh_nodes, file);
     impl_->n_nodes = extent(nodes.get(), file, dataset::mesh_nodes)[0];
+    const Handle cells = open_dataset(id, dataset::mesh_cells, file);
+    impl_->n_cells = extent(cells.get(), file, dataset::mesh_cells)[0];
   }
   if (link_exists(id, dataset::fields, file) && link_exists(id, dataset::field_spectrum, file)) {
     const Handle spectrum = open_dataset(id, dataset::field_spectrum, file);
     impl_->n_modes = extent(spectrum.get(), file, dataset::field_spectrum)[1];
   }
+  impl_->has_stress = link_exists(id, dataset::fields, file) && link_exists(id, dataset::field_cauchy_stress, file);
   impl_->flush();
 }
 
@@ -529,6 +561,7 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
+  impl_->n_cells = n_cells;
   const Handle group = open_or_create_group(impl_->id(), dataset::mesh, file);
   write_dataset(group.get(), dataset::mesh_nodes, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2},
                 mesh.nodes.data(), file);
@@ -555,12 +588,14 @@ void ResultFile::append_step(const std::map<std::string, double>& values) {
 }
 
 void ResultFile::append_field(double theta, const std::vector<double>& displacement,
-                              const std::vector<double>& spectrum) {
+                              const std::vector<double>& spectrum, const StressFields& stress) {
   if (displacement.empty() || displacement.size() % 2 != 0) {
     reject(impl_->partial, "append_field needs 2 values per node");
   }
   impl_->fix_node_count(displacement.size() / 2);
-  if (!link_exists(impl_->id(), dataset::fields, impl_->partial)) {
+  const bool first = !link_exists(impl_->id(), dataset::fields, impl_->partial);
+  impl_->check_stress(stress, first);
+  if (first) {
     impl_->n_modes = spectrum.size();
     impl_->create_fields();
   } else if (spectrum.size() != impl_->n_modes) {
@@ -570,6 +605,11 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
   append_row(impl_->id(), dataset::field_theta, &theta, impl_->partial);
   append_row(impl_->id(), dataset::field_displacement, displacement.data(), impl_->partial);
   if (!spectrum.empty()) append_row(impl_->id(), dataset::field_spectrum, spectrum.data(), impl_->partial);
+  if (!stress.empty()) {
+    append_row(impl_->id(), dataset::field_cauchy_stress, stress.cauchy_stress.data(), impl_->partial);
+    for (const auto& [name, series] : kCellScalars)
+      append_row(impl_->id(), name, (stress.*series).data(), impl_->partial);
+  }
   impl_->flush();
 }
 
@@ -758,6 +798,15 @@ std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
 
 std::vector<double> ResultReader::spectrum(std::size_t stored_index) const {
   return read_row(impl_->file.get(), dataset::field_spectrum, stored_index, impl_->path);
+}
+
+StressFields ResultReader::stress(std::size_t stored_index) const {
+  StressFields stress;
+  if (!has(dataset::field_cauchy_stress)) return stress;
+  const hid_t id = impl_->file.get();
+  stress.cauchy_stress = read_row(id, dataset::field_cauchy_stress, stored_index, impl_->path);
+  for (const auto& [name, series] : kCellScalars) stress.*series = read_row(id, name, stored_index, impl_->path);
+  return stress;
 }
 
 RunCheckpoint ResultReader::checkpoint() const {

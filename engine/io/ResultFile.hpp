@@ -18,6 +18,10 @@
 //   /fields/displacement    double   [n_stored][n_nodes][2]
 //   /fields/spectrum        double   [n_stored][n_modes]  |h_m|^2 of u_y along the top surface,
 //                                    m = 1 .. n_modes (only when the spectrum is computed)
+//   /fields/cauchy_stress   double   [n_stored][n_cells][4]  sigma_xx, sigma_yy, sigma_xy, sigma_zz
+//   /fields/pressure, /fields/von_mises, /fields/elastic_J, /fields/growth
+//                           double   [n_stored][n_cells]  the stress state at each cell's centre
+//                                    (StressFields below; written by a run with every field)
 //   /bifurcation/<name>     double   [n]           probes of the unfolded branch (theta, and
 //                                    negative_eigenvalue: NaN where positive definite)
 //   /newton/{step,iteration,residual}  double [n]  ||R||_2 of every iterate of the solve that
@@ -64,6 +68,18 @@ std::string checkpoint_path_for(const std::string& result_path);  // "<path>.che
 // detectable when HDF5_USE_FILE_LOCKING=FALSE).
 bool result_being_written(const std::string& result_path);
 
+// The stress state of every cell at one stored field, global cell order (docs/observables.md,
+// Stress fields; engine/material/CauchyStress.hpp). Units of stress: the moduli's (the scene's E).
+struct StressFields {
+  std::vector<double> cauchy_stress;  // 4 per cell: sigma_xx, sigma_yy, sigma_xy, sigma_zz
+  std::vector<double> pressure;       // 1 per cell: -(sigma_xx + sigma_yy + sigma_zz) / 3
+  std::vector<double> von_mises;      // 1 per cell: sqrt(3/2 s : s), s the 3-D deviator
+  std::vector<double> elastic_J;      // 1 per cell: J_e = det F_e
+  std::vector<double> growth;         // 1 per cell: J_g = det F_g (theta in the gray matter, 1 in the white)
+
+  bool empty() const { return cauchy_stress.empty(); }
+};
+
 struct MeshArrays {
   std::vector<double> nodes;         // 2 per node
   std::vector<std::int64_t> cells;   // 4 per cell
@@ -90,9 +106,11 @@ class ResultFile {
   // Appends one value per named series under /steps/ (all series must be appended together,
   // with the same set of names at every step); the file is flushed after each call.
   void append_step(const std::map<std::string, double>& values);
-  // Appends a displacement field (2 values per node, global order) under /fields/, and the
-  // spectrum at that step when given (the same length at every call; empty = none).
-  void append_field(double theta, const std::vector<double>& displacement, const std::vector<double>& spectrum = {});
+  // Appends a displacement field (2 values per node, global order) under /fields/, the spectrum
+  // at that step when given (the same length at every call; empty = none), and the stress
+  // fields when given (one row per mesh cell; given at every call or at none).
+  void append_field(double theta, const std::vector<double>& displacement, const std::vector<double>& spectrum = {},
+                    const StressFields& stress = {});
   // The cells (4 per cell) and regions of the seam-cut view for ParaView (engine/io/XdmfIndex.hpp,
   // write_view_file), /viz/cells and /viz/region.
   void write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region);
@@ -141,6 +159,7 @@ class ResultReader {
   std::vector<double> field_thetas() const;
   std::vector<double> displacement(std::size_t stored_index) const;  // 2 per node
   std::vector<double> spectrum(std::size_t stored_index) const;      // |h_m|^2, m = 1, 2, ...
+  StressFields stress(std::size_t stored_index) const;               // empty if the file has none
   std::map<std::string, double> timings() const;
   // The checkpoint-only parts of a "<path>.checkpoint" file (throws if it is not one).
   RunCheckpoint checkpoint() const;

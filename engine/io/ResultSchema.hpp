@@ -24,6 +24,14 @@ inline constexpr char fields[] = "/fields";
 inline constexpr char field_theta[] = "/fields/theta";
 inline constexpr char field_displacement[] = "/fields/displacement";
 inline constexpr char field_spectrum[] = "/fields/spectrum";
+// The stress state of every cell at each stored field, at the cell's centre (docs/observables.md,
+// Stress fields): [n_stored][n_cells][4] sigma_xx, sigma_yy, sigma_xy, sigma_zz; the others
+// [n_stored][n_cells].
+inline constexpr char field_cauchy_stress[] = "/fields/cauchy_stress";
+inline constexpr char field_pressure[] = "/fields/pressure";
+inline constexpr char field_von_mises[] = "/fields/von_mises";
+inline constexpr char field_elastic_J[] = "/fields/elastic_J";
+inline constexpr char field_growth[] = "/fields/growth";
 inline constexpr char bifurcation[] = "/bifurcation";
 inline constexpr char bifurcation_theta[] = "/bifurcation/theta";
 inline constexpr char bifurcation_negative_eigenvalue[] = "/bifurcation/negative_eigenvalue";
@@ -45,6 +53,12 @@ inline constexpr char view_cells[] = "/viz/cells";                // [n_cells][4
 inline constexpr char view_region[] = "/viz/region";              // [n_cells] 0 white, 1 gray matter
 inline constexpr char view_points[] = "/viz/points";              // <k>: [n_view_nodes][2] deformed positions
 inline constexpr char view_displacement[] = "/viz/displacement";  // <k>: [n_view_nodes][2]
+// <k>: [n_cells][6] sigma_xx, sigma_yy, sigma_zz, sigma_xy, 0, 0 (a symmetric tensor in VTK's order)
+inline constexpr char view_cauchy_stress[] = "/viz/cauchy_stress";
+inline constexpr char view_pressure[] = "/viz/pressure";  // <k>: [n_cells], and so on
+inline constexpr char view_von_mises[] = "/viz/von_mises";
+inline constexpr char view_elastic_J[] = "/viz/elastic_J";
+inline constexpr char view_growth[] = "/viz/growth";
 }  // namespace dataset
 
 // The series under /steps/, one value per accepted growth step.
@@ -144,7 +158,8 @@ inline constexpr const char* phases[] = {"total",
                                          "bifurcation",
                                          "direct_analysis",
                                          "direct_factorization",
-                                         "direct_solve"};
+                                         "direct_solve",
+                                         "stress_fields"};
 inline constexpr char term_prefix[] = "term_";
 }  // namespace timing
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +17,27 @@
 namespace gyrify {
 
 namespace {
+
+// The cell attributes of every stored step: the stress state (StressFields) in the view file.
+// The Cauchy stress is written as a symmetric tensor in VTK's order (xx, yy, zz, xy, yz, xz),
+// which ParaView shows with its components named and can take to its tensor filters.
+struct CellAttribute {
+  const char* group;                          // in the view file, one dataset per stored step
+  const char* type;                           // XDMF AttributeType
+  std::vector<double> StressFields::*series;  // the one-value-per-cell source; nullptr: the stress tensor
+};
+constexpr std::size_t kTensorComponents = 6;
+const CellAttribute kCellAttributes[] = {{schema::dataset::view_cauchy_stress, "Tensor6", nullptr},
+                                         {schema::dataset::view_pressure, "Scalar", &StressFields::pressure},
+                                         {schema::dataset::view_von_mises, "Scalar", &StressFields::von_mises},
+                                         {schema::dataset::view_elastic_J, "Scalar", &StressFields::elastic_J},
+                                         {schema::dataset::view_growth, "Scalar", &StressFields::growth}};
+
+// The attribute's name: its view group's last part ("/viz/pressure" -> "pressure").
+std::string attribute_name(const char* group) {
+  const std::string g = group;
+  return g.substr(g.rfind('/') + 1);
+}
 
 std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::string& dims, const char* type,
                 int precision) {
@@ -46,8 +68,13 @@ std::string xdmf_text(const XdmfLayout& l) {
       << hdf(l, schema::view_field_path(schema::dataset::view_displacement, k), nn + " 2", "Float", 8)
       << "</Attribute>\n"
       << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << hdf(l, schema::dataset::view_region, nc, "Int", 4) << "</Attribute>\n"
-      << "   </Grid>\n";
+      << hdf(l, schema::dataset::view_region, nc, "Int", 4) << "</Attribute>\n";
+    for (const CellAttribute& a : kCellAttributes) {
+      const std::string dims = a.series ? nc : nc + " " + std::to_string(kTensorComponents);
+      x << "    <Attribute Name=\"" << attribute_name(a.group) << "\" AttributeType=\"" << a.type
+        << "\" Center=\"Cell\">" << hdf(l, schema::view_field_path(a.group, k), dims, "Float", 8) << "</Attribute>\n";
+    }
+    x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   return x.str();
@@ -72,7 +99,9 @@ namespace {
 // has no room for: a write that fails half-way leaves HDF5 in a state in which even its shutdown
 // at the end of the program crashes, and the view is optional.
 void check_room(const std::string& view, std::size_t nodes, std::size_t cells, std::size_t stored) {
-  const double bytes = 1.1 * (32.0 * double(nodes) * double(stored) + 36.0 * double(cells)) + double(1 << 20);
+  const double per_cell = double(kTensorComponents + std::size(kCellAttributes) - 1);  // the tensor, the scalars
+  const double per_step = 32.0 * double(nodes) + 8.0 * per_cell * double(cells);
+  const double bytes = 1.1 * (per_step * double(stored) + 36.0 * double(cells)) + double(1 << 20);
   std::error_code error;
   const std::filesystem::path dir = std::filesystem::absolute(view).parent_path();
   double room = double(std::filesystem::space(dir, error).available);
@@ -85,6 +114,30 @@ void check_room(const std::string& view, std::size_t nodes, std::size_t cells, s
     std::snprintf(text, sizeof text, "%s: not written, it needs about %.1f MB and there is room for %.1f MB",
                   view.c_str(), bytes / 1e6, room / 1e6);
     throw std::runtime_error(text);
+  }
+}
+}  // namespace
+
+namespace {
+// The stress state of stored field k as the view's cell attributes.
+void write_view_stress(ResultFile& out, const StressFields& stress, std::size_t k) {
+  if (stress.empty()) throw std::runtime_error("the result has no stress fields");
+  const std::size_t cells = stress.pressure.size();
+  for (const CellAttribute& a : kCellAttributes) {
+    if (a.series != nullptr) {
+      out.write_array(schema::view_field_path(a.group, k), {cells}, stress.*a.series);
+      continue;
+    }
+    std::vector<double> tensor(kTensorComponents * cells, 0.0);
+    for (std::size_t c = 0; c < cells; ++c) {
+      const double* sigma = &stress.cauchy_stress[4 * c];  // xx, yy, xy, zz
+      double* t = &tensor[kTensorComponents * c];          // xx, yy, zz, xy, yz, xz
+      t[0] = sigma[0];
+      t[1] = sigma[1];
+      t[2] = sigma[3];
+      t[3] = sigma[2];
+    }
+    out.write_array(schema::view_field_path(a.group, k), {cells, kTensorComponents}, tensor);
   }
 }
 }  // namespace
@@ -108,6 +161,7 @@ void write_view_file(const std::string& result_path, const std::vector<std::int6
         }
       out.write_array(schema::view_field_path(schema::dataset::view_points, k), {source.size(), 2}, x_view);
       out.write_array(schema::view_field_path(schema::dataset::view_displacement, k), {source.size(), 2}, u_view);
+      write_view_stress(out, result.stress(k), k);
     }
     out.finish();
   } catch (const std::exception&) {

@@ -5,7 +5,9 @@
 //   geometry     /viz/points/<k>, the deformed positions of the view's nodes, XY
 //   topology     /viz/cells, quadrilaterals
 //   attributes   displacement (nodes, 2 components, cm), region (/viz/region, cells: 0 white,
-//                1 gray matter)
+//                1 gray matter), and the stress state of each cell (cells, /viz/<name>/<k>, the
+//                result's /fields/<name>, docs/observables.md, Stress fields): cauchy_stress
+//                (Tensor6: xx, yy, zz, xy, yz = xz = 0), pressure, von_mises, elastic_J, growth
 // Both are written after the result is finished and renamed: a failure to write them (a full
 // disk) costs the result nothing.
 // Every reference is a plain HDF5 dataset: ParaView 5.11's default XDMF reader (Xdmf3ReaderS)
@@ -38,7 +40,8 @@ std::string view_path_for(const std::string& h5_path);
 // The view file of the finished result `result_path`, through "<view>.partial" renamed into
 // place: the view's cells and the mesh's regions, and for every stored field k the displacement
 // and deformed position of each view node (view node i: mesh node source[i], reference position
-// reference[2i], reference[2i+1]). Throws std::runtime_error, its temporary removed.
+// reference[2i], reference[2i+1]) and the stress state of each cell (the view's cells are the
+// mesh's, in its order). Throws std::runtime_error, its temporary removed.
 void write_view_file(const std::string& result_path, const std::vector<std::int64_t>& source,
                      const std::vector<double>& reference, const std::vector<std::int64_t>& cells);
 

@@ -5,6 +5,9 @@
 //         psi = mu/2 (tr(F_e^T F_e) - 2 - 2 ln J_e) + lambda/2 (ln J_e)^2
 //   P_e   first Piola stress, P_e = dpsi/dF_e = mu (F_e - F_e^-T) + lambda ln(J_e) F_e^-T
 //   A_e   tangent, A_e = dP_e/dF_e (index layout: Tensor2.hpp)
+//   P_e_zz the out-of-plane stress that holds F_zz = 1: the same law in 3-D,
+//         psi = mu/2 (tr(F_e^T F_e) - 3 - 2 ln J_e) + lambda/2 (ln J_e)^2 with F_e_zz = 1, gives
+//         P_e_zz = mu (F_zz - 1/F_zz) + lambda ln(J_e) / F_zz = lambda ln J_e
 // Everything is evaluated from H_e = F_e - I, without cancellation near F_e = I; the element
 // kernel (engine/assembly/QuadElement.cpp) evaluates the law through `at`, the one place its
 // formulas are written. Knows nothing of meshes, ranks or Trilinos.
@@ -24,6 +27,7 @@ struct NeoHookeanPoint {
   Mat2 stress{};             // P_e (when asked for)
   Mat2 inverse_transpose{};  // T = F_e^-T (when the tangent is asked for)
   double c1 = 0.0;           // mu - lambda ln J_e (when the tangent is asked for)
+  double stress_zz = 0.0;    // P_e_zz (when the out-of-plane stress is asked for)
 };
 
 struct NeoHookean {
@@ -40,7 +44,7 @@ struct NeoHookean {
   // A_e(F_e) = dP_e/dF_e; requires J_e > 0.
   Tangent2 tangent(const Mat2& F_e) const;
 
-  enum Parts : unsigned { kEnergy = 1u, kStress = 2u, kTangent = 4u };
+  enum Parts : unsigned { kEnergy = 1u, kStress = 2u, kTangent = 4u, kOutOfPlaneStress = 8u };
   // The parts asked for (a bitwise OR of Parts) at H_e = F_e - I; requires J_e > 0.
   inline NeoHookeanPoint at(const Mat2& H_e, unsigned parts) const;
 };
@@ -61,6 +65,7 @@ inline NeoHookeanPoint NeoHookean::at(const Mat2& H, unsigned parts) const {
     const double dev = (exx - eyy) * (exx - eyy) + (exy + eyx) * (exy + eyx);
     p.energy = 0.5 * mu * dev + mu * x_minus_log1p(x, lnJ) + 0.5 * lambda * lnJ * lnJ;
   }
+  if (parts & kOutOfPlaneStress) p.stress_zz = lambda * lnJ;
   if (!(parts & (kStress | kTangent))) return p;
   const double invJ = 1.0 / (1.0 + x);
   if (parts & kStress) {

@@ -70,6 +70,10 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
     r.curvatures = ck.step_series(step::mean_sq_curvature);
   }
   r.stored_thetas = ck.field_thetas();
+  if (!r.stored_thetas.empty() && !ck.has(schema::dataset::field_cauchy_stress))
+    throw std::runtime_error(path +
+                             ": the checkpoint's fields have no stress fields (an earlier version; remove it "
+                             "to start over)");
   try {
     r.resumed_at = ck.string_attribute(attribute::resumed_at);
   } catch (const std::exception&) {  // the first resumption
@@ -126,8 +130,9 @@ void RunRecorder::append_step(const Scene& scene, const StepRecord& rec, const S
   file_.append_newton_history(rec.index, rec.outcome.residual_history);
 }
 
-void RunRecorder::append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum) {
-  file_.append_field(theta, field, spectrum);
+void RunRecorder::append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum,
+                               const StressFields& stress) {
+  file_.append_field(theta, field, spectrum, stress);
 }
 
 void RunRecorder::write_checkpoint(const RunCheckpoint& state) { file_.write_checkpoint(state); }

@@ -28,7 +28,8 @@ struct Resumption {
   std::vector<double> stored_thetas;       // /fields/theta so far
   std::string resumed_at;                  // the earlier resumptions
 };
-// The checkpoint of `output`, if there is one; throws if it is of another scene.
+// The checkpoint of `output`, if there is one; throws if it is of another scene, or holds stored
+// fields without their stress fields (written by an earlier version).
 std::optional<Resumption> read_resumption(const std::string& output, const Scene& scene);
 // The /status of `output` when it is a finished result (no checkpoint beside it, not "running")
 // whose scene_hash is `hash` (this scene and program version, engine/scene/SceneHash.hpp): what
@@ -58,7 +59,8 @@ class RunRecorder {
   // One accepted step under /steps/ (with contact: the active node-segment pairs) and its
   // Newton history under /newton/.
   void append_step(const Scene& scene, const StepRecord& rec, const StepObservations& obs, double active_contacts);
-  void append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum);
+  void append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum,
+                    const StressFields& stress);
   void write_checkpoint(const RunCheckpoint& state);
   void record_bifurcation(const BifurcationEstimate& estimate);
   void record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& summary);
