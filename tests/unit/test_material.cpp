@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/material/CauchyStress.hpp"
 #include "engine/material/GrowthTensor.hpp"
 #include "engine/material/NeoHookean.hpp"
 
@@ -269,6 +270,95 @@ TEST(NeoHookean, SpecUniformGrowthTractionFree) {
       }
     }
   }
+}
+
+// ---- the Cauchy stress of the elastic part (engine/material/CauchyStress.hpp) -------------------
+
+Mat2 transpose(const Mat2& A) { return {A[0], A[2], A[1], A[3]}; }
+
+// The closed form of the law's Cauchy stress, written independently of NeoHookean::at:
+//   sigma = (mu (F F^T - I) + lambda ln J I) / J,  sigma_zz = lambda ln J / J  (F_zz = 1).
+struct ClosedForm {
+  Mat2 sigma;
+  double zz;
+};
+ClosedForm closed_form_cauchy(const NeoHookean& law, const Mat2& F) {
+  const double J = det(F), lnJ = std::log(J);
+  const Mat2 B = mul(F, transpose(F));
+  return {{(law.mu * (B[0] - 1.0) + law.lambda * lnJ) / J, law.mu * B[1] / J, law.mu * B[2] / J,
+           (law.mu * (B[3] - 1.0) + law.lambda * lnJ) / J},
+          law.lambda * lnJ / J};
+}
+
+// von Mises from the full 3 x 3 stress, sqrt(3/2 s_ij s_ij), and the pressure -tr(sigma)/3.
+double von_mises_3x3(const Mat2& sigma, double zz) {
+  const double S[3][3] = {{sigma[0], sigma[1], 0.0}, {sigma[2], sigma[3], 0.0}, {0.0, 0.0, zz}};
+  const double p = (S[0][0] + S[1][1] + S[2][2]) / 3.0;
+  double ss = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double s = S[i][j] - (i == j ? p : 0.0);
+      ss += s * s;
+    }
+  return std::sqrt(1.5 * ss);
+}
+
+TEST(CauchyStress, SymmetricAndEqualToTheClosedForm) {
+  double worst = 0.0;
+  for (const NeoHookean& law : {kGray, kWhite}) {
+    for (const Mat2& F : test_gradients()) {
+      const CauchyStress c = cauchy_stress(law, {F[0] - 1.0, F[1], F[2], F[3] - 1.0});
+      const ClosedForm ref = closed_form_cauchy(law, F);
+      const double scale = norm(ref.sigma) + std::fabs(ref.zz) + 1e-300;
+      EXPECT_NEAR(c.sigma[1], c.sigma[2], 1e-14 * scale) << "sigma_xy = sigma_yx";
+      worst = std::max(worst, rel_err(c.sigma, ref.sigma));
+      EXPECT_LT(rel_err(c.sigma, ref.sigma), 1e-12) << "F = " << F[0] << " " << F[1] << " " << F[2] << " " << F[3];
+      EXPECT_NEAR(c.sigma_zz, ref.zz, 1e-12 * scale);
+      EXPECT_NEAR(c.J_e, det(F), 1e-14 * det(F));
+      EXPECT_NEAR(c.pressure(), -(ref.sigma[0] + ref.sigma[3] + ref.zz) / 3.0, 1e-12 * scale);
+      EXPECT_NEAR(c.von_mises(), von_mises_3x3(ref.sigma, ref.zz), 1e-12 * scale);
+      // By definition sigma = P F^T / J of the law's P.
+      const Mat2 P = law.stress(F);
+      Mat2 PFt = mul(P, transpose(F));
+      for (double& v : PFt) v /= det(F);
+      EXPECT_LT(rel_err(c.sigma, PFt), 1e-12);
+    }
+  }
+  std::printf("[ info ] Cauchy stress vs closed form: max rel err %.3e\n", worst);
+}
+
+TEST(CauchyStress, ZeroAtIdentityAndFrameIndifferent) {
+  const CauchyStress zero = cauchy_stress(kGray, {0.0, 0.0, 0.0, 0.0});
+  for (double v : zero.sigma) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(zero.sigma_zz, 0.0);
+  EXPECT_EQ(zero.J_e, 1.0);
+  EXPECT_EQ(zero.von_mises(), 0.0);
+  // sigma(R F) = R sigma(F) R^T; sigma_zz, pressure, von Mises and J_e do not change.
+  for (const Mat2& F : test_gradients()) {
+    const CauchyStress c = cauchy_stress(kGray, {F[0] - 1.0, F[1], F[2], F[3] - 1.0});
+    const Mat2 R = rotation(0.7), RF = mul(R, F);
+    const CauchyStress r = cauchy_stress(kGray, {RF[0] - 1.0, RF[1], RF[2], RF[3] - 1.0});
+    const Mat2 RsRt = mul(mul(R, c.sigma), transpose(R));
+    const double scale = norm(c.sigma) + std::fabs(c.sigma_zz) + kGray.mu + kGray.lambda;
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(r.sigma[k], RsRt[k], 1e-13 * scale);
+    EXPECT_NEAR(r.sigma_zz, c.sigma_zz, 1e-13 * scale);
+    EXPECT_NEAR(r.pressure(), c.pressure(), 1e-13 * scale);
+    EXPECT_NEAR(r.von_mises(), c.von_mises(), 1e-12 * scale);
+  }
+}
+
+// Near F_e = I the stress is linear elasticity, sigma = 2 mu eps + lambda tr(eps) I with
+// eps = sym H, sigma_zz = lambda tr(eps), to a relative O(|H|). At |H| = 1e-10 a stress formed
+// from F F^T - I would keep only about six digits; the one from H keeps them all.
+TEST(CauchyStress, AccurateForSmallStrain) {
+  const double eps = 1e-10;
+  const Mat2 H = {0.3 * eps, 0.7 * eps, -0.2 * eps, -0.5 * eps};
+  const double exy = 0.5 * (H[1] + H[2]), tr = H[0] + H[3];
+  const double mu = kGray.mu, lam = kGray.lambda;
+  const Mat2 linear = {2.0 * mu * H[0] + lam * tr, 2.0 * mu * exy, 2.0 * mu * exy, 2.0 * mu * H[3] + lam * tr};
+  const CauchyStress c = cauchy_stress(kGray, H);
+  EXPECT_LT(rel_err(c.sigma, linear), 1e-8);
+  EXPECT_NEAR(c.sigma_zz, lam * tr, 1e-8 * std::fabs(lam * tr));
 }
 
 }  // namespace

@@ -358,5 +358,44 @@ TEST(QuadElement, SpecUniformGrowthHasNoVerticalForces) {
   }
 }
 
+// A homogeneous deformation has the same stress everywhere: the cell's centre stress is the law's
+// at F_e = F0 F_g^-1, on any cell shape; the growth of the cell is J_g.
+TEST(QuadElement, CellStressOfAHomogeneousDeformationIsThePointStress) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> U(-0.5, 0.5);
+  for (const CellCoords& X : {kQuadA, kQuadB}) {
+    for (const Case& c : kCases) {
+      const GrowthTensor g{c.theta};
+      for (int n = 0; n < 10; ++n) {
+        const Mat2 F0 = {1.0 + U(rng), U(rng), U(rng), 1.0 + U(rng)};
+        if (det(F0) < 0.1) continue;
+        const CellVector u = homogeneous(X, F0, U(rng), U(rng));
+        const Mat2 H = centre_gradient(X, u);
+        EXPECT_LT(rel_err(H, {F0[0] - 1.0, F0[1], F0[2], F0[3] - 1.0}), 1e-12);
+        const CellStress s = cell_stress(X, u, *c.law, g);
+        const Mat2 F_e = mul(F0, g.inverse());
+        const CauchyStress ref = cauchy_stress(*c.law, {F_e[0] - 1.0, F_e[1], F_e[2], F_e[3] - 1.0});
+        EXPECT_LT(rel_err(s.cauchy.sigma, ref.sigma), 1e-11) << c.name;
+        EXPECT_NEAR(s.cauchy.sigma_zz, ref.sigma_zz, 1e-11 * (norm(ref.sigma) + std::fabs(ref.sigma_zz)));
+        EXPECT_NEAR(s.cauchy.J_e, det(F_e), 1e-12 * det(F_e));
+        EXPECT_EQ(s.J_g, c.theta);
+      }
+    }
+  }
+}
+
+// The bilinear mode u = a xi eta (the element's bending mode) strains the Gauss points but not
+// the cell's centre: no stress there.
+TEST(QuadElement, BendingModeLeavesTheCentreUnstressed) {
+  const CellCoords X = {0.0, 0.0, 2.0, 0.0, 2.0, 1.0, 0.0, 1.0};
+  const double xi_eta[4] = {1.0, -1.0, 1.0, -1.0};  // at the nodes (-1,-1), (1,-1), (1,1), (-1,1)
+  CellVector u{};
+  for (int a = 0; a < 4; ++a) u[2 * a] = 0.01 * xi_eta[a];
+  for (double h : centre_gradient(X, u)) EXPECT_EQ(h, 0.0);
+  const CellStress s = cell_stress(X, u, kGray, GrowthTensor{1.0});
+  for (double v : s.cauchy.sigma) EXPECT_EQ(v, 0.0);
+  EXPECT_GT(eval(X, u, kGray, 1.0, kEnergy).energy, 0.0);  // the Gauss points are strained
+}
+
 }  // namespace
 }  // namespace gyrify

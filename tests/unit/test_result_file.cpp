@@ -252,6 +252,87 @@ TEST_F(ResultFileTest, SpectrumStoredWithTheFields) {
   EXPECT_THROW(without.append_field(1.1, field(1.1), {1.0}), std::runtime_error);
 }
 
+// The stress fields of the small mesh's two cells, distinct per value.
+StressFields stress(double scale) {
+  StressFields s;
+  s.cauchy_stress = {-scale, 0.5 * scale, 0.25, -0.125 * scale, 1.0, 2.0, 3.0, 4.0 * scale};
+  s.pressure = {0.1 * scale, -0.2};
+  s.von_mises = {0.3, 0.4 * scale};
+  s.elastic_J = {0.9, 1.0};
+  s.growth = {1.0, 1.0 + scale};
+  return s;
+}
+
+void expect_same_stress(const StressFields& a, const StressFields& b) {
+  EXPECT_EQ(a.cauchy_stress, b.cauchy_stress);
+  EXPECT_EQ(a.pressure, b.pressure);
+  EXPECT_EQ(a.von_mises, b.von_mises);
+  EXPECT_EQ(a.elastic_J, b.elastic_J);
+  EXPECT_EQ(a.growth, b.growth);
+}
+
+// Stored with every field, one row per cell, kept by a checkpoint and continued after a resume.
+TEST_F(ResultFileTest, StressFieldsStoredWithTheFieldsAndContinuedAfterAResume) {
+  {
+    ResultFile out(path_);
+    out.write_mesh(small_mesh());
+    out.append_field(1.0, field(1.0), {}, stress(1.0));
+    StressFields three_cells = stress(2.0);
+    three_cells.pressure.push_back(0.0);
+    EXPECT_THROW(out.append_field(1.5, field(1.5), {}, three_cells), std::runtime_error);
+    EXPECT_THROW(out.append_field(1.5, field(1.5)), std::runtime_error);  // at every field or none
+    RunCheckpoint state;
+    state.last_theta = 1.0;
+    state.displacement = field(1.0);
+    out.write_checkpoint(state);
+  }
+  {
+    ResultFile resumed(path_, ResultFile::Resume{});
+    resumed.append_field(1.5, field(1.5), {}, stress(2.0));
+    resumed.finish();
+  }
+  const ResultReader in(path_);
+  EXPECT_EQ(in.field_thetas(), (std::vector<double>{1.0, 1.5}));
+  expect_same_stress(in.stress(0), stress(1.0));
+  expect_same_stress(in.stress(1), stress(2.0));
+  EXPECT_THROW(in.stress(2), std::runtime_error);
+  EXPECT_EQ(in.array("/fields/cauchy_stress").size(), 2u * 2u * 4u);
+
+  ResultFile without((dir_ / "none.h5").string());  // none at the first field: none ever
+  without.write_mesh(small_mesh());
+  without.append_field(1.0, field(1.0));
+  EXPECT_THROW(without.append_field(1.1, field(1.1), {}, stress(1.0)), std::runtime_error);
+  without.finish();
+  EXPECT_TRUE(ResultReader((dir_ / "none.h5").string()).stress(0).empty());
+}
+
+// The view file carries the stress state of each stored step as cell attributes: the Cauchy
+// stress as a symmetric tensor in VTK's order (xx, yy, zz, xy, yz, xz), the rest as they are.
+TEST_F(ResultFileTest, ViewFileCarriesTheStressFields) {
+  {
+    ResultFile out(path_);
+    out.write_mesh(small_mesh());
+    out.append_field(1.0, field(1.0), {}, stress(1.0));
+    out.append_field(1.5, field(1.5), {}, stress(2.0));
+    out.finish();
+  }
+  const std::vector<std::int64_t> source = {0, 1, 2, 3, 4, 5};
+  const MeshArrays mesh = small_mesh();
+  write_view_file(path_, source, mesh.nodes, mesh.cells);
+  const ResultReader view(view_path_for(path_));
+  for (std::size_t k = 0; k < 2; ++k) {
+    const StressFields s = stress(k == 0 ? 1.0 : 2.0);
+    const std::string step = k == 0 ? "/000000" : "/000001";
+    const std::vector<double>& c = s.cauchy_stress;
+    EXPECT_EQ(view.array("/viz/cauchy_stress" + step),
+              (std::vector<double>{c[0], c[1], c[3], c[2], 0.0, 0.0, c[4], c[5], c[7], c[6], 0.0, 0.0}));
+    EXPECT_EQ(view.array("/viz/pressure" + step), s.pressure);
+    EXPECT_EQ(view.array("/viz/von_mises" + step), s.von_mises);
+    EXPECT_EQ(view.array("/viz/elastic_J" + step), s.elastic_J);
+    EXPECT_EQ(view.array("/viz/growth" + step), s.growth);
+  }
+}
+
 TEST_F(ResultFileTest, SecondWriterToTheSameFileIsRefusedAndTheFirstIsKept) {
   ResultFile first(path_);
   first.append_step({{"theta", 1.0}});
@@ -328,6 +409,14 @@ TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
   EXPECT_EQ(count("run.h5:/viz/points/000001<"), 1u);
   EXPECT_EQ(count("run.h5:/viz/displacement/000001<"), 1u);
   EXPECT_EQ(count("Dimensions=\"6 2\""), 4u);
+  // The stress state of each cell, per step (docs/observables.md, Stress fields).
+  EXPECT_EQ(count("<Attribute Name=\"cauchy_stress\" AttributeType=\"Tensor6\" Center=\"Cell\">"), 2u);
+  EXPECT_EQ(count("run.h5:/viz/cauchy_stress/000001<"), 1u);
+  EXPECT_EQ(count("Dimensions=\"2 6\""), 2u);
+  for (const char* name : {"pressure", "von_mises", "elastic_J", "growth"}) {
+    EXPECT_EQ(count(std::string("<Attribute Name=\"") + name + "\" AttributeType=\"Scalar\" Center=\"Cell\">"), 2u);
+    EXPECT_EQ(count(std::string("run.h5:/viz/") + name + "/000000<"), 1u) << name;
+  }
   EXPECT_EQ(count("Function"), 0u);
   EXPECT_EQ(count("HyperSlab"), 0u);
   EXPECT_EQ(count("NumberOfElements=\"2\""), 2u);
