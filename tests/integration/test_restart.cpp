@@ -1,8 +1,9 @@
 // Checkpoint and restart of a run (apps/Simulation.hpp): a run stopped by SIGTERM mid-schedule
 // checkpoints and exits with 4, leaving only its .partial file; a run killed by SIGKILL leaves its
 // last periodic checkpoint. Either way `gyrify run --resume` must end with the same result file
-// as the uninterrupted run: every step series, field, Newton history and result attribute equal
-// to the last bit (the continuation is deterministic for a given number of ranks).
+// as the uninterrupted run: every step series, field (the stress fields too), Newton history and
+// result attribute equal to the last bit (the continuation is deterministic for a given number of
+// ranks).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -75,6 +76,14 @@ void expect_same_result(const std::string& reference, const std::string& resumed
   for (std::size_t k = 0; k < a.field_thetas().size(); ++k) {
     expect_same_vector(a.displacement(k), b.displacement(k), "/fields/displacement[" + std::to_string(k) + "]");
     expect_same_vector(a.spectrum(k), b.spectrum(k), "/fields/spectrum[" + std::to_string(k) + "]");
+    const gyrify::StressFields sa = a.stress(k), sb = b.stress(k);
+    EXPECT_FALSE(sa.empty());
+    const std::string at = "[" + std::to_string(k) + "]";
+    expect_same_vector(sa.cauchy_stress, sb.cauchy_stress, "/fields/cauchy_stress" + at);
+    expect_same_vector(sa.pressure, sb.pressure, "/fields/pressure" + at);
+    expect_same_vector(sa.von_mises, sb.von_mises, "/fields/von_mises" + at);
+    expect_same_vector(sa.elastic_J, sb.elastic_J, "/fields/elastic_J" + at);
+    expect_same_vector(sa.growth, sb.growth, "/fields/growth" + at);
   }
   for (const char* n : {"/newton/step", "/newton/iteration", "/newton/residual"})
     expect_same_vector(a.array(n), b.array(n), n);
