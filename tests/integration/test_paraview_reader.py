@@ -10,7 +10,12 @@ time and checks against the HDF5 file read independently with h5py: the reader i
 every time step is there; each has the mesh's cell count, the seam's extra nodes, the bounds of
 the deformed slab computed from /mesh and /fields/displacement with the seam unwrapped, no cell
 wider than a few columns (the periodic seam's cells would span the slab), the region of every
-cell and the displacement of every node. Exit status 0 when every check passes.
+cell, the displacement of every node, and the stress state of every cell (docs/observables.md,
+Stress fields): the Cauchy stress as a 6-component symmetric tensor (xx, yy, zz, xy, yz, xz)
+equal to /fields/cauchy_stress, pressure, von_mises, elastic_J and growth equal to their
+/fields/ datasets, and those consistent with each other (pressure and von Mises from the
+components, growth theta in the gray matter and 1 in the white). Exit status 0 when every check
+passes.
 """
 import os
 import subprocess
@@ -43,6 +48,33 @@ def expected(f, k, width):
     return polys
 
 
+def stress_matches(grid, f, k, theta, region):
+    """The cell arrays of the stress state at stored field k against the HDF5 file, read by h5py;
+    the largest relative inconsistency of pressure and von Mises with the components."""
+    cells = grid.GetCellData()
+    if cells.GetArray("cauchy_stress") is None or "/fields/cauchy_stress" not in f:
+        return False, float("inf")
+    sigma = f["/fields/cauchy_stress"][k]  # xx, yy, xy, zz
+    tensor = vtk_to_numpy(cells.GetArray("cauchy_stress"))
+    ok = tensor.shape == (len(sigma), 6)
+    ok = ok and np.array_equal(tensor, np.column_stack([sigma[:, 0], sigma[:, 1], sigma[:, 3], sigma[:, 2],
+                                                        np.zeros(len(sigma)), np.zeros(len(sigma))]))
+    scalars = {}
+    for name in ("pressure", "von_mises", "elastic_J", "growth"):
+        array = cells.GetArray(name)
+        scalars[name] = vtk_to_numpy(array) if array is not None else None
+        ok = ok and scalars[name] is not None and np.array_equal(scalars[name], f["/fields/" + name][k])
+    if not ok:
+        return False, float("inf")
+    xx, yy, xy, zz = sigma.T
+    p = -(xx + yy + zz) / 3.0
+    vm = np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * xy ** 2)
+    scale = np.abs(sigma).max() + 1e-300
+    err = max(np.abs(scalars["pressure"] - p).max(), np.abs(scalars["von_mises"] - vm).max()) / scale
+    growth_ok = np.array_equal(scalars["growth"], np.where(region == 1, theta, 1.0))
+    return growth_ok and bool(np.all(scalars["elastic_J"] > 0.0)), err
+
+
 def main():
     gyrify, work = sys.argv[1], sys.argv[2]
     os.makedirs(work, exist_ok=True)
@@ -62,7 +94,7 @@ def main():
         columns = int(np.sum(np.isclose(f["/mesh/nodes"][:, 1], 0.0)))  # nodes of the bottom row
         check(len(times) == len(thetas) and np.allclose(times, thetas), f"{len(times)} times = /fields/theta")
         check(abs(thetas[-1] - 2.5) < 1e-9 and len(thetas) > 10, f"folded result to theta = {thetas[-1]:.6g}")
-        worst = 0.0
+        worst, worst_stress = 0.0, 0.0
         for k, t in enumerate(times):
             reader.UpdatePipeline(t)
             grid = servermanager.Fetch(reader)
@@ -84,8 +116,17 @@ def main():
             worst = max(worst, widest)
             if not ok or widest > 4.0:
                 check(False, f"theta = {t}: cells, nodes, positions, bounds, region, displacement, widest {widest:.2f}")
+            stress_ok, stress_err = stress_matches(grid, f, k, thetas[k], region_h5)
+            worst_stress = max(worst_stress, stress_err)
+            if not stress_ok or stress_err > 1e-13:
+                check(False, f"theta = {t}: cell arrays cauchy_stress, pressure, von_mises, elastic_J, growth "
+                      f"(inconsistency {stress_err:.2e})")
         check(worst <= 4.0, f"every time step: the widest cell spans {worst:.2f} columns (the seam's would span "
               f"{columns})")
+        check(worst_stress <= 1e-13, "every time step: the stress state of every cell as in /fields/, pressure and "
+              f"von Mises consistent with the components to {worst_stress:.1e}")
+        folded = f["/fields/von_mises"][-1][region_h5 == 1]
+        print(f"von Mises in the gray matter at theta = {times[-1]}: {folded.min():.4f} .. {folded.max():.4f}")
         print(f"{len(times)} time steps, {len(cells_h5)} cells, {grid.GetNumberOfPoints()} nodes; bounds at "
               f"theta = {times[-1]}: x {b[0]:.4f} .. {b[1]:.4f}, y {b[2]:.4f} .. {b[3]:.4f} cm")
     return 1 if failures else 0
