@@ -113,7 +113,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"solver.branch_switching",
      "After each accepted step, test the tangent stiffness for a negative eigenvalue (Anasazi, as for theta_bifurcation) and, when there is one, push the state along that unstable mode and let the energy descend (pseudo-transient stage, then Newton) to the stable branch. Meant for perfect scenes (noise off, uniform cortex), which otherwise follow the unstable flat branch past the bifurcation. Each test costs an eigenvalue solve (tens of linear solves); the tests stop after the first switch. docs/stability.md."},
     {"output.fields_every",
-     "Store the displacement field every N accepted growth steps; 0 stores the last step only. Observables (docs/physics.md, What is measured) are recorded at every step regardless."},
+     "Store the displacement field and the stress fields (docs/observables.md, Stress fields) every N accepted growth steps; 0 stores the last step only. Observables (docs/physics.md, What is measured) are recorded at every step regardless."},
     {"output.checkpoint_every",
      "Write `OUT.h5.checkpoint` every N accepted growth steps (and always on SIGTERM, SIGUSR1 or SIGINT); `gyrify run --resume` continues from it to the same result as an uninterrupted run (docs/sweeps.md). 0: only on a signal."},
     {"observables.compute",
