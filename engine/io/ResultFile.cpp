@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/io/FileRoom.hpp"
 #include "engine/io/OutputPath.hpp"
 
 namespace gyrify {
@@ -31,6 +32,18 @@ namespace {
 constexpr hsize_t kStepChunk = 256;
 constexpr hsize_t kMaxNodesPerChunk = 65536;
 constexpr unsigned kDeflateLevel = 1;
+// Room kept beyond the data of a write for HDF5's own records of it (chunk indices, object
+// headers, heaps): a write is refused unless the file may grow by its data, a whole chunk for
+// each series it starts a chunk of, kDatasetRoom for each dataset it creates, and this.
+constexpr double kRecordRoom = 32768.0;
+constexpr double kDatasetRoom = 4096.0;
+
+// The bytes of the new chunks that `added` more rows start in a series of `rows` (kStepChunk
+// values a chunk).
+double new_chunk_bytes(std::size_t rows, std::size_t added) {
+  const auto chunks = [](std::size_t r) { return (r + kStepChunk - 1) / kStepChunk; };
+  return 8.0 * double(kStepChunk) * double(chunks(rows + added) - chunks(rows));
+}
 
 // Owns one HDF5 identifier and closes it with the matching H5*close function.
 class Handle {
@@ -382,6 +395,15 @@ struct ResultFile::Impl {
     return file.get();
   }
   void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
+  // Refuses, before HDF5 starts it, a write of about `bytes` of data that the disk or the
+  // file-size limit has no room for (engine/io/FileRoom.hpp): the file stays as it was flushed.
+  void ensure_room(double bytes, const std::string& what) const { check_file_room(partial, bytes + kRecordRoom, what); }
+  // Rows of the extendible dataset `name` (its group exists) so far, 0 if there is none yet.
+  std::size_t rows(const std::string& name) const {
+    if (!link_exists(id(), name, partial)) return 0;
+    const Handle dataset = open_dataset(id(), name, partial);
+    return extent(dataset.get(), partial, name)[0];
+  }
   void fix_node_count(std::size_t n) {
     if (n_nodes != 0 && n != n_nodes) {
       reject(partial, std::to_string(n) + " nodes given, the file has " + std::to_string(n_nodes));
@@ -535,10 +557,14 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
 }
 
 void ResultFile::write_scene(const std::string& yaml_text) {
+  impl_->ensure_room(double(yaml_text.size()), dataset::scene);
   write_string_dataset(impl_->id(), dataset::scene, yaml_text, impl_->partial);
 }
 
 void ResultFile::write_provenance(const std::map<std::string, std::string>& attributes) {
+  double bytes = 0.0;
+  for (const auto& [name, text] : attributes) bytes += double(name.size() + text.size());
+  impl_->ensure_room(bytes, "the provenance");
   for (const auto& [name, text] : attributes) {
     check_name(impl_->partial, "attribute", name);
     const std::string bytes = padded(text);
@@ -551,6 +577,7 @@ void ResultFile::set_attribute(const std::string& name, const std::string& text)
 
 void ResultFile::set_attribute(const std::string& name, double value) {
   check_name(impl_->partial, "attribute", name);
+  impl_->ensure_room(8.0, "attribute " + name);
   write_attribute(impl_->id(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, impl_->partial);
 }
 
@@ -561,6 +588,8 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
+  impl_->ensure_room(8.0 * double(mesh.nodes.size() + mesh.cells.size()) + 4.0 * double(n_cells) + 3.0 * kDatasetRoom,
+                     dataset::mesh);
   impl_->n_cells = n_cells;
   const Handle group = open_or_create_group(impl_->id(), dataset::mesh, file);
   write_dataset(group.get(), dataset::mesh_nodes, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2},
@@ -574,7 +603,11 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
 
 void ResultFile::append_step(const std::map<std::string, double>& values) {
   if (values.empty()) reject(impl_->partial, "append_step without values");
-  if (impl_->step_names.empty()) {
+  const bool create = impl_->step_names.empty();
+  const std::size_t rows = create ? 0 : impl_->rows(step_path(impl_->step_names.front()));
+  impl_->ensure_room(double(values.size()) * (new_chunk_bytes(rows, 1) + (create ? kDatasetRoom : 0.0)),
+                     dataset::steps);
+  if (create) {
     impl_->create_step_series(values);
   } else {
     impl_->check_step_names(values);
@@ -595,6 +628,11 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
   impl_->fix_node_count(displacement.size() / 2);
   const bool first = !link_exists(impl_->id(), dataset::fields, impl_->partial);
   impl_->check_stress(stress, first);
+  const double values = double(displacement.size() + spectrum.size() + stress.cauchy_stress.size()) +
+                        double(std::size(kCellScalars) * stress.pressure.size());
+  const double datasets = first ? 3.0 + double(std::size(kCellScalars)) : 0.0;
+  const std::size_t rows = first ? 0 : impl_->rows(dataset::field_theta);
+  impl_->ensure_room(new_chunk_bytes(rows, 1) + 8.0 * values + datasets * kDatasetRoom, dataset::fields);
   if (first) {
     impl_->n_modes = spectrum.size();
     impl_->create_fields();
@@ -616,6 +654,7 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
 void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region) {
   const std::string& file = impl_->partial;
   if (cells.size() != 4 * region.size()) reject(file, "write_view_mesh with inconsistent sizes");
+  impl_->ensure_room(36.0 * double(region.size()), dataset::view);
   const Handle group = open_or_create_group(impl_->id(), dataset::view, file);
   write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {region.size(), 4}, cells.data(),
                 file);
@@ -625,6 +664,7 @@ void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const s
 }
 
 void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
+  impl_->ensure_room(8.0 * double(seconds.size()), dataset::timings);
   const Handle group = open_or_create_group(impl_->id(), dataset::timings, impl_->partial);
   for (const auto& [phase, value] : seconds) {
     check_name(impl_->partial, "timing phase", phase);
@@ -634,7 +674,10 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
 }
 
 void ResultFile::append_newton_history(int step, const std::vector<double>& residuals) {
-  if (!link_exists(impl_->id(), dataset::newton, impl_->partial)) {
+  const bool create = !link_exists(impl_->id(), dataset::newton, impl_->partial);
+  const std::size_t rows = create ? 0 : impl_->rows(dataset::newton_step);
+  impl_->ensure_room(3.0 * (new_chunk_bytes(rows, residuals.size()) + (create ? kDatasetRoom : 0.0)), dataset::newton);
+  if (create) {
     const Handle group = open_or_create_group(impl_->id(), dataset::newton, impl_->partial);
     for (const char* name : {dataset::newton_step, dataset::newton_iteration, dataset::newton_residual})
       create_extendible(group.get(), name, {kStepChunk}, false, impl_->partial);
@@ -667,6 +710,7 @@ void ResultFile::write_array(const std::string& path, const std::vector<std::siz
   if (values.size() != count)
     reject(impl_->partial, "write_array: " + std::to_string(values.size()) + " values for " + path);
   check_name(impl_->partial, "array", path.substr(slash + 1));
+  impl_->ensure_room(8.0 * double(count), path);
   Handle group;
   hid_t loc = impl_->id();
   if (slash > 0) {
@@ -679,6 +723,7 @@ void ResultFile::write_array(const std::string& path, const std::vector<std::siz
 }
 
 void ResultFile::set_status(const std::string& status) {
+  impl_->ensure_room(double(status.size()), dataset::status);
   write_string_dataset(impl_->id(), dataset::status, status, impl_->partial);
   impl_->flush();
 }

@@ -1,7 +1,5 @@
 #include "engine/io/XdmfIndex.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/io/FileRoom.hpp"
 #include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/io/ResultSchema.hpp"
@@ -96,25 +95,11 @@ std::string view_path_for(const std::string& h5_path) { return with_suffix(h5_pa
 
 namespace {
 // Refuses, before HDF5 is asked to write anything, a view file the disk or the file-size limit
-// has no room for: a write that fails half-way leaves HDF5 in a state in which even its shutdown
-// at the end of the program crashes, and the view is optional.
+// has no room for (engine/io/FileRoom.hpp): the view is optional.
 void check_room(const std::string& view, std::size_t nodes, std::size_t cells, std::size_t stored) {
   const double per_cell = double(kTensorComponents + std::size(kCellAttributes) - 1);  // the tensor, the scalars
   const double per_step = 32.0 * double(nodes) + 8.0 * per_cell * double(cells);
-  const double bytes = 1.1 * (per_step * double(stored) + 36.0 * double(cells)) + double(1 << 20);
-  std::error_code error;
-  const std::filesystem::path dir = std::filesystem::absolute(view).parent_path();
-  double room = double(std::filesystem::space(dir, error).available);
-  if (error) room = 0.0;
-  rlimit limit{};
-  if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
-    room = std::min(room, double(limit.rlim_cur));
-  if (bytes > room) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%s: not written, it needs about %.1f MB and there is room for %.1f MB",
-                  view.c_str(), bytes / 1e6, room / 1e6);
-    throw std::runtime_error(text);
-  }
+  check_file_room(view, 1.1 * (per_step * double(stored) + 36.0 * double(cells)) + double(1 << 20), "the view");
 }
 }  // namespace
 

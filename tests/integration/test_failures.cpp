@@ -86,6 +86,37 @@ TEST(Failures, AFullDiskEndsTheRunWithOneLineAndKeepsWhatWasWritten) {
   EXPECT_LE(at, thetas.back() + 1e-9);
 }
 
+// Without checkpoints the result's .partial is the file that meets the full disk, at whichever
+// write: each is refused before HDF5 starts it when there is no room for it (engine/io/FileRoom.hpp),
+// so the .partial stays readable, every stored field and step in it whole.
+TEST(Failures, TheResultMeetingAFullDiskStaysReadable) {
+  const fs::path dir = work_dir() / "full_disk_result";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.yaml";
+  std::string text = kScene;
+  text.replace(text.find("checkpoint_every: 3"), 19, "checkpoint_every: 0");
+  std::ofstream(scene) << text;
+  const std::string whole = (dir / "whole.h5").string();
+  ASSERT_EQ(run("run " + scene.string() + " -o " + whole + " --quiet").exit_code, 0);
+  const std::size_t size = fs::file_size(whole);
+  for (const double share : {0.1, 0.3, 0.6, 0.9}) {
+    const std::string out = (dir / "limited.h5").string();
+    const auto [exited, exit_code, output] = run_limited(dir, std::size_t(share * double(size)) / 1024, scene, out);
+    ASSERT_TRUE(exited) << output;
+    EXPECT_EQ(exit_code, 3) << output;
+    EXPECT_NE(output.find("File too large"), std::string::npos) << output;
+    const ResultReader partial(out + ".partial");
+    const std::vector<double> thetas = partial.field_thetas();
+    const std::size_t steps = partial.has("/steps/theta") ? partial.step_series("theta").size() : 0;
+    EXPECT_TRUE(steps == thetas.size() || steps == thetas.size() + 1) << steps << " steps, " << thetas.size();
+    for (std::size_t k = 0; k < thetas.size(); ++k) {
+      EXPECT_EQ(partial.displacement(k).size(), partial.mesh().nodes.size());
+      EXPECT_FALSE(partial.stress(k).empty());
+    }
+    EXPECT_FALSE(fs::exists(out + ".checkpoint"));
+  }
+}
+
 // The ParaView view (OUT.viz.h5 and OUT.xdmf, written after the result is finished) is optional:
 // with room for the result but not for the view, the run ends converged (exit 0) with its result
 // complete, one line saying why the view is missing, and no file of the view left behind (not
