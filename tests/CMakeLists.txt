@@ -86,7 +86,7 @@ gyrify_mpi_test(test_contact unit unit 2 gyrify_effects)
 
 gyrify_process_test(test_onset integration)
 gyrify_process_test(test_stress_fields integration)
-target_link_libraries(test_stress_fields PRIVATE gyrify_material)
+target_link_libraries(test_stress_fields PRIVATE gyrify_assembly gyrify_scene)
 gyrify_process_test(test_restart integration)
 gyrify_process_test(test_sweep_resume integration)
 

@@ -7,7 +7,9 @@
 //   sigma_xx = (mu (1/theta^2 - 1) + lambda ln J_e) / J_e,   sigma_yy = (mu (s^2 - 1) + lambda ln J_e) / J_e = 0,
 //   sigma_xy = 0,   sigma_zz = lambda ln J_e / J_e,
 // in every gray cell, at every stored growth. Asserted to 1e-8 of |sigma_xx|, and 1 and 2 ranks
-// to agree.
+// to agree. On an uneven, perturbed slab run on 2 ranks, where every cell's stress differs, each
+// written cell holds the stress of that cell: recomputed from the written displacement by the
+// element kernel, it is the same to the last bits (the gather keeps the global cell order).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,8 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/assembly/QuadElement.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/material/NeoHookean.hpp"
+#include "engine/mesh/SlabMesh.hpp"
+#include "engine/scene/SceneLoader.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
 
 using namespace gyrify;
@@ -107,6 +112,49 @@ TEST(StressFields, MatchTheExactPreBuckledStressOnOneAndTwoRanks) {
   }
   std::printf("[ info ] 1 against 2 ranks: largest difference %.3e\n", diff);
   EXPECT_LT(diff, 1e-10);
+}
+
+const char* kUnevenScene = R"(geometry: {width: 4.0, height: 4.0, thickness: {base: 0.3, amplitude: 0.1, period: 4.0}}
+mesh: {cells_x: 32, gray_cells: 3}
+growth: {start: 1.0, stop: 1.3, step: 0.02}
+effects: {noise: {enabled: true, amplitude: 0.07, seed: 3}}
+output: {fields_every: 5}
+observables: {compute: [curvature]}
+)";
+
+TEST(StressFields, EachCellHoldsItsOwnStressOnTwoRanks) {
+  const ProcessResult r = run("run " + write_scene("uneven.yaml", kUnevenScene).string() + " -o uneven.h5 --quiet", 2);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader result((work_dir() / "uneven.h5").string());
+  const Scene scene = parse_scene(result.scene(), "uneven.h5");
+  const SlabMesh mesh(scene);
+  const NeoHookean gray = NeoHookean::from_E_nu(scene.materials.gray.E, scene.materials.gray.nu);
+  const NeoHookean white = NeoHookean::from_E_nu(scene.materials.white.E, scene.materials.white.nu);
+  const std::vector<double> thetas = result.field_thetas();
+  ASSERT_GE(thetas.size(), 3u);
+  double worst = 0.0, spread = 0.0;
+  for (std::size_t k = 0; k < thetas.size(); ++k) {
+    const std::vector<double> u = result.displacement(k);
+    const StressFields f = result.stress(k);
+    for (std::int64_t c = 0; c < mesh.num_cells(); ++c) {
+      const bool is_gray = mesh.cell_region(c) == Region::Gray;
+      CellVector ue{};
+      const auto nodes = mesh.cell_nodes(c);
+      for (int a = 0; a < 4; ++a)
+        for (int i = 0; i < 2; ++i) ue[2 * a + i] = u[2 * std::size_t(nodes[a]) + i];
+      const CellStress s =
+          cell_stress(mesh.cell_coords(c), ue, is_gray ? gray : white, GrowthTensor{is_gray ? thetas[k] : 1.0});
+      const CauchyStress& sigma = s.cauchy;
+      const std::vector<double> want = {sigma.sigma[0],   sigma.sigma[3],    sigma.sigma[1], sigma.sigma_zz,
+                                        sigma.pressure(), sigma.von_mises(), sigma.J_e,      s.J_g};
+      const std::vector<double> got = written_state(f, std::size_t(c));
+      for (std::size_t i = 0; i < want.size(); ++i) worst = std::max(worst, std::fabs(got[i] - want[i]));
+      spread = std::max(spread, std::fabs(f.von_mises[std::size_t(c)] - f.von_mises[0]));
+    }
+  }
+  std::printf("[ info ] 2 ranks: written against recomputed cell stress, largest difference %.3e\n", worst);
+  EXPECT_GT(spread, 1e-3) << "the cells' stresses differ";
+  EXPECT_LT(worst, 1e-12);
 }
 
 }  // namespace
