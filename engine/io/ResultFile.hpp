@@ -29,7 +29,8 @@
 //   /timings/<phase>        double   seconds per phase (attributes would do, datasets are simpler
 //                           to read)
 // The file is written under "<path>.partial" and renamed to <path> by finish(); a run that dies
-// leaves only the .partial file.
+// leaves only the .partial file. Every write is refused (std::runtime_error, the file as it was
+// last flushed) when the disk or the file-size limit has no room for it (engine/io/FileRoom.hpp).
 //
 // Checkpoint "<path>.checkpoint": a copy of the .partial file as it was after an accepted step,
 // plus what a run needs to continue from there (written atomically: under "<path>.checkpoint.tmp",
