@@ -40,7 +40,7 @@ add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneH
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC gyrify_files yaml-cpp)
 
-add_library(gyrify_material STATIC engine/material/NeoHookean.cpp)
+add_library(gyrify_material STATIC engine/material/NeoHookean.cpp engine/material/CauchyStress.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
@@ -57,7 +57,7 @@ target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_mesh gyrify_schema)
 
 add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp
-  engine/io/Hdf5Support.cpp engine/io/ResultChecksums.cpp)
+  engine/io/Hdf5Support.cpp engine/io/ResultChecksums.cpp engine/io/FileRoom.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC gyrify_files gyrify_schema hdf5::hdf5 MPI::MPI_C)
 
@@ -67,7 +67,7 @@ target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_plate PUBLIC trilinos_iface)
 
 # Tpetra: the distributed DOFs, the terms of the energy and their sum.
-add_library(gyrify_dofs STATIC engine/dofs/DofMap.cpp engine/dofs/RootGather.cpp)
+add_library(gyrify_dofs STATIC engine/dofs/DofMap.cpp engine/dofs/RootGather.cpp engine/dofs/CellGather.cpp)
 target_include_directories(gyrify_dofs PUBLIC ${PROJECT_SOURCE_DIR} ${METIS_INCLUDE_DIR})
 target_link_libraries(gyrify_dofs PUBLIC gyrify_mesh trilinos_iface ${METIS_LIBRARY})
 
@@ -99,7 +99,7 @@ target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # The run layer: probe, recorder (the last stage: step -> observables -> result file).
-add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/RunRecorder.cpp)
+add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/StressProbe.cpp solvers/run/RunRecorder.cpp)
 target_link_libraries(gyrify_run PUBLIC gyrify_solvers gyrify_observables gyrify_io)
 
 # --- the program ---------------------------------------------------------------------------------

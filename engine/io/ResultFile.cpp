@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/io/FileRoom.hpp"
 #include "engine/io/Hdf5Support.hpp"
 #include "engine/io/OutputPath.hpp"
 #include "engine/io/ResultChecksums.hpp"
@@ -37,6 +38,18 @@ constexpr hsize_t kStepChunk = 256;
 constexpr hsize_t kMaxNodesPerChunk = 65536;
 constexpr unsigned kDeflateLevel = 1;
 constexpr hsize_t kMaxChunkBytes = hsize_t(1) << 30;  // HDF5 takes chunks below 4 GiB
+// Room kept beyond the data of a write for HDF5's own records of it (chunk indices, object
+// headers, heaps): a write is refused unless the file may grow by its data, a whole chunk for
+// each series it starts a chunk of, kDatasetRoom for each dataset it creates, and this.
+constexpr double kRecordRoom = 32768.0;
+constexpr double kDatasetRoom = 4096.0;
+
+// The bytes of the new chunks that `added` more rows start in a series of `rows` (kStepChunk
+// values a chunk).
+double new_chunk_bytes(std::size_t rows, std::size_t added) {
+  const auto chunks = [](std::size_t r) { return (r + kStepChunk - 1) / kStepChunk; };
+  return 8.0 * double(kStepChunk) * double(chunks(rows + added) - chunks(rows));
+}
 
 void check_name(const std::string& file, const std::string& kind, const std::string& name) {
   if (name.empty() || name == "." || name.find('/') != std::string::npos) {
@@ -296,6 +309,14 @@ double read_attribute(hid_t loc, const std::string& name, const std::string& fil
   return value;
 }
 
+// The stress fields of one value per cell (StressFields), by dataset.
+using CellSeries = std::vector<double> StressFields::*;
+const std::pair<const char*, CellSeries> kCellScalars[] = {{dataset::field_pressure, &StressFields::pressure},
+                                                           {dataset::field_von_mises, &StressFields::von_mises},
+                                                           {dataset::field_elastic_J, &StressFields::elastic_J},
+                                                           {dataset::field_growth, &StressFields::growth}};
+constexpr std::size_t kStressComponents = 4;  // sigma_xx, sigma_yy, sigma_xy, sigma_zz
+
 const char* const kCheckpointAttributes[] = {attribute::checkpoint_theta, attribute::checkpoint_increment,
                                              attribute::checkpoint_steps, attribute::checkpoint_cuts,
                                              attribute::checkpoint_previous_theta};
@@ -313,6 +334,8 @@ struct ResultFile::Impl {
   std::vector<std::string> step_names;  // fixed by the first append_step
   std::size_t n_nodes = 0;              // fixed by write_mesh or the first append_field
   std::size_t n_modes = 0;              // spectrum length, fixed by the first append_field
+  std::size_t n_cells = 0;              // fixed by write_mesh or the first append_field with stress
+  bool has_stress = false;              // whether the fields carry stress, fixed by the first append_field
 
   // The run's lock of its .partial file (flock, exclusive), taken before the file is created or
   // replaced and held while this object lives, across HDF5's closing and reopening of the file
@@ -352,6 +375,17 @@ struct ResultFile::Impl {
            here.st_ino == locked.st_ino;
   }
   void flush() const { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), partial, "flush"); }
+  // Refuses, before HDF5 starts it, a write of about `bytes` of data that the disk or the
+  // file-size limit has no room for (engine/io/FileRoom.hpp): the file stays as it was flushed.
+  void ensure_room(double bytes, const std::string& what) const {
+    check_file_room(lock, partial, bytes + kRecordRoom, what);  // the file itself, wherever it is now
+  }
+  // Rows of the extendible dataset `name` (its group exists) so far, 0 if there is none yet.
+  std::size_t rows(const std::string& name) const {
+    if (!link_exists(id(), name, partial)) return 0;
+    const Handle dataset = open_dataset(id(), name, partial);
+    return extent(dataset.get(), partial, name)[0];
+  }
   void fix_node_count(std::size_t n) {
     if (n_nodes != 0 && n != n_nodes) {
       reject(partial, std::to_string(n) + " nodes given, the file has " + std::to_string(n_nodes));
@@ -379,6 +413,25 @@ struct ResultFile::Impl {
     create_extendible(group.get(), dataset::field_displacement, {1, n_nodes, 2}, true, partial,
                       {1, nodes_per_chunk, 2});
     if (n_modes > 0) create_extendible(group.get(), dataset::field_spectrum, {1, n_modes}, true, partial);
+    if (!has_stress) return;
+    const hsize_t cells_per_chunk = std::min<hsize_t>(n_cells, kMaxNodesPerChunk);
+    create_extendible(group.get(), dataset::field_cauchy_stress, {1, n_cells, kStressComponents}, true, partial,
+                      {1, cells_per_chunk, kStressComponents});
+    for (const auto& [name, series] : kCellScalars)
+      create_extendible(group.get(), name, {1, n_cells}, true, partial, {1, cells_per_chunk});
+  }
+  // The stress fields of one call agree with the mesh (or the first call) and with the file.
+  void check_stress(const StressFields& stress, bool first) {
+    if (first) {
+      has_stress = !stress.empty();
+      if (n_cells == 0) n_cells = stress.cauchy_stress.size() / kStressComponents;
+    }
+    if (stress.empty() != !has_stress) reject(partial, "append_field with stress fields at some calls only");
+    if (!has_stress) return;
+    bool sizes = stress.cauchy_stress.size() == kStressComponents * n_cells;
+    for (const auto& [name, series] : kCellScalars) sizes = sizes && (stress.*series).size() == n_cells;
+    if (!sizes)
+      reject(partial, "append_field with stress fields of another cell count than " + std::to_string(n_cells));
   }
 };
 
@@ -427,11 +480,14 @@ ResultFile::ResultFile(const std::string& path, Resume) : impl_(std::make_unique
   if (link_exists(id, dataset::mesh, file)) {
     const Handle nodes = open_dataset(id, dataset::mesh_nodes, file);
     impl_->n_nodes = extent(nodes.get(), file, dataset::mesh_nodes)[0];
+    const Handle cells = open_dataset(id, dataset::mesh_cells, file);
+    impl_->n_cells = extent(cells.get(), file, dataset::mesh_cells)[0];
   }
   if (link_exists(id, dataset::fields, file) && link_exists(id, dataset::field_spectrum, file)) {
     const Handle spectrum = open_dataset(id, dataset::field_spectrum, file);
     impl_->n_modes = extent(spectrum.get(), file, dataset::field_spectrum)[1];
   }
+  impl_->has_stress = link_exists(id, dataset::fields, file) && link_exists(id, dataset::field_cauchy_stress, file);
   impl_->flush();
 }
 
@@ -480,10 +536,14 @@ void ResultFile::write_checkpoint_copy(const RunCheckpoint& state, const std::st
 }
 
 void ResultFile::write_scene(const std::string& yaml_text) {
+  impl_->ensure_room(double(yaml_text.size()), dataset::scene);
   write_string_dataset(impl_->id(), dataset::scene, yaml_text, impl_->partial);
 }
 
 void ResultFile::write_provenance(const std::map<std::string, std::string>& attributes) {
+  double bytes = 0.0;
+  for (const auto& [name, text] : attributes) bytes += double(name.size() + text.size());
+  impl_->ensure_room(bytes, "the provenance");
   for (const auto& [name, text] : attributes) {
     check_name(impl_->partial, "attribute", name);
     const std::string bytes = padded(text);
@@ -496,6 +556,7 @@ void ResultFile::set_attribute(const std::string& name, const std::string& text)
 
 void ResultFile::set_attribute(const std::string& name, double value) {
   check_name(impl_->partial, "attribute", name);
+  impl_->ensure_room(8.0, "attribute " + name);
   write_attribute(impl_->id(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, impl_->partial);
 }
 
@@ -506,6 +567,9 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
+  impl_->ensure_room(8.0 * double(mesh.nodes.size() + mesh.cells.size()) + 4.0 * double(n_cells) + 3.0 * kDatasetRoom,
+                     dataset::mesh);
+  impl_->n_cells = n_cells;
   const Handle group = open_or_create_group(impl_->id(), dataset::mesh, file);
   write_dataset(group.get(), dataset::mesh_nodes, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2},
                 mesh.nodes.data(), file);
@@ -518,7 +582,11 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
 
 void ResultFile::append_step(const std::map<std::string, double>& values) {
   if (values.empty()) reject(impl_->partial, "append_step without values");
-  if (impl_->step_names.empty()) {
+  const bool create = impl_->step_names.empty();
+  const std::size_t rows = create ? 0 : impl_->rows(step_path(impl_->step_names.front()));
+  impl_->ensure_room(double(values.size()) * (new_chunk_bytes(rows, 1) + (create ? kDatasetRoom : 0.0)),
+                     dataset::steps);
+  if (create) {
     impl_->create_step_series(values);
   } else {
     impl_->check_step_names(values);
@@ -532,12 +600,19 @@ void ResultFile::append_step(const std::map<std::string, double>& values) {
 }
 
 void ResultFile::append_field(double theta, const std::vector<double>& displacement,
-                              const std::vector<double>& spectrum) {
+                              const std::vector<double>& spectrum, const StressFields& stress) {
   if (displacement.empty() || displacement.size() % 2 != 0) {
     reject(impl_->partial, "append_field needs 2 values per node");
   }
   impl_->fix_node_count(displacement.size() / 2);
-  if (!link_exists(impl_->id(), dataset::fields, impl_->partial)) {
+  const bool first = !link_exists(impl_->id(), dataset::fields, impl_->partial);
+  impl_->check_stress(stress, first);
+  const double values = double(displacement.size() + spectrum.size() + stress.cauchy_stress.size()) +
+                        double(std::size(kCellScalars) * stress.pressure.size());
+  const double datasets = first ? 3.0 + double(std::size(kCellScalars)) : 0.0;
+  const std::size_t rows = first ? 0 : impl_->rows(dataset::field_theta);
+  impl_->ensure_room(new_chunk_bytes(rows, 1) + 8.0 * values + datasets * kDatasetRoom, dataset::fields);
+  if (first) {
     impl_->n_modes = spectrum.size();
     impl_->create_fields();
   } else if (spectrum.size() != impl_->n_modes) {
@@ -547,12 +622,18 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
   append_row(impl_->id(), dataset::field_theta, &theta, impl_->partial);
   append_row(impl_->id(), dataset::field_displacement, displacement.data(), impl_->partial);
   if (!spectrum.empty()) append_row(impl_->id(), dataset::field_spectrum, spectrum.data(), impl_->partial);
+  if (!stress.empty()) {
+    append_row(impl_->id(), dataset::field_cauchy_stress, stress.cauchy_stress.data(), impl_->partial);
+    for (const auto& [name, series] : kCellScalars)
+      append_row(impl_->id(), name, (stress.*series).data(), impl_->partial);
+  }
   impl_->flush();
 }
 
 void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region) {
   const std::string& file = impl_->partial;
   if (cells.size() != 4 * region.size()) reject(file, "write_view_mesh with inconsistent sizes");
+  impl_->ensure_room(36.0 * double(region.size()), dataset::view);
   const Handle group = open_or_create_group(impl_->id(), dataset::view, file);
   write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {region.size(), 4}, cells.data(),
                 file);
@@ -562,6 +643,7 @@ void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const s
 }
 
 void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
+  impl_->ensure_room(8.0 * double(seconds.size()), dataset::timings);
   const Handle group = open_or_create_group(impl_->id(), dataset::timings, impl_->partial);
   for (const auto& [phase, value] : seconds) {
     check_name(impl_->partial, "timing phase", phase);
@@ -571,7 +653,10 @@ void ResultFile::write_timings(const std::map<std::string, double>& seconds) {
 }
 
 void ResultFile::append_newton_history(int step, const std::vector<double>& residuals) {
-  if (!link_exists(impl_->id(), dataset::newton, impl_->partial)) {
+  const bool create = !link_exists(impl_->id(), dataset::newton, impl_->partial);
+  const std::size_t rows = create ? 0 : impl_->rows(dataset::newton_step);
+  impl_->ensure_room(3.0 * (new_chunk_bytes(rows, residuals.size()) + (create ? kDatasetRoom : 0.0)), dataset::newton);
+  if (create) {
     const Handle group = open_or_create_group(impl_->id(), dataset::newton, impl_->partial);
     for (const char* name : {dataset::newton_step, dataset::newton_iteration, dataset::newton_residual})
       create_extendible(group.get(), name, {kStepChunk}, false, impl_->partial);
@@ -604,6 +689,7 @@ void ResultFile::write_array(const std::string& path, const std::vector<std::siz
   if (values.size() != count)
     reject(impl_->partial, "write_array: " + std::to_string(values.size()) + " values for " + path);
   check_name(impl_->partial, "array", path.substr(slash + 1));
+  impl_->ensure_room(8.0 * double(count), path);
   Handle group;
   hid_t loc = impl_->id();
   if (slash > 0) {
@@ -616,6 +702,7 @@ void ResultFile::write_array(const std::string& path, const std::vector<std::siz
 }
 
 void ResultFile::set_status(const std::string& status) {
+  impl_->ensure_room(double(status.size()), dataset::status);
   write_string_dataset(impl_->id(), dataset::status, status, impl_->partial);
   impl_->flush();
 }
@@ -759,6 +846,15 @@ std::vector<double> ResultReader::displacement(std::size_t stored_index) const {
 
 std::vector<double> ResultReader::spectrum(std::size_t stored_index) const {
   return read_row(impl_->file.get(), dataset::field_spectrum, stored_index, impl_->path);
+}
+
+StressFields ResultReader::stress(std::size_t stored_index) const {
+  StressFields stress;
+  if (!has(dataset::field_cauchy_stress)) return stress;
+  const hid_t id = impl_->file.get();
+  stress.cauchy_stress = read_row(id, dataset::field_cauchy_stress, stored_index, impl_->path);
+  for (const auto& [name, series] : kCellScalars) stress.*series = read_row(id, name, stored_index, impl_->path);
+  return stress;
 }
 
 RunCheckpoint ResultReader::checkpoint() const {
