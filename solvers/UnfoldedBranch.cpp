@@ -22,10 +22,10 @@ namespace gyrify {
 
 namespace {
 
-// A growth in the reasons' usual precision (as at_theta).
+// A growth to the digits a bracket of 1e-9 needs.
 std::string growth(double theta) {
   std::ostringstream out;
-  out << std::setprecision(6) << theta;
+  out << std::setprecision(10) << theta;
   return out.str();
 }
 
@@ -120,7 +120,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     }
     theta_hi = theta_lo + search.probe;
   }
-  while (theta_hi - theta_lo > search.tolerance) {
+  while (theta_hi - theta_lo > scene.observables.bifurcation_tolerance) {
     const double theta_m = 0.5 * (theta_lo + theta_hi);
     u->update(1.0, u_lo, 0.0);
     if (!advance(*u, theta_lo, theta_m)) {

@@ -8,7 +8,7 @@
 // Along it K is probed for a negative eigenvalue every `probe` of growth
 // from `first_probe` on (K is taken as positive definite at growth.start, the ungrown body);
 // the first probe that finds one brackets the loss of positive definiteness with the last that
-// did not, and the bracket is bisected down to `tolerance`, each trial state solved again from
+// did not, and the bracket is bisected down to observables.bifurcation_tolerance, each trial state solved again from
 // the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint.
 #pragma once
 
@@ -38,7 +38,6 @@ struct BifurcationSearch {
   double first_probe = 0.0;  // growth of the first probe (<= growth.start: start + probe)
   double theta_max = 2.5;    // follow the branch up to here at most
   double probe = 0.05;       // growth between probes
-  double tolerance = 1e-3;   // width of the final bracket in theta
   // Told after every probe: the growth the branch is known positive definite to, and the growth
   // probed (for progress lines). Optional.
   std::function<void(double theta_lo, double theta_probed)> on_probe;

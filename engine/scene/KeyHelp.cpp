@@ -122,6 +122,8 @@ constexpr KeyHelp kKeyHelp[] = {
      "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated between steps (`onset_interpolation`). The study found the same picture for thresholds 1 to 3."},
     {"observables.onset_interpolation",
      "How theta_c is placed between the step before the threshold and the step that reaches it. `linear`: linearly in <C^2> (the study's). `geometric`: linearly in log <C^2>, exact for a <C^2> that grows exponentially between the two steps; where <C^2> shoots up over a few steps (a snap, an uneven cortex) linear interpolation puts theta_c early by a fraction of the step, and geometric removes most of that (docs/accuracy.md, The increment and theta_c)."},
+    {"observables.bifurcation_tolerance",
+     "The width in theta of the final bracket of theta_bifurcation: the loss of positive definiteness of the unfolded branch's tangent is bisected down to it, each bisection one Newton solve and one probe (on the direct route one factorisation, whose inertia counts the negative eigenvalues). The default lies well below the discretisation error of the finest meshes a refinement study uses (at 16 cells across the cortex theta_bifurcation is still about 0.3 % of theta - 1, some 1e-3, from its limit), so that an extrapolation over meshes sees the mesh, not the bracket; theta_bifurcation is the bracket's midpoint, within half of it."},
 };
 // clang-format on
 

@@ -139,8 +139,9 @@ TEST(UnfoldedBranch, BifurcationBracketStraddlesTheDenseSignChange) {
   ASSERT_TRUE(std::isfinite(b.theta)) << b.reason;
   EXPECT_GT(b.theta, 1.2);
   EXPECT_LT(b.theta, 1.5);
-  // The final bracket is at most search.tolerance wide around b.theta.
-  const double below = b.theta - search.tolerance, above = b.theta + search.tolerance;
+  // The final bracket is at most bifurcation_tolerance wide around b.theta.
+  const double tolerance = f.scene.observables.bifurcation_tolerance;
+  const double below = b.theta - tolerance, above = b.theta + tolerance;
   EXPECT_GT(f.dense_eigenvalues(*f.state(below)).front(), 0.0) << "theta " << below;
   EXPECT_LT(f.dense_eigenvalues(*f.state(above)).front(), 0.0) << "theta " << above;
   // Every probe recorded: NaN where positive definite, negative otherwise.
@@ -213,7 +214,7 @@ TEST(UnfoldedBranch, InertiaAndEigensolverFindTheSameBifurcation) {
   EXPECT_EQ(by_inertia.method, "inertia");
   EXPECT_EQ(by_inertia.eigen_iterations, 0);
   EXPECT_GT(by_inertia.factorizations, 0);
-  EXPECT_NEAR(by_inertia.theta, by_eigensolver.theta, search.tolerance);
+  EXPECT_NEAR(by_inertia.theta, by_eigensolver.theta, f.scene.observables.bifurcation_tolerance);
   if (Tpetra::getDefaultComm()->getRank() == 0)
     std::printf("theta_bifurcation: inertia %.5f (%d factorisations), eigensolver %.5f (%d Krylov-Schur its)\n",
                 by_inertia.theta, by_inertia.factorizations, by_eigensolver.theta, by_eigensolver.eigen_iterations);
