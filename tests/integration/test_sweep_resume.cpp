@@ -78,13 +78,14 @@ TEST(SweepResume, KilledRunnerResumesWithoutRecomputingAndReducesToTheSameMap) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(runner, SIGKILL);
   EXPECT_EQ(wait_exit(runner), -SIGKILL);
-  const std::vector<fs::path> done_before = finished("interrupted");
-  ASSERT_GE(done_before.size(), 2u);
-  ASSERT_LT(done_before.size(), 8u) << "the sweep finished before it could be interrupted";
-  // The orphaned points checkpoint and stop on their own (and their mpirun ends).
+  // The orphaned points checkpoint and stop on their own (and their mpirun ends); one that was
+  // already writing its result when the signal came finishes it and counts as done.
   while (any_running("interrupted") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_FALSE(any_running("interrupted"));
+  const std::vector<fs::path> done_before = finished("interrupted");
+  ASSERT_GE(done_before.size(), 2u);
+  ASSERT_LT(done_before.size(), 8u) << "the sweep finished before it could be interrupted";
   std::map<fs::path, fs::file_time_type> stamps;
   for (const fs::path& p : done_before) stamps[p] = fs::last_write_time(p);
 
