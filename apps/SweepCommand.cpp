@@ -210,7 +210,9 @@ int sweep_command(const std::vector<std::string>& args) {
     const SweepSpec spec = load_sweep(a->sweep_path);
     const std::vector<SweepPoint> points = expand_sweep(spec, git_hash());
     const bool writes = a->action != "status" && !(a->action == "expand" && a->dry_run);
-    if (const std::string problem = writes ? sweep_paths_problem(spec, points.size()) : ""; !problem.empty())
+    const bool one = is_task && a->index >= 0 && std::size_t(a->index) < points.size();  // a task's own files
+    if (const std::string problem = writes ? sweep_paths_problem(spec, points.size(), one ? a->index : -1) : "";
+        !problem.empty())
       throw SweepError(problem);
     if (a->action == "expand") return expand(*a, spec, points);
     if (a->action == "status") return status(*a, spec, points);

@@ -119,14 +119,17 @@ std::string point_stem(const SweepSpec& spec, int index, std::size_t points) {
   return (std::filesystem::path(spec.output) / "points" / name).string();
 }
 
-std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points) {
+std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points, int only) {
   namespace fs = std::filesystem;
   const fs::path root(spec.output);
   std::vector<std::string> paths;
-  for (const char* name : {"manifest.yaml", "manifest.yaml.tmp", "sweep.sbatch", "sweep.sbatch.tmp", "phase_map.h5"})
-    paths.push_back((root / name).string());
-  for (const std::string& companion : output_companions((root / "phase_map.h5").string())) paths.push_back(companion);
-  for (std::size_t i = 0; i < points; ++i) {
+  if (only < 0) {
+    for (const char* name : {"manifest.yaml", "manifest.yaml.tmp", "sweep.sbatch", "sweep.sbatch.tmp"})
+      paths.push_back((root / name).string());
+    for (const std::string& companion : output_companions((root / "phase_map.h5").string())) paths.push_back(companion);
+  }
+  const std::size_t first = only < 0 ? 0 : std::size_t(only), last = only < 0 ? points : first + 1;
+  for (std::size_t i = first; i < last; ++i) {
     const std::string stem = point_stem(spec, int(i), points);
     for (const char* suffix : {".yaml", ".yaml.tmp", ".log"}) paths.push_back(stem + suffix);
     for (const std::string& companion : output_companions(stem + ".h5")) paths.push_back(companion);

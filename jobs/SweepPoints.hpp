@@ -40,7 +40,9 @@ std::string describe_parameters(const SweepPoint& point);
 // (points/, the manifest, the SLURM script, the phase map, every point's scene, log, result and
 // their companions) is a symbolic link, which would lead its writes outside the folder
 // (docs/safety.md). The output folder itself may be reached through links of the user's.
-std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points);
+// `only`: the index of the one point a command writes (a SLURM task: its own files and the
+// folders above them, not the whole sweep's thousands of paths on a shared file system); -1: all.
+std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points, int only = -1);
 
 // Writes the manifest and the point scene files (creating the folders), never through a link.
 void write_manifest(const SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& version);
