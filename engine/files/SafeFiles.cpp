@@ -67,6 +67,13 @@ FileText read_regular_file(const std::string& path, std::size_t max_bytes) {
   return {text, ""};
 }
 
+std::string not_a_regular_file(const std::string& path) {
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  struct stat s {};
+  if (file.fd < 0 || ::fstat(file.fd, &s) != 0 || S_ISREG(s.st_mode)) return "";
+  return kind_of(s.st_mode);
+}
+
 std::string symbolic_link_below(const std::string& root, const std::string& path) {
   const fs::path relative = fs::path(path).lexically_relative(root);
   fs::path level = root;

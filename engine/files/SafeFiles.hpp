@@ -22,6 +22,11 @@ struct FileText {
 // The whole regular file `path`, at most `max_bytes` long.
 FileText read_regular_file(const std::string& path, std::size_t max_bytes);
 
+// Why `path`, which exists, is not a regular file ("is a FIFO (named pipe), not a regular file"),
+// or "" (a regular file, or nothing there: the opener reports that). Found without blocking, for
+// a file a library is about to open (HDF5's open of a FIFO would wait for a writer).
+std::string not_a_regular_file(const std::string& path);
+
 // Why some existing level of `path` at or below the folder `root` is a symbolic link
 // ("<level>: is a symbolic link"), or "". `path` is `root` or a path inside it, spelled from
 // `root` (root / "points" / "0001.h5"). Levels that do not exist yet are fine.

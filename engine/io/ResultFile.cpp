@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/files/SafeFiles.hpp"
 #include "engine/io/FileRoom.hpp"
 #include "engine/io/Hdf5Support.hpp"
 #include "engine/io/OutputPath.hpp"
@@ -738,6 +739,7 @@ const std::string& ResultFile::path() const { return impl_->path; }
 
 std::string result_file_damage(const std::string& path) {
   silence_errors();
+  if (const std::string why = not_a_regular_file(path); !why.empty()) return why;
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) return "cannot be opened (" + error_text() + ")";
   const Handle file(id, H5Fclose);
@@ -754,6 +756,7 @@ struct ResultReader::Impl {
 ResultReader::ResultReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   silence_errors();
   impl_->path = path;
+  if (const std::string why = not_a_regular_file(path); !why.empty()) reject(path, why);  // HDF5 would block on a FIFO
   impl_->file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path, "open file");
 }
 

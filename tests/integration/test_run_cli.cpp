@@ -3,6 +3,7 @@
 // scene on 1 and 2 MPI ranks gives the same displacement to 1e-8 relative before folding.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -124,6 +125,21 @@ TEST(Cli, AnUnusableTemporaryFolderIsRefusedBeforeMpiStarts) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_FALSE(fs::exists(work_dir() / "tmpdir.h5.partial"));
   }
+}
+
+// A FIFO given where a result is read (--from) is refused at once with one line, exit 2: HDF5's
+// open would wait for a writer, and no stop signal ends that wait (killed after 60 s if it does).
+TEST(Cli, AFifoGivenAsAResultIsRefusedWithoutBlocking) {
+  const fs::path scene = write_scene("from_fifo.yaml", kSmallScene);
+  const fs::path fifo = work_dir() / "fifo_result.h5";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const ProcessResult r =
+      run("run " + scene.string() + " -o from_fifo.h5 --from " + fifo.string(), 1, "timeout -s KILL 60");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("fifo_result.h5: is a FIFO (named pipe), not a regular file"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  fs::remove(fifo);
 }
 
 // A mesh no run can compute on (a slab too wide for double precision, or cells stretched beyond
