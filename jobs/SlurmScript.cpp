@@ -20,8 +20,7 @@ std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const 
                                const std::string& sweep_path, const std::string& workdir) {
   const SweepResources& r = spec.resources;
   const std::string logs = (std::filesystem::path(workdir) / spec.output / "points").lexically_normal().string();
-  std::string s = "#!/bin/bash\n";
-  s += "# SLURM array of the sweep " + sweep_path + " (" + std::to_string(points) + " points).\n";
+  std::string s = kSlurmScriptHeader + sweep_path + " (" + std::to_string(points) + " points).\n";
   s += "# Written by gyrify sweep expand; submit with: sbatch " +
        (std::filesystem::path(spec.output) / "sweep.sbatch").string() + "\n";
   s += "#SBATCH --job-name=gyrify-" + spec.name + "\n";

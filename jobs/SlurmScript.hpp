@@ -13,6 +13,9 @@
 
 namespace gyrify {
 
+// The first lines' beginning of every script slurm_array_script writes.
+inline constexpr char kSlurmScriptHeader[] = "#!/bin/bash\n# SLURM array of the sweep ";
+
 // `program`, `sweep_path` and `workdir` should be absolute: the script runs on compute nodes.
 std::string slurm_array_script(const SweepSpec& spec, std::size_t points, const std::string& program,
                                const std::string& sweep_path, const std::string& workdir);

@@ -11,9 +11,22 @@
 #include "engine/io/OutputPath.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "engine/scene/SceneLoader.hpp"
+#include "jobs/SlurmScript.hpp"
 
 namespace gyrify {
 namespace {
+
+constexpr char kManifestHeader[] = "gyrify sweep manifest: written by gyrify sweep expand, do not edit";
+
+// Why the existing file `path` is not one this sweep may replace (it does not begin as the
+// program writes it), or "" (absent, empty, or the program's).
+std::string not_the_sweeps(const std::string& path, const std::string& header) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, error)) ||
+      std::filesystem::file_size(path, error) == 0 || file_starts_with(path, header))
+    return "";
+  return path + ": is not a file of a gyrify sweep; a sweep replaces only files it wrote itself";
+}
 
 // Rewrites the scene loader's messages so that they point into the sweep file: "--set <key>"
 // becomes the line of the axis (or set: entry) that gave the value, "<inline scene>:N" the line
@@ -137,6 +150,16 @@ std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points, int o
   for (const std::string& path : paths)
     if (std::string why = symbolic_link_below(spec.output, path); !why.empty())
       return why + " inside the sweep's output " + spec.output + ": a sweep writes only its own files there";
+  const std::string scene_header = std::string("# ") + kResolvedSceneHeader;
+  std::vector<std::pair<std::string, std::string>> replaced;  // what the sweep rewrites, with its header
+  if (only < 0) {
+    replaced.emplace_back((root / "manifest.yaml").string(), std::string("# ") + kManifestHeader);
+    replaced.emplace_back((root / "sweep.sbatch").string(), kSlurmScriptHeader);
+  }
+  for (std::size_t i = first; i < last; ++i)
+    replaced.emplace_back(point_stem(spec, int(i), points) + ".yaml", scene_header);
+  for (const auto& [path, header] : replaced)
+    if (std::string why = not_the_sweeps(path, header); !why.empty()) return why;
   return "";
 }
 
@@ -144,7 +167,7 @@ void write_manifest(const SweepSpec& spec, const std::vector<SweepPoint>& points
   namespace fs = std::filesystem;
   fs::create_directories(fs::path(spec.output) / "points");
   YAML::Emitter out;
-  out << YAML::Comment("gyrify sweep manifest: written by gyrify sweep expand, do not edit");
+  out << YAML::Comment(kManifestHeader);
   out << YAML::BeginMap;
   out << YAML::Key << "sweep" << YAML::Value << fs::absolute(spec.path).lexically_normal().string();
   out << YAML::Key << "version" << YAML::Value << version;

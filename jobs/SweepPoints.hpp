@@ -39,7 +39,8 @@ std::string describe_parameters(const SweepPoint& point);
 // Why a sweep may not write under its output folder, or "": some level below it that it writes
 // (points/, the manifest, the SLURM script, the phase map, every point's scene, log, result and
 // their companions) is a symbolic link, which would lead its writes outside the folder
-// (docs/safety.md). The output folder itself may be reached through links of the user's.
+// (docs/safety.md), or a manifest, script or point scene there that the program did not write
+// (it would be replaced). The output folder itself may be reached through links of the user's.
 // `only`: the index of the one point a command writes (a SLURM task: its own files and the
 // folders above them, not the whole sweep's thousands of paths on a shared file system); -1: all.
 std::string sweep_paths_problem(const SweepSpec& spec, std::size_t points, int only = -1);

@@ -74,6 +74,19 @@ std::string not_a_regular_file(const std::string& path) {
   return kind_of(s.st_mode);
 }
 
+bool file_starts_with(const std::string& path, const std::string& prefix) {
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  std::string head(prefix.size(), '\0');
+  std::size_t got = 0;
+  while (file.fd >= 0 && got < head.size()) {
+    const ssize_t n = ::read(file.fd, head.data() + got, head.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += std::size_t(n);
+  }
+  return got == head.size() && head == prefix;
+}
+
 std::string symbolic_link_below(const std::string& root, const std::string& path) {
   const fs::path relative = fs::path(path).lexically_relative(root);
   fs::path level = root;

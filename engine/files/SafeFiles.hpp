@@ -27,6 +27,9 @@ FileText read_regular_file(const std::string& path, std::size_t max_bytes);
 // a file a library is about to open (HDF5's open of a FIFO would wait for a writer).
 std::string not_a_regular_file(const std::string& path);
 
+// Whether the file at `path` begins with `prefix` (false if it cannot be read).
+bool file_starts_with(const std::string& path, const std::string& prefix);
+
 // Why some existing level of `path` at or below the folder `root` is a symbolic link
 // ("<level>: is a symbolic link"), or "". `path` is `root` or a path inside it, spelled from
 // `root` (root / "points" / "0001.h5"). Levels that do not exist yet are fine.

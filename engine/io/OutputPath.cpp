@@ -4,9 +4,9 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
+#include "engine/files/SafeFiles.hpp"
 #include "engine/io/ResultFile.hpp"
 #include "engine/io/XdmfIndex.hpp"
 
@@ -15,13 +15,6 @@ namespace gyrify {
 namespace fs = std::filesystem;
 
 namespace {
-
-// True if the file starts with `signature`.
-bool starts_with(const fs::path& path, const std::string& signature) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(signature.size(), '\0');
-  return in.read(head.data(), std::streamsize(head.size())) && head == signature;
-}
 
 const std::string kHdf5Signature("\x89HDF\r\n\x1a\n", 8);
 
@@ -35,7 +28,7 @@ std::string not_ours(const fs::path& path, const std::string& signature) {
   if (fs::is_symlink(s)) return "is a symbolic link";
   if (fs::is_directory(s)) return "is a directory";
   if (!fs::is_regular_file(s)) return "is not a regular file (a device, pipe or socket)";
-  if (fs::file_size(path, error) == 0 || starts_with(path, signature)) return "";
+  if (fs::file_size(path, error) == 0 || file_starts_with(path.string(), signature)) return "";
   return signature == kHdf5Signature ? "is not an HDF5 file (not a result of this program)"
                                      : "is not an XDMF file (not an index of this program)";
 }

@@ -623,7 +623,7 @@ std::vector<KeyDescription> explain_keys(const std::string& path) {
 std::string resolved_yaml(const Scene& scene) {
   Scene copy = scene;  // keys_of hands out mutable member pointers; they are only read here
   YAML::Emitter out;
-  out << YAML::Comment("resolved scene: every key with the value in force" +
+  out << YAML::Comment(std::string(kResolvedSceneHeader) +
                        (scene.source_path.empty() ? std::string() : " (from " + scene.source_path + ")"));
   out << YAML::BeginMap;
   std::vector<std::string> open_blocks;  // outermost first

@@ -29,6 +29,9 @@ struct SceneError : std::runtime_error {
 // bytes; this only stops input that no scene needs before it costs memory or time.
 inline constexpr std::size_t kMaxSceneBytes = 1 << 20;
 
+// The comment a resolved scene (resolved_yaml) begins with, after "# ".
+inline constexpr char kResolvedSceneHeader[] = "resolved scene: every key with the value in force";
+
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Same from YAML text; `origin` names the text in messages (e.g. "<string>").

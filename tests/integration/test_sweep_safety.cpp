@@ -88,6 +88,25 @@ TEST(SweepSafety, NoWriteGoesThroughALinkInsideTheOutput) {
   EXPECT_EQ(run("sweep run " + sweep).exit_code, 0);  // without the links it runs
 }
 
+// A manifest, script or point scene in the output folder that this program did not write (a
+// folder of the user's named as the output) is not replaced: exit 2, the file intact. The
+// sweep's own files are replaced as before.
+TEST(SweepSafety, AFileTheSweepDidNotWriteIsNotReplaced) {
+  const std::string sweep = write_scene("foreign.yaml", sweep_text("foreign", "1.1")).string();
+  fs::create_directories(work_dir() / "foreign" / "points");
+  for (const std::string name : {"manifest.yaml", "sweep.sbatch", "points/0000.yaml"}) {
+    const fs::path path = work_dir() / "foreign" / name;
+    std::ofstream(path) << "notes of my own\n";
+    const ProcessResult r = run("sweep expand " + sweep);
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.output;
+    EXPECT_NE(r.output.find(name + ": is not a file of a gyrify sweep"), std::string::npos) << r.output;
+    EXPECT_EQ(file_bytes(path), "notes of my own\n") << name;
+    fs::remove(path);
+  }
+  ASSERT_EQ(run("sweep expand " + sweep).exit_code, 0);
+  EXPECT_EQ(run("sweep expand " + sweep).exit_code, 0);  // its own files are replaced
+}
+
 TEST(SweepSafety, AStopCheckpointsTheRunningPointAndLeavesTheQueuedOnesPending) {
   const std::string sweep = write_scene("stopped.yaml", sweep_text("stopped", "2.0, 2.0, 2.0")).string();
   const pid_t runner = spawn({"sweep", "run", sweep, "--quiet"}, "stopped.log");
