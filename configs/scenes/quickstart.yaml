@@ -1,6 +1,6 @@
 # Quickstart: an inhomogeneous two-layer slab (T0 = 0.25 cm, A = 0.08 cm = 0.32 T0) grown
 # through the whole schedule to theta = 2.5: about seven folds, deepest where the cortex is
-# thinnest. Small enough for a laptop: about 2^11 cells; 155 steps, 3 cuts, 8.6 s on one core
+# thinnest. Small enough for a laptop: about 2^11 cells; 155 steps, 3 cuts, 9.3 s on one core
 # of a shared 2-core machine (docs/install.md, run 18). The study's growth-history case
 # (T0 = 0.45, A = 0.315) is configs/paper/growth_history.yaml (at level 11: docs/stability.md).
 # Every key not written here takes its default; see configs/README.md.
