@@ -68,8 +68,8 @@ struct RunCheckpoint : ScheduleState {
 
 std::string checkpoint_path_for(const std::string& result_path);  // "<path>.checkpoint"
 
-// True while a process has "<result_path>.partial" open for writing (HDF5's file lock; not
-// detectable when HDF5_USE_FILE_LOCKING=FALSE).
+// True while a process has "<result_path>.partial" open for writing (the run's own flock of it,
+// ResultFile; independent of HDF5_USE_FILE_LOCKING).
 bool result_being_written(const std::string& result_path);
 
 // "" if every group and dataset of the file at `path` (a result, a checkpoint, a view or a phase

@@ -279,13 +279,15 @@ def check_package():
         if out.returncode != 2 or len(out.stderr.strip().splitlines()) != 1 or "checkout" not in out.stderr:
             problems.append(f"installed copy: gyrify-reproduce --list without a checkout: exit {out.returncode}, "
                             f"{out.stderr.strip()[-300:]}: expected one line and exit 2")
-        fake = os.path.join(work, "bin")
-        os.makedirs(fake)
-        with open(os.path.join(fake, "gyrify"), "w") as f:
+        # The lookup order (PATH, then $GYRIFY over it): an executable named gyrify in a folder put
+        # first on PATH is found, never run (an empty script is enough for shutil.which).
+        path_dir = os.path.join(work, "bin")
+        os.makedirs(path_dir)
+        with open(os.path.join(path_dir, "gyrify"), "w") as f:
             f.write("#!/bin/sh\n")
-        os.chmod(os.path.join(fake, "gyrify"), 0o755)
-        on_path = dict(env, PATH=fake + os.pathsep + env.get("PATH", ""))
-        if gyrify_found(python, work, on_path) != os.path.join(fake, "gyrify"):
+        os.chmod(os.path.join(path_dir, "gyrify"), 0o755)
+        on_path = dict(env, PATH=path_dir + os.pathsep + env.get("PATH", ""))
+        if gyrify_found(python, work, on_path) != os.path.join(path_dir, "gyrify"):
             problems.append("installed copy: gyrify on PATH is not the default gyrify program")
         if gyrify_found(python, work, dict(on_path, GYRIFY="/opt/gyrify/bin/gyrify")) != "/opt/gyrify/bin/gyrify":
             problems.append("installed copy: $GYRIFY is not the default gyrify program")
