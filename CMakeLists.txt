@@ -99,7 +99,8 @@ target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # The run layer: probe, recorder (the last stage: step -> observables -> result file).
-add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/StressProbe.cpp solvers/run/RunRecorder.cpp)
+add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/StressProbe.cpp solvers/run/RunRecorder.cpp
+  solvers/run/OnsetBracket.cpp)
 target_link_libraries(gyrify_run PUBLIC gyrify_solvers gyrify_observables gyrify_io)
 
 # --- the program ---------------------------------------------------------------------------------

@@ -37,8 +37,10 @@
 #include "engine/observables/OnsetTracker.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StopRequest.hpp"
 #include "solvers/UnfoldedBranch.hpp"
+#include "solvers/run/OnsetBracket.hpp"
 #include "solvers/run/RunRecorder.hpp"
 #include "solvers/run/StressProbe.hpp"
 #include "solvers/run/SurfaceProbe.hpp"
@@ -194,6 +196,8 @@ class GrowthRun {
   bool open_result();
   std::map<std::string, std::string> header_provenance() const;
   bool on_step(const StepRecord& rec, const Vector& u);
+  void locate_onset(const Vector* before, int index, double theta);
+  void locate_resumed_onset(const Vector* previous);
   void store_field(int index, double theta, const Vector& u);
   void write_checkpoint(const ScheduleState& at, const Vector& u);
   int interrupted(const ContinuationResult& result, const Vector& u);
@@ -225,6 +229,7 @@ class GrowthRun {
   std::unique_ptr<RunRecorder> recorder_;  // rank 0
   ProgressLine progress_;
   OnsetTracker onset_;
+  std::string onset_note_;             // why theta_c has no bracket (RunSummary::onset_note)
   std::vector<double> spectrum_;       // of the last accepted step (rank 0)
   std::vector<double> stored_thetas_;  // for the XDMF index
   int last_index_ = -1, last_stored_ = -1;
@@ -261,6 +266,7 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
     stored_thetas_ = r->stored_thetas;
     if (!stored_thetas_.empty() && stored_thetas_.back() == last_theta_) last_stored_ = last_index_;
     for (std::size_t k = 0; k < r->curvatures.size(); ++k) onset_.add(r->thetas[k], r->curvatures[k]);
+    if (r->onset) onset_.set_bracket(*r->onset);
   }
 }
 
@@ -325,22 +331,67 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   last_index_ = rec.index;
   last_theta_ = rec.theta;
   StepObservations obs = probe_.observe(u);  // collective
-  int go_on = 1;
+  int flags[2] = {1, 0};                     // go on; the threshold was reached at this step
   if (root_) {
     recorder_->append_step(scene_, rec, obs, contact_ ? contact_->active_pairs() : 0.0);
     spectrum_ = std::move(obs.spectrum);
     if (scene_.observables.wants("curvature")) onset_.add(rec.theta, obs.series.at(schema::step::mean_sq_curvature));
     const int after = scene_.growth.stop_after_onset;
-    if (after > 0 && onset_.steps_past_onset() >= after) go_on = 0;
+    if (after > 0 && onset_.steps_past_onset() >= after) flags[0] = 0;
+    flags[1] = onset_.steps_past_onset() == 0 ? 1 : 0;
   }
-  Teuchos::broadcast(*comm_, 0, Teuchos::outArg(go_on));
+  Teuchos::broadcast(*comm_, 0, 2, flags);
+  if (flags[1]) locate_onset(continuation_.previous(), rec.index, rec.theta);
   const int every = scene_.output.fields_every;
   if (every > 0 && rec.index % every == 0) store_field(rec.index, rec.theta, u);
   const int checkpoint_every = scene_.output.checkpoint_every;
   if (checkpoint_every > 0 && rec.index > 0 && rec.index % checkpoint_every == 0) write_checkpoint(rec.schedule, u);
   if (root_ && onset_.steps_past_onset() >= 0) progress_.onset(onset_.theta_c());
   progress_.step(rec);
-  return go_on != 0;
+  return flags[0] != 0;
+}
+
+// Collective: theta_c located inside the step `index` (to growth `theta`) that has just reached
+// the threshold, from the accepted state `before` it (solvers/run/OnsetBracket.hpp). The
+// schedule goes on at `theta`. A stop signal inside leaves theta_c between the steps (the run
+// stops before its next step).
+void GrowthRun::locate_onset(const Vector* before, int index, double theta) {
+  if (!(scene_.observables.onset_bracket > 0.0)) {
+    onset_note_ = "observables.onset_bracket is 0";
+    return;
+  }
+  if (!before) {
+    onset_note_ = "there is no accepted state before the crossing step (its first step, or a branch switch)";
+    return;
+  }
+  double ends[4] = {};
+  if (root_) {
+    const OnsetEnd below = onset_.end(onset_.onset_index() - 1), above = onset_.end(onset_.onset_index());
+    ends[0] = below.theta, ends[1] = below.mean_sq_curvature, ends[2] = above.theta, ends[3] = above.mean_sq_curvature;
+  }
+  Teuchos::broadcast(*comm_, 0, 4, ends);
+  try {
+    const OnsetBracket b = bracket_onset(
+        solver_, *before, {ends[0], ends[1]}, {ends[2], ends[3]}, index,
+        [this](const Vector& v) { return probe_.observe(v).series.at(schema::step::mean_sq_curvature); },
+        scene_.observables);
+    solver_.model().set_growth(theta, index);
+    if (!root_) return;
+    onset_.set_bracket(b);
+    recorder_->record_onset(b);
+  } catch (const StopRequested&) {
+    solver_.model().set_growth(theta, index);
+    onset_note_ = "its re-solve was stopped by a signal";
+  }
+}
+
+// Collective: a run resumed from the checkpoint of the step that reached the threshold, whose
+// re-solve a stop interrupted, locates theta_c from the state before that step.
+void GrowthRun::locate_resumed_onset(const Vector* previous) {
+  int pending = root_ && onset_.steps_past_onset() == 0 && !onset_.bracket() && onset_.onset_index() >= 1 && previous &&
+                start_.resumption->state.previous_theta == onset_.end(onset_.onset_index() - 1).theta;
+  Teuchos::broadcast(*comm_, 0, Teuchos::outArg(pending));
+  if (pending) locate_onset(previous, last_index_, last_theta_);
 }
 
 int GrowthRun::execute() {
@@ -357,6 +408,7 @@ int GrowthRun::execute() {
     previous = assembler_.create_vector();
     gather_.scatter(resume_at->previous_displacement, *previous);
   }
+  if (resume_at) locate_resumed_onset(previous.get());
   const ContinuationResult result = follow_schedule(*u, previous.get(), resume_at);
   progress_.finish();
   if (schema::run_status(result.status) == schema::RunStatus::interrupted) return interrupted(result, *u);
@@ -443,6 +495,11 @@ void GrowthRun::record_bifurcation(double theta_c) {
 RunSummary GrowthRun::summary(double theta_c, const ContinuationResult& result) {
   RunSummary s;
   s.theta_c = theta_c;
+  if (root_) {
+    s.theta_c_between_steps = onset_.theta_c_between_steps();
+    s.onset = onset_.bracket();
+    s.onset_note = onset_note_;
+  }
   s.newton_tolerance = solver_.tolerance();
   s.stopped_after_onset = result.converged && scene_.growth.stop_after_onset > 0 && onset_.steps_past_onset() >= 0 &&
                           result.last_theta < scene_.growth.stop - 1e-9 * scene_.growth.step;

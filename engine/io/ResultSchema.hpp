@@ -120,6 +120,12 @@ inline constexpr char sweep_parameters[] = "sweep_parameters";
 // the run's outcome
 inline constexpr char theta_c[] = "theta_c";
 inline constexpr char theta_c_reason[] = "theta_c_reason";
+// theta_c's final bracket: <C^2> below the threshold at theta_c_low, at or above it at
+// theta_c_high (the crossing step re-solved, solvers/run/OnsetBracket.hpp); NaN when not bracketed
+inline constexpr char theta_c_low[] = "theta_c_low";
+inline constexpr char theta_c_high[] = "theta_c_high";
+inline constexpr char theta_c_between_steps[] = "theta_c_between_steps";  // interpolated between the stored steps
+inline constexpr char theta_c_bracket_solves[] = "theta_c_bracket_solves";
 inline constexpr char curvature_threshold[] = "curvature_threshold";
 inline constexpr char theta_bifurcation[] = "theta_bifurcation";
 inline constexpr char theta_bifurcation_reason[] = "theta_bifurcation_reason";

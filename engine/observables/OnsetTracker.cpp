@@ -12,6 +12,8 @@ void OnsetTracker::add(double theta, double mean_sq_curvature) {
 
 int OnsetTracker::steps_past_onset() const { return onset_index_ < 0 ? -1 : int(thetas_.size()) - 1 - onset_index_; }
 
-double OnsetTracker::theta_c() const { return first_crossing(thetas_, curvatures_, threshold_, geometric_); }
+double OnsetTracker::theta_c_between_steps() const {
+  return first_crossing(thetas_, curvatures_, threshold_, geometric_);
+}
 
 }  // namespace gyrify

@@ -151,6 +151,7 @@ struct ObservablesSpec {
   double curvature_threshold = 2.0;            // theta_c: growth at which <C^2> first reaches this [cm^-2]
   std::string onset_interpolation = "linear";  // theta_c between steps: linear or geometric (in log <C^2>)
   double bifurcation_tolerance = 1e-5;         // width of theta_bifurcation's final bracket in theta
+  double onset_bracket = 1e-3;                 // width of theta_c's final bracket in theta (0: between the steps)
 };
 
 struct Scene {

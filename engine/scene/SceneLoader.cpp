@@ -146,6 +146,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
       {"observables.onset_interpolation", &s.observables.onset_interpolation, {}, {"linear", "geometric"}},
       {"observables.bifurcation_tolerance", &s.observables.bifurcation_tolerance, closed(1e-9, 0.05), {}},
+      {"observables.onset_bracket", &s.observables.onset_bracket, closed(0, 0.05), {}},
   };
 }
 

@@ -49,10 +49,39 @@ std::map<std::string, double> step_values(const StepRecord& r) {
           {step::negative_eigenvalues, double(r.outcome.negative_eigenvalues)}};
 }
 
-const char* theta_c_reason(const Scene& scene, double theta_c) {
+std::string theta_c_reason(const Scene& scene, const RunSummary& s) {
   if (!scene.observables.wants("curvature")) return "curvature not in observables.compute";
-  return std::isfinite(theta_c) ? "<C^2> reached the threshold"
-                                : "<C^2> stayed below the threshold up to the last converged step";
+  if (!std::isfinite(s.theta_c)) return "<C^2> stayed below the threshold up to the last converged step";
+  const std::string reached = "<C^2> reached the threshold";
+  if (!s.onset) return reached + "; theta_c between the steps: " + s.onset_note;
+  char text[200];
+  std::snprintf(text, sizeof text, "%s; located inside the crossing step by %d re-solves", reached.c_str(),
+                s.onset->solves);
+  return s.onset->reason.empty() ? std::string(text) : std::string(text) + ", stopped wider: " + s.onset->reason;
+}
+
+void write_onset(ResultFile& file, const std::optional<OnsetBracket>& b, double between_steps) {
+  const double nan = std::nan("");
+  file.set_attribute(attribute::theta_c_low, b ? b->below.theta : nan);
+  file.set_attribute(attribute::theta_c_high, b ? b->above.theta : nan);
+  file.set_attribute(attribute::theta_c_bracket_solves, b ? b->solves : 0);
+  file.set_attribute(attribute::theta_c_between_steps, between_steps);
+  if (b) file.set_attribute(attribute::theta_c, b->theta_c);
+}
+
+// The bracket a checkpoint carries (record_onset), if it has one.
+std::optional<OnsetBracket> read_onset(const ResultReader& ck) {
+  try {
+    OnsetBracket b;
+    b.below.theta = ck.numeric_attribute(attribute::theta_c_low);
+    b.above.theta = ck.numeric_attribute(attribute::theta_c_high);
+    b.theta_c = ck.numeric_attribute(attribute::theta_c);
+    b.solves = int(ck.numeric_attribute(attribute::theta_c_bracket_solves));
+    if (!std::isfinite(b.below.theta) || !std::isfinite(b.theta_c)) return std::nullopt;
+    return b;
+  } catch (const std::exception&) {  // the crossing step was not re-solved before the checkpoint
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -70,6 +99,7 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
   if (scene.observables.wants("curvature") && ck.has(schema::step_path(step::mean_sq_curvature))) {
     r.thetas = ck.step_series(step::theta);
     r.curvatures = ck.step_series(step::mean_sq_curvature);
+    r.onset = read_onset(ck);
   }
   r.stored_thetas = ck.field_thetas();
   if (!r.stored_thetas.empty() && !ck.has(schema::dataset::field_cauchy_stress))
@@ -151,6 +181,8 @@ void RunRecorder::record_bifurcation(const BifurcationEstimate& b) {
   file_.set_attribute(attribute::bifurcation_method, b.method);
 }
 
+void RunRecorder::record_onset(const OnsetBracket& bracket) { write_onset(file_, bracket, std::nan("")); }
+
 void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& s) {
   const auto noise = s.term_seconds.find("noise"), contact = s.term_seconds.find("contact");
   const bool noise_on = noise != s.term_seconds.end(), contact_on = contact != s.term_seconds.end();
@@ -167,10 +199,11 @@ void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& r
   file_.set_attribute(attribute::peak_memory_bytes, s.peak_memory_bytes);
   // theta_c: growth at which <C^2> first reaches the threshold (NaN, with the reason, if not).
   file_.set_attribute(attribute::theta_c, s.theta_c);
+  write_onset(file_, s.onset, s.theta_c_between_steps);
   file_.set_attribute(attribute::curvature_threshold, scene.observables.curvature_threshold);
   file_.set_attribute(attribute::newton_tolerance, s.newton_tolerance);
   file_.set_attribute(attribute::newton_rel_tolerance, scene.solver.newton.rel_tolerance);
-  file_.set_attribute(attribute::theta_c_reason, theta_c_reason(scene, s.theta_c));
+  file_.set_attribute(attribute::theta_c_reason, theta_c_reason(scene, s));
   file_.set_attribute(attribute::stop_reason, !result.converged       ? "the schedule did not finish (see /status)"
                                               : s.stopped_after_onset ? "growth.stop_after_onset steps past theta_c"
                                                                       : "growth.stop reached");

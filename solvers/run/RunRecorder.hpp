@@ -12,6 +12,7 @@
 
 #include "engine/io/ResultFile.hpp"
 #include "engine/mesh/SlabMesh.hpp"
+#include "engine/observables/OnsetTracker.hpp"
 #include "engine/scene/Scene.hpp"
 
 namespace gyrify {
@@ -25,6 +26,7 @@ struct BifurcationEstimate;
 struct Resumption {
   RunCheckpoint state;
   std::vector<double> thetas, curvatures;  // the /steps series so far (for theta_c)
+  std::optional<OnsetBracket> onset;       // theta_c's bracket, once the crossing step was re-solved
   std::vector<double> stored_thetas;       // /fields/theta so far
   std::string resumed_at;                  // the earlier resumptions
 };
@@ -39,6 +41,9 @@ std::optional<std::string> finished_status(const std::string& output, const std:
 // How a finished run ended, besides the continuation's result.
 struct RunSummary {
   double theta_c = 0.0;
+  double theta_c_between_steps = 0.0;
+  std::optional<OnsetBracket> onset;           // theta_c's bracket (none: theta_c between the steps)
+  std::string onset_note;                      // why theta_c has no bracket ("" when it has one or is NaN)
   bool stopped_after_onset = false;            // growth.stop_after_onset ended it early
   double newton_tolerance = 0.0;               // ||R||_2 (force units) the steps met
   std::map<std::string, double> term_seconds;  // per enabled assembly term (slowest rank)
@@ -63,6 +68,8 @@ class RunRecorder {
                     const StressFields& stress);
   void write_checkpoint(const RunCheckpoint& state);
   void record_bifurcation(const BifurcationEstimate& estimate);
+  // theta_c's bracket as soon as it is known (a checkpoint after it carries it to a resumption).
+  void record_onset(const OnsetBracket& bracket);
   void record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& summary);
   void set_status(const std::string& status);
   // The status of a run that an exception stopped; never throws (the disk may be full).

@@ -103,3 +103,44 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
   }
   EXPECT_NEAR(num / den, f.step_series("mean_wavenumber").back(), 1e-9 * num / den);
 }
+
+// theta_c inside its crossing step (solvers/run/OnsetBracket.hpp): the step of 0.01 in which
+// <C^2> first reaches the threshold is re-solved by bisection down to observables.onset_bracket
+// (1e-3). The independent value: the same scene grown in steps of 0.0005 (twenty per step of the
+// default schedule), theta_c interpolated between its stored steps. The schedule of the default
+// run stays on its grid of 0.01.
+TEST(Onset, ThetaCIsLocatedInsideItsCrossingStep) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
+  const std::string common = " --set mesh.cells_across=2 --set observables.compute=[curvature] --quiet";
+  ASSERT_EQ(run("run " + scene + common + " -o bracket.h5").exit_code, 0);
+  ASSERT_EQ(
+      run("run " + scene + common + " --set growth.step=0.0005 --set observables.onset_bracket=0 -o fine.h5").exit_code,
+      0);
+  const ResultReader f((work_dir() / "bracket.h5").string()), fine((work_dir() / "fine.h5").string());
+  const double theta_c = f.numeric_attribute("theta_c"), low = f.numeric_attribute("theta_c_low"),
+               high = f.numeric_attribute("theta_c_high");
+  std::printf("theta_c = %.7f in [%.7f, %.7f] (between the steps %.7f); steps of 0.0005: %.7f\n", theta_c, low, high,
+              f.numeric_attribute("theta_c_between_steps"), fine.numeric_attribute("theta_c"));
+  EXPECT_LE(high - low, 1e-3 + 1e-12);
+  EXPECT_LE(low, theta_c);
+  EXPECT_LE(theta_c, high);
+  EXPECT_EQ(f.numeric_attribute("theta_c_bracket_solves"), 4.0);  // 0.01 halved four times: 0.000625
+  EXPECT_NEAR(theta_c, fine.numeric_attribute("theta_c"), 5e-4);
+  // The stored steps are the schedule's, those of the same run without the bracket, and
+  // theta_c_between_steps is the interpolation between them.
+  ASSERT_EQ(run("run " + scene + common + " --set observables.onset_bracket=0 -o steps.h5").exit_code, 0);
+  const ResultReader steps((work_dir() / "steps.h5").string());
+  const auto theta = f.step_series("theta"), c2 = f.step_series("mean_sq_curvature");
+  EXPECT_EQ(theta, steps.step_series("theta"));
+  EXPECT_EQ(c2, steps.step_series("mean_sq_curvature"));
+  std::size_t k = 1;
+  while (k < c2.size() && c2[k] < 2.0) ++k;
+  ASSERT_LT(k, c2.size());
+  EXPECT_NEAR(f.numeric_attribute("theta_c_between_steps"),
+              theta[k - 1] + (2.0 - c2[k - 1]) / (c2[k] - c2[k - 1]) * (theta[k] - theta[k - 1]), 1e-12);
+  EXPECT_GE(low, theta[k - 1] - 1e-12);
+  EXPECT_LE(high, theta[k] + 1e-12);
+  // Without the bracket theta_c is the value between the steps, and the bracket is NaN.
+  EXPECT_TRUE(std::isnan(fine.numeric_attribute("theta_c_low")));
+  EXPECT_EQ(fine.numeric_attribute("theta_c"), fine.numeric_attribute("theta_c_between_steps"));
+}
