@@ -61,8 +61,11 @@ add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp en
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC gyrify_files gyrify_schema hdf5::hdf5 MPI::MPI_C)
 
-# The plate stability model (docs/physics.md, The analytic model): dense LAPACK through Teuchos, no Tpetra.
-add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp)
+# The plate stability model (docs/physics.md, The analytic model): dense LAPACK through Teuchos, no Tpetra;
+# and the bilayer's 1-D linear stability (docs/bilayer_stability.md): pure C++.
+add_library(gyrify_plate STATIC engine/plate/PlateStability.cpp engine/plate/BilayerStability.cpp
+                                engine/plate/BilayerOperator.cpp engine/plate/LobattoBasis.cpp
+                                engine/plate/BandedCholesky.cpp)
 target_include_directories(gyrify_plate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_plate PUBLIC trilinos_iface)
 
@@ -112,7 +115,7 @@ add_custom_target(gyrify_version
 add_executable(gyrify
   apps/main.cpp apps/RunCommand.cpp apps/Simulation.cpp apps/CheckCommand.cpp apps/CommandLine.cpp
   apps/SceneArgument.cpp apps/ProgressLine.cpp apps/Provenance.cpp apps/StabilityCommand.cpp
-  apps/SweepCommand.cpp apps/StopSignal.cpp apps/MemoryEstimate.cpp apps/Help.cpp
+  apps/BilayerStabilityCommand.cpp   apps/SweepCommand.cpp apps/StopSignal.cpp apps/MemoryEstimate.cpp apps/Help.cpp
   ${GYRIFY_VERSION_CPP})
 add_dependencies(gyrify gyrify_version)
 target_compile_definitions(gyrify PRIVATE GYRIFY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

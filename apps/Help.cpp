@@ -39,7 +39,15 @@ const char* kStabilityUsage =
     "  R = kappa1 / kappa0 in [0, 1) (default 0), E = E_hat L^3 / kappa0 > 0 (default 2000),\n"
     "  G = gamma L^2 / kappa0 (default 0; --threshold: gamma_c, the buckling threshold),\n"
     "  N Fourier wavenumbers (default 64), K lowest modes reported (default 4), P profile points\n"
-    "  (default 512), OUT.h5 (default plate_stability.h5)\n";
+    "  (default 512), OUT.h5 (default plate_stability.h5)\n"
+    "       gyrify stability --bilayer [SCENE.yaml] [--set key.path=value ...] [--out OUT.h5] [--modes N]\n"
+    "                        [--theta X]\n"
+    "  linear stability of the scene's homogeneous bilayer (A = 0) from its 1-D Fourier-mode problem\n"
+    "  (docs/bilayer_stability.md): theta_b and the critical wavelength for continuous k and for the\n"
+    "  box's k = 2 pi n / L_b; only geometry and materials are read (no scene: the defaults)\n"
+    "  N admitted modes reported (default 5), X: also lambda_min of K v = lambda M v at theta = X,\n"
+    "  OUT.h5 (default bilayer_stability.h5; -o too)\n"
+    "  exit status: 0 done, 2 nothing computed (command line, scene, A != 0, output path), 3 failed\n";
 
 const char* kSweepUsage =
     "usage: gyrify sweep <action> SWEEP.yaml [options]   (docs/sweeps.md, docs/cluster.md)\n"
@@ -58,7 +66,8 @@ const char* kProgramUsage =
     "  run SCENE.yaml      grow the slab through the scene's schedule, write the result file\n"
     "  check SCENE.yaml    validate a scene, print it with all defaults, its mesh and memory;\n"
     "  check --explain     what the scene keys mean\n"
-    "  stability           linear stability of the plate model (docs/physics.md)\n"
+    "  stability           linear stability of the plate model (docs/physics.md); --bilayer:\n"
+    "                      of a scene's homogeneous bilayer (docs/bilayer_stability.md)\n"
     "  sweep ACTION SWEEP.yaml\n"
     "                      expand|run|status|reduce|task: a sweep over scene keys, SLURM array\n"
     "                      script, local runs, phase map\n"
@@ -80,7 +89,8 @@ const char* usage_of(const std::string& command) {
 
 bool asks_for_help(int argc, char** argv) {
   for (int k = 1; k < argc; ++k) {
-    if (!std::strcmp(argv[k], "--set") || !std::strcmp(argv[k], "-o") || !std::strcmp(argv[k], "--output")) {
+    if (!std::strcmp(argv[k], "--set") || !std::strcmp(argv[k], "-o") || !std::strcmp(argv[k], "--output") ||
+        !std::strcmp(argv[k], "--out")) {
       ++k;  // a value, whatever it spells
       continue;
     }

@@ -1,6 +1,8 @@
 // gyrify stability: the linear stability of a plate with sinusoidally varying bending rigidity
 // on an elastic half-space (docs/physics.md, The analytic model; engine/plate/PlateStability.hpp). L = 1 and
 // kappa0 = 1: --kappa-ratio is kappa1 / kappa0, --E-hat is in kappa0 / L^3, gamma in kappa0 / L^2.
+// With --bilayer anywhere: the homogeneous bilayer of a scene instead (apps/BilayerStabilityCommand.cpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -153,6 +155,7 @@ void write_plate_result(const StabilityArguments& s, const std::vector<std::pair
 
 int stability_command(const std::vector<std::string>& args) {
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  if (std::find(args.begin(), args.end(), "--bilayer") != args.end()) return bilayer_stability_command(args, root);
   StabilityArguments s;
   if (!parse_stability(args, root, s)) return kExitUsage;
   if (const char* problem = stability_problem(s); *problem) {

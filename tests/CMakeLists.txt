@@ -24,6 +24,7 @@ gyrify_unit_test(test_result_file gyrify_io)
 gyrify_unit_test(test_mesh gyrify_mesh)
 gyrify_unit_test(test_observables gyrify_observables)
 gyrify_unit_test(test_plate_stability gyrify_plate)
+gyrify_unit_test(test_bilayer_stability gyrify_plate)
 gyrify_unit_test(test_sweep gyrify_jobs)
 gyrify_unit_test(test_extrapolation gyrify_jobs)
 

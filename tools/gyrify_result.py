@@ -257,6 +257,43 @@ class plate:
     coefficients = '/modes/coefficients'
 
 
+class bilayer:
+    """The linear stability of the bilayer (gyrify stability --bilayer)."""
+
+    command = 'command'
+    width = 'width'
+    height = 'height'
+    thickness = 'cortical_thickness'
+    E_gray = 'E_gray'
+    nu_gray = 'nu_gray'
+    E_white = 'E_white'
+    nu_white = 'nu_white'
+    degree = 'degree'
+    gray_elements = 'gray_elements'
+    white_grading = 'white_grading'
+    subdivisions = 'subdivisions'
+    critical_k = 'critical_k'
+    critical_wavelength = 'critical_wavelength'
+    critical_theta_b = 'critical_theta_b'
+    box_n = 'box_n'
+    box_wavelength = 'box_wavelength'
+    box_theta_b = 'box_theta_b'
+    probe_theta = 'probe_theta'
+    uniform_eigenvalue = 'uniform_eigenvalue'
+    scan_k = '/scan/k'
+    scan_theta_b = '/scan/theta_b'
+    admitted_n = '/admitted/n'
+    admitted_k = '/admitted/k'
+    admitted_wavelength = '/admitted/wavelength'
+    admitted_theta_b = '/admitted/theta_b'
+    admitted_eigenvalue = '/admitted/eigenvalue'
+    mode_y = '/mode/y'
+    mode_U = '/mode/U'
+    mode_V = '/mode/V'
+    critical_mode_U = '/critical_mode/U'
+    critical_mode_V = '/critical_mode/V'
+
+
 def view_field_path(group, k):
     """'/viz/points/000012': the dataset of stored field k in a view group."""
     return f"{group}/{k:06d}"

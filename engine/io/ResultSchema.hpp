@@ -267,4 +267,40 @@ inline constexpr char profiles[] = "/modes/profiles";
 inline constexpr char coefficients[] = "/modes/coefficients";
 }  // namespace plate
 
+// ---- the bilayer's linear stability (gyrify stability --bilayer, docs/bilayer_stability.md) ----------
+namespace bilayer {
+inline constexpr char command[] = "command";  // attribute: "stability --bilayer"
+inline constexpr char width[] = "width";      // attributes: the model (engine/plate/BilayerStability.hpp)
+inline constexpr char height[] = "height";
+inline constexpr char thickness[] = "cortical_thickness";
+inline constexpr char E_gray[] = "E_gray";
+inline constexpr char nu_gray[] = "nu_gray";
+inline constexpr char E_white[] = "E_white";
+inline constexpr char nu_white[] = "nu_white";
+inline constexpr char degree[] = "degree";
+inline constexpr char gray_elements[] = "gray_elements";
+inline constexpr char white_grading[] = "white_grading";
+inline constexpr char subdivisions[] = "subdivisions";
+inline constexpr char critical_k[] = "critical_k";  // the continuous minimum of theta_b(k) [1/cm]
+inline constexpr char critical_wavelength[] = "critical_wavelength";
+inline constexpr char critical_theta_b[] = "critical_theta_b";
+inline constexpr char box_n[] = "box_n";  // the admitted k = 2 pi n / L_b of lowest theta_b
+inline constexpr char box_wavelength[] = "box_wavelength";
+inline constexpr char box_theta_b[] = "box_theta_b";
+inline constexpr char probe_theta[] = "probe_theta";                // with --theta: where /admitted/eigenvalue is
+inline constexpr char uniform_eigenvalue[] = "uniform_eigenvalue";  // lambda_min of k = 0 at probe_theta
+inline constexpr char scan_k[] = "/scan/k";                         // theta_b(k) on a log grid of k
+inline constexpr char scan_theta_b[] = "/scan/theta_b";             // (+inf: stable up to theta = 10)
+inline constexpr char admitted_n[] = "/admitted/n";                 // the admitted modes, ascending in theta_b
+inline constexpr char admitted_k[] = "/admitted/k";
+inline constexpr char admitted_wavelength[] = "/admitted/wavelength";
+inline constexpr char admitted_theta_b[] = "/admitted/theta_b";
+inline constexpr char admitted_eigenvalue[] = "/admitted/eigenvalue";  // lambda_min at probe_theta [E/cm^2]
+inline constexpr char mode_y[] = "/mode/y";  // the box's critical mode at its theta_b: nodes in y
+inline constexpr char mode_U[] = "/mode/U";  // du = (U(y) sin kx, V(y) cos kx), max(|U|, |V|) = 1
+inline constexpr char mode_V[] = "/mode/V";
+inline constexpr char critical_mode_U[] = "/critical_mode/U";  // the same at the continuous k_c (same y)
+inline constexpr char critical_mode_V[] = "/critical_mode/V";
+}  // namespace bilayer
+
 }  // namespace gyrify::schema

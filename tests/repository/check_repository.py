@@ -184,7 +184,7 @@ def twin_schema():
 
     groups = {}
     for group in ("dataset", "step", "attribute", "timing", "status", "bifurcation_method", "phase_map", "plate",
-                  "point_state", "extrapolation_method", "exit_code"):
+                  "bilayer", "point_state", "extrapolation_method", "exit_code"):
         cls = getattr(twin, group)
         groups[group] = {k: v for k, v in vars(cls).items() if not k.startswith("_")}
     groups["top"] = {"status_codes_text": twin.status_codes_text,
@@ -200,7 +200,7 @@ def check_schema():
         for name in sorted(set(h) | set(p)):
             if h.get(name) != p.get(name):
                 problems.append(f"{SCHEMA_TWIN}: {group}.{name} is {p.get(name)!r}, the header says {h.get(name)!r}")
-    names = {v for g in ("dataset", "step", "attribute", "phase_map", "plate") for v in header[g].values()
+    names = {v for g in ("dataset", "step", "attribute", "phase_map", "plate", "bilayer") for v in header[g].values()
              if isinstance(v, str) and len(v) > 2}
     for rel in tracked_files():
         if rel.parts[0] not in SOURCE_DIRS or rel.suffix not in {".cpp", ".hpp"} or rel == SCHEMA_HEADER:
