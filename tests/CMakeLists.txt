@@ -79,6 +79,7 @@ function(gyrify_process_test name label)
 endfunction()
 
 gyrify_process_test(test_run_cli integration)
+target_link_libraries(test_run_cli PRIVATE gyrify_plate)  # the bilayer's theta_b, computed in the test
 gyrify_process_test(test_output_safety integration)
 gyrify_process_test(test_failures integration)
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/io/ResultFile.hpp"
+#include "engine/plate/BilayerStability.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
 
 namespace fs = std::filesystem;
@@ -307,4 +308,47 @@ TEST(Cli, StabilityThresholdIsPrintedAndStored) {
   EXPECT_EQ(run("stability --kappa-ratio 1.5").exit_code, 2);
   EXPECT_EQ(run("stability --gamma -100 --threshold").exit_code, 2);
   EXPECT_EQ(run("stability --modes x").exit_code, 2);
+}
+
+// The bilayer box (configs/accuracy/bilayer_box.yaml): the printed and stored theta_b are the
+// library's, the n = 4 fold, within the band of the 2-D engine's extrapolated theta_bifurcation
+// (docs/bilayer_stability.md); an uneven cortex is refused before anything is computed.
+TEST(Cli, BilayerStabilityOfTheBoxIsPrintedAndStored) {
+  const std::string box = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
+  const ProcessResult r = run("stability --bilayer " + box + " --out bilayer.h5 --modes 3 --theta 1.3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto at = r.output.find("box theta_b = ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double printed = std::stod(r.output.substr(at + 14));
+  gyrify::BilayerModel m;  // the box: L_b = 6, H = 3, T = 0.25, the default materials
+  m.width = 6.0;
+  m.height = 3.0;
+  m.thickness = 0.25;
+  const auto modes = gyrify::bilayer_admitted_modes(m, gyrify::bilayer_critical_wave(m), 3);
+  EXPECT_EQ(modes.front().n, 4);
+  EXPECT_NEAR(printed, modes.front().theta_b, 1e-9);
+  EXPECT_NEAR(printed, 1.3355, 4e-4);  // the engine: 1.33534 .. 1.33563 extrapolated
+  EXPECT_NE(r.output.find("(n = 4, wavelength = L_b/4 = 1.5 cm"), std::string::npos) << r.output;
+  const ResultReader f((work_dir() / "bilayer.h5").string());
+  EXPECT_EQ(f.status(), "converged");
+  EXPECT_NEAR(f.numeric_attribute("box_theta_b"), modes.front().theta_b, 1e-12);
+  EXPECT_EQ(f.numeric_attribute("box_n"), 4.0);
+  EXPECT_EQ(f.array("/admitted/n"), (std::vector<double>{4.0, 5.0, 3.0}));
+  EXPECT_NEAR(f.array("/admitted/eigenvalue")[0], gyrify::bilayer_lowest_mode(m, modes[0].k, 1.3).eigenvalue, 1e-9);
+  const std::vector<double> y = f.array("/mode/y"), V = f.array("/mode/V");
+  ASSERT_EQ(V.size(), y.size());
+  EXPECT_EQ(y.front(), 0.0);
+  EXPECT_EQ(y.back(), 3.0);
+  EXPECT_EQ(V.front(), 0.0);  // clamped
+  EXPECT_EQ(f.array("/scan/theta_b").size(), 64u);
+
+  const ProcessResult uneven = run("stability --bilayer " + box +
+                                   " --set geometry.thickness.amplitude=0.05 --set geometry.thickness.period=6"
+                                   " --out uneven.h5");
+  EXPECT_EQ(uneven.exit_code, 2) << uneven.output;
+  EXPECT_NE(uneven.output.find("the calculation is for the homogeneous bilayer"), std::string::npos) << uneven.output;
+  EXPECT_FALSE(fs::exists(work_dir() / "uneven.h5"));
+  EXPECT_FALSE(fs::exists(work_dir() / "uneven.h5.partial"));
+  EXPECT_EQ(run("stability --bilayer " + box + " --modes x").exit_code, 2);
+  EXPECT_EQ(run("stability --bilayer " + box + " --theta 0").exit_code, 2);
 }
