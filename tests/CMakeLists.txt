@@ -24,6 +24,7 @@ gyrify_unit_test(test_result_file gyrify_io)
 gyrify_unit_test(test_mesh gyrify_mesh)
 gyrify_unit_test(test_observables gyrify_observables)
 gyrify_unit_test(test_plate_stability gyrify_plate)
+gyrify_unit_test(test_bilayer_stability gyrify_plate)
 gyrify_unit_test(test_sweep gyrify_jobs)
 gyrify_unit_test(test_extrapolation gyrify_jobs)
 
@@ -78,6 +79,7 @@ function(gyrify_process_test name label)
 endfunction()
 
 gyrify_process_test(test_run_cli integration)
+target_link_libraries(test_run_cli PRIVATE gyrify_plate)  # the bilayer's theta_b, computed in the test
 gyrify_process_test(test_output_safety integration)
 gyrify_process_test(test_failures integration)
 
