@@ -52,7 +52,7 @@ target_include_directories(gyrify_schema PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
   engine/observables/SelfIntersection.cpp engine/observables/StepObservables.cpp
-  engine/observables/OnsetTracker.cpp)
+  engine/observables/OnsetTracker.cpp engine/observables/ModeShape.cpp)
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_mesh gyrify_schema)
 
@@ -93,9 +93,9 @@ add_library(gyrify_solvers STATIC
   solvers/SlabModelEvaluator.cpp solvers/LinearSolverSetup.cpp solvers/EnergyMerit.cpp
   solvers/StepSolver.cpp solvers/GrowthContinuation.cpp solvers/StiffnessEigenvalue.cpp
   solvers/UnfoldedBranch.cpp solvers/BranchSwitch.cpp solvers/SymmetricFactorization.cpp
-  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp solvers/StopRequest.cpp)
+  solvers/DirectLinearSolver.cpp solvers/InertiaDescent.cpp solvers/StopRequest.cpp solvers/CriticalMode.cpp)
 target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
-target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_schema gyrify_scene ${DMUMPS_LIBRARY}
+target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_observables gyrify_schema gyrify_scene ${DMUMPS_LIBRARY}
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
 # The run layer: probe, recorder (the last stage: step -> observables -> result file).

@@ -356,6 +356,10 @@ long long StepSolver::negative_eigenvalues(const Vector& u, double shift) {
 
 bool StepSolver::direct() const { return !impl_->direct.is_null(); }
 
+SymmetricFactorization* StepSolver::factorization() const {
+  return impl_->direct.is_null() ? nullptr : &impl_->direct->factorization();
+}
+
 SlabModelEvaluator& StepSolver::model() { return *impl_->model; }
 
 }  // namespace gyrify

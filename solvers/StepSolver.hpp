@@ -21,6 +21,7 @@
 namespace gyrify {
 
 class SlabModelEvaluator;
+class SymmetricFactorization;
 
 struct StepOutcome {
   bool converged = false;
@@ -55,6 +56,9 @@ class StepSolver {
   // factorisation fails.
   long long negative_eigenvalues(const Vector& u, double shift = 0.0);
   bool direct() const;
+  // The direct route's factorisation (the last matrix factored: a Newton tangent or the one of
+  // negative_eigenvalues); nullptr off the direct route.
+  SymmetricFactorization* factorization() const;
 
   // Convergence threshold on ||R||_2 in force units.
   double tolerance() const;

@@ -6,12 +6,18 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include <Tpetra_Vector.hpp>
 
+#include <Teuchos_CommHelpers.hpp>
+
 #include "engine/assembly/Assembler.hpp"
+#include "engine/dofs/RootGather.hpp"
 #include "engine/effects/SceneTerms.hpp"
+#include "engine/observables/ModeShape.hpp"
+#include "solvers/CriticalMode.hpp"
 #include "solvers/GrowthContinuation.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StepSolver.hpp"
@@ -66,6 +72,44 @@ class IndefinitenessProbe {
   std::unique_ptr<StiffnessEigenvalue> eigen_;
 };
 
+// The critical mode at (u_hi, theta_hi), the first state found indefinite (probe
+// `probe` of the estimate), into est: its eigenvalue (also the probe's negative_eigenvalue where
+// the inertia left it NaN), the normalised field on rank 0 and its wavelength. A mode that cannot
+// be computed leaves them NaN and says why in the reason; theta_bifurcation stands.
+void add_critical_mode(const DofMap& dofs, StepSolver& solver, const Scene& branch, const Vector& u_hi, double theta_hi,
+                       std::size_t probe, BifurcationEstimate& est) {
+  try {
+    solver.model().set_growth(theta_hi, 0);
+    const CriticalEigenpair pair = critical_mode(solver, branch, u_hi);
+    std::vector<double> mode = RootGather(dofs).displacement(*pair.mode);  // collective
+    double wavelength = 0.0;
+    int shaped = 1;  // rank 0 shapes the mode; a failure there must end the others' try too
+    std::string why;
+    if (dofs.comm()->getRank() == 0) {
+      try {
+        normalise_mode(dofs.mesh(), mode);
+        wavelength = mode_wavelength(dofs.mesh(), mode).wavelength;
+      } catch (const std::exception& e) {
+        shaped = 0;
+        why = e.what();
+      }
+    }
+    Teuchos::broadcast(*dofs.comm(), 0, Teuchos::outArg(shaped));
+    if (!shaped) throw std::runtime_error(why);
+    Teuchos::broadcast(*dofs.comm(), 0, Teuchos::outArg(wavelength));
+    est.mode_eigenvalue = pair.eigenvalue;
+    est.mode_residual = pair.residual;
+    est.mode_theta = theta_hi;
+    est.wavelength = wavelength;
+    est.mode = std::move(mode);
+    if (std::isnan(est.eigenvalues.at(probe))) est.eigenvalues[probe] = pair.eigenvalue;
+  } catch (const StopRequested&) {
+    throw;
+  } catch (const std::exception& e) {
+    est.reason += std::string("; no critical mode: ") + e.what();
+  }
+}
+
 }  // namespace
 
 BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search) {
@@ -100,7 +144,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   // Probe until K has a negative eigenvalue; (theta_lo, u_lo): the last state found (or taken)
   // positive definite.
   double theta_lo = start;
-  Vector u_lo(*u, Teuchos::Copy);
+  Vector u_lo(*u, Teuchos::Copy), u_hi(*u, Teuchos::Copy);
   double theta_hi = search.first_probe > start ? search.first_probe : start + search.probe;
   for (;;) {
     theta_hi = std::min(theta_hi, search.theta_max);
@@ -110,7 +154,10 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     }
     const bool found = indefinite(*u, theta_hi);
     if (search.on_probe) search.on_probe(theta_lo, theta_hi);
-    if (found) break;
+    if (found) {
+      u_hi.update(1.0, *u, 0.0);
+      break;
+    }
     theta_lo = theta_hi;
     u_lo.update(1.0, *u, 0.0);
     if (theta_lo >= search.theta_max - 1e-12) {
@@ -120,6 +167,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     }
     theta_hi = theta_lo + search.probe;
   }
+  std::size_t hi_probe = est.thetas.size() - 1;
   while (theta_hi - theta_lo > scene.observables.bifurcation_tolerance) {
     const double theta_m = 0.5 * (theta_lo + theta_hi);
     u->update(1.0, u_lo, 0.0);
@@ -131,6 +179,8 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
     if (search.on_probe) search.on_probe(found ? theta_lo : theta_m, theta_m);
     if (found) {
       theta_hi = theta_m;
+      u_hi.update(1.0, *u, 0.0);
+      hi_probe = est.thetas.size() - 1;
     } else {
       theta_lo = theta_m;
       u_lo.update(1.0, *u, 0.0);
@@ -139,6 +189,7 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   est.theta = 0.5 * (theta_lo + theta_hi);
   est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo) +
                " and " + growth(theta_hi);
+  add_critical_mode(dofs, solver, branch, u_hi, theta_hi, hi_probe, est);
   return est;
 }
 

@@ -9,10 +9,14 @@
 // from `first_probe` on (K is taken as positive definite at growth.start, the ungrown body);
 // the first probe that finds one brackets the loss of positive definiteness with the last that
 // did not, and the bracket is bisected down to observables.bifurcation_tolerance, each trial state solved again from
-// the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint.
+// the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint. At the
+// bracket's upper end (the first state known indefinite) the critical mode is computed
+// (solvers/CriticalMode.hpp): the eigenvector whose eigenvalue just crossed zero, normalised
+// (engine/observables/ModeShape.hpp), with the wavelength of its dominant Fourier mode.
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +36,13 @@ struct BifurcationEstimate {
   int eigen_iterations = 0;             // Krylov-Schur iterations in all (one inner solve each)
   int factorizations = 0;               // inertia probes (one factorisation each)
   std::string method;                   // schema::bifurcation_method: inertia | eigensolver | failed
+  // The critical mode at the final bracket's upper end; NaN and empty without one (the reason
+  // then says why).
+  double mode_eigenvalue = std::numeric_limits<double>::quiet_NaN();  // E / cm^2, < 0
+  double mode_residual = std::numeric_limits<double>::quiet_NaN();    // CriticalEigenpair::residual
+  double mode_theta = std::numeric_limits<double>::quiet_NaN();       // the growth of the mode (upper end)
+  double wavelength = std::numeric_limits<double>::quiet_NaN();       // L_b / n of its dominant mode n
+  std::vector<double> mode;  // rank 0: 2 per mesh node, global order (normalise_mode); else empty
 };
 
 struct BifurcationSearch {

@@ -38,6 +38,7 @@ class dataset:
     bifurcation_theta = '/bifurcation/theta'
     bifurcation_negative_eigenvalue = '/bifurcation/negative_eigenvalue'
     bifurcation_negative_eigenvalue_count = '/bifurcation/negative_eigenvalue_count'
+    bifurcation_mode = '/bifurcation/mode'
     newton = '/newton'
     newton_step = '/newton/step'
     newton_iteration = '/newton/iteration'
@@ -59,6 +60,7 @@ class dataset:
     view_von_mises = '/viz/von_mises'
     view_elastic_J = '/viz/elastic_J'
     view_growth = '/viz/growth'
+    view_mode = '/viz/critical_mode'
 
 
 class step:
@@ -116,6 +118,8 @@ class attribute:
     curvature_threshold = 'curvature_threshold'
     theta_bifurcation = 'theta_bifurcation'
     theta_bifurcation_reason = 'theta_bifurcation_reason'
+    theta_bifurcation_eigenvalue = 'theta_bifurcation_eigenvalue'
+    theta_bifurcation_wavelength = 'theta_bifurcation_wavelength'
     bifurcation_eigen_iterations = 'bifurcation_eigen_iterations'
     bifurcation_factorizations = 'bifurcation_factorizations'
     bifurcation_method = 'bifurcation_method'

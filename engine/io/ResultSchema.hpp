@@ -36,6 +36,9 @@ inline constexpr char bifurcation[] = "/bifurcation";
 inline constexpr char bifurcation_theta[] = "/bifurcation/theta";
 inline constexpr char bifurcation_negative_eigenvalue[] = "/bifurcation/negative_eigenvalue";
 inline constexpr char bifurcation_negative_eigenvalue_count[] = "/bifurcation/negative_eigenvalue_count";
+// [n_nodes][2] the critical mode at theta_bifurcation (docs/observables.md, The critical mode):
+// the eigenvector of (K, M) whose eigenvalue just crossed zero, max |v_y| on the top surface 1.
+inline constexpr char bifurcation_mode[] = "/bifurcation/mode";
 inline constexpr char newton[] = "/newton";
 inline constexpr char newton_step[] = "/newton/step";
 inline constexpr char newton_iteration[] = "/newton/iteration";
@@ -59,6 +62,9 @@ inline constexpr char view_pressure[] = "/viz/pressure";  // <k>: [n_cells], and
 inline constexpr char view_von_mises[] = "/viz/von_mises";
 inline constexpr char view_elastic_J[] = "/viz/elastic_J";
 inline constexpr char view_growth[] = "/viz/growth";
+// With a critical mode in the result: the mode at each view node, [n_view_nodes][2] (one dataset,
+// not one per stored field).
+inline constexpr char view_mode[] = "/viz/critical_mode";
 }  // namespace dataset
 
 // The series under /steps/, one value per accepted growth step.
@@ -123,6 +129,10 @@ inline constexpr char theta_c_reason[] = "theta_c_reason";
 inline constexpr char curvature_threshold[] = "curvature_threshold";
 inline constexpr char theta_bifurcation[] = "theta_bifurcation";
 inline constexpr char theta_bifurcation_reason[] = "theta_bifurcation_reason";
+// Of the critical mode (NaN without one): its eigenvalue (E / cm^2) and the wavelength L_b / n of
+// its dominant Fourier mode n along the top surface (cm).
+inline constexpr char theta_bifurcation_eigenvalue[] = "theta_bifurcation_eigenvalue";
+inline constexpr char theta_bifurcation_wavelength[] = "theta_bifurcation_wavelength";
 inline constexpr char bifurcation_eigen_iterations[] = "bifurcation_eigen_iterations";
 inline constexpr char bifurcation_factorizations[] = "bifurcation_factorizations";
 inline constexpr char bifurcation_method[] = "bifurcation_method";  // "inertia" | "eigensolver" | "failed"

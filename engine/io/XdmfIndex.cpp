@@ -68,6 +68,10 @@ std::string xdmf_text(const XdmfLayout& l) {
       << "</Attribute>\n"
       << "    <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">"
       << hdf(l, schema::dataset::view_region, nc, "Int", 4) << "</Attribute>\n";
+    if (l.mode)
+      x << "    <Attribute Name=\"" << attribute_name(schema::dataset::view_mode)
+        << "\" AttributeType=\"Vector\" Center=\"Node\">" << hdf(l, schema::dataset::view_mode, nn + " 2", "Float", 8)
+        << "</Attribute>\n";
     for (const CellAttribute& a : kCellAttributes) {
       const std::string dims = a.series ? nc : nc + " " + std::to_string(kTensorComponents);
       x << "    <Attribute Name=\"" << attribute_name(a.group) << "\" AttributeType=\"" << a.type
@@ -99,7 +103,8 @@ namespace {
 void check_room(const std::string& view, std::size_t nodes, std::size_t cells, std::size_t stored) {
   const double per_cell = double(kTensorComponents + std::size(kCellAttributes) - 1);  // the tensor, the scalars
   const double per_step = 32.0 * double(nodes) + 8.0 * per_cell * double(cells);
-  check_file_room(view, 1.1 * (per_step * double(stored) + 36.0 * double(cells)) + double(1 << 20), "the view");
+  const double mode = 16.0 * double(nodes);  // the critical mode, if any
+  check_file_room(view, 1.1 * (per_step * double(stored) + mode + 36.0 * double(cells)) + double(1 << 20), "the view");
 }
 }  // namespace
 
@@ -127,7 +132,20 @@ void write_view_stress(ResultFile& out, const StressFields& stress, std::size_t 
 }
 }  // namespace
 
-void write_view_file(const std::string& result_path, const std::vector<std::int64_t>& source,
+namespace {
+// The critical mode on the view's nodes; false if the result has none.
+bool write_view_mode(ResultFile& out, const ResultReader& result, const std::vector<std::int64_t>& source) {
+  if (!result.has(schema::dataset::bifurcation_mode)) return false;
+  const std::vector<double> mode = result.array(schema::dataset::bifurcation_mode);
+  std::vector<double> v_view(2 * source.size());
+  for (std::size_t i = 0; i < source.size(); ++i)
+    for (std::size_t c = 0; c < 2; ++c) v_view[2 * i + c] = mode.at(std::size_t(2 * source[i]) + c);
+  out.write_array(schema::dataset::view_mode, {source.size(), 2}, v_view);
+  return true;
+}
+}  // namespace
+
+bool write_view_file(const std::string& result_path, const std::vector<std::int64_t>& source,
                      const std::vector<double>& reference, const std::vector<std::int64_t>& cells) {
   const std::string view = view_path_for(result_path);
   try {
@@ -148,7 +166,9 @@ void write_view_file(const std::string& result_path, const std::vector<std::int6
       out.write_array(schema::view_field_path(schema::dataset::view_displacement, k), {source.size(), 2}, u_view);
       write_view_stress(out, result.stress(k), k);
     }
+    const bool mode = write_view_mode(out, result, source);
     out.finish();
+    return mode;
   } catch (const std::exception&) {
     remove_own_temporary(view + ".partial");
     throw;

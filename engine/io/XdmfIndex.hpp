@@ -8,6 +8,11 @@
 //                1 gray matter), and the stress state of each cell (cells, /viz/<name>/<k>, the
 //                result's /fields/<name>, docs/observables.md, Stress fields): cauchy_stress
 //                (Tensor6: xx, yy, zz, xy, yz = xz = 0), pressure, von_mises, elastic_J, growth
+//                and, when the result holds the critical mode at theta_bifurcation
+//                (/bifurcation/mode), mode (nodes, 2 components, /viz/mode, the same at every
+//                step: a field of the reference mesh, max |v_y| = 1 on the top surface). Not a
+//                grid of its own: ParaView 5.11's Xdmf3ReaderS reads only the temporal collection
+//                of a domain and ignores any other grid beside it.
 // Both are written after the result is finished and renamed: a failure to write them (a full
 // disk) costs the result nothing.
 // Every reference is a plain HDF5 dataset: ParaView 5.11's default XDMF reader (Xdmf3ReaderS)
@@ -27,6 +32,7 @@ struct XdmfLayout {
   std::size_t n_nodes = 0;  // of the seam-cut view
   std::size_t n_cells = 0;
   std::vector<double> thetas;  // growth of each stored field, in order
+  bool mode = false;           // the view holds the critical mode (/viz/mode)
 };
 
 // The XML text of the index.
@@ -41,8 +47,10 @@ std::string view_path_for(const std::string& h5_path);
 // place: the view's cells and the mesh's regions, and for every stored field k the displacement
 // and deformed position of each view node (view node i: mesh node source[i], reference position
 // reference[2i], reference[2i+1]) and the stress state of each cell (the view's cells are the
-// mesh's, in its order). Throws std::runtime_error, its temporary removed.
-void write_view_file(const std::string& result_path, const std::vector<std::int64_t>& source,
+// mesh's, in its order); and, when the result holds a critical mode, the mode at each view node.
+// Returns whether it did (XdmfLayout::mode). Throws
+// std::runtime_error, its temporary removed.
+bool write_view_file(const std::string& result_path, const std::vector<std::int64_t>& source,
                      const std::vector<double>& reference, const std::vector<std::int64_t>& cells);
 
 // Writes the index to `path` through a temporary file renamed into place; throws

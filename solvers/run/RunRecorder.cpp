@@ -149,6 +149,9 @@ void RunRecorder::record_bifurcation(const BifurcationEstimate& b) {
   file_.write_array(schema::dataset::bifurcation_negative_eigenvalue_count, b.negative_counts);
   file_.set_attribute(attribute::bifurcation_factorizations, b.factorizations);
   file_.set_attribute(attribute::bifurcation_method, b.method);
+  file_.set_attribute(attribute::theta_bifurcation_eigenvalue, b.mode_eigenvalue);
+  file_.set_attribute(attribute::theta_bifurcation_wavelength, b.wavelength);
+  if (!b.mode.empty()) file_.write_matrix(schema::dataset::bifurcation_mode, b.mode.size() / 2, 2, b.mode);
 }
 
 void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& s) {

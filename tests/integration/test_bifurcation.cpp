@@ -10,9 +10,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include <mpi.h>
+
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_LAPACK.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -20,7 +24,10 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/assembly/Assembler.hpp"
+#include "engine/dofs/RootGather.hpp"
 #include "engine/effects/SceneTerms.hpp"
+#include "engine/scene/Scales.hpp"
+#include "engine/scene/SceneLoader.hpp"
 #include "solvers/GrowthContinuation.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StiffnessEigenvalue.hpp"
@@ -218,4 +225,113 @@ TEST(UnfoldedBranch, InertiaAndEigensolverFindTheSameBifurcation) {
   if (Tpetra::getDefaultComm()->getRank() == 0)
     std::printf("theta_bifurcation: inertia %.5f (%d factorisations), eigensolver %.5f (%d Krylov-Schur its)\n",
                 by_inertia.theta, by_inertia.factorizations, by_eigensolver.theta, by_eigensolver.eigen_iterations);
+}
+
+namespace {
+
+// The homogeneous bilayer in the periodic 6 x 3 cm box, T = 0.25 (configs/accuracy/bilayer_box.yaml).
+Scene bilayer_box(int cells_across) {
+  return load_scene(std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml",
+                    {"mesh.cells_across=" + std::to_string(cells_across)});
+}
+
+// The theta_bifurcation search of `scene` on `comm`, with its critical mode.
+BifurcationEstimate box_search(const Scene& scene, const RCP<const Comm>& comm) {
+  SlabMesh mesh(scene);
+  DofMap dofs(mesh, comm);
+  BifurcationSearch search;
+  search.first_probe = 1.3;
+  search.theta_max = 1.5;
+  return find_bifurcation(dofs, scene, search);
+}
+
+// The critical mode on every rank (it is gathered to rank 0 only).
+std::vector<double> everywhere(std::vector<double> mode, const Comm& comm) {
+  long long n = (long long)(mode.size());
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(n));
+  mode.resize(std::size_t(n));
+  Teuchos::broadcast(comm, 0, int(n), mode.data());
+  return mode;
+}
+
+}  // namespace
+
+// The critical mode of the homogeneous bilayer box at 4 cells across the cortex (96 columns):
+// the box of L_b = 6 admits the wavelengths 6 / n; the film-on-substrate estimate
+// pi T (2 E_GM / ((1 - nu^2) E_WM))^(1/3) = 5.96 T = 1.49 cm picks n = 4 (1.5 cm), and so does
+// the engine from 4 cells across on (at 2 the cortex's bilinear cells are too stiff in bending
+// and n = 3, 2 cm, crosses first; docs/observables.md, The critical mode). Checked on the
+// state at the bracket's upper end, solved again here from the ungrown body: the eigenvalue is
+// negative and small, K v = lambda M v with the written v to a small residual, the eigenvalue is
+// the negative one nearest zero and double (the fold pattern may sit anywhere in the periodic
+// box: the inertia of K + s M counts it twice between 1.5 lambda and lambda / 2 and nothing else
+// between that and |lambda| / 2), the mode is normalised, and on 2 ranks it is the one a single
+// rank finds.
+TEST(CriticalMode, BilayerBoxFoldsAtTheAdmittedWavelength) {
+  const Scene scene = bilayer_box(4);
+  const RCP<const Comm> comm = Tpetra::getDefaultComm();
+  const BifurcationEstimate b = box_search(scene, comm);
+  ASSERT_TRUE(std::isfinite(b.theta)) << b.reason;
+  ASSERT_TRUE(std::isfinite(b.mode_eigenvalue)) << b.reason;
+  EXPECT_NEAR(b.wavelength, 6.0 / 4.0, 1e-12);
+  const double zero = StiffnessEigenvalue::zero_tolerance(scene);
+  EXPECT_LT(b.mode_eigenvalue, -zero);
+  EXPECT_GT(b.mode_eigenvalue, -100.0 * zero) << "the eigenvalue crossed zero within the bracket";
+  EXPECT_LT(b.mode_residual, 1e-8);
+  EXPECT_LE(b.mode_theta - b.theta, scene.observables.bifurcation_tolerance);
+  const std::vector<double> mode = everywhere(b.mode, *comm);
+
+  // The state at the bracket's upper end, and the residual of the written mode there.
+  Scene branch = scene;
+  branch.effects.noise.enabled = false;
+  branch.effects.contact.enabled = false;
+  branch.solver.newton.pseudo_transient = false;
+  SlabMesh mesh(branch);
+  DofMap dofs(mesh, comm);
+  Assembler assembler(dofs, branch, scene_terms(dofs, branch));
+  StepSolver solver(assembler, branch);
+  GrowthSpec g = branch.growth;
+  g.stop = b.mode_theta;
+  GrowthContinuation continuation(solver, g);
+  RCP<Vector> u = assembler.create_vector();
+  ASSERT_TRUE(continuation.run(*u, nullptr, nullptr).converged);
+  solver.model().set_growth(b.mode_theta, 0);
+  Vector v(dofs.owned_map()), Kv(dofs.owned_map()), Mv(dofs.owned_map());
+  RootGather(dofs).scatter(mode, v);
+  RCP<CrsMatrix> K = assembler.create_matrix();
+  solver.model().tangent(*u, *K);
+  K->apply(v, Kv);
+  Mv.elementWiseMultiply(1.0, *assembler.lumped_area(), v, 0.0);
+  const double lambda = v.dot(Kv) / v.dot(Mv);
+  Kv.update(-lambda, Mv, 1.0);
+  const double residual = Kv.norm2() / (Mv.norm2() * Scales::of(scene).stiffness(1.0));
+  EXPECT_NEAR(lambda, b.mode_eigenvalue, 1e-4 * std::abs(b.mode_eigenvalue));  // the state solved anew
+  EXPECT_LT(residual, 1e-6);
+  const long long below_zero = solver.negative_eigenvalues(*u, 0.0);
+  EXPECT_EQ(solver.negative_eigenvalues(*u, -0.5 * lambda), below_zero);
+  EXPECT_EQ(solver.negative_eigenvalues(*u, 0.5 * lambda), below_zero);
+  EXPECT_EQ(solver.negative_eigenvalues(*u, -1.5 * lambda), below_zero - 2);
+
+  // Normalised: max |v_y| on the top surface is 1, and +1 at the first node in x reaching it.
+  double largest = 0.0;
+  for (int i = 0; i < mesh.nx(); ++i) largest = std::max(largest, std::abs(mode[2 * mesh.node_id(i, mesh.ny()) + 1]));
+  EXPECT_NEAR(largest, 1.0, 1e-14);
+
+  // The same mode on one rank alone (each rank computes it by itself).
+  if (comm->getSize() > 1) {
+    const RCP<const Comm> self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+    const BifurcationEstimate alone = box_search(scene, self);
+    ASSERT_EQ(alone.mode.size(), mode.size());
+    double diff = 0.0;
+    for (std::size_t k = 0; k < mode.size(); ++k) diff = std::max(diff, std::abs(alone.mode[k] - mode[k]));
+    EXPECT_LT(diff, 1e-6);
+    EXPECT_EQ(alone.theta, b.theta);
+    EXPECT_NEAR(alone.mode_eigenvalue, b.mode_eigenvalue, 1e-9 * std::abs(b.mode_eigenvalue));
+    if (comm->getRank() == 0) std::printf("1 rank against %d: mode differs by %.3g\n", comm->getSize(), diff);
+  }
+  if (comm->getRank() == 0)
+    std::printf(
+        "bilayer box, 4 cells across: theta_bifurcation %.7f, critical eigenvalue %.6g at %.7f "
+        "(residual %.2g, here %.2g), wavelength %.4f; %lld negative eigenvalues\n",
+        b.theta, b.mode_eigenvalue, b.mode_theta, b.mode_residual, residual, b.wavelength, below_zero);
 }
