@@ -34,8 +34,7 @@ void normalise_mode(const SlabMesh& mesh, std::vector<double>& mode) {
     const double v = top_uy(mesh, mode, i);
     if (std::abs(v) >= (1.0 - kTie) * largest) crest = v;
   }
-  const double factor = (crest > 0.0 ? 1.0 : -1.0) / largest;
-  for (double& v : mode) v *= factor;
+  for (double& v : mode) v /= crest;  // the crest's own v_y exactly 1
 }
 
 ModeWavelength mode_wavelength(const SlabMesh& mesh, const std::vector<double>& mode) {

@@ -14,9 +14,10 @@ struct ModeWavelength {
   double wavelength = 0.0;  // L_b / n (cm)
 };
 
-// Scales `mode` so that max |v_y| over the top-surface nodes is 1, with the sign that makes v_y
-// = +1 at the first top node in x whose |v_y| is within 1e-6 of that maximum (a crest of the
-// mode is a fold rising out of the surface). Throws std::invalid_argument on a field of the
+// Scales `mode` so that v_y = +1 at its crest: the first top-surface node in x whose |v_y| is
+// within 1e-6 of the largest there (so max |v_y| over the top surface is 1 to 1e-6; the tie
+// keeps the choice from depending on round-off where crests and troughs are equally high, as in
+// a periodic box). A crest is a fold rising out of the surface. Throws std::invalid_argument on a field of the
 // wrong size or one whose top surface does not move.
 void normalise_mode(const SlabMesh& mesh, std::vector<double>& mode);
 

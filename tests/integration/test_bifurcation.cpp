@@ -312,10 +312,16 @@ TEST(CriticalMode, BilayerBoxFoldsAtTheAdmittedWavelength) {
   EXPECT_EQ(solver.negative_eigenvalues(*u, 0.5 * lambda), below_zero);
   EXPECT_EQ(solver.negative_eigenvalues(*u, -1.5 * lambda), below_zero - 2);
 
-  // Normalised: max |v_y| on the top surface is 1, and +1 at the first node in x reaching it.
+  // Normalised: v_y = +1 at a crest of the top surface, and no |v_y| there beyond 1 + 1e-6.
   double largest = 0.0;
-  for (int i = 0; i < mesh.nx(); ++i) largest = std::max(largest, std::abs(mode[2 * mesh.node_id(i, mesh.ny()) + 1]));
-  EXPECT_NEAR(largest, 1.0, 1e-14);
+  int crests = 0;
+  for (int i = 0; i < mesh.nx(); ++i) {
+    const double v_y = mode[2 * mesh.node_id(i, mesh.ny()) + 1];
+    largest = std::max(largest, std::abs(v_y));
+    crests += v_y == 1.0;
+  }
+  EXPECT_GE(crests, 1);
+  EXPECT_LT(largest, 1.0 + 1e-6);
 
   // The same mode on one rank alone (each rank computes it by itself).
   if (comm->getSize() > 1) {

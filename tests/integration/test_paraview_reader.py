@@ -14,8 +14,11 @@ cell, the displacement of every node, and the stress state of every cell (docs/o
 Stress fields): the Cauchy stress as a 6-component symmetric tensor (xx, yy, zz, xy, yz, xz)
 equal to /fields/cauchy_stress, pressure, von_mises, elastic_J and growth equal to their
 /fields/ datasets, and those consistent with each other (pressure and von Mises from the
-components, growth theta in the gray matter and 1 in the white). Exit status 0 when every check
-passes.
+components, growth theta in the gray matter and 1 in the white). Then the critical mode at
+theta_bifurcation (docs/observables.md, The critical mode) of the bilayer box
+(configs/accuracy/bilayer_box.yaml, 2 cells across): the point array critical_mode of every time
+step equals /bifurcation/mode, a vector of 2 components whose v_y on the top surface peaks at
++1. Exit status 0 when every check passes.
 """
 import os
 import subprocess
@@ -129,7 +132,34 @@ def main():
         print(f"von Mises in the gray matter at theta = {times[-1]}: {folded.min():.4f} .. {folded.max():.4f}")
         print(f"{len(times)} time steps, {len(cells_h5)} cells, {grid.GetNumberOfPoints()} nodes; bounds at "
               f"theta = {times[-1]}: x {b[0]:.4f} .. {b[1]:.4f}, y {b[2]:.4f} .. {b[3]:.4f} cm")
+    check_mode(gyrify, work)
     return 1 if failures else 0
+
+
+def check_mode(gyrify, work):
+    """The critical mode of a small bilayer box as ParaView reads it, against /bifurcation/mode."""
+    h5, xdmf = os.path.join(work, "box.h5"), os.path.join(work, "box.xdmf")
+    subprocess.run([gyrify, "run", os.path.join(REPO, "configs/accuracy/bilayer_box.yaml"), "-o", h5, "--quiet",
+                    "--set", "mesh.cells_across=2"], check=True)
+    reader = OpenDataFile(os.path.abspath(xdmf))
+    reader.UpdatePipelineInformation()
+    with h5py.File(h5, "r") as f:
+        mode = f["/bifurcation/mode"][()]
+        X = f["/mesh/nodes"][()]
+        wavelength = f.attrs["theta_bifurcation_wavelength"]
+    top = np.isclose(X[:, 1], X[:, 1].max())
+    check(mode.shape == (len(X), 2) and np.any(mode[top, 1] == 1.0) and np.abs(mode[top, 1]).max() < 1.0 + 1e-6,
+          f"/bifurcation/mode: [{len(X)}][2], v_y = 1 at a crest, |v_y| up to {np.abs(mode[top, 1]).max():.15g}")
+    times = reader.TimestepValues
+    for t in times if isinstance(times, (list, tuple)) or hasattr(times, "__len__") else [times]:
+        reader.UpdatePipeline(t)
+        grid = servermanager.Fetch(reader)
+        array = grid.GetPointData().GetArray("critical_mode")
+        got = vtk_to_numpy(array) if array is not None else None
+        check(got is not None and got.shape == (grid.GetNumberOfPoints(), 2) and
+              np.array_equal(got[:len(X)], mode), f"theta = {t}: the point array critical_mode is /bifurcation/mode")
+    print(f"bilayer box, 2 cells across: theta_bifurcation_wavelength {wavelength} cm; critical_mode read at "
+          f"{len(times) if hasattr(times, '__len__') else 1} time(s)")
 
 
 if __name__ == "__main__":
