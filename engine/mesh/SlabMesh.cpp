@@ -34,6 +34,27 @@ std::vector<double> white_heights(double h, double h_max, double depth, double g
 // mesh.cells_across, when set, is also the least number of gray cells (mesh.gray_cells is not used).
 int least_gray_cells(const MeshSpec& m) { return m.cells_across > 0 ? m.cells_across : m.gray_cells; }
 
+// The refinement family of mesh.cells_across = k (docs/accuracy.md, Self-similar refinement): the
+// mesh of one cell across the thinnest cortex (the base map: its columns, grading and aspect
+// bound) with every cell cut into k x k, so that each refinement subdivides the cells of one
+// fixed graded map. `refinement` is k (1 for the other resolutions), `base_map` the scene of the
+// base mesh.
+int refinement(const Scene& scene) { return std::max(1, scene.mesh.cells_across); }
+
+Scene base_map(const Scene& scene) {
+  Scene base = scene;
+  base.mesh.cells_across = std::min(scene.mesh.cells_across, 1);
+  return base;
+}
+
+// Each fraction cut into k equal ones.
+std::vector<double> subdivided(const std::vector<double>& fractions, int k) {
+  std::vector<double> cut;
+  cut.reserve(fractions.size() * std::size_t(k));
+  for (double f : fractions) cut.insert(cut.end(), std::size_t(k), f / k);
+  return cut;
+}
+
 int rows_or_throw(double rows, const char* what) {
   if (!(rows <= kMaxRows)) throw MeshTooLarge(std::string("the ") + what + " would need more than 2^20 rows of cells");
   return int(rows);
@@ -114,7 +135,22 @@ std::vector<double> fractions(std::vector<double> heights, double filled) {
 
 void limit_row_slopes(const Scene& scene, GradedRows& rows);
 
+GradedRows graded_rows_of_map(const Scene& scene, int nx);
+
+// The rows of the base map (nx / k of its columns), each cell cut into k x k.
 GradedRows graded_rows(const Scene& scene, int nx) {
+  const int k = refinement(scene);
+  if (k == 1) return graded_rows_of_map(scene, nx);
+  GradedRows rows = graded_rows_of_map(base_map(scene), nx / k);
+  rows.n_gray *= k;
+  rows.per_width *= k;
+  rows.thin = subdivided(rows.thin, k);
+  rows.thick = subdivided(rows.thick, k);
+  rows.n_white = int(rows.thin.size());
+  return rows;
+}
+
+GradedRows graded_rows_of_map(const Scene& scene, int nx) {
   const auto& g = scene.geometry;
   const auto& m = scene.mesh;
   GradedRows rows;
@@ -173,11 +209,20 @@ void limit_row_slopes(const Scene& scene, GradedRows& rows) {
 // fractions of it. Each column scales them by (H - T(x)) / (H - T0) <= (H - T_min) / (H - T0), so
 // h_max = max_aspect * dx divided by that factor keeps every white cell within the aspect bound.
 ColumnLayout column_layout(const Scene& scene, int nx) {
+  if (const int k = refinement(scene); k > 1) {  // the base map's layout (graded_rows), cut k x k
+    ColumnLayout layout = column_layout(base_map(scene), nx / k);
+    layout.n_gray *= k;
+    layout.white_fractions = subdivided(layout.white_fractions, k);
+    return layout;
+  }
   const auto& g = scene.geometry;
   const auto& m = scene.mesh;
   const double dx = g.width / nx;
   ColumnLayout layout;
-  const double gray_rows = std::ceil(g.thickness.base / dx - 1e-9);
+  // The base map of mesh.cells_across (one cell across T_min, its columns rounded to fit L_b):
+  // the nearest count of about square cells, so that A = 0 has exactly one row, k after the cut.
+  const double square = g.thickness.base / dx;
+  const double gray_rows = m.cells_across == 1 ? std::round(square) : std::ceil(square - 1e-9);
   if (!(gray_rows <= kMaxRows)) throw MeshTooLarge("the cortex would need more than 2^20 rows of square cells");
   layout.n_gray = std::max(least_gray_cells(m), int(gray_rows));
   const double depth = g.height - g.thickness.base;
@@ -219,17 +264,18 @@ int columns_for_level(const Scene& scene, int level) {
   return best;
 }
 
-// Square cells, k = mesh.cells_across of them across the thinnest cortex. Uniform columns: the
-// fewest with L_b / nx <= T_min / k (then ceil(T0 / dx) >= k T0 / T_min gray rows). Columns that
-// follow the thickness: the most with T(x) / dx(x) <= k, so that the cortex has exactly k rows of
-// cells at most as high as they are wide (graded_rows).
+// Square cells, k = mesh.cells_across of them across the thinnest cortex: k times the columns
+// of the base map, which has one cell across it. Uniform columns: the base map has the fewest
+// with L_b / nx <= T_min (then ceil(T0 / dx) >= T0 / T_min gray rows). Columns that follow the
+// thickness: the most with T(x) / dx(x) <= 1, so that the cortex has exactly one row of cells at
+// most as high as they are wide (graded_rows), k after the cut.
 int columns_for_cells_across(const Scene& scene) {
   const auto& t = scene.geometry.thickness;
-  const int k = scene.mesh.cells_across;
-  const double nx = follows_thickness(scene) ? std::floor(k / thickness_per_width(scene, 1) + 1e-9)
-                                             : std::ceil(k * scene.geometry.width / (t.base - t.amplitude) - 1e-9);
+  const double base = follows_thickness(scene) ? std::floor(1.0 / thickness_per_width(scene, 1) + 1e-9)
+                                               : std::ceil(scene.geometry.width / (t.base - t.amplitude) - 1e-9);
+  const double nx = refinement(scene) * std::max(4.0, base);
   if (!(nx <= kMaxRows)) throw MeshTooLarge("the cortex would need more than 2^20 columns of square cells");
-  return std::max(4, int(nx));
+  return int(nx);
 }
 
 int columns_of(const Scene& scene) {

@@ -12,6 +12,9 @@
 // as it is wide; below the interface the columns blend back to uniform ones with depth, and the
 // white rows are a blend, by the local thickness, of those graded under the thinnest and under
 // the thickest cortex (SlabMesh.cpp, graded_rows).
+// mesh.cells_across = k is a self-similar family: the mesh above for one cell across the thinnest
+// cortex (the base map), every cell then cut into k x k (SlabMesh.cpp, refinement), so that the
+// mesh at 2k refines every cell of the mesh at k (docs/accuracy.md, Self-similar refinement).
 #pragma once
 
 #include <array>

@@ -106,20 +106,22 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
 
 // theta_c inside its crossing step (solvers/run/OnsetBracket.hpp): the step of 0.01 in which
 // <C^2> first reaches the threshold is re-solved by bisection down to observables.onset_bracket
-// (1e-3). The independent value: the same scene grown in steps of 0.0005 (twenty per step of the
-// default schedule), theta_c interpolated between its stored steps. The schedule of the default
-// run stays on its grid of 0.01.
+// (1e-3). The independent value: the same scene grown in steps of 0.001 (ten per step of the
+// default schedule), theta_c interpolated between its stored steps. The stored steps of the
+// default run are those of the run without the bracket. At 3 cells across the box folds into its
+// n = 4 mode at every increment (at 2 cells across the n = 3 and n = 4 modes nearly tie and the
+// increment picks the mode: docs/observables.md, theta_c).
 TEST(Onset, ThetaCIsLocatedInsideItsCrossingStep) {
   const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
-  const std::string common = " --set mesh.cells_across=2 --set observables.compute=[curvature] --quiet";
+  const std::string common = " --set mesh.cells_across=3 --set observables.compute=[curvature] --quiet";
   ASSERT_EQ(run("run " + scene + common + " -o bracket.h5").exit_code, 0);
   ASSERT_EQ(
-      run("run " + scene + common + " --set growth.step=0.0005 --set observables.onset_bracket=0 -o fine.h5").exit_code,
+      run("run " + scene + common + " --set growth.step=0.001 --set observables.onset_bracket=0 -o fine.h5").exit_code,
       0);
   const ResultReader f((work_dir() / "bracket.h5").string()), fine((work_dir() / "fine.h5").string());
   const double theta_c = f.numeric_attribute("theta_c"), low = f.numeric_attribute("theta_c_low"),
                high = f.numeric_attribute("theta_c_high");
-  std::printf("theta_c = %.7f in [%.7f, %.7f] (between the steps %.7f); steps of 0.0005: %.7f\n", theta_c, low, high,
+  std::printf("theta_c = %.7f in [%.7f, %.7f] (between the steps %.7f); steps of 0.001: %.7f\n", theta_c, low, high,
               f.numeric_attribute("theta_c_between_steps"), fine.numeric_attribute("theta_c"));
   EXPECT_LE(high - low, 1e-3 + 1e-12);
   EXPECT_LE(low, theta_c);

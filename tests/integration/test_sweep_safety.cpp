@@ -110,7 +110,9 @@ TEST(SweepSafety, AFileTheSweepDidNotWriteIsNotReplaced) {
 TEST(SweepSafety, AStopCheckpointsTheRunningPointAndLeavesTheQueuedOnesPending) {
   const std::string sweep = write_scene("stopped.yaml", sweep_text("stopped", "2.0, 2.0, 2.0")).string();
   const pid_t runner = spawn({"sweep", "run", sweep, "--quiet"}, "stopped.log");
-  wait_until([] { return running("stopped", 0); }, 120);
+  // Stopped once its first periodic checkpoint is there: the point has accepted steps to keep
+  // (a stop before its first step leaves it pending, AStopAsAPointStartsLeavesItPending).
+  wait_until([] { return fs::exists(point_file("stopped", 0, ".h5.checkpoint")); }, 120);
   ASSERT_TRUE(running("stopped", 0));
   kill(runner, SIGTERM);
   EXPECT_EQ(wait_exit_within(runner, 60), 4) << file_bytes(work_dir() / "stopped.log");

@@ -163,13 +163,14 @@ TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
   EXPECT_EQ(square.nx(), 120);
   EXPECT_EQ(square.n_gray(), 3);
 
-  Scene u = uneven_scene(20);  // uniform columns: dx <= (T0 - A) / k, the fewest such
+  Scene u = uneven_scene(20);  // uniform columns: k times the fewest with dx <= T0 - A, each cut k ways
   u.mesh.cells_across = 4;
   const SlabMesh uniform(u);
   const double T_min = 0.45 - 0.315, dx = uniform.width() / uniform.nx();
+  EXPECT_EQ(uniform.nx() % 4, 0);
   EXPECT_LE(dx, T_min / 4);
-  EXPECT_GT(uniform.width() / (uniform.nx() - 1), T_min / 4);
-  EXPECT_EQ(uniform.n_gray(), int(std::ceil(0.45 / dx)));
+  EXPECT_GT(uniform.width() / (uniform.nx() / 4 - 1), T_min);
+  EXPECT_EQ(uniform.n_gray(), 4 * int(std::lround(0.45 / (4 * dx))));  // about square cells of T0, cut 4 ways
 
   Scene g = u;  // following columns: exactly k rows, cells at most as high as wide, nearly square
   g.mesh.columns = "follow_thickness";
@@ -178,6 +179,35 @@ TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
   EXPECT_GE(graded.min_column_width(), T_min / 4 * (1 - 1e-3));
   EXPECT_LT(graded.min_column_width(), T_min / 4 * (1 + 2.0 / graded.nx()) * (1 + 1e-3));
   EXPECT_LT(graded.num_cells(), uniform.num_cells() / 2) << "the thin cortex alone asks for narrow columns";
+}
+
+// mesh.cells_across is a self-similar family (SlabMesh.cpp, refinement): the mesh at 2k cells
+// across cuts every cell of the mesh at k into 2 x 2, so every node of the coarser mesh is a node
+// of the finer one, (i, j) -> (2i, 2j), for both kinds of columns, an uneven cortex included.
+TEST(SlabMesh, CellsAcrossRefinesByCuttingEveryCell) {
+  for (const char* columns : {"uniform", "follow_thickness"})
+    for (int k : {2, 3}) {
+      Scene s = uneven_scene(20);
+      s.mesh.columns = columns;
+      s.mesh.cells_across = k;
+      const SlabMesh coarse(s);
+      s.mesh.cells_across = 2 * k;
+      const SlabMesh fine(s);
+      ASSERT_EQ(fine.nx(), 2 * coarse.nx()) << columns << " " << k;
+      ASSERT_EQ(fine.n_gray(), 2 * coarse.n_gray());
+      ASSERT_EQ(fine.n_white(), 2 * coarse.n_white());
+      double apart = 0.0;
+      for (int j = 0; j <= coarse.ny(); ++j)
+        for (int i = 0; i < coarse.nx(); ++i) {
+          const auto p = coarse.node_position(coarse.node_id(i, j)), q = fine.node_position(fine.node_id(2 * i, 2 * j));
+          apart = std::max({apart, std::abs(p[0] - q[0]), std::abs(p[1] - q[1])});
+        }
+      EXPECT_LT(apart, 1e-12) << columns << " " << k;
+      // ... and the finer mesh's other nodes halve the coarser cells' edges (along x here).
+      const auto a = fine.node_position(fine.node_id(0, 0)), b = fine.node_position(fine.node_id(1, 0)),
+                 c = fine.node_position(fine.node_id(2, 0));
+      EXPECT_NEAR(b[0] - a[0], c[0] - b[0], 1e-12 + 0.01 * (c[0] - a[0]));
+    }
 }
 
 // The smallest corner sine of the mesh's cells (1 for rectangles, <= 0 for an inverted cell).

@@ -1,0 +1,67 @@
+// theta_bifurcation converges at the element's order on the self-similar family of
+// mesh.cells_across (engine/mesh/SlabMesh.cpp, refinement: every refinement cuts the cells of one
+// fixed graded map), to the independent value of the bilayer's linear stability
+// (engine/plate/BilayerStability.hpp: a 1-D Fourier-mode problem with its own moduli,
+// discretisation and factorisation). The homogeneous bilayer in a periodic 6 x 3 cm box,
+// T = 0.25 (configs/accuracy/bilayer_box.yaml), at 3, 4 and 6 cells across the cortex; the study
+// over 3 to 16 cells is in docs/accuracy.md (Self-similar refinement).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "engine/io/ResultFile.hpp"
+#include "engine/plate/BilayerStability.hpp"
+#include "tests/integration/GyrifyProcess.hpp"
+
+using namespace gyrify_test;
+
+namespace {
+
+// The observed order p of three values at h1 > h2 > h3: (v1 - v2) / (v2 - v3) =
+// (h1^p - h2^p) / (h2^p - h3^p), by bisection on p in [0.25, 8].
+double observed_order(const double h[3], const double v[3]) {
+  const double r = (v[0] - v[1]) / (v[1] - v[2]);
+  const auto f = [&](double p) {
+    return (std::pow(h[0], p) - std::pow(h[1], p)) / (std::pow(h[1], p) - std::pow(h[2], p)) - r;
+  };
+  double lo = 0.25, hi = 8.0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+TEST(Refinement, ThetaBifurcationConvergesAtSecondOrderToTheBilayerValue) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
+  const int cells[3] = {3, 4, 6};
+  double h[3], theta[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::string out = "box" + std::to_string(cells[i]) + ".h5";
+    const ProcessResult r =
+        run("run " + scene + " --set mesh.cells_across=" + std::to_string(cells[i]) + " -o " + out + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const gyrify::ResultReader f((work_dir() / out).string());
+    h[i] = 0.25 / cells[i];
+    theta[i] = f.numeric_attribute("theta_bifurcation");
+    EXPECT_EQ(f.numeric_attribute("theta_bifurcation_wavelength"), 1.5) << "the box's n = 4 mode";
+  }
+  const gyrify::BilayerModel box;  // its defaults are the box's: L_b = 6, H = 3, T = 0.25
+  const auto critical = gyrify::bilayer_critical_wave(box);
+  const auto admitted = gyrify::bilayer_admitted_modes(box, critical, 2);
+  ASSERT_EQ(admitted.front().n, 4);
+  const double exact = admitted.front().theta_b;  // 1.3351890
+  const double p = observed_order(h, theta);
+  const double extrapolated = theta[2] - (theta[1] - theta[2]) / (std::pow(h[1] / h[2], p) - 1.0);
+  std::printf(
+      "theta_bifurcation %.8f %.8f %.8f at 3, 4, 6 cells across: order %.4f, extrapolated %.8f, "
+      "bilayer %.8f\n",
+      theta[0], theta[1], theta[2], p, extrapolated, exact);
+  EXPECT_NEAR(p, 2.0, 0.05);               // measured 2.0043; on the earlier, not self-similar family 1.96 to 1.46
+  EXPECT_NEAR(extrapolated, exact, 5e-5);  // measured 1.4e-5 apart
+  for (int i = 0; i < 3; ++i) EXPECT_GT(theta[i], exact);  // from above, the bilinear cells too stiff
+}
