@@ -88,6 +88,7 @@ gyrify_mpi_test(test_contact unit unit 2 gyrify_effects)
 
 gyrify_process_test(test_onset integration)
 gyrify_process_test(test_refinement integration)
+gyrify_process_test(test_perturbation_amplitude integration)
 target_link_libraries(test_refinement PRIVATE gyrify_plate)
 gyrify_process_test(test_stress_fields integration)
 target_link_libraries(test_stress_fields PRIVATE gyrify_assembly gyrify_scene)
