@@ -266,7 +266,7 @@ int columns_for_level(const Scene& scene, int level) {
 
 // Square cells, k = mesh.cells_across of them across the thinnest cortex: k times the columns
 // of the base map, which has one cell across it. Uniform columns: the base map has the fewest
-// with L_b / nx <= T_min (then ceil(T0 / dx) >= T0 / T_min gray rows). Columns that follow the
+// with L_b / nx <= T_min (then round(T0 / dx) gray rows, column_layout). Columns that follow the
 // thickness: the most with T(x) / dx(x) <= 1, so that the cortex has exactly one row of cells at
 // most as high as they are wide (graded_rows), k after the cut.
 int columns_for_cells_across(const Scene& scene) {
