@@ -112,84 +112,128 @@ void add_critical_mode(const DofMap& dofs, StepSolver& solver, const Scene& bran
 
 }  // namespace
 
-BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search) {
-  Scene branch = scene;
-  branch.effects.noise.enabled = false;
-  branch.effects.contact.enabled = false;
-  branch.solver.newton.pseudo_transient = false;
-  Assembler assembler(dofs, branch, scene_terms(dofs, branch));
-  StepSolver solver(assembler, branch);
-  BifurcationEstimate est;
-  est.theta = std::numeric_limits<double>::quiet_NaN();
-  est.method = solver.direct() ? schema::bifurcation_method::inertia : schema::bifurcation_method::eigensolver;
-  IndefinitenessProbe indefinite(solver, branch, est);
+namespace {
 
+// The unfolded branch of a scene (no perturbation, no contact, line-search Newton only) and the
+// bracket of its loss of positive definiteness: (theta_lo, u_lo) the last state found (or taken)
+// positive definite, (theta_hi, u_hi) the first found indefinite, probe `hi_probe` of the estimate.
+class BranchSearch {
+ public:
+  BranchSearch(const DofMap& dofs, const Scene& scene, BifurcationEstimate& est)
+      : branch_(unfolded(scene)),
+        assembler_(dofs, branch_, scene_terms(dofs, branch_)),
+        solver_(assembler_, branch_),
+        est_(est),
+        indefinite_(solver_, branch_, est),
+        u_(assembler_.create_vector()),
+        u_lo_(*u_, Teuchos::Copy),
+        u_hi_(*u_, Teuchos::Copy) {
+    est_.method = solver_.direct() ? schema::bifurcation_method::inertia : schema::bifurcation_method::eigensolver;
+  }
+
+  // Probes every search.probe from search.first_probe until K has a negative eigenvalue; false
+  // (the reason set) if the branch is lost or stays positive definite up to search.theta_max.
+  bool bracket(const BifurcationSearch& search);
+  // Halves the bracket down to `width`, each trial solved again from u_lo; false if lost.
+  bool bisect(const BifurcationSearch& search, double width);
+  void finish(const DofMap& dofs) {
+    est_.theta = 0.5 * (theta_lo_ + theta_hi_);
+    est_.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo_) +
+                  " and " + growth(theta_hi_);
+    add_critical_mode(dofs, solver_, branch_, u_hi_, theta_hi_, hi_probe_, est_);
+  }
+
+ private:
+  static Scene unfolded(Scene branch) {
+    branch.effects.noise.enabled = false;
+    branch.effects.contact.enabled = false;
+    branch.solver.newton.pseudo_transient = false;
+    return branch;
+  }
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).
-  auto advance = [&](Vector& u, double from, double to) {
-    GrowthSpec g = branch.growth;
+  bool advance(double from, double to) {
+    GrowthSpec g = branch_.growth;
     g.start = from;
     g.stop = to;
-    GrowthContinuation continuation(solver, g);
-    const ContinuationResult r = continuation.run(u, {}, {});
+    GrowthContinuation continuation(solver_, g);
+    const ContinuationResult r = continuation.run(*u_, {}, {});
     if (schema::run_status(r.status) == schema::RunStatus::interrupted) throw StopRequested();
     return r.converged;
-  };
+  }
 
-  const double start = branch.growth.start;
-  RCP<Vector> u = assembler.create_vector();
-  if (!advance(*u, start, start)) {
-    est.reason = at_theta("the unfolded branch did not converge", start);
-    return est;
+  Scene branch_;
+  Assembler assembler_;
+  StepSolver solver_;
+  BifurcationEstimate& est_;
+  IndefinitenessProbe indefinite_;
+  RCP<Vector> u_;
+  Vector u_lo_, u_hi_;
+  double theta_lo_ = 0.0, theta_hi_ = 0.0;
+  std::size_t hi_probe_ = 0;
+};
+
+bool BranchSearch::bracket(const BifurcationSearch& search) {
+  const double start = branch_.growth.start;
+  if (!advance(start, start)) {
+    est_.reason = at_theta("the unfolded branch did not converge", start);
+    return false;
   }
-  // Probe until K has a negative eigenvalue; (theta_lo, u_lo): the last state found (or taken)
-  // positive definite.
-  double theta_lo = start;
-  Vector u_lo(*u, Teuchos::Copy), u_hi(*u, Teuchos::Copy);
-  double theta_hi = search.first_probe > start ? search.first_probe : start + search.probe;
+  theta_lo_ = start;
+  u_lo_.update(1.0, *u_, 0.0);
+  theta_hi_ = search.first_probe > start ? search.first_probe : start + search.probe;
   for (;;) {
-    theta_hi = std::min(theta_hi, search.theta_max);
-    if (!advance(*u, theta_lo, theta_hi)) {
-      est.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo);
-      return est;
+    theta_hi_ = std::min(theta_hi_, search.theta_max);
+    if (!advance(theta_lo_, theta_hi_)) {
+      est_.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo_);
+      return false;
     }
-    const bool found = indefinite(*u, theta_hi);
-    if (search.on_probe) search.on_probe(theta_lo, theta_hi);
+    const bool found = indefinite_(*u_, theta_hi_);
+    if (search.on_probe) search.on_probe(theta_lo_, theta_hi_);
     if (found) {
-      u_hi.update(1.0, *u, 0.0);
-      break;
+      u_hi_.update(1.0, *u_, 0.0);
+      hi_probe_ = est_.thetas.size() - 1;
+      return true;
     }
-    theta_lo = theta_hi;
-    u_lo.update(1.0, *u, 0.0);
-    if (theta_lo >= search.theta_max - 1e-12) {
-      est.reason =
-          "the tangent stiffness stays positive definite on the unfolded branch up to theta = " + growth(theta_lo);
-      return est;
+    theta_lo_ = theta_hi_;
+    u_lo_.update(1.0, *u_, 0.0);
+    if (theta_lo_ >= search.theta_max - 1e-12) {
+      est_.reason =
+          "the tangent stiffness stays positive definite on the unfolded branch up to theta = " + growth(theta_lo_);
+      return false;
     }
-    theta_hi = theta_lo + search.probe;
+    theta_hi_ = theta_lo_ + search.probe;
   }
-  std::size_t hi_probe = est.thetas.size() - 1;
-  while (theta_hi - theta_lo > scene.observables.bifurcation_tolerance) {
-    const double theta_m = 0.5 * (theta_lo + theta_hi);
-    u->update(1.0, u_lo, 0.0);
-    if (!advance(*u, theta_lo, theta_m)) {
-      est.reason = at_theta("the unfolded branch did not converge", theta_m);
-      return est;
+}
+
+bool BranchSearch::bisect(const BifurcationSearch& search, double width) {
+  while (theta_hi_ - theta_lo_ > width) {
+    const double theta_m = 0.5 * (theta_lo_ + theta_hi_);
+    u_->update(1.0, u_lo_, 0.0);
+    if (!advance(theta_lo_, theta_m)) {
+      est_.reason = at_theta("the unfolded branch did not converge", theta_m);
+      return false;
     }
-    const bool found = indefinite(*u, theta_m);
-    if (search.on_probe) search.on_probe(found ? theta_lo : theta_m, theta_m);
+    const bool found = indefinite_(*u_, theta_m);
+    if (search.on_probe) search.on_probe(found ? theta_lo_ : theta_m, theta_m);
     if (found) {
-      theta_hi = theta_m;
-      u_hi.update(1.0, *u, 0.0);
-      hi_probe = est.thetas.size() - 1;
+      theta_hi_ = theta_m;
+      u_hi_.update(1.0, *u_, 0.0);
+      hi_probe_ = est_.thetas.size() - 1;
     } else {
-      theta_lo = theta_m;
-      u_lo.update(1.0, *u, 0.0);
+      theta_lo_ = theta_m;
+      u_lo_.update(1.0, *u_, 0.0);
     }
   }
-  est.theta = 0.5 * (theta_lo + theta_hi);
-  est.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo) +
-               " and " + growth(theta_hi);
-  add_critical_mode(dofs, solver, branch, u_hi, theta_hi, hi_probe, est);
+  return true;
+}
+
+}  // namespace
+
+BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, const BifurcationSearch& search) {
+  BifurcationEstimate est;
+  est.theta = std::numeric_limits<double>::quiet_NaN();
+  BranchSearch branch(dofs, scene, est);
+  if (branch.bracket(search) && branch.bisect(search, scene.observables.bifurcation_tolerance)) branch.finish(dofs);
   return est;
 }
 
