@@ -7,7 +7,6 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
-#include "engine/assembly/CounterRandom.hpp"
 #include "engine/scene/Scales.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StepSolver.hpp"
@@ -52,11 +51,10 @@ struct Pencil {
 // The start field of StiffnessEigenvalue (keyed by the global DOF id), times M^-1/2.
 RCP<Vector> start_field(const Pencil& p) {
   RCP<Vector> v = Teuchos::rcp(new Vector(p.M->getMap()));
+  StiffnessEigenvalue::start_field(*v);
   auto s = v->getDataNonConst(0);
   const auto m = p.M->getData(0);
-  const auto map = v->getMap();
-  for (LO i = 0; i < LO(s.size()); ++i)
-    s[i] = (counter_uniform(0x5eed, std::uint64_t(map->getGlobalElement(i)), 0) - 0.5) / std::sqrt(m[i]);
+  for (LO i = 0; i < LO(s.size()); ++i) s[i] /= std::sqrt(m[i]);
   return v;
 }
 

@@ -70,10 +70,7 @@ struct StiffnessEigenvalue::Impl {
     inv_sqrt_mass = Teuchos::rcp(new Vector(*m, Teuchos::Copy));
     inv_sqrt_mass->reciprocal(*m);
     start = Teuchos::rcp(new MultiVector(a.dofs().owned_map(), 1));
-    auto s = start->getDataNonConst(0);
-    const auto map = a.dofs().owned_map();
-    for (LO i = 0; i < LO(s.size()); ++i)
-      s[i] = counter_uniform(0x5eed, std::uint64_t(map->getGlobalElement(i)), 0) - 0.5;
+    StiffnessEigenvalue::start_field(*start);
   }
 
   ShiftInvert shift_invert(const Vector& u) {
@@ -100,6 +97,13 @@ int StiffnessEigenvalue::last_iterations() const { return impl_->iterations; }
 double StiffnessEigenvalue::zero_tolerance() const { return impl_->zero_tolerance; }
 
 double StiffnessEigenvalue::zero_tolerance(const Scene& scene) { return Scales::of(scene).stiffness(1e-6); }
+
+void StiffnessEigenvalue::start_field(MultiVector& start) {
+  auto s = start.getDataNonConst(0);
+  const auto map = start.getMap();
+  for (LO i = 0; i < LO(s.size()); ++i)
+    s[i] = counter_uniform(0x5eed, std::uint64_t(map->getGlobalElement(i)), 0) - 0.5;
+}
 
 namespace {
 

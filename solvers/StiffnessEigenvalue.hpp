@@ -45,6 +45,9 @@ class StiffnessEigenvalue {
   int last_iterations() const;    // Krylov-Schur iterations of the last call (one solve each)
   double zero_tolerance() const;  // 1e-6 E_GM / T0^2
   static double zero_tolerance(const Scene& scene);
+  // Fills the first column of `start` with the start field of the eigensolves: a counter-based
+  // random field in [-1/2, 1/2) keyed by the global DOF id, the same on any number of ranks.
+  static void start_field(MultiVector& start);
 
  private:
   double negative(const Vector& u, Vector* mode);  // both of the above
