@@ -7,8 +7,9 @@
   tools/accuracy.py [SCENE.yaml] --model DIR/model.json [--model ...] --target QUANTITY=ERROR...
 
 Runs the scene as three sweeps (gyrify sweep run; a rerun skips the points that are done), all
-with the band-limited perturbation (effects.noise.kind: band_limited, the same field on every
-mesh) unless --set says otherwise:
+with the study's perturbation (effects.noise of configs/paper/inhomogeneous.yaml: band-limited,
+the same field on every mesh, at an amplitude under which theta_c does not depend on it,
+docs/perturbation.md) unless --set says otherwise:
   DIR/mesh.yaml      one point per mesh.cells_across (--cells: square cells, k of them across the
                      thinnest cortex, so that every mesh refines both directions; mesh.level
                      refines the columns alone until they are narrower than T0 / gray_cells);
@@ -56,7 +57,7 @@ if not __package__:  # run as a file: import its folder as the package it is (to
     sys.path.insert(0, os.path.dirname(_folder))
     __package__ = os.path.basename(_folder)
 from . import gyrify_result as gr  # noqa: E402
-from ._require import add_gyrify_option, pyplot, require  # noqa: E402
+from ._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
 np, yaml, _ = require("numpy", "yaml", "h5py")
 
@@ -124,10 +125,17 @@ def sweep_text(scene, overrides, axes, output, combine="product"):
     return "\n".join(lines) + "\n"
 
 
+def study_perturbation():
+    """The --set lines of the study's perturbation, as its scene gives it."""
+    with open(os.path.join(checkout(), "configs", "paper", "inhomogeneous.yaml")) as f:
+        noise = yaml.safe_load(f)["effects"]["noise"]
+    return {f"effects.noise.{key}": noise[key] for key in ("kind", "amplitude")}
+
+
 def write_sweeps(args, defaults):
     """The three sweep files; returns {name: path}."""
     os.makedirs(args.output, exist_ok=True)
-    base = {"effects.noise.kind": "band_limited", "output.fields_every": 0, "mesh.cells_x": 0}
+    base = dict(study_perturbation(), **{"output.fields_every": 0, "mesh.cells_x": 0})
     base.update(s.partition("=")[::2] for s in args.set)
     at_mesh = dict(base, **{"mesh.cells_across": args.at_cells})
     # settings: one point per changed value, every other axis at the scene's value (zip)
@@ -343,8 +351,8 @@ def print_choice(models, targets):
     for q in targets:
         print(f"  {q}: predicted error {errors[q]:.3g} (target {targets[q]:g})")
     print(f"  predicted wall time: {wall:.3g} s on 1 rank")
-    print(f"  --set effects.noise.kind=band_limited --set mesh.cells_x=0 --set mesh.cells_across={k} "
-          f"--set growth.step={step:g}")
+    perturbation = " ".join(f"--set {key}={value}" for key, value in study_perturbation().items())
+    print(f"  {perturbation} --set mesh.cells_x=0 --set mesh.cells_across={k} --set growth.step={step:g}")
     return 0
 
 

@@ -13,7 +13,8 @@ Each figure is one of three kinds, and prints its expected run time before it st
          the points that are done) and reduced; the figure is drawn from its phase map;
   plate  the plate model (gyrify stability through tools/plot_stability.py), seconds.
 A finished figure is redrawn from the stored results without recomputing (and --draw-only
-never computes).
+never computes). Exit status: 0; 3 when a run of the figure did not converge (the figure is
+still drawn, as far as the run went); 1 when there is nothing to draw.
 
 --list prints every figure's runs with their size (DOFs, from gyrify check) and time: the
 measured wall time of a result already in DIR, otherwise an estimate on one rank,
@@ -73,9 +74,9 @@ FIGURES = {
              "(0.500, 0.180), (0.367, 0.198)",
         runs=[(f"section{k}", f"brain_section_{k}.yaml", []) for k in (1, 2, 3)], draw="last_shapes"),
     "wavelength": dict(
-        text="the homogeneous <lambda> at theta = 2.5 against T0, extrapolated to the refined mesh with "
-             "its error bars, beside the study's 6.04 T0 and the analytic 5.96 T0",
-        sweep="wavelength_refinement.yaml", expected_s=32 * 60, draw="wavelength"),
+        text="the homogeneous <lambda> / T three steps past theta_c in a box of 100 T (the slope of <lambda> "
+             "against T), refined and extrapolated with its error bar, beside the study's 6.04 T0 and its estimate 5.96 T0",
+        sweep="wavelength_refinement.yaml", expected_s=30 * 60, draw="wavelength"),
     "phase_map": dict(
         text="theta_c over (T0, A/T0) refined on three meshes and extrapolated, with error bars "
              "(the sub-map that runs here; configs/sweeps/phase_map_paper.yaml is the full one)",
@@ -85,7 +86,6 @@ FIGURES = {
         draw="plate"),
 }
 SWEEPS = os.path.join(ROOT, "configs", "sweeps")
-STUDY_SLOPE = 6.04  # the study's fit <lambda> = 6.04 T (docs/physics.md)
 
 
 def run_size(scene, sets, args):
@@ -208,7 +208,7 @@ def draw(name, fig, results, args):
             figure.savefig(png, dpi=120)
             plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))
     elif fig["draw"] == "wavelength":
-        draw_wavelength(results, png)
+        draw_wavelength(args, png)
     elif fig["draw"] == "phase_map":
         subprocess.run([sys.executable, os.path.join(ROOT, "tools", "plot_phase_map.py"), results,
                         "-o", png[:-len(".png")]], check=True)
@@ -216,28 +216,19 @@ def draw(name, fig, results, args):
     print(png)
 
 
-def draw_wavelength(path, png):
-    """<lambda>(2.5) / T0 per T0: each mesh, the extrapolation with its error bar, the weighted line
-    through the origin, the study's 6.04 T and the analytic 5.96 T."""
-    from .study.wavelength_study import FILM_SUBSTRATE_SLOPE
-    m = gr.PhaseMap(path)
-    T0, lam, err = m.T0, m.extrapolated["wavelength"][:, 0], m.error["wavelength"][:, 0]
-    ok = np.isfinite(lam) & np.isfinite(err) & (err > 0)
-    slope = np.sum(lam[ok] * T0[ok] / err[ok] ** 2) / np.sum(T0[ok] ** 2 / err[ok] ** 2)
-    slope_err = 1.0 / np.sqrt(np.sum(T0[ok] ** 2 / err[ok] ** 2))
-    figure, ax = plt.subplots(figsize=(6.4, 4.4))
-    for r, k in enumerate(m.resolution):
-        ax.plot(T0, m.by_resolution["wavelength"][r, :, 0], "o", ms=4, alpha=0.5, label=f"k = {k:g}")
-    ax.errorbar(T0, lam, yerr=err, fmt="s", color="k", capsize=3, label="extrapolated")
-    t = np.linspace(0, 1.05 * T0.max(), 50)
-    ax.plot(t, slope * t, "k-", lw=0.8, label=f"fit ({slope:.2f} +- {slope_err:.2f}) T0")
-    ax.plot(t, STUDY_SLOPE * t, "--", lw=0.8, label=f"study {STUDY_SLOPE} T0")
-    ax.plot(t, FILM_SUBSTRATE_SLOPE * t, ":", lw=0.8, label=f"analytic {FILM_SUBSTRATE_SLOPE:.2f} T0")
-    ax.set(xlabel="T0 [cm]", ylabel="<lambda> at theta = 2.5 [cm]", xlim=(0, None), ylim=(0, None))
-    ax.legend(fontsize=8)
-    figure.tight_layout()
-    figure.savefig(png, dpi=120)
-    print(f"<lambda>(2.5) = ({slope:.3f} +- {slope_err:.3f}) T0 (weighted line through the origin)")
+def draw_wavelength(args, png):
+    """<lambda> / T against the cell size per seed, extrapolated with its error bar, beside the
+    box's admitted wavelengths, the study's 6.04 T and its estimate 5.96 T (tools/study/wavelength_study.py)."""
+    from .study import wavelength_study
+    d = wavelength_study.collect(args.out, args.gyrify)
+    wavelength_study.plot(d, png)
+    f = wavelength_study.fold_spacing(d)
+    if f:
+        print(f"fold spacing L_b / folds = ({f[1]:.2f} +- {f[2]:.2f}) T ({', '.join(map(str, f[0]))} folds)")
+    c = wavelength_study.slope(d)
+    if c:
+        print(f"the study's <lambda> extrapolated: ({c[0]:.2f} +- {c[1]:.2f}) T (docs/wavelength.md: not a wavelength "
+              "once the fold depths modulate)")
 
 
 def draw_plate(args, png):
@@ -277,7 +268,23 @@ def main():
         print("no results to draw", file=sys.stderr)
         return 1
     draw(args.figure, fig, results, args)
+    unfinished = [f"{tag} ({status})" for tag, status in run_states(fig, results) if status != gr.status.converged]
+    if unfinished:
+        print(f"tools/reproduce.py: drawn as far as the runs went; not converged: {', '.join(unfinished)}",
+              file=sys.stderr)
+        return gr.exit_code.failed
     return 0
+
+
+def run_states(fig, results):
+    """[(tag, /status text)] of a figure's runs ([] for a sweep or the plate model)."""
+    if "runs" not in fig:
+        return []
+    states = []
+    for tag, path in results:
+        with gr.Result(path) as r:
+            states.append((tag, r.status))
+    return states
 
 
 if __name__ == "__main__":

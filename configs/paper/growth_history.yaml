@@ -25,9 +25,11 @@ growth:
   step: 0.01
 
 effects:
+  # The study's perturbation, small enough that theta_c is the cortex's: docs/perturbation.md.
   noise:
     enabled: true
-    amplitude: 0.07
+    kind: band_limited
+    amplitude: 5.0e-5
     seed: 1
   contact:
     enabled: true

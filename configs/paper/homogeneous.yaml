@@ -31,9 +31,14 @@ growth:
   step: 0.01
 
 effects:
+  # The study's perturbation (docs/perturbation.md), here at 1e-3 rather than the 5e-5 of the
+  # other scenes: run to theta = 2.5, this near-perfect pattern failed at 5e-5 (theta = 2.17)
+  # and 5e-4 (1.92) in the late folded regime; theta_c changes by 0.0053 over seeds and a/2 to
+  # 2a here (0.0024 over seeds at 5e-5). The wavelength sweep over this scene sets 5e-5 itself.
   noise:
     enabled: true
-    amplitude: 0.07
+    kind: band_limited
+    amplitude: 1.0e-3
     seed: 1
 
 output:

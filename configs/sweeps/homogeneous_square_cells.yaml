@@ -8,6 +8,7 @@
 scene: ../scenes/homogeneous.yaml
 set:
   effects.noise.kind: band_limited
+  effects.noise.amplitude: 5.0e-5  # the study's perturbation (configs/paper; docs/perturbation.md)
   growth.stop_after_onset: 3
   output.fields_every: 0
   observables.compute: [curvature]

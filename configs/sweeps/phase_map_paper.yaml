@@ -1,9 +1,10 @@
 # The study's phase map (docs/physics.md, The runs of the study; docs/study.md, The phase map):
 # T0 in [0.1, 0.5] by 0.05 and A/T0 in [0, 0.9] by 0.1 on the 10 cm slab with one thickness
 # period, 3 seeds per point, each on k = 4, 6, 8 square cells across the thinnest cortex with
-# columns that follow the thickness and the band-limited perturbation (the same field on every
-# mesh), so that gyrify sweep reduce extrapolates theta_c, theta_bifurcation, <lambda> and the
-# fold count at theta = 2.5 to the refined mesh with an error bar at every point: 9 x 10 x 3 x 3
+# columns that follow the thickness and the scene's perturbation (band-limited, the same field on
+# every mesh, at a = 5e-5: docs/perturbation.md), so that gyrify sweep reduce extrapolates
+# theta_c, theta_bifurcation, <lambda> and the fold count at theta = 2.5 to the refined mesh with
+# an error bar at every point: 9 x 10 x 3 x 3
 # = 810 runs, each to theta = 2.5 with every observable. docs/study.md gives the measured cost
 # per point (up to about 770 000 cells at T0 = 0.1, A = 0.9 T0, k = 8) and the core-hours. On a
 # SLURM cluster:
@@ -18,7 +19,6 @@ scene: ../paper/inhomogeneous.yaml
 set:
   mesh.columns: follow_thickness
   mesh.cells_x: 0
-  effects.noise.kind: band_limited
   output.fields_every: 0
   output.checkpoint_every: 10
 axes:

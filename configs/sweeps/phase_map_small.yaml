@@ -19,6 +19,7 @@ scene:
   growth: {start: 1.0, stop: 2.0, step: 0.01, stop_after_onset: 2}
   output: {fields_every: 0, checkpoint_every: 10}
   observables: {compute: [contour_length, curvature, thickness, spectrum]}
+  effects: {noise: {kind: band_limited, amplitude: 5.0e-5}}  # the study's perturbation (docs/perturbation.md)
 axes:
   - {key: geometry.thickness.base, values: [0.3, 0.4, 0.5]}
   - {key: A_over_T0, values: [0.0, 0.3, 0.6, 0.9]}

@@ -1,15 +1,26 @@
-# The homogeneous fold wavelength at theta = 2.5 against the cortical thickness, extrapolated to
-# the refined mesh (docs/accuracy.md): T0 from 0.1 to 0.5 cm on the 20 x 20 slab of
-# scenes/homogeneous.yaml, each with square cells, k = 2, 3, 4 across the cortex
-# (mesh.cells_across), and the band-limited perturbation. gyrify sweep reduce extrapolates
-# <lambda> per T0 with an error bar (/wavelength_extrapolated, /wavelength_error). 15 runs, the
-# thickest (cheapest) cortex first; their times are in docs/accuracy.md.
-scene: ../scenes/homogeneous.yaml
+# The homogeneous fold wavelength against the thickness (docs/wavelength.md): the cortex
+# T = 0.25 cm of paper/homogeneous.yaml in a box of L_b = 100 T, H = 40 T, read three steps past
+# theta_c, where the folds have formed. Box, cells and perturbation scale with T, so the problem
+# is the same for every T in x / T and <lambda> = c T holds exactly: the slope c is <lambda> / T
+# of this one box (T = 0.1 and 0.5 in their own boxes give its <lambda> / T at equal theta to
+# 5e-12; theta_c, and so the step three past it, depends on T). Refined on
+# k = 2, 3, 4, 6, 8 square cells across the cortex (mesh.cells_across, self-similar), 3 seeds of
+# the study's perturbation; gyrify sweep reduce extrapolates <lambda> and the fold count to the
+# refined mesh with an error bar (/wavelength_extrapolated, /wavelength_error). 15 runs:
+#   gyrify sweep run configs/sweeps/wavelength_refinement.yaml -j 2
+#   gyrify sweep reduce configs/sweeps/wavelength_refinement.yaml
+# or tools/study/wavelength_study.py all (this sweep, the amplitude and the scaling checks, and
+# the tables of docs/wavelength.md).
+scene: ../paper/homogeneous.yaml
 set:
-  effects.noise.kind: band_limited
+  geometry.width: 25.0
+  geometry.height: 10.0
+  mesh.cells_x: 0
+  effects.noise.amplitude: 5.0e-5  # the study's perturbation (docs/perturbation.md)
+  growth.stop_after_onset: 3
   output.fields_every: 0
-  observables.compute: [curvature, thickness, spectrum, folds]
+  observables.compute: [curvature, spectrum, folds]
 axes:
-  - {key: geometry.thickness.base, values: [0.5, 0.4, 0.3, 0.2, 0.1]}
-  - {key: mesh.cells_across, values: [2, 3, 4]}
+  - {key: effects.noise.seed, values: [1, 2, 3]}
+  - {key: mesh.cells_across, values: [2, 3, 4, 6, 8]}
 output: sweeps/wavelength_refinement

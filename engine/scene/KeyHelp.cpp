@@ -63,7 +63,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"effects.noise.kind",
      "`nodal`: one random force per GM node (the study's perturbation; it changes with the mesh). `band_limited`: a random force density made of the Fourier modes of wavelength >= `min_wavelength` x (base - amplitude), the same field on every mesh."},
     {"effects.noise.amplitude",
-     "a, relative amplitude of the forces. The study found no significant change when a was doubled or halved."},
+     "a, relative amplitude of the forces (0.07 is the study's). The study found no significant change when a was doubled or halved; that holds only for a small a: the scenes of configs/paper/ use `band_limited` at 5e-5 (1e-3 for the homogeneous one), under which theta_c changes by at most 0.005 between seeds and over a/2 to 2a (docs/perturbation.md)."},
     {"effects.noise.min_wavelength",
      "`band_limited` only: the shortest wavelength of the field, in units of the thinnest cortex base - amplitude (the folds' wavelength is about 6 T). It sets the number of modes, M = floor(width / (min_wavelength (base - amplitude))), at most 65536."},
     {"effects.noise.seed",

@@ -52,17 +52,17 @@ def main(gyrify, work):
     if not abs(fitted - order) <= 0.5:
         problems.append(f"reported order {order:.3f} is not within 0.5 of the fitted {fitted:.3f}")
 
-    chosen = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", run.stdout)
+    # the printed --set line: the study's perturbation, the mesh and the step
+    chosen = re.search(r"^ *(--set .*--set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+))$", run.stdout, re.M)
     if not chosen:
         problems.append("--target printed no setting:\n" + run.stdout)
     else:
-        k, step = chosen.groups()
+        k, step = chosen.group(2, 3)
         result = os.path.join(work, "chosen.h5")
         if os.path.exists(result):
             os.remove(result)
-        check = subprocess.run([gyrify, "run", scene, "-o", result, "--quiet", "--set", "effects.noise.kind=band_limited",
-                                "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}",
-                                "--set", "output.fields_every=0"], capture_output=True, text=True)
+        check = subprocess.run([gyrify, "run", scene, "-o", result, "--quiet", "--set", "output.fields_every=0"] +
+                               chosen.group(1).split(), capture_output=True, text=True)
         assert check.returncode == 0, check.stderr
         with gr.Result(result) as r:
             actual = abs(r.theta_c - v_inf)
@@ -72,7 +72,7 @@ def main(gyrify, work):
         for scene_arg in ([], [scene]):  # the stored model alone, and adapted to the same scene
             again = subprocess.run(tool + scene_arg + ["--model", os.path.join(out, "model.json"), "--target",
                                                        f"theta_c={TARGET}"], capture_output=True, text=True)
-            if chosen.group(0) not in again.stdout:
+            if chosen.group(1) not in again.stdout:
                 problems.append("--model chose differently:\n" + again.stdout + again.stderr)
     with open(os.path.join(out, "model.json")) as f:
         json.load(f)

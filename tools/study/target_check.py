@@ -29,6 +29,7 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
     __package__ = os.path.basename(_folder) + ".study"
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, require  # noqa: E402
+from ..accuracy import study_perturbation  # noqa: E402
 
 require("h5py", "numpy", "yaml")  # for gyrify_result's readers and for tools/accuracy.py, which this runs
 
@@ -73,7 +74,8 @@ def main():
         result = os.path.join(study, "chosen.h5")
         if os.path.exists(result):
             os.remove(result)
-        subprocess.run([args.gyrify, "run", scene, "-o", result, "--quiet", "--set", "effects.noise.kind=band_limited",
+        perturbation = [a for key, value in study_perturbation().items() for a in ("--set", f"{key}={value}")]
+        subprocess.run([args.gyrify, "run", scene, "-o", result, "--quiet"] + perturbation + [
                         "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}",
                         "--set", "output.fields_every=0"] + sets,
                        check=True)

@@ -53,7 +53,7 @@ from .wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
 
 ROOT = checkout()
 SCENE = os.path.join(ROOT, "configs", "paper", "inhomogeneous.yaml")
-FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0, "effects.noise.kind": "band_limited",
+FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0,  # the scene's perturbation (docs/perturbation.md)
          "growth.stop_after_onset": 3, "output.fields_every": 0}
 
 

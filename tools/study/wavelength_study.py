@@ -1,27 +1,23 @@
 #!/usr/bin/python3
 """Wavelength study of the homogeneous cortex (docs/physics.md, The runs of the study; docs/wavelength.md).
 
-In a homogeneous slab whose box (L_b = H = box x T), cells (dx = T / c) and perturbation
-(nodal force ~ area x E_GM / T0) all scale with T, the whole problem is the same in the
-coordinates x / T: displacements scale with T, curvatures with 1 / T, and the fold wavelength is
-exactly proportional to T. The study uses that:
-  * full runs (theta 1 to 2.5, self-contact) at T = 0.1 and 0.2, each at dx = T/1.5 and T/2:
-    the two T must agree in x / T (a check of the scaling and of the implementation);
-  * <lambda_F> / T at theta = 2.5 and at the first step past theta_c, extrapolated linearly in
-    dx to dx -> 0; <lambda_F> = c T for every T with that c;
-  * theta_c for every T in 0.1 ... 0.5 from the T = 0.1 runs' <C^2>(theta) scaled by (0.1/T)^2
-    (the threshold is an absolute curvature, the only thing that breaks the scaling), checked
-    against the T = 0.2 runs, and extrapolated in dx;
-  * a box check: T = 0.5 in the study's L_b = H = 100 cm (200 T) at dx = T/1.5;
-  * the noise (amplitude halved and doubled, two more seeds) at T = 0.1, dx = T/1.5;
-  * theta_c and theta_bifurcation against dx at T = 0.25 (each run stopped two steps past
-    theta_c).
-Results go to OUT/ (one HDF5 file per run, reused when present: the study resumes) and the
-report (tables, figure) between the markers of docs/wavelength.md.
+In a homogeneous slab whose box (L_b = 100 T, H = 40 T), cells (mesh.cells_across: k square
+cells across the cortex) and perturbation (a force density ~ E_GM / T0 whose modes are fixed
+fractions of L_b) all scale with T, the problem is the same in the coordinates x / T:
+displacements scale with T, curvatures with 1 / T, and <lambda> = c T holds exactly. The slope c
+is therefore <lambda> / T of one box, and the study measures it there:
+  * configs/sweeps/wavelength_refinement.yaml: T = 0.25 in its 100 T box, k = 2, 3, 4, 6, 8
+    (self-similar), 3 seeds, each read three steps past theta_c; gyrify sweep reduce
+    extrapolates <lambda> and the fold count to the refined mesh with an error bar;
+  * at k = 4, seed 1: the amplitude halved and doubled (the answer must not depend on it), and
+    T = 0.1 and 0.5 in their own 100 T boxes (the scaling: the same <lambda> / T at equal theta);
+  * the box's admitted modes and their linear onsets from gyrify stability --bilayer.
+Results go to OUT/ (a rerun skips what is done); the report (tables and figure) replaces the text
+between the markers of docs/wavelength.md.
 
-  tools/study/wavelength_study.py run [--parallel 2]   # the runs that are missing
-  tools/study/wavelength_study.py report               # tables and figure from the runs present
-  tools/study/wavelength_study.py all                  # both
+  tools/study/wavelength_study.py run [-j 2]   # the runs that are missing
+  tools/study/wavelength_study.py report       # tables and figure from the runs present
+  tools/study/wavelength_study.py all [-j 2]   # both
 """
 import argparse
 import math
@@ -38,303 +34,278 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-h5py, np = require("h5py", "numpy")
+h5py, np, yaml = require("h5py", "numpy", "yaml")
 
 ROOT = checkout()
-SCENE = os.path.join(ROOT, "configs", "paper", "homogeneous.yaml")
+SWEEP = os.path.join(ROOT, "configs", "sweeps", "wavelength_refinement.yaml")
 BEGIN, END = "<!-- study:begin -->", "<!-- study:end -->"
-FILM_SUBSTRATE_SLOPE = math.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96
+FILM_SUBSTRATE_SLOPE = math.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96, the study's estimate
+STUDY_SLOPE = 6.04  # the study's fit <lambda> = 6.04 T (docs/physics.md)
+CHECK_K, CHECK_SEED = 4, 1  # the mesh and seed of the amplitude and scaling checks (the coarsest resolved one)
 
 
-def run_name(T, c, tag=""):
-    return f"T{T:.2f}_c{c:g}{tag}.h5"
+def sweep_spec():
+    with open(SWEEP) as f:
+        spec = yaml.safe_load(f)
+    scene = os.path.normpath(os.path.join(os.path.dirname(SWEEP), spec["scene"]))
+    with open(scene) as f:
+        amplitude = float(spec["set"].get("effects.noise.amplitude", yaml.safe_load(f)["effects"]["noise"]["amplitude"]))
+    T = float(spec["set"].get("geometry.thickness.base", 0.25))
+    return spec, scene, amplitude, T
 
 
-def runs(args):
-    """(file name, --set overrides) of the full runs of the study."""
-    out = []
-    common = ["output.fields_every=10",
-              "observables.compute=[contour_length, curvature, thickness, spectrum, self_intersections]"]
-    for T in args.thicknesses:
-        for c in args.refinements:
-            out.append((run_name(T, c), common + geometry_of(args, T, c)))
-    T, c = args.noise_thickness, args.noise_refinement
-    base = common + geometry_of(args, T, c)
-    for a in (0.035, 0.14):
-        out.append((run_name(T, c, f"_a{a:g}"), base + [f"effects.noise.amplitude={a}"]))
-    for seed in (2, 3):
-        out.append((run_name(T, c, f"_seed{seed}"), base + [f"effects.noise.seed={seed}"]))
-    out.append((run_name(0.5, 1.5, "_L100"), common + [
-        "geometry.thickness.base=0.5", "geometry.width=100", "geometry.height=100", "mesh.cells_x=300"]))
-    return out
+def check_runs():
+    """(name, --set overrides) of the runs beside the sweep, at CHECK_K cells and CHECK_SEED."""
+    spec, _, amplitude, T = sweep_spec()
+    box, depth = spec["set"]["geometry.width"] / T, spec["set"]["geometry.height"] / T
+    def sets(values):
+        values = dict(spec["set"], **values, **{"mesh.cells_across": CHECK_K, "effects.noise.seed": CHECK_SEED})
+        return [f"{k}={'[' + ','.join(v) + ']' if isinstance(v, list) else v}" for k, v in values.items()]
 
-
-def bifurcation_runs(args):
-    """theta_c and theta_bifurcation against the mesh size at T = noise_thickness: each run
-    stops two steps past theta_c."""
-    T = args.bifurcation_thickness
-    sets = ["output.fields_every=0", "growth.stop_after_onset=2", "observables.compute=[curvature, bifurcation]"]
-    return [(run_name(T, c, "_bif"), sets + geometry_of(args, T, c)) for c in args.bifurcation_refinements]
-
-
-def geometry_of(args, T, c):
-    width = args.box * T if args.box > 0 else 100.0
-    return [f"geometry.thickness.base={T}", f"geometry.width={width:g}", f"geometry.height={width:g}",
-            f"mesh.cells_x={int(round(c * width / T))}"]
+    runs = [(f"a{factor:g}", sets({"effects.noise.amplitude": f"{factor * amplitude:g}"})) for factor in (0.5, 2.0)]
+    for t in (0.1, 0.5):
+        runs.append((f"T{t:g}", sets({"geometry.thickness.base": t, "geometry.width": f"{box * t:g}",
+                                      "geometry.height": f"{depth * t:g}"})))
+    return runs
 
 
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
-    # A run whose file (or .partial file: another process may be writing it) exists is skipped.
-    pending = [(n, s) for n, s in runs(args) + ([] if args.skip_bifurcation else bifurcation_runs(args))
-               if not os.path.exists(os.path.join(args.out, n)) and not os.path.exists(os.path.join(args.out, n + ".partial"))]
-    if args.only_bifurcation:
-        pending = [(n, s) for n, s in pending if n.endswith("_bif.h5")]
-    print(f"{len(pending)} runs to start in {args.out}, {args.parallel} at a time", flush=True)
-    running = []
-    while pending or running:
-        while pending and len(running) < args.parallel:
-            name, sets = pending.pop(0)
-            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
-                   args.gyrify, "run", SCENE, "--quiet", "-o", os.path.join(args.out, name)]
-            for s in sets:
-                cmd += ["--set", s]
-            running.append((name, time.time(), subprocess.Popen(cmd)))
-        time.sleep(2)
-        for job in list(running):
-            name, t0, proc = job
-            if proc.poll() is not None:
-                print(f"{name}: exit {proc.returncode}, {time.time() - t0:.0f} s", flush=True)
-                running.remove(job)
+    for cmd in ([args.gyrify, "sweep", "run", SWEEP, "-j", str(args.jobs), "--quiet"],
+                [args.gyrify, "sweep", "reduce", SWEEP]):
+        print(" ".join(cmd), flush=True)
+        code = subprocess.call(cmd, cwd=args.out)
+        if code not in (0, gr.exit_code.failed):
+            sys.exit(f"tools/study/wavelength_study.py: {' '.join(cmd)} exited with {code}")
+    _, scene, _, _ = sweep_spec()
+    for name, sets in check_runs():
+        out = os.path.join(args.out, name + ".h5")
+        if os.path.exists(out):
+            continue
+        cmd = [args.gyrify, "run", scene, "--quiet", "-o", out]
+        for s in sets:
+            cmd += ["--set", s]
+        print(" ".join(cmd), flush=True)
+        subprocess.call(cmd)
 
 
-def first_past_onset(f):
-    """Index of the first step with <C^2> >= threshold, or None."""
-    c2 = f["steps/mean_sq_curvature"][()]
-    hit = np.nonzero(c2 >= f.attrs["curvature_threshold"])[0]
-    return int(hit[0]) if hit.size else None
-
-
-def measure(path):
-    with h5py.File(path, "r") as f:
-        s = f["steps"]
-        i = first_past_onset(f)
-        last = len(s["theta"]) - 1
-        cells = f["mesh/cells"].shape[0]
-        nx = len(np.unique(np.round(f["mesh/nodes"][:, 0], 9)))
-        width = float(np.max(f["mesh/nodes"][:, 0])) * nx / (nx - 1)
-        final = abs(s["theta"][last] - 2.5) < 1e-9
-        peak = np.nan
-        if final and "fields/spectrum" in f and abs(f["fields/theta"][-1] - 2.5) < 1e-9:
-            sp = f["fields/spectrum"][-1]
-            peak = width / (1 + int(np.argmax(sp)))
-        return dict(
-            status=f["status"][()].decode(), theta_c=float(f.attrs["theta_c"]),
-            lam=float(s["mean_wavelength"][i]) if i is not None else np.nan,
-            lam_end=float(s["mean_wavelength"][last]) if final else np.nan,
-            theta_first=float(s["theta"][i]) if i is not None else np.nan,
-            theta_last=float(s["theta"][last]),
-            sulcal=float(s["sulcal_thickness"][last]), gyral=float(s["gyral_thickness"][last]),
-            crossings=int(np.max(s["self_intersections"][()])),
-            cells=cells, dx=width / nx, width=width, peak=peak, seconds=float(f["timings/total"][()]),
-            ranks=f.attrs["ranks"].decode() if isinstance(f.attrs["ranks"], bytes) else str(f.attrs["ranks"]))
-
-
-def linear_fit(x, y):
-    """y = a + b x by least squares: (a, b)."""
-    b, a = np.polyfit(x, y, 1)
-    return a, b
-
-
-def extrapolate(ms, key):
-    """Intercept at dx = 0 of the line through (dx, m[key]) of the runs ms (NaN if < 2 points)."""
-    pts = [(m["dx"], m[key]) for m in ms if np.isfinite(m[key])]
-    if len(pts) < 2:
-        return np.nan, len(pts)
-    dx, y = map(np.array, zip(*pts))
-    return linear_fit(dx, y)[0], len(pts)
-
-
-def slope_fit(Ts, lam):
-    """lambda = c T through the origin: (c, R^2, free-line slope, free-line intercept)."""
-    c_fit = float(np.sum(Ts * lam) / np.sum(Ts * Ts))
-    r2 = 1.0 - np.sum((lam - c_fit * Ts) ** 2) / np.sum((lam - lam.mean()) ** 2)
-    a_free, b_free = linear_fit(Ts, lam)
-    return c_fit, r2, b_free, a_free
-
-
-def scaled_theta_c(path, T):
-    """theta_c of thickness T from a run at thickness T_run: <C^2> scales as (T_run / T)^2; the
-    run's own threshold and theta_c's rule (gyrify_result.first_crossing)."""
+def measure(path, T):
+    """A run's numbers at its last step, lengths in units of T."""
     with gr.Result(path) as r:
-        T_run = float(re.search(r"base: ([0-9.eE+-]+)", r.scene).group(1))
-        c2 = r.steps(gr.step.mean_sq_curvature) * (T_run / T) ** 2
-        return gr.first_crossing(r.steps(gr.step.theta), c2, float(r.attr(gr.attribute.curvature_threshold)))
+        theta = r.steps(gr.step.theta)
+        lam = r.steps(gr.step.mean_wavelength) / T
+        width = float(re.search(r"width: ([0-9.eE+-]+)", r.scene).group(1))
+        return dict(theta_c=r.theta_c, theta_end=float(theta[-1]), theta=theta, lam=lam,
+                    lam_end=float(lam[-1]), folds_end=int(r.steps(gr.step.folds)[-1]),
+                    box=width / T, seconds=r.timings().get("total", float("nan")),
+                    newton=int(np.sum(r.steps(gr.step.newton_iterations))), cuts=int(np.sum(r.steps(gr.step.cuts))),
+                    status=r.status)
+
+
+def bilayer_modes(gyrify):
+    """The box's admitted modes: [(n, wavelength / T, theta_b)], the continuous critical wavelength / T."""
+    spec, scene, _, T = sweep_spec()
+    cmd = [gyrify, "stability", "--bilayer", scene, "--modes", "5"]
+    for k in ("geometry.width", "geometry.height", "mesh.cells_x"):
+        cmd += ["--set", f"{k}={spec['set'][k]}"]
+    text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    modes = [(int(n), float(w), float(t)) for t, n, w in
+             re.findall(r"theta_b = ([0-9.]+) \(n = (\d+), wavelength = L_b/\d+ = [0-9.]+ cm = ([0-9.]+) T\)", text)]
+    critical = float(re.search(r"wavelength = [0-9.]+ cm = ([0-9.]+) T \(continuous k\)", text).group(1))
+    return modes, critical
+
+
+def point_paths(out):
+    """{(seed, k): result path} of the sweep's points in the folder `out` whose result is written."""
+    spec, _, _, _ = sweep_spec()
+    folder = os.path.join(out, spec["output"])
+    with open(os.path.join(folder, "manifest.yaml")) as f:
+        manifest = yaml.safe_load(f)
+    out = {}
+    for point in manifest["points"]:
+        path = os.path.join(folder, point["result"])
+        if os.path.exists(path):
+            p = point["parameters"]
+            out[(int(p["effects.noise.seed"]), int(p["mesh.cells_across"]))] = path
+    return out
+
+
+def fmt(v, digits=3):
+    return "-" if v is None or not np.isfinite(v) else f"{v:.{digits}f}"
+
+
+def per_run_table(runs, seeds, ks):
+    lines = ["| k | seed | theta_c | read at theta | <lambda> / T | folds (L_b / folds) | Newton | cuts | wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for k in ks:
+        for seed in seeds:
+            m = runs.get((seed, k))
+            if m is None:
+                lines.append(f"| {k} | {seed} | not run | | | | | | |")
+                continue
+            lines.append(f"| {k} | {seed} | {fmt(m['theta_c'], 4)} | {m['theta_end']:.2f} | {fmt(m['lam_end'])} | "
+                         f"{m['folds_end']} ({m['box'] / max(m['folds_end'], 1):.3f} T) | {m['newton']} | {m['cuts']} | "
+                         f"{m['seconds']:.0f} |")
+    return lines
+
+
+def extrapolation(out, T):
+    """The sweep's reduced map: {quantity: (value, error, order, method name)}, lengths / T."""
+    spec, _, _, _ = sweep_spec()
+    path = os.path.join(out, spec["output"], "phase_map.h5")
+    if not os.path.exists(path):
+        return {}
+    m = gr.PhaseMap(path)
+    names = {gr.extrapolation_method.none: "none", gr.extrapolation_method.richardson: "Richardson",
+             gr.extrapolation_method.linear: "linear"}
+    out = {}
+    for q, scale in (("wavelength", 1.0 / T), ("folds", 1.0), ("theta_c", 1.0)):
+        out[q] = (float(m.extrapolated[q][0, 0]) * scale, float(m.error[q][0, 0]) * scale,
+                  float(m.order[q][0, 0]), names.get(int(m.method[q][0, 0]), "?"))
+    return out
+
+
+def collect(out, gyrify):
+    """Everything the report and the figure show, from the runs in the folder `out`."""
+    spec, _, amplitude, T = sweep_spec()
+    d = dict(spec=spec, amplitude=amplitude, T=T,
+             seeds=[v for a in spec["axes"] if a["key"] == "effects.noise.seed" for v in a["values"]],
+             ks=[v for a in spec["axes"] if a["key"] == "mesh.cells_across" for v in a["values"]],
+             runs={key: measure(path, T) for key, path in point_paths(out).items()},
+             checks={name: measure(os.path.join(out, name + ".h5"), T if name[0] != "T" else float(name[1:]))
+                     for name, _ in check_runs() if os.path.exists(os.path.join(out, name + ".h5"))},
+             ext=extrapolation(out, T))
+    d["modes"], d["critical"] = bilayer_modes(gyrify)
+    return d
 
 
 def report(args):
-    rows = []
-    for T in args.thicknesses:
-        for c in args.refinements:
-            p = os.path.join(args.out, run_name(T, c))
-            if os.path.exists(p):
-                m = measure(p)
-                m.update(T=T, c=c, path=p, label="")
-                rows.append(m)
-    box_path = os.path.join(args.out, run_name(0.5, 1.5, "_L100"))
-    box = None
-    if os.path.exists(box_path):
-        box = measure(box_path)
-        box.update(T=0.5, c=1.5, path=box_path, label=" (L_b = 100 cm)")
-    noise = []
-    Tn, cn = args.noise_thickness, args.noise_refinement
-    for tag, label in [("", "a = 0.07, seed 1"), ("_a0.035", "a = 0.035"), ("_a0.14", "a = 0.14"),
-                       ("_seed2", "seed 2"), ("_seed3", "seed 3")]:
-        p = os.path.join(args.out, run_name(Tn, cn, tag))
-        if os.path.exists(p):
-            noise.append((label, measure(p)))
-
-    lines = [BEGIN, "",
-             f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} "
-             f"from the runs in its `--out` directory (one rank per run; times on a "
-             f"2-core machine running two or more runs at once).", "",
-             "### Full runs (theta 1 to 2.5, self-contact on)", "",
-             "| T (cm) | box | dx | cells | theta_c | <lambda_F> / T at the first step past theta_c | "
-             "<lambda_F> / T at theta 2.5 | peak of the spectrum at 2.5, lambda / T | sulcal / gyral thickness at 2.5 (cm) | "
-             "max crossing segment pairs | run time (s) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for m in rows + ([box] if box else []):
-        lines.append(
-            f"| {m['T']:.2f} | {m['width'] / m['T']:.0f} T | T/{m['c']:g} | {m['cells']} | {m['theta_c']:.4f} | "
-            f"{m['lam'] / m['T']:.3f} (theta {m['theta_first']:.2f}) | {m['lam_end'] / m['T']:.3f} | "
-            f"{m['peak'] / m['T']:.3f} | {m['sulcal']:.4f} / {m['gyral']:.4f} | {m['crossings']} | "
-            f"{m['seconds']:.0f} | {m['status']} |")
-
-    # Extrapolation in dx / T of the dimensionless results, per T run.
-    extrap = {}
-    for T in args.thicknesses:
-        ms = [dict(m, dx=m["dx"] / T, lam=m["lam"] / T, lam_end=m["lam_end"] / T) for m in rows if m["T"] == T]
-        if len(ms) >= 2:
-            extrap[T] = {k: extrapolate(ms, k)[0] for k in ("lam", "lam_end", "theta_c")}
-    if extrap:
-        lines += ["", "### Extrapolated linearly in dx to dx -> 0", "",
-                  "| T run (cm) | <lambda_F> / T past theta_c | <lambda_F> / T at 2.5 | theta_c |", "|---|---|---|---|"]
-        for t in sorted(extrap):
-            e = extrap[t]
-            lines.append(f"| {t:.2f} | {e['lam']:.3f} | {e['lam_end']:.3f} | {e['theta_c']:.4f} |")
-    ref_T = min(extrap) if extrap else None
-    if ref_T is not None:
-        c_end, c_first = extrap[ref_T]["lam_end"], extrap[ref_T]["lam"]
-        # theta_c of every T from the reference runs (scaling), per dx, then extrapolated.
-        ref_runs = [m for m in rows if m["T"] == ref_T]
-        lines += ["", f"### Every thickness, from the scaling of the T = {ref_T} runs", "",
-                  "<lambda_F> = c T with c the extrapolated <lambda_F> / T above (exact in the scaled "
-                  "problem: R^2 = 1 by construction); theta_c from <C^2>(theta) scaled by "
-                  f"({ref_T}/T)^2 at each dx, extrapolated in dx. Where a T was also run, its own theta_c "
-                  "is given for comparison.", "",
-                  "| T (cm) | <lambda_F> at 2.5 (cm), dx -> 0 | <lambda_F> past theta_c (cm), dx -> 0 | "
-                  "theta_c (scaled) at " + ", ".join(f"dx = T/{m['c']:g}" for m in ref_runs) + " | dx -> 0 | "
-                  "theta_c of the runs at that T |", "|---|---|---|---|---|---|"]
-        for t in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5):
-            pts = [(m["dx"] / ref_T, scaled_theta_c(m["path"], t)) for m in ref_runs]
-            ok = [(x, y) for x, y in pts if np.isfinite(y)]
-            tc = linear_fit(*map(np.array, zip(*ok)))[0] if len(ok) >= 2 else np.nan
-            own = [f"{m['theta_c']:.4f}" for m in rows if abs(m["T"] - t) < 1e-9]
-            per_dx = ", ".join(f"{y:.4f}" for _, y in pts)
-            lines.append(f"| {t:.2f} | {c_end * t:.4f} | {c_first * t:.4f} | {per_dx} | {tc:.4f} | "
-                         f"{', '.join(own) or '-'} |")
-        lines += ["", f"Slope at theta = 2.5: **c = {c_end:.3f}** (film-on-substrate estimate "
-                  f"{FILM_SUBSTRATE_SLOPE:.2f}: ratio {c_end / FILM_SUBSTRATE_SLOPE:.3f}); at the first step past "
-                  f"theta_c: c = {c_first:.3f}."]
-        if box:
-            lines += ["", f"Box check: T = 0.5 in L_b = H = 100 cm (200 T) at dx = T/1.5: <lambda_F> / T = "
-                      f"{box['lam_end'] / 0.5:.3f} at theta 2.5 (spectrum peak {box['peak'] / 0.5:.3f}), against "
-                      f"{[m for m in ref_runs if m['c'] == 1.5][0]['lam_end'] / ref_T:.3f} in the 100 T box at the same "
-                      f"dx / T; theta_c: {box['theta_c']:.4f}."]
-        plot(args, rows, box, c_end)
-        lines += ["", "![wavelength against thickness](img/wavelength.png)"]
-    if noise:
-        ref, ref_end = noise[0][1]["lam"], noise[0][1]["lam_end"]
-        lines += ["", f"### Noise sensitivity (T = {Tn}, dx = T/{cn:g}, 100 T box)", "",
-                  "| perturbation | theta_c | <lambda_F> / T past theta_c | change | <lambda_F> / T at 2.5 | change | peak lambda / T |",
-                  "|---|---|---|---|---|---|---|"]
-        for label, m in noise:
-            lines.append(f"| {label} | {m['theta_c']:.4f} | {m['lam'] / Tn:.3f} | {100 * (m['lam'] / ref - 1):+.1f}% | "
-                         f"{m['lam_end'] / Tn:.3f} | {100 * (m['lam_end'] / ref_end - 1):+.1f}% | {m['peak'] / Tn:.3f} |")
-    bif = []
-    for name, sets in bifurcation_runs(args):
-        p = os.path.join(args.out, name)
-        if os.path.exists(p):
-            with h5py.File(p, "r") as f:
-                nx = len(np.unique(np.round(f["mesh/nodes"][:, 0], 9)))
-                width = float(np.max(f["mesh/nodes"][:, 0])) * nx / (nx - 1)
-                t = f["timings"]
-                bif.append(dict(dx=width / nx, cells=f["mesh/cells"].shape[0], theta_c=float(f.attrs["theta_c"]),
-                                theta_b=float(f.attrs["theta_bifurcation"]),
-                                run=float(t["total"][()]) - float(t["bifurcation"][()]),
-                                search=float(t["bifurcation"][()])))
-    if bif:
-        Tb = args.bifurcation_thickness
-        lines += ["", f"### theta_c and theta_bifurcation against the mesh size (T = {Tb}, 100 T box)", "",
-                  "| dx | cells | theta_c | theta_bifurcation | run to theta_c + 2 steps (s) | bifurcation search (s) |",
-                  "|---|---|---|---|---|---|"]
-        for b in bif:
-            lines.append(f"| T/{Tb / b['dx']:.3g} | {b['cells']} | {b['theta_c']:.4f} | {b['theta_b']:.4f} | "
-                         f"{b['run']:.0f} | {b['search']:.0f} |")
-        if len(bif) >= 2:
-            dx = np.array([b["dx"] for b in bif])
-            for key, label in (("theta_c", "theta_c"), ("theta_b", "theta_bifurcation")):
-                y = np.array([b[key] for b in bif])
-                ok = np.isfinite(y)
-                if ok.sum() >= 2:
-                    lines.append(f"\n{label} extrapolated linearly in dx to dx -> 0: {linear_fit(dx[ok], y[ok])[0]:.4f}")
+    d = collect(args.out, args.gyrify)
+    spec, T, runs, modes, critical = d["spec"], d["T"], d["runs"], d["modes"], d["critical"]
+    lines = [BEGIN, "", f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} from the "
+             f"runs in its `--out` folder (one rank per run; wall times on a shared 2-core machine, rough).", "",
+             f"**The box** (`gyrify stability --bilayer`, L_b = {spec['set']['geometry.width'] / T:g} T, "
+             f"H = {spec['set']['geometry.height'] / T:g} T): the continuous critical wavelength is {critical:.3f} T; "
+             "the box admits L_b / n only, with the linear onsets",
+             "", "| n | wavelength / T | theta_b |", "|---|---|---|"]
+    lines += [f"| {n} | {w:.3f} | {t:.6f} |" for n, w, t in sorted(modes)]
+    lines += ["", "### Every run of the sweep (each read three steps past theta_c)", ""] + per_run_table(runs, d["seeds"], d["ks"])
+    lines += slope_lines(d)
+    if runs:
+        plot(d, os.path.join(os.path.dirname(args.report), "img", "wavelength.png"))
+        lines += ["", "![<lambda> / T against the cell size](img/wavelength.png)"]
     lines += ["", END]
     text = open(args.report).read() if os.path.exists(args.report) else f"# Wavelength study\n\n{BEGIN}\n{END}\n"
     if BEGIN not in text:
         text += f"\n{BEGIN}\n{END}\n"
     text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: "\n".join(lines), text, flags=re.S)
-    open(args.report, "w").write(text)
+    with open(args.report + ".partial", "w") as f:
+        f.write(text)
+    os.replace(args.report + ".partial", args.report)
     print("\n".join(lines))
 
 
-def plot(args, rows, box, c_end):
+def slope(d):
+    """(c, its bar, the bar's parts: extrapolation, half the seeds' range, amplitude) or None."""
+    ext, runs, ks = d["ext"], d["runs"], d["ks"]
+    finest = [runs[(s, ks[-1])]["lam_end"] for s in d["seeds"] if (s, ks[-1]) in runs]
+    ref = runs.get((CHECK_SEED, CHECK_K))
+    if not ext or len(finest) < 2 or not np.isfinite(ext["wavelength"][1]):
+        return None
+    v, e, _, _ = ext["wavelength"]
+    spread = (max(finest) - min(finest)) / 2
+    amp = max((abs(m["lam_end"] - ref["lam_end"]) for n, m in d["checks"].items() if n[0] == "a"),
+              default=0.0) if ref else 0.0
+    return v, e + spread + amp, e, spread, amp
+
+
+def fold_spacing(d):
+    """The fold counts n of the runs on the three finest meshes (every seed) and of the checks; the
+    slope c = L_b / (n T) they admit: (counts, the centre and half-width of the interval between
+    the midpoints to the neighbouring admitted modes, L_b / (n_max + 1/2) to L_b / (n_min - 1/2))."""
+    runs, fine = d["runs"], d["ks"][-3:]
+    ms = [runs[(s, k)] for s in d["seeds"] for k in fine if (s, k) in runs] + list(d["checks"].values())
+    if not ms:
+        return None
+    counts = sorted({m["folds_end"] for m in ms})
+    box = ms[0]["box"]
+    lo, hi = box / (counts[-1] + 0.5), box / (counts[0] - 0.5)
+    return counts, (lo + hi) / 2, (hi - lo) / 2
+
+
+def difference_at_equal_theta(m, ref):
+    """max |<lambda> / T| difference over the growth steps two runs share (from theta = 1.1 on,
+    where the surface has a relief to measure)."""
+    common = [(i, j) for i, t in enumerate(m["theta"]) for j in np.nonzero(np.abs(ref["theta"] - t) < 1e-9)[0]
+              if t >= 1.1 and np.isfinite(m["lam"][i])]
+    return max((abs(m["lam"][i] - ref["lam"][j]) for i, j in common), default=float("nan"))
+
+
+def slope_lines(d):
+    ext, runs, checks, ks, amplitude = d["ext"], d["runs"], d["checks"], d["ks"], d["amplitude"]
+    lines = []
+    if ext:
+        lines += ["", "### Extrapolated to the refined mesh (gyrify sweep reduce, seed means)", "",
+                  "| quantity | extrapolated | error | observed order | method |", "|---|---|---|---|---|"]
+        for q, label in (("wavelength", "<lambda> / T"), ("folds", "folds"), ("theta_c", "theta_c")):
+            v, e, p, how = ext[q]
+            lines.append(f"| {label} | {fmt(v)} | {fmt(e)} | {fmt(p, 2)} | {how} |")
+    ref = runs.get((CHECK_SEED, CHECK_K))
+    if ref and checks:
+        lines += ["", f"### Checks at k = {CHECK_K}, seed {CHECK_SEED}", "",
+                  "| run | theta_c | read at theta | <lambda> / T | folds | largest difference of <lambda> / T from the "
+                  "sweep's point at equal theta |", "|---|---|---|---|---|---|",
+                  f"| the sweep's point (a = {amplitude:g}, T = {d['T']:g}) | {fmt(ref['theta_c'], 4)} | "
+                  f"{ref['theta_end']:.2f} | {fmt(ref['lam_end'], 4)} | {ref['folds_end']} | - |"]
+        for name, m in checks.items():
+            label = f"a = {float(name[1:]) * amplitude:g}" if name[0] == "a" else f"T = {name[1:]} in its 100 T box"
+            lines.append(f"| {label} | {fmt(m['theta_c'], 4)} | {m['theta_end']:.2f} | {fmt(m['lam_end'], 4)} | "
+                         f"{m['folds_end']} | {difference_at_equal_theta(m, ref):.1e} |")
+    c = slope(d)
+    if c:
+        v, bar, e, spread, amp = c
+        lines += ["", f"The study's <lambda> / T extrapolated: {v:.2f} +- {bar:.2f} (the extrapolation's error {e:.3f}, half the "
+                  f"seeds' range at k = {ks[-1]} {spread:.3f}, the amplitude's effect at k = {CHECK_K} {amp:.3f}); "
+                  f"the study {STUDY_SLOPE}, its estimate {FILM_SUBSTRATE_SLOPE:.2f}; not a wavelength where the "
+                  "pattern is modulated, docs/wavelength.md)."]
+    f = fold_spacing(d)
+    if f:
+        counts, centre, half = f
+        lines += ["", f"**Fold spacing: n = {', '.join(map(str, counts))} folds on every run at k = "
+                  f"{', '.join(map(str, ks[-3:]))} (all seeds) and on the checks, so c = L_b / (n T) = "
+                  f"{centre:.2f} +- {half:.2f}** (between the midpoints to the neighbouring admitted modes)."]
+    return lines
+
+
+def plot(d, png):
+    """<lambda> / T against 1 / k per seed, the extrapolation, the box's admitted wavelengths."""
+    runs, ext, modes, seeds, ks = d["runs"], d["ext"], d["modes"], d["seeds"], d["ks"]
     plt = pyplot()
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    for T, colour in zip(sorted({m["T"] for m in rows}), ("C0", "C1", "C2")):
-        ms = [m for m in rows if m["T"] == T]
-        for key, marker, ls in (("lam", "o", "--"), ("lam_end", "s", "-")):
-            x = np.array([m["dx"] / T for m in ms])
-            y = np.array([m[key] / T for m in ms])
-            ax[0].plot(x, y, marker, color=colour, mfc="none" if T != min(m["T"] for m in rows) else colour,
-                       label=f"T = {T:.2f}, {'past theta_c' if key == 'lam' else 'theta 2.5'}")
-            if len(ms) >= 2:
-                a, b = linear_fit(x, y)
-                xx = np.array([0.0, x.max()])
-                ax[0].plot(xx, a + b * xx, ls, color=colour, lw=0.8)
-    ax[0].axhline(FILM_SUBSTRATE_SLOPE, ls=":", color="k", lw=0.8, label="5.96 (film on substrate)")
-    ax[0].set_xlabel("dx / T")
-    ax[0].set_ylabel("<lambda_F> / T")
-    ax[0].set_xlim(left=0)
-    ax[0].legend(fontsize=7)
-    tt = np.linspace(0, 0.55, 10)
-    ref_T = max(sorted({m["T"] for m in rows if sum(r["T"] == m["T"] for r in rows) >= 2}) or [rows[0]["T"]])
-    for m, ls in zip(sorted([m for m in rows if m["T"] == ref_T], key=lambda m: m["c"]), ("-", "-.")):
-        ax[1].plot(tt, m["lam_end"] / ref_T * tt, ls, color="C0", lw=1.0,
-                   label=f"{m['lam_end'] / ref_T:.2f} T (100 T box, dx = T/{m['c']:g})")
-    ax[1].plot(tt, c_end * tt, "--", color="0.6", lw=0.8, label=f"{c_end:.2f} T (linear in dx to 0; see text)")
-    ax[1].plot(tt, FILM_SUBSTRATE_SLOPE * tt, ":", color="k", lw=0.8, label="5.96 T")
-    for m in rows:
-        if m["c"] == min(r["c"] for r in rows):
-            ax[1].plot(m["T"], m["lam_end"], "s", color="C0")
-    if box:
-        ax[1].plot(0.5, box["lam_end"], "D", color="C3", label="T = 0.5 in L_b = 100 cm, dx = T/1.5")
-    ax[1].set_xlabel("T (cm)")
-    ax[1].set_ylabel("<lambda_F> at theta = 2.5 (cm)")
-    ax[1].legend(fontsize=8)
+    fig, ax = plt.subplots(figsize=(7.0, 4.4))
+    for i, seed in enumerate(seeds):
+        pts = sorted((1.0 / k, runs[(seed, k)]["lam_end"]) for k in ks if (seed, k) in runs)
+        if pts:
+            x, y = zip(*pts)
+            ax.plot(x, y, "o-", color=f"C{i}", ms=4, lw=0.8, label=f"seed {seed}: <lambda> (the study's)")
+    for i, seed in enumerate(seeds):
+        pts = sorted((1.0 / k, runs[(seed, k)]["box"] / runs[(seed, k)]["folds_end"]) for k in ks if (seed, k) in runs)
+        if pts:
+            x, y = zip(*pts)
+            ax.plot(x, y, "x", color=f"C{i}", ms=7, label=f"seed {seed}: L_b / folds")
+    if ext and np.all(np.isfinite(ext["wavelength"][:2])):
+        v, e, _, how = ext["wavelength"]
+        ax.errorbar([0.0], [v], yerr=[e], fmt="ks", capsize=3, label=f"<lambda> extrapolated ({how})")
+    for n, w, _ in modes:
+        ax.axhline(w, color="0.85", lw=0.6, zorder=0)
+        ax.annotate(f"L_b/{n}", (0.52, w), fontsize=6, color="0.5", va="center")
+    ax.axhline(STUDY_SLOPE, ls="--", lw=0.8, color="C3", label=f"study {STUDY_SLOPE} T")
+    ax.axhline(FILM_SUBSTRATE_SLOPE, ls=":", lw=0.8, color="k", label=f"estimate {FILM_SUBSTRATE_SLOPE:.2f} T")
+    ax.set(xlabel="cell size / T (1 / k)", ylabel="<lambda> / T", xlim=(-0.02, 0.56))
+    ax.legend(fontsize=7)
     fig.tight_layout()
-    img = os.path.join(os.path.dirname(args.report), "img", "wavelength.png")
-    os.makedirs(os.path.dirname(img), exist_ok=True)
-    fig.savefig(img, dpi=110)
+    os.makedirs(os.path.dirname(os.path.abspath(png)), exist_ok=True)
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
 
 
 def main():
@@ -343,18 +314,7 @@ def main():
     add_gyrify_option(p)
     p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "wavelength"))
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "wavelength.md"))
-    p.add_argument("--ranks", type=int, default=1)
-    p.add_argument("--thicknesses", type=float, nargs="+", default=[0.1, 0.2], help="full runs")
-    p.add_argument("--refinements", type=float, nargs="+", default=[1.5, 2.0],
-                   help="c in dx = T / c")
-    p.add_argument("--box", type=float, default=100.0, help="L_b = H = box x T (0: 100 cm)")
-    p.add_argument("--parallel", type=int, default=1, help="runs at a time")
-    p.add_argument("--noise-thickness", type=float, default=0.1)
-    p.add_argument("--bifurcation-thickness", type=float, default=0.25)
-    p.add_argument("--noise-refinement", type=float, default=1.5)
-    p.add_argument("--bifurcation-refinements", type=float, nargs="+", default=[1.5, 2.0, 3.0, 4.0])
-    p.add_argument("--only-bifurcation", action="store_true", help="run only the theta_bifurcation runs")
-    p.add_argument("--skip-bifurcation", action="store_true", help="leave the theta_bifurcation runs out")
+    p.add_argument("-j", "--jobs", type=int, default=1, help="runs at a time")
     args = p.parse_args()
     args.out = os.path.abspath(args.out)
     if args.what in ("run", "all"):
