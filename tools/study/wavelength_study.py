@@ -20,6 +20,7 @@ between the markers of docs/wavelength.md.
   tools/study/wavelength_study.py all [-j 2]   # both
 """
 import argparse
+import functools
 import math
 import os
 import re
@@ -44,13 +45,16 @@ STUDY_SLOPE = 6.04  # the study's fit <lambda> = 6.04 T (docs/physics.md)
 CHECK_K, CHECK_SEED = 4, 1  # the mesh and seed of the amplitude and scaling checks (the coarsest resolved one)
 
 
+@functools.lru_cache(maxsize=None)
 def sweep_spec():
+    """(the sweep file, its scene's path, the perturbation's amplitude, T), read once."""
     with open(SWEEP) as f:
         spec = yaml.safe_load(f)
     scene = os.path.normpath(os.path.join(os.path.dirname(SWEEP), spec["scene"]))
     with open(scene) as f:
-        amplitude = float(spec["set"].get("effects.noise.amplitude", yaml.safe_load(f)["effects"]["noise"]["amplitude"]))
-    T = float(spec["set"].get("geometry.thickness.base", 0.25))
+        base = yaml.safe_load(f)
+    amplitude = float(spec["set"].get("effects.noise.amplitude", base["effects"]["noise"]["amplitude"]))
+    T = float(spec["set"].get("geometry.thickness.base", base["geometry"]["thickness"]["base"]))
     return spec, scene, amplitude, T
 
 
