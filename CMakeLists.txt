@@ -35,13 +35,15 @@ target_link_libraries(trilinos_iface INTERFACE ${Trilinos_LIBRARIES} MPI::MPI_CX
 add_library(gyrify_files STATIC engine/files/SafeFiles.cpp)
 target_include_directories(gyrify_files PUBLIC ${PROJECT_SOURCE_DIR})
 
+add_library(gyrify_material STATIC engine/material/MaterialLaw.cpp engine/material/NeoHookean.cpp
+            engine/material/MooneyRivlin.cpp engine/material/MaterialLaws.cpp engine/material/LayerGrowth.cpp
+            engine/material/CauchyStress.cpp)
+target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp engine/scene/YamlChecks.cpp
   engine/scene/KeyHelp.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrify_scene PUBLIC gyrify_files yaml-cpp)
+target_link_libraries(gyrify_scene PUBLIC gyrify_files gyrify_material yaml-cpp)
 
-add_library(gyrify_material STATIC engine/material/NeoHookean.cpp engine/material/CauchyStress.cpp)
-target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
 target_include_directories(gyrify_mesh PUBLIC ${PROJECT_SOURCE_DIR})

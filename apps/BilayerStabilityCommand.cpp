@@ -79,6 +79,13 @@ std::string bilayer_of(const Scene& scene, BilayerModel& m) {
   if (g.thickness.amplitude != 0.0)
     return "geometry.thickness.amplitude is " + (std::ostringstream() << g.thickness.amplitude).str() +
            ": the calculation is for the homogeneous bilayer (A = 0)";
+  for (const LayerMaterial* layer : {&scene.materials.gray, &scene.materials.white})
+    if (layer->law != "neo_hookean")
+      return "a layer's law is " + layer->law + ": the calculation is for the neo-Hookean bilayer";
+  const GrowthSpec& gr = scene.growth;
+  if (gr.across_ratio != 0.0 || gr.white_fraction != 0.0 || gr.field.amplitude != 0.0)
+    return "growth.across_ratio, growth.white_fraction or growth.field.amplitude is not 0: the calculation is for "
+           "the study's growth (the cortex along the slab only)";
   m.width = g.width;
   m.height = g.height;
   m.thickness = g.thickness.base;

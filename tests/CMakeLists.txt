@@ -19,6 +19,8 @@ endfunction()
 
 gyrify_unit_test(test_scene gyrify_scene)
 gyrify_unit_test(test_material gyrify_material)
+gyrify_unit_test(test_material_laws gyrify_material)
+gyrify_unit_test(test_law_registry gyrify_scene gyrify_assembly)
 gyrify_unit_test(test_quad_element gyrify_assembly)
 gyrify_unit_test(test_result_file gyrify_io)
 gyrify_unit_test(test_mesh gyrify_mesh)

@@ -6,11 +6,27 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 
+#include "engine/material/MaterialLaws.hpp"
+
 namespace gyrify {
 
+namespace {
+
+std::unique_ptr<MaterialLaw> layer_law(const LayerMaterial& m) {
+  const auto given = m.parameters.find(m.law);
+  return make_material_law(m.law, m.E, m.nu, given == m.parameters.end() ? LawParameters{} : given->second);
+}
+
+}  // namespace
+
+LayerGrowthParameters layer_growth_parameters(const GrowthSpec& g) {
+  return {g.across_ratio, g.field.amplitude, g.field.period, g.white_fraction};
+}
+
 ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
-    : gray_(NeoHookean::from_E_nu(scene.materials.gray.E, scene.materials.gray.nu)),
-      white_(NeoHookean::from_E_nu(scene.materials.white.E, scene.materials.white.nu)) {
+    : gray_(layer_law(scene.materials.gray)),
+      white_(layer_law(scene.materials.white)),
+      growth_(layer_growth_parameters(scene.growth)) {
   const SlabMesh& mesh = dofs.mesh();
   const Map& overlap = *dofs.overlap_map();
   const Map& owned = *dofs.owned_map();

@@ -1,15 +1,22 @@
-// The growing neo-Hookean body: sum over cells of the Q1 element energy (QuadElement.hpp),
-// gray-matter cells with F_g = diag(theta, 1), white-matter cells with F_g = I.
+// The growing body: sum over cells of the Q1 element energy (QuadElement.hpp), each layer with
+// its material law (materials.<layer>.law, engine/material/MaterialLaws.hpp) and the scene's
+// growth law (engine/material/LayerGrowth.hpp; the study's: F_g = diag(theta, 1) in the gray
+// matter, I in the white).
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
 #include "engine/dofs/DofMap.hpp"
+#include "engine/material/LayerGrowth.hpp"
 
 namespace gyrify {
+
+// The growth law's parameters from the scene's growth block.
+LayerGrowthParameters layer_growth_parameters(const GrowthSpec& g);
 
 class ElasticGrowthTerm : public AssemblyTerm {
  public:
@@ -38,12 +45,15 @@ class ElasticGrowthTerm : public AssemblyTerm {
     bool counted = false;  // this rank counts its energy
   };
   CellVector gather(const Cell& c, const double* u) const;
-  GrowthTensor growth(const Cell& c, const AssemblyState& s) const { return {c.gray ? s.theta : 1.0}; }
-  const NeoHookean& law(const Cell& c) const { return c.gray ? gray_ : white_; }
+  CellGrowth growth(const Cell& c, const AssemblyState& s) const {
+    return {growth_, c.gray ? Layer::gray : Layer::white, s.theta};
+  }
+  const MaterialLaw& law(const Cell& c) const { return c.gray ? *gray_ : *white_; }
   void evaluate(const Cell& c, const AssemblyState& s, unsigned request, QuadElementResult& out) const;
 
   std::vector<Cell> cells_;
-  NeoHookean gray_, white_;
+  std::unique_ptr<MaterialLaw> gray_, white_;
+  LayerGrowth growth_;
 };
 
 }  // namespace gyrify

@@ -1,13 +1,12 @@
-// Q1 element kernel of the growing neo-Hookean body. See QuadElement.hpp.
+// Q1 element kernel of the growing body. See QuadElement.hpp.
 //
-// With F_g = diag(theta, 1) and g = (1/theta, 1) the diagonal of F_g^-1, write the "grown"
-// shape gradients G_a = (g_x dN_a/dX_x, dN_a/dX_y) and b_a = F_e^-T G_a. Then, per Gauss point,
-//   r_ai   += w j theta (P_e G_a)_i
-//   K_aibk += w j theta [ mu d_ik (G_a . G_b) + (mu - lambda ln J_e) b_ak b_bi + lambda b_ai b_bk ]
-// which is sum_{J,L} dN_a/dX_J dP_iJ/dF_kL dN_b/dX_L with
-//   dP_iJ/dF_kL = J_g sum_{M,N} A_e_iMkN Finv_g_JM Finv_g_LN = theta g_J g_L A_e_iJkL.
-// The material is evaluated by the material layer (NeoHookean::at) from H_e = F_e - I, formed
-// from grad u without adding I (H_e_xx = (H_xx + 1 - theta) / theta, exact at theta = 1).
+// With G = F_g^-1 and the "grown" shape gradients G_aM = sum_J dN_a/dX_J G_JM (so that
+// dF_e_iM / du_ai = G_aM), per Gauss point, s = w j J_g:
+//   r_ai   += s sum_M P_e_iM G_aM
+//   K_aibk += s sum_{M,N} G_aM A_e_iMkN G_bN
+// which is sum_{J,L} dN_a/dX_J dP_iJ/dF_kL dN_b/dX_L with dP_iJ/dF_kL = J_g A_e_iMkN G_JM G_LN.
+// The law gives P_e and A_e (MaterialLaw::at) from H_e = F_e - I, formed from grad u without
+// adding I (GrowthPoint::elastic_H); the contraction is the same for every law and growth law.
 // No heap allocation; only what `request` asks for is computed.
 #include "engine/assembly/QuadElement.hpp"
 
@@ -153,29 +152,28 @@ void add_residual(const Mat2& P, const double (*G)[2], double s, double* r) {
   }
 }
 
-// K_aibk += s [mu d_ik (G_a . G_b) + c1 b_ak b_bi + lambda b_ai b_bk], b_a = F_e^-T G_a; the upper
-// block triangle only (mirrored by the caller).
-void add_tangent(const NeoHookeanPoint& m, const NeoHookean& law, const double (*G)[2], double s, double* K) {
-  const Mat2& T = m.inverse_transpose;
-  double b[4][2];
-  for (int a = 0; a < 4; ++a) {
-    b[a][0] = T[0] * G[a][0] + T[1] * G[a][1];
-    b[a][1] = T[2] * G[a][0] + T[3] * G[a][1];
-  }
-  const double smu = s * law.mu;
-  const double sc1 = s * m.c1;
-  const double slam = s * law.lambda;
-  const double sdiag = sc1 + slam;
-  for (int a = 0; a < 4; ++a) {
+// K_aibk += s sum_{M,N} G_aM A_iMkN G_bN; the upper block triangle only (mirrored by the caller).
+void add_tangent(const Tangent2& A, const double (*G)[2], double s, double* K) {
+  double B[4][2][2][2];  // B[a][i][k][N] = s sum_M G_aM A_iMkN
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 2; ++k)
+        for (int N = 0; N < 2; ++N)
+          B[a][i][k][N] = s * (G[a][0] * A[(2 * i) * 4 + 2 * k + N] + G[a][1] * A[(2 * i + 1) * 4 + 2 * k + N]);
+  for (int a = 0; a < 4; ++a)
     for (int c = a; c < 4; ++c) {
-      const double gab = G[a][0] * G[c][0] + G[a][1] * G[c][1];
       double* Ka = K + (2 * a) * 8 + 2 * c;
-      Ka[0] += smu * gab + sdiag * b[a][0] * b[c][0];               // (a,x),(c,x)
-      Ka[1] += sc1 * b[a][1] * b[c][0] + slam * b[a][0] * b[c][1];  // (a,x),(c,y)
-      Ka[8] += sc1 * b[a][0] * b[c][1] + slam * b[a][1] * b[c][0];  // (a,y),(c,x)
-      Ka[9] += smu * gab + sdiag * b[a][1] * b[c][1];               // (a,y),(c,y)
+      for (int i = 0; i < 2; ++i)
+        for (int k = 0; k < 2; ++k) Ka[8 * i + k] += B[a][i][k][0] * G[c][0] + B[a][i][k][1] * G[c][1];
     }
-  }
+}
+
+// The growth at Gauss point q of a law that varies along the slab.
+GrowthPoint growth_at(const CellGrowth& growth, const CellCoords& X, int q) {
+  double x = 0.0;
+  for (int a = 0; a < 4; ++a)
+    x += 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]) * X[2 * a];
+  return growth.at(x);
 }
 
 // The full 8 x 8 tangent from its upper block triangle.
@@ -187,7 +185,7 @@ void mirror_tangent(const double* K, CellMatrix& tangent) {
 
 }  // namespace
 
-void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth,
+void evaluate_quad(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth,
                    unsigned request, QuadElementResult& out) {
   GaussKinematics k;
   kinematics(X, u, k, out);
@@ -199,26 +197,26 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& l
   const bool want_r = (request & kResidual) != 0u;
   const bool want_K = (request & kTangent) != 0u;
   if (!(want_W || want_r || want_K)) return;
-  const unsigned parts =
-      (want_W ? NeoHookean::kEnergy : 0u) | (want_r ? NeoHookean::kStress : 0u) | (want_K ? NeoHookean::kTangent : 0u);
-
-  const double theta = growth.theta;
-  const double inv_theta = 1.0 / theta;
+  const unsigned parts = (want_W ? MaterialLaw::kEnergy : 0u) | (want_r ? MaterialLaw::kStress : 0u) |
+                         (want_K ? MaterialLaw::kTangent : 0u);
+  const bool uniform = growth.law.uniform_along_slab();
+  const GrowthPoint cell_growth = uniform ? growth.at(0.0) : GrowthPoint{};
   double W = 0.0;
   double r[8] = {};
   double K[64] = {};
   for (int q = 0; q < 4; ++q) {
-    const NeoHookeanPoint m = law.at(growth.elastic_H(k.H[q]), parts);
-    const double s = k.j[q] * theta;  // w_q j_q J_g
+    const GrowthPoint g = uniform ? cell_growth : growth_at(growth, X, q);
+    const LawPoint m = law.at(g.elastic_H(k.H[q]), parts);
+    const double s = k.j[q] * g.J;  // w_q j_q J_g
     if (want_W) W += s * m.energy;
     if (!(want_r || want_K)) continue;
-    double G[4][2];  // grown shape gradients
+    double G[4][2];  // grown shape gradients G_aM = dN_a/dX_J (F_g^-1)_JM
     for (int a = 0; a < 4; ++a) {
-      G[a][0] = k.dN[q][a][0] * inv_theta;
-      G[a][1] = k.dN[q][a][1];
+      G[a][0] = k.dN[q][a][0] * g.inverse[0] + k.dN[q][a][1] * g.inverse[2];
+      G[a][1] = k.dN[q][a][0] * g.inverse[1] + k.dN[q][a][1] * g.inverse[3];
     }
     if (want_r) add_residual(m.stress, G, s, r);
-    if (want_K) add_tangent(m, law, G, s, K);
+    if (want_K) add_tangent(m.tangent, G, s, K);
   }
   if (want_W) out.energy = W;
   if (want_r)
@@ -232,8 +230,11 @@ Mat2 centre_gradient(const CellCoords& X, const CellVector& u) {
   return displacement_gradient(dN, u);
 }
 
-CellStress cell_stress(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth) {
-  return {cauchy_stress(law, growth.elastic_H(centre_gradient(X, u))), growth.J()};
+CellStress cell_stress(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth) {
+  double x = 0.0;
+  for (int a = 0; a < 4; ++a) x += 0.25 * X[2 * a];
+  const GrowthPoint g = growth.at(x);
+  return {cauchy_stress(law, g.elastic_H(centre_gradient(X, u))), g.J};
 }
 
 }  // namespace gyrify

@@ -4,7 +4,9 @@
 //   W_cell = sum_q w_q j_q J_g psi(F_e)                      (energy of the cell)
 //   r_ai   = sum_q w_q j_q P_iJ dN_a/dX_J,  P = J_g P_e(F_e) F_g^-T   (internal force, = dW/du_ai)
 //   K_aibk = dr_ai/du_bk                                     (consistent tangent)
-// where j_q is the Jacobian determinant of the reference map at Gauss point q.
+// where j_q is the Jacobian determinant of the reference map at Gauss point q. The material
+// law (psi, P_e, A_e: engine/material/MaterialLaw.hpp) and the growth law (F_g:
+// engine/material/GrowthLaw.hpp) are interfaces: the kernel knows neither.
 // DOF order inside a cell: 2*a + i (node a, component i: 0 = x, 1 = y).
 // Knows nothing of Trilinos; the global assembler scatters these into Tpetra objects.
 #pragma once
@@ -12,8 +14,8 @@
 #include <array>
 
 #include "engine/material/CauchyStress.hpp"
-#include "engine/material/GrowthTensor.hpp"
-#include "engine/material/NeoHookean.hpp"
+#include "engine/material/GrowthLaw.hpp"
+#include "engine/material/MaterialLaw.hpp"
 
 namespace gyrify {
 
@@ -31,8 +33,16 @@ struct QuadElementResult {
 
 enum QuadElementRequest : unsigned { kEnergy = 1u, kResidual = 2u, kTangent = 4u };
 
+// The growth of one cell: its law, its layer and the growth parameter.
+struct CellGrowth {
+  const GrowthLaw& law;
+  Layer layer = Layer::gray;
+  double theta = 1.0;
+  GrowthPoint at(double x) const { return law.at(theta, x, layer); }
+};
+
 // Evaluates what `request` asks for (a bitwise OR of QuadElementRequest).
-void evaluate_quad(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth,
+void evaluate_quad(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth,
                    unsigned request, QuadElementResult& out);
 
 // Reference area of the cell (2x2 Gauss sum of j_q), used to lump body forces on nodes.
@@ -57,8 +67,8 @@ Mat2 centre_gradient(const CellCoords& X, const CellVector& u);
 // point). docs/observables.md, Stress fields.
 struct CellStress {
   CauchyStress cauchy;  // of F_e = F F_g^-1 at the centre
-  double J_g = 1.0;     // det F_g of the cell (theta in the gray matter, 1 in the white)
+  double J_g = 1.0;     // det F_g at the centre (the study's law: theta in the gray matter, 1 in the white)
 };
-CellStress cell_stress(const CellCoords& X, const CellVector& u, const NeoHookean& law, const GrowthTensor& growth);
+CellStress cell_stress(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth);
 
 }  // namespace gyrify

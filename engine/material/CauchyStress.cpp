@@ -7,8 +7,8 @@
 
 namespace gyrify {
 
-CauchyStress cauchy_stress(const NeoHookean& law, const Mat2& H) {
-  const NeoHookeanPoint m = law.at(H, NeoHookean::kStress | NeoHookean::kOutOfPlaneStress);
+CauchyStress cauchy_stress(const MaterialLaw& law, const Mat2& H) {
+  const LawPoint m = law.at(H, MaterialLaw::kStress | MaterialLaw::kOutOfPlaneStress);
   const Mat2& P = m.stress;
   CauchyStress s;
   s.J_e = 1.0 + (H[0] + H[3] + det(H));

@@ -1,10 +1,10 @@
-// Compressible neo-Hookean law, plane strain (docs/physics.md, Material and growth). See NeoHookean.hpp;
-// the formulas are in NeoHookean::at.
+// Compressible neo-Hookean law, plane strain (docs/physics.md, Material laws). See NeoHookean.hpp.
 #include "engine/material/NeoHookean.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
+
+#include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
 
@@ -12,10 +12,7 @@ NeoHookean NeoHookean::from_E_nu(double E, double nu) {
   if (!(E > 0.0) || !(nu >= 0.0) || !(nu < 0.5)) {
     throw std::invalid_argument("NeoHookean::from_E_nu: need E > 0 and 0 <= nu < 0.5");
   }
-  NeoHookean law;
-  law.mu = E / (2.0 * (1.0 + nu));
-  law.lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
-  return law;
+  return {E / (2.0 * (1.0 + nu)), E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))};
 }
 
 double log_det(const Mat2& F) {
@@ -23,31 +20,44 @@ double log_det(const Mat2& F) {
   return std::log1p(hxx + hyy + hxx * hyy - hxy * hyx);
 }
 
-namespace {
-Mat2 minus_identity(const Mat2& F) { return {F[0] - 1.0, F[1], F[2], F[3] - 1.0}; }
-}  // namespace
-
-double NeoHookean::energy(const Mat2& F_e) const {
-  const Mat2 H = minus_identity(F_e);
-  if (!(1.0 + (H[0] + H[3] + (H[0] * H[3] - H[1] * H[2])) > 0.0)) return std::numeric_limits<double>::infinity();
-  return at(H, kEnergy).energy;
-}
-
-Mat2 NeoHookean::stress(const Mat2& F_e) const { return at(minus_identity(F_e), kStress).stress; }
-
-Tangent2 NeoHookean::tangent(const Mat2& F_e) const {
-  const NeoHookeanPoint p = at(minus_identity(F_e), kTangent);
-  const Mat2& T = p.inverse_transpose;  // T_iJ = (F^-1)_Ji
-  Tangent2 A{};
-  for (int i = 0; i < 2; ++i)
-    for (int J = 0; J < 2; ++J)
-      for (int k = 0; k < 2; ++k)
-        for (int L = 0; L < 2; ++L) {
-          double a = p.c1 * T[2 * i + L] * T[2 * k + J] + lambda * T[2 * i + J] * T[2 * k + L];
-          if (i == k && J == L) a += mu;
-          A[(2 * i + J) * 4 + (2 * k + L)] = a;
-        }
-  return A;
+// With H = H_e, x = J - 1 = H_xx + H_yy + det H and ln J = log1p(x):
+//   psi = mu/2 [(H_xx - H_yy)^2 + (H_xy + H_yx)^2] + mu (x - log1p x) + lambda/2 (ln J)^2
+//     (tr(F^T F) - 2 - 2 ln J = |H|^2 - 2 det H + 2 (x - ln(1 + x)); every term >= 0);
+//   P = (mu M + lambda ln J cof F) / J with M = J (F - F^-T):
+//     M_xx = 2 H_xx + det H + x H_xx, M_xy = (1 + x) H_xy + H_yx, M_yx = (1 + x) H_yx + H_xy,
+//     M_yy = 2 H_yy + det H + x H_yy;  cof F = J F^-T = [[1 + H_yy, -H_yx], [-H_xy, 1 + H_xx]].
+LawPoint NeoHookean::at(const Mat2& H, unsigned parts) const {
+  const double exx = H[0], exy = H[1], eyx = H[2], eyy = H[3];
+  const double dh = exx * eyy - exy * eyx;
+  const double x = exx + eyy + dh;
+  const double lnJ = std::log1p(x);
+  LawPoint p;
+  if (parts & kEnergy) {
+    const double dev = (exx - eyy) * (exx - eyy) + (exy + eyx) * (exy + eyx);
+    p.energy = 0.5 * mu * dev + mu * x_minus_log1p(x, lnJ) + 0.5 * lambda * lnJ * lnJ;
+  }
+  if (parts & kOutOfPlaneStress) p.stress_zz = lambda * lnJ;
+  if (!(parts & (kStress | kTangent))) return p;
+  const double invJ = 1.0 / (1.0 + x);
+  if (parts & kStress) {
+    const double ll = lambda * lnJ;
+    p.stress = {(mu * (2.0 * exx + dh + x * exx) + ll * (1.0 + eyy)) * invJ,
+                (mu * ((1.0 + x) * exy + eyx) - ll * eyx) * invJ, (mu * ((1.0 + x) * eyx + exy) - ll * exy) * invJ,
+                (mu * (2.0 * eyy + dh + x * eyy) + ll * (1.0 + exx)) * invJ};
+  }
+  if (parts & kTangent) {
+    const Mat2 T = {(1.0 + eyy) * invJ, -eyx * invJ, -exy * invJ, (1.0 + exx) * invJ};  // T_iJ = (F^-1)_Ji
+    const double c1 = mu - lambda * lnJ;
+    for (int i = 0; i < 2; ++i)
+      for (int J = 0; J < 2; ++J)
+        for (int k = 0; k < 2; ++k)
+          for (int L = 0; L < 2; ++L) {
+            double a = c1 * T[2 * i + L] * T[2 * k + J] + lambda * T[2 * i + J] * T[2 * k + L];
+            if (i == k && J == L) a += mu;
+            p.tangent[(2 * i + J) * 4 + (2 * k + L)] = a;
+          }
+  }
+  return p;
 }
 
 }  // namespace gyrify

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,14 +38,19 @@ struct MeshSpec {
   std::string columns = "uniform";
 };
 
+// E and nu are the small-strain moduli of the layer whatever its law; `law` names a law of the
+// registry (engine/material/MaterialLaws.hpp), `parameters[law][name]` its parameters beyond
+// E and nu (filled with the registry's defaults when the scene is loaded).
 struct LayerMaterial {
   double E = 1.0;
   double nu = 0.35;
+  std::string law = "neo_hookean";
+  std::map<std::string, std::map<std::string, double>> parameters;
 };
 
 struct MaterialsSpec {
-  LayerMaterial gray{3.0, 0.35};
-  LayerMaterial white{1.0, 0.35};
+  LayerMaterial gray{3.0, 0.35, "neo_hookean", {}};
+  LayerMaterial white{1.0, 0.35, "neo_hookean", {}};
 };
 
 struct GrowthSpec {
@@ -58,6 +64,13 @@ struct GrowthSpec {
   // Start of each step's Newton iterations: "secant" extrapolates the last two accepted states
   // to the new growth (kept only where it lowers the residual), "none" takes the last state.
   std::string predictor = "secant";
+  // The growth law beyond the study's (engine/material/LayerGrowth.hpp; 0 = the study's law):
+  double across_ratio = 0.0;    // r: growth across the cortex, 1 + r (theta - 1)
+  double white_fraction = 0.0;  // w: the white matter grows by 1 + w (theta - 1)
+  struct Field {
+    double amplitude = 0.0;  // B: theta(x) = 1 + (theta - 1)(1 + B sin(2 pi x / period))
+    double period = 10.0;    // L_g [cm]; must divide the width when B != 0
+  } field;
 };
 
 // The perturbation's forces (engine/assembly/PerturbationField.hpp): per node ("nodal", the

@@ -22,6 +22,7 @@
 #include <variant>
 
 #include "engine/files/SafeFiles.hpp"
+#include "engine/material/MaterialLaws.hpp"
 #include "engine/scene/KeyHelp.hpp"
 #include "engine/scene/YamlChecks.hpp"
 
@@ -77,6 +78,25 @@ struct Key {
   std::vector<std::string> choices;  // name-valued and list-of-names keys (empty = any)
 };
 
+std::vector<std::string> material_law_list() {
+  std::vector<std::string> names;
+  for (const MaterialLawEntry& law : material_laws()) names.push_back(law.name);
+  return names;
+}
+
+// The parameters of every registered law, `<layer>.<law>.<parameter>`, inserted after the
+// layer's `law` key (a block's keys stay contiguous), each slot filled with its default.
+void add_law_parameter_keys(const std::string& layer, LayerMaterial& m, std::vector<Key>& keys) {
+  std::vector<Key> added;
+  for (const MaterialLawEntry& law : material_laws())
+    for (const LawParameter& p : law.parameters) {
+      double& slot = m.parameters[law.name].try_emplace(p.name, p.value).first->second;
+      added.push_back({layer + "." + law.name + "." + p.name, &slot, closed(p.lo, p.hi), {}});
+    }
+  auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return k.path == layer + ".law"; });
+  keys.insert(at + 1, added.begin(), added.end());
+}
+
 // Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
 // must be contiguous). Ranges: configs/README.md; relations between keys: check_relations.
 std::vector<Key> keys_of(Scene& s) {
@@ -90,7 +110,8 @@ std::vector<Key> keys_of(Scene& s) {
   NewtonSpec& nw = s.solver.newton;
   LinearSpec& li = s.solver.linear;
   MultigridSpec& mg = s.solver.multigrid;
-  return {
+  const std::vector<std::string> law_names = material_law_list();
+  std::vector<Key> keys = {
       {"geometry.width", &g.width, above(0), {}},
       {"geometry.height", &g.height, above(0), {}},
       {"geometry.thickness.base", &g.thickness.base, above(0), {}},
@@ -105,14 +126,20 @@ std::vector<Key> keys_of(Scene& s) {
       {"mesh.columns", &m.columns, {}, {"uniform", "follow_thickness"}},
       {"materials.gray.E", &gm.E, above(0), {}},
       {"materials.gray.nu", &gm.nu, closed_open(0, 0.5), {}},
+      {"materials.gray.law", &gm.law, {}, law_names},
       {"materials.white.E", &wm.E, above(0), {}},
       {"materials.white.nu", &wm.nu, closed_open(0, 0.5), {}},
+      {"materials.white.law", &wm.law, {}, law_names},
       {"growth.start", &gr.start, above(0), {}},
       {"growth.stop", &gr.stop, above(0), {}},
       {"growth.step", &gr.step, above(0), {}},
       {"growth.min_step", &gr.min_step, above(0), {}},
       {"growth.stop_after_onset", &gr.stop_after_onset, at_least(0), {}},
       {"growth.predictor", &gr.predictor, {}, {"secant", "none"}},
+      {"growth.across_ratio", &gr.across_ratio, closed(0, 10), {}},
+      {"growth.white_fraction", &gr.white_fraction, closed(0, 1), {}},
+      {"growth.field.amplitude", &gr.field.amplitude, open_open(-1, 1), {}},
+      {"growth.field.period", &gr.field.period, above(0), {}},
       {"effects.noise.enabled", &no.enabled, {}, {}},
       {"effects.noise.kind", &no.kind, {}, {"nodal", "band_limited"}},
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
@@ -148,6 +175,9 @@ std::vector<Key> keys_of(Scene& s) {
       {"observables.bifurcation_tolerance", &s.observables.bifurcation_tolerance, closed(1e-9, 0.05), {}},
       {"observables.onset_bracket", &s.observables.onset_bracket, closed(0, 0.05), {}},
   };
+  add_law_parameter_keys("materials.gray", gm, keys);
+  add_law_parameter_keys("materials.white", wm, keys);
+  return keys;
 }
 
 std::vector<std::string> split_path(const std::string& path) {
@@ -182,18 +212,21 @@ struct Schema {
   }
 };
 
+// Built again when a law has been registered since (its parameters are keys).
 const Schema& schema() {
-  static const Schema s = [] {
-    Schema built;
+  static Schema built;
+  static std::size_t laws = 0;
+  if (built.blocks.empty() || laws != material_laws().size()) {
+    built = Schema{};
+    laws = material_laws().size();
     Scene scene;
     built.blocks.insert("");
     for (const Key& key : keys_of(scene)) {
       built.leaves.insert(key.path);
       for (std::string b = parent_of(key.path); !b.empty(); b = parent_of(b)) built.blocks.insert(b);
     }
-    return built;
-  }();
-  return s;
+  }
+  return built;
 }
 
 // ---------------------------------------------------------------- messages
@@ -521,6 +554,23 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
     report({"mesh.cells_across", "mesh.cells_x"},
            "set one of them: cells_across (" + std::to_string(s.mesh.cells_across) +
                ") fixes the columns itself, cells_x (" + std::to_string(s.mesh.cells_x) + ") would contradict it");
+  const double growth_periods = s.geometry.width / s.growth.field.period;
+  if (s.growth.field.amplitude != 0 &&
+      (std::round(growth_periods) < 1 || std::abs(growth_periods - std::round(growth_periods)) > 1e-9 * growth_periods))
+    report({"growth.field.period", "geometry.width"},
+           "period (" + n(s.growth.field.period) + ") must divide width (" + n(s.geometry.width) +
+               "): width / period = " + n(growth_periods) + " is not an integer");
+  for (const auto& [layer, m] : {std::pair<std::string, const LayerMaterial*>{"materials.gray", &s.materials.gray},
+                                 std::pair<std::string, const LayerMaterial*>{"materials.white", &s.materials.white}}) {
+    const MaterialLawEntry* law = find_material_law(m->law);
+    const auto given = m->parameters.find(m->law);
+    const std::string problem =
+        law == nullptr ? "" : law->check(m->E, m->nu, given == m->parameters.end() ? LawParameters{} : given->second);
+    if (!problem.empty()) {
+      const std::string key = layer + "." + m->law + "." + problem.substr(0, problem.find(':'));
+      problems.add(where_of(key, flat, origin), key, problem.substr(problem.find(':') + 2));
+    }
+  }
   if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");

@@ -20,6 +20,7 @@
 
 #include "engine/assembly/QuadElement.hpp"
 #include "engine/io/ResultFile.hpp"
+#include "engine/material/LayerGrowth.hpp"
 #include "engine/material/NeoHookean.hpp"
 #include "engine/mesh/SlabMesh.hpp"
 #include "engine/scene/SceneLoader.hpp"
@@ -29,6 +30,8 @@ using namespace gyrify;
 using namespace gyrify_test;
 
 namespace {
+
+const LayerGrowth kStudyGrowth;  // F_g = diag(theta, 1) in the gray matter
 
 const char* kScene = R"(geometry: {width: 2.0, height: 2.0, thickness: {base: 0.25, amplitude: 0.0}}
 mesh: {cells_x: 16, gray_cells: 4}
@@ -142,8 +145,8 @@ TEST(StressFields, EachCellHoldsItsOwnStressOnTwoRanks) {
       const auto nodes = mesh.cell_nodes(c);
       for (int a = 0; a < 4; ++a)
         for (int i = 0; i < 2; ++i) ue[2 * a + i] = u[2 * std::size_t(nodes[a]) + i];
-      const CellStress s =
-          cell_stress(mesh.cell_coords(c), ue, is_gray ? gray : white, GrowthTensor{is_gray ? thetas[k] : 1.0});
+      const CellStress s = cell_stress(mesh.cell_coords(c), ue, is_gray ? gray : white,
+                                       CellGrowth{kStudyGrowth, is_gray ? Layer::gray : Layer::white, thetas[k]});
       const CauchyStress& sigma = s.cauchy;
       const std::vector<double> want = {sigma.sigma[0],   sigma.sigma[3],    sigma.sigma[1], sigma.sigma_zz,
                                         sigma.pressure(), sigma.von_mises(), sigma.J_e,      s.J_g};

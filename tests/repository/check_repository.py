@@ -230,7 +230,7 @@ def readme_meanings():
 def help_meanings():
     """{key.path: meaning} from the table of engine/scene/KeyHelp.cpp."""
     text = (ROOT / "engine/scene/KeyHelp.cpp").read_text()
-    entry = re.compile(r'\{"([A-Za-z_.]+)",\s*((?:"(?:[^"\\]|\\.)*"\s*)+)\}')
+    entry = re.compile(r'\{"([A-Za-z0-9_.]+)",\s*((?:"(?:[^"\\]|\\.)*"\s*)+)\}')
     literal = re.compile(r'"((?:[^"\\]|\\.)*)"')
     unescape = lambda t: re.sub(r"\\(.)", r"\1", t)
     return {m.group(1): "".join(unescape(t) for t in literal.findall(m.group(2))) for m in entry.finditer(text)}

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/material/CauchyStress.hpp"
-#include "engine/material/GrowthTensor.hpp"
+#include "engine/material/LayerGrowth.hpp"
 #include "engine/material/NeoHookean.hpp"
 
 namespace gyrify {
@@ -250,13 +250,13 @@ TEST(NeoHookean, SpecUniformGrowthTractionFree) {
         EXPECT_EQ(s, 1.0);
       }
 
-      const GrowthTensor g{theta};
+      const GrowthPoint g = LayerGrowth().at(theta, 0.0, Layer::gray);
       const Mat2 F = {1.0, 0.0, 0.0, s};
-      const Mat2 Fe = mul(F, g.inverse());
+      const Mat2 Fe = mul(F, g.inverse);
       const Mat2 Pe = law.stress(Fe);
-      const Mat2 Fgi = g.inverse();  // F_g^-T = F_g^-1 (diagonal)
+      const Mat2 Fgi = g.inverse;  // F_g^-T = F_g^-1 (diagonal)
       Mat2 P = mul(Pe, Fgi);
-      for (double& p : P) p *= g.J();
+      for (double& p : P) p *= g.J;
       const double scale = mu + lam;
       EXPECT_LE(std::fabs(P[3]), 1e-12 * scale) << "theta " << theta;
       EXPECT_EQ(P[1], 0.0);

@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "engine/assembly/QuadElement.hpp"
+#include "engine/material/LayerGrowth.hpp"
+#include "engine/material/MooneyRivlin.hpp"
+#include "engine/material/NeoHookean.hpp"
 
 namespace gyrify {
 namespace {
@@ -20,6 +23,11 @@ constexpr unsigned kAll = kEnergy | kResidual | kTangent;
 
 const NeoHookean kGray = NeoHookean::from_E_nu(3.0, 0.35);
 const NeoHookean kWhite = NeoHookean::from_E_nu(1.0, 0.35);
+const LayerGrowth kStudyGrowth;  // F_g = diag(theta, 1)
+const MooneyRivlin kMooney(3.0, 0.35, 0.5);
+// Growth that varies along the cell (period 1.5, of the order of kQuadA), across the layer at half
+// the tangential rate.
+const LayerGrowth kFieldGrowth({0.5, 0.4, 1.5, 0.2});
 
 // General (non-rectangular, non-parallelogram) counter-clockwise cells: an O(1) one and a small
 // flat one like those near the cortex (size 1e-2, aspect ~4, skewed).
@@ -31,10 +39,10 @@ using gyrify_test::rel_err;
 
 double cell_size(const CellCoords& X) { return std::sqrt(quad_area(X)); }
 
-QuadElementResult eval(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta,
-                       unsigned request = kAll) {
+QuadElementResult eval(const CellCoords& X, const CellVector& u, const MaterialLaw& law, double theta,
+                       unsigned request = kAll, const GrowthLaw& growth = kStudyGrowth) {
   QuadElementResult r;
-  evaluate_quad(X, u, law, GrowthTensor{theta}, request, r);
+  evaluate_quad(X, u, law, CellGrowth{growth, Layer::gray, theta}, request, r);
   return r;
 }
 
@@ -76,13 +84,20 @@ std::vector<CellVector> random_fields(const CellCoords& X, double theta, std::ui
 
 struct Case {
   const char* name;
-  const NeoHookean* law;
+  const MaterialLaw* law;
   double theta;
+  const GrowthLaw* growth = &kStudyGrowth;
 };
 const Case kCases[] = {{"gray theta=1", &kGray, 1.0},
                        {"gray theta=2", &kGray, 2.0},
                        {"white theta=1", &kWhite, 1.0},
                        {"white theta=2", &kWhite, 2.0}};
+// The derivative checks also run on another law and a growth law that varies inside the cell.
+const Case kDerivativeCases[] = {{"gray theta=1", &kGray, 1.0},
+                                 {"gray theta=2", &kGray, 2.0},
+                                 {"white theta=2", &kWhite, 2.0},
+                                 {"mooney-rivlin theta=2", &kMooney, 2.0},
+                                 {"growth field, across, theta=1.8", &kGray, 1.8, &kFieldGrowth}};
 
 TEST(QuadElement, QuadAreaOfKnownQuads) {
   EXPECT_NEAR(quad_area({0, 0, 1, 0, 1, 1, 0, 1}), 1.0, 1e-15);
@@ -113,17 +128,18 @@ TEST(QuadElement, ResidualIsDerivativeOfEnergy) {
   double max_err = 0.0;
   for (const CellCoords& X : {kQuadA, kQuadB}) {
     const double h = 1e-6 * cell_size(X);
-    for (const Case& c : kCases) {
+    for (const Case& c : kDerivativeCases) {
       for (const CellVector& u : random_fields(X, c.theta, 11)) {
-        const QuadElementResult r = eval(X, u, *c.law, c.theta);
+        const QuadElementResult r = eval(X, u, *c.law, c.theta, kAll, *c.growth);
         ASSERT_TRUE(r.valid);
         CellVector fd{};
         for (int d = 0; d < 8; ++d) {
           CellVector up = u, um = u;
           up[d] += h;
           um[d] -= h;
-          fd[d] =
-              (eval(X, up, *c.law, c.theta, kEnergy).energy - eval(X, um, *c.law, c.theta, kEnergy).energy) / (2.0 * h);
+          fd[d] = (eval(X, up, *c.law, c.theta, kEnergy, *c.growth).energy -
+                   eval(X, um, *c.law, c.theta, kEnergy, *c.growth).energy) /
+                  (2.0 * h);
         }
         const double e = rel_err(r.residual, fd);
         max_err = std::max(max_err, e);
@@ -138,17 +154,17 @@ TEST(QuadElement, TangentIsDerivativeOfResidual) {
   double max_err = 0.0;
   for (const CellCoords& X : {kQuadA, kQuadB}) {
     const double h = 1e-6 * cell_size(X);
-    for (const Case& c : kCases) {
+    for (const Case& c : kDerivativeCases) {
       for (const CellVector& u : random_fields(X, c.theta, 12)) {
-        const QuadElementResult r = eval(X, u, *c.law, c.theta);
+        const QuadElementResult r = eval(X, u, *c.law, c.theta, kAll, *c.growth);
         ASSERT_TRUE(r.valid);
         CellMatrix fd{};
         for (int d = 0; d < 8; ++d) {
           CellVector up = u, um = u;
           up[d] += h;
           um[d] -= h;
-          const CellVector rp = eval(X, up, *c.law, c.theta, kResidual).residual;
-          const CellVector rm = eval(X, um, *c.law, c.theta, kResidual).residual;
+          const CellVector rp = eval(X, up, *c.law, c.theta, kResidual, *c.growth).residual;
+          const CellVector rm = eval(X, um, *c.law, c.theta, kResidual, *c.growth).residual;
           for (int i = 0; i < 8; ++i) fd[i * 8 + d] = (rp[i] - rm[i]) / (2.0 * h);
         }
         const double e = rel_err(r.tangent, fd);
@@ -160,13 +176,13 @@ TEST(QuadElement, TangentIsDerivativeOfResidual) {
   std::printf("[ info ] tangent vs FD(residual): max rel err %.3e\n", max_err);
 }
 
-// Straightforward evaluation through NeoHookean::stress/tangent and the header's formulas
+// Straightforward evaluation through MaterialLaw::stress/tangent and the header's formulas
 // P = J_g P_e F_g^-T, dP_iJ/dF_kL = J_g sum_{M,N} A_e_iMkN Finv_g_JM Finv_g_LN; checks the
-// kernel's simplified inline forms against the material class.
-void reference_element(const CellCoords& X, const CellVector& u, const NeoHookean& law, double theta, double& W,
+// kernel's contraction against the material class.
+void reference_element(const CellCoords& X, const CellVector& u, const MaterialLaw& law, double theta, double& W,
                        CellVector& r, CellMatrix& K) {
-  const GrowthTensor g{theta};
-  const Mat2 Fgi = g.inverse();
+  const GrowthPoint g = LayerGrowth().at(theta, 0.0, Layer::gray);
+  const Mat2 Fgi = g.inverse;
   const double gp = 1.0 / std::sqrt(3.0);
   const double xiq[4] = {-gp, gp, gp, -gp}, etaq[4] = {-gp, -gp, gp, gp};
   const double xia[4] = {-1, 1, 1, -1}, etaa[4] = {-1, -1, 1, 1};
@@ -192,13 +208,13 @@ void reference_element(const CellCoords& X, const CellVector& u, const NeoHookea
       for (int i = 0; i < 2; ++i)
         for (int J = 0; J < 2; ++J) F[2 * i + J] += u[2 * a + i] * dN[a][J];
     const Mat2 Fe = mul(F, Fgi);
-    W += j * g.J() * law.energy(Fe);
+    W += j * g.J * law.energy(Fe);
     const Mat2 Pe = law.stress(Fe);
     const Tangent2 A = law.tangent(Fe);
     Mat2 P{};
     for (int i = 0; i < 2; ++i)
       for (int J = 0; J < 2; ++J)
-        for (int M = 0; M < 2; ++M) P[2 * i + J] += g.J() * Pe[2 * i + M] * Fgi[2 * J + M];
+        for (int M = 0; M < 2; ++M) P[2 * i + J] += g.J * Pe[2 * i + M] * Fgi[2 * J + M];
     Tangent2 C{};
     for (int i = 0; i < 2; ++i)
       for (int J = 0; J < 2; ++J)
@@ -207,7 +223,7 @@ void reference_element(const CellCoords& X, const CellVector& u, const NeoHookea
             for (int M = 0; M < 2; ++M)
               for (int N = 0; N < 2; ++N)
                 C[(2 * i + J) * 4 + 2 * k + L] +=
-                    g.J() * A[(2 * i + M) * 4 + 2 * k + N] * Fgi[2 * J + M] * Fgi[2 * L + N];
+                    g.J * A[(2 * i + M) * 4 + 2 * k + N] * Fgi[2 * J + M] * Fgi[2 * L + N];
     for (int a = 0; a < 4; ++a)
       for (int i = 0; i < 2; ++i) {
         for (int J = 0; J < 2; ++J) r[2 * a + i] += j * P[2 * i + J] * dN[a][J];
@@ -271,7 +287,7 @@ TEST(QuadElement, EnergyInvariantUnderRigidRotation) {
           ASSERT_TRUE(rr.valid);
           // Fields with amp 1e-4 at theta = 1 have W ~ 1e-8 mu h^2: the rotated gradient
           // R F - I = O(1) carries rounding ~1e-16, i.e. ~1e-12 relative to a strain of 1e-4.
-          const double tol = 1e-12 * W + 1e-15 * c.law->mu * quad_area(X);
+          const double tol = 1e-12 * W + 1e-15 * c.law->shear_modulus() * quad_area(X);
           EXPECT_NEAR(rr.energy, W, tol) << c.name << " phi " << phi;
         }
       }
@@ -284,7 +300,7 @@ TEST(QuadElement, HomogeneousDeformationPatch) {
   std::uniform_real_distribution<double> U(-0.5, 0.5);
   for (const CellCoords& X : {kQuadA, kQuadB}) {
     for (const Case& c : kCases) {
-      const GrowthTensor g{c.theta};
+      const GrowthPoint g = LayerGrowth().at(c.theta, 0.0, Layer::gray);
       for (int n = 0; n < 10; ++n) {
         Mat2 F0 = {1.0 + U(rng), U(rng), U(rng), 1.0 + U(rng)};
         if (det(F0) < 0.1) continue;
@@ -292,7 +308,7 @@ TEST(QuadElement, HomogeneousDeformationPatch) {
         const QuadElementResult r = eval(X, u, *c.law, c.theta);
         ASSERT_TRUE(r.valid);
         EXPECT_NEAR(r.min_J, det(F0), 1e-13);
-        const double expect = quad_area(X) * g.J() * c.law->energy(mul(F0, g.inverse()));
+        const double expect = quad_area(X) * g.J * c.law->energy(mul(F0, g.inverse));
         EXPECT_NEAR(r.energy, expect, 1e-12 * expect) << c.name;
         // Constant stress: the nodal forces of the cell balance, sum_a r_a = P sum_a grad N_a = 0.
         const double scale = norm(r.residual);
@@ -365,15 +381,15 @@ TEST(QuadElement, CellStressOfAHomogeneousDeformationIsThePointStress) {
   std::uniform_real_distribution<double> U(-0.5, 0.5);
   for (const CellCoords& X : {kQuadA, kQuadB}) {
     for (const Case& c : kCases) {
-      const GrowthTensor g{c.theta};
+      const GrowthPoint g = LayerGrowth().at(c.theta, 0.0, Layer::gray);
       for (int n = 0; n < 10; ++n) {
         const Mat2 F0 = {1.0 + U(rng), U(rng), U(rng), 1.0 + U(rng)};
         if (det(F0) < 0.1) continue;
         const CellVector u = homogeneous(X, F0, U(rng), U(rng));
         const Mat2 H = centre_gradient(X, u);
         EXPECT_LT(rel_err(H, {F0[0] - 1.0, F0[1], F0[2], F0[3] - 1.0}), 1e-12);
-        const CellStress s = cell_stress(X, u, *c.law, g);
-        const Mat2 F_e = mul(F0, g.inverse());
+        const CellStress s = cell_stress(X, u, *c.law, CellGrowth{kStudyGrowth, Layer::gray, c.theta});
+        const Mat2 F_e = mul(F0, g.inverse);
         const CauchyStress ref = cauchy_stress(*c.law, {F_e[0] - 1.0, F_e[1], F_e[2], F_e[3] - 1.0});
         EXPECT_LT(rel_err(s.cauchy.sigma, ref.sigma), 1e-11) << c.name;
         EXPECT_NEAR(s.cauchy.sigma_zz, ref.sigma_zz, 1e-11 * (norm(ref.sigma) + std::fabs(ref.sigma_zz)));
@@ -392,7 +408,7 @@ TEST(QuadElement, BendingModeLeavesTheCentreUnstressed) {
   CellVector u{};
   for (int a = 0; a < 4; ++a) u[2 * a] = 0.01 * xi_eta[a];
   for (double h : centre_gradient(X, u)) EXPECT_EQ(h, 0.0);
-  const CellStress s = cell_stress(X, u, kGray, GrowthTensor{1.0});
+  const CellStress s = cell_stress(X, u, kGray, CellGrowth{kStudyGrowth, Layer::gray, 1.0});
   for (double v : s.cauchy.sigma) EXPECT_EQ(v, 0.0);
   EXPECT_GT(eval(X, u, kGray, 1.0, kEnergy).energy, 0.0);  // the Gauss points are strained
 }
