@@ -41,6 +41,21 @@ constexpr RefGrad make_ref_grad() {
 
 constexpr RefGrad kRef = make_ref_grad();
 
+// Shape functions N_a at the Gauss points.
+struct GaussShape {
+  double N[4][4] = {};  // [q][a]
+};
+
+constexpr GaussShape make_gauss_shape() {
+  GaussShape g;
+  for (int q = 0; q < 4; ++q)
+    for (int a = 0; a < 4; ++a)
+      g.N[q][a] = 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]);
+  return g;
+}
+
+constexpr GaussShape kShape = make_gauss_shape();
+
 struct CentreGrad {
   double d[4][2] = {};  // [a][xi/eta]
 };
@@ -105,7 +120,7 @@ std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
     QuadPoint& p = points[q];
     p.weight = reference_map(X, kRef.d[q], nullptr);
     for (int a = 0; a < 4; ++a) {
-      p.N[a] = 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]);
+      p.N[a] = kShape.N[q][a];
       p.x += p.N[a] * X[2 * a];
       p.y += p.N[a] * X[2 * a + 1];
     }
@@ -171,8 +186,7 @@ void add_tangent(const Tangent2& A, const double (*G)[2], double s, double* K) {
 // The growth at Gauss point q of a law that varies along the slab.
 GrowthPoint growth_at(const CellGrowth& growth, const CellCoords& X, int q) {
   double x = 0.0;
-  for (int a = 0; a < 4; ++a)
-    x += 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]) * X[2 * a];
+  for (int a = 0; a < 4; ++a) x += kShape.N[q][a] * X[2 * a];
   return growth.at(x);
 }
 
