@@ -535,12 +535,16 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
     report({"geometry.thickness.base", "geometry.thickness.amplitude", "geometry.height"},
            "base (" + n(t.base) + ") + amplitude (" + n(t.amplitude) + ") must be < height (" + n(s.geometry.height) +
                ") so that the cortex fits in the slab (T(x) < H)");
-  // The slab is periodic in x, so T must be too; irrelevant (not checked) when amplitude = 0.
-  const double periods = s.geometry.width / t.period;
-  if (t.amplitude > 0 && (std::round(periods) < 1 || std::abs(periods - std::round(periods)) > 1e-9 * periods))
-    report({"geometry.thickness.period", "geometry.width"},
-           "period (" + n(t.period) + ") must divide width (" + n(s.geometry.width) +
-               "): width / period = " + n(periods) + " is not an integer");
+  // The slab is periodic in x, so T and the growth field must be too; irrelevant (not checked)
+  // when their amplitude is 0.
+  const auto check_period = [&](const char* key, double amplitude, double period) {
+    const double periods = s.geometry.width / period;
+    if (amplitude != 0 && (std::round(periods) < 1 || std::abs(periods - std::round(periods)) > 1e-9 * periods))
+      report({key, "geometry.width"}, "period (" + n(period) + ") must divide width (" + n(s.geometry.width) +
+                                          "): width / period = " + n(periods) + " is not an integer");
+  };
+  check_period("geometry.thickness.period", t.amplitude, t.period);
+  check_period("growth.field.period", s.growth.field.amplitude, s.growth.field.period);
   const double modes = s.geometry.width / (s.effects.noise.min_wavelength * (t.base - t.amplitude));
   if (s.effects.noise.kind == "band_limited" && t.amplitude < t.base && !(modes <= kMaxNoiseModes))
     report({"effects.noise.min_wavelength", "geometry.thickness.amplitude", "geometry.width"},
@@ -554,12 +558,6 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
     report({"mesh.cells_across", "mesh.cells_x"},
            "set one of them: cells_across (" + std::to_string(s.mesh.cells_across) +
                ") fixes the columns itself, cells_x (" + std::to_string(s.mesh.cells_x) + ") would contradict it");
-  const double growth_periods = s.geometry.width / s.growth.field.period;
-  if (s.growth.field.amplitude != 0 &&
-      (std::round(growth_periods) < 1 || std::abs(growth_periods - std::round(growth_periods)) > 1e-9 * growth_periods))
-    report({"growth.field.period", "geometry.width"},
-           "period (" + n(s.growth.field.period) + ") must divide width (" + n(s.geometry.width) +
-               "): width / period = " + n(growth_periods) + " is not an integer");
   for (const auto& [layer, m] : {std::pair<std::string, const LayerMaterial*>{"materials.gray", &s.materials.gray},
                                  std::pair<std::string, const LayerMaterial*>{"materials.white", &s.materials.white}}) {
     const MaterialLawEntry* law = find_material_law(m->law);

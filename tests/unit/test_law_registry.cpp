@@ -1,7 +1,8 @@
 // A new material law is one class and one registration (docs/architecture.md, Adding a material
 // law): a test law registered here becomes a scene choice with its own parameter key, validated on
 // load, written back by resolved_yaml, and evaluated by the element kernel, which knows nothing of
-// it. Unknown laws are refused with file, line and the list of the laws.
+// it. Unknown laws are refused with file, line and the list of the laws; the growth field is
+// checked against the slab.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,6 +114,19 @@ TEST(LawRegistry, MooneyRivlinParameterIsCheckedAgainstNu) {
     EXPECT_NE(what.find("mr.yaml:5"), std::string::npos) << what;
     EXPECT_NE(what.find("materials.gray.mooney_rivlin.i2_fraction"), std::string::npos) << what;
   }
+}
+
+// The growth field must be periodic with the slab, as the thickness must.
+TEST(LawRegistry, GrowthFieldPeriodMustDivideTheWidth) {
+  try {
+    parse_scene("geometry: {width: 10.0}\ngrowth:\n  field: {amplitude: 0.2, period: 3.0}\n", "field.yaml", {});
+    FAIL() << "a growth field that does not fit the slab was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("field.yaml:3: growth.field.period: period (3) must divide width (10)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(parse_scene("growth:\n  field: {amplitude: 0.0, period: 3.0}\n", "off.yaml", {}));
 }
 
 }  // namespace
