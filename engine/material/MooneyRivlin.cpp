@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/material/InverseTranspose.hpp"
 #include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
@@ -27,7 +28,7 @@ LawPoint MooneyRivlin::at(const Mat2& H, unsigned parts) const {
   }
   if (!(parts & (kStress | kTangent))) return p;
   const double invJ = 1.0 / (1.0 + x);
-  const Mat2 T = {(1.0 + H[3]) * invJ, -H[2] * invJ, -H[1] * invJ, (1.0 + H[0]) * invJ};
+  const Mat2 T = inverse_transpose(H, invJ);
   if (parts & kStress)
     for (int m = 0; m < 4; ++m) p.stress[m] += mu2_ * J2m1 * T[m];
   if (parts & kTangent) {

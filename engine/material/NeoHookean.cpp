@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/material/InverseTranspose.hpp"
 #include "engine/material/LogSeries.hpp"
 
 namespace gyrify {
@@ -46,7 +47,7 @@ LawPoint NeoHookean::at(const Mat2& H, unsigned parts) const {
                 (mu * (2.0 * eyy + dh + x * eyy) + ll * (1.0 + exx)) * invJ};
   }
   if (parts & kTangent) {
-    const Mat2 T = {(1.0 + eyy) * invJ, -eyx * invJ, -exy * invJ, (1.0 + exx) * invJ};  // T_iJ = (F^-1)_Ji
+    const Mat2 T = inverse_transpose(H, invJ);
     const double c1 = mu - lambda * lnJ;
     for (int i = 0; i < 2; ++i)
       for (int J = 0; J < 2; ++J)
