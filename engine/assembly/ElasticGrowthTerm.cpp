@@ -17,11 +17,12 @@ std::unique_ptr<MaterialLaw> layer_law(const LayerMaterial& m) {
   return make_material_law(m.law, m.E, m.nu, given == m.parameters.end() ? LawParameters{} : given->second);
 }
 
-}  // namespace
-
+// The growth law's parameters from the scene's growth block.
 LayerGrowthParameters layer_growth_parameters(const GrowthSpec& g) {
   return {g.across_ratio, g.field.amplitude, g.field.period, g.white_fraction};
 }
+
+}  // namespace
 
 ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
     : gray_(layer_law(scene.materials.gray)),

@@ -15,9 +15,6 @@
 
 namespace gyrify {
 
-// The growth law's parameters from the scene's growth block.
-LayerGrowthParameters layer_growth_parameters(const GrowthSpec& g);
-
 class ElasticGrowthTerm : public AssemblyTerm {
  public:
   ElasticGrowthTerm(const DofMap& dofs, const Scene& scene);
