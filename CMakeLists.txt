@@ -45,7 +45,7 @@ target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC gyrify_files gyrify_material yaml-cpp)
 
 
-add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
+add_library(gyrify_mesh STATIC engine/mesh/ColumnPositions.cpp engine/mesh/ElementShape.cpp engine/mesh/SlabMesh.cpp engine/mesh/SeamView.cpp)
 target_include_directories(gyrify_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The names of everything written for others to read (engine/io/ResultSchema.hpp): no dependency.

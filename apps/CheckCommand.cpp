@@ -95,8 +95,8 @@ int check_command(const std::vector<std::string>& args) {
   std::printf("# mesh\n");
   std::printf("cells: %lld  (%d along x, %d gray + %d white rows)\n", (long long)mesh.num_cells(), mesh.nx(),
               mesh.n_gray(), mesh.n_white());
-  std::printf("nodes: %lld\n", (long long)mesh.num_nodes());
-  std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.nx()));
+  std::printf("nodes: %lld  (element order %d)\n", (long long)mesh.num_nodes(), mesh.order());
+  std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.node_columns()));
   std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(), T.min(), T.max());
   std::printf("cell width: %.4g cm%s, largest cell aspect ratio: %.3g (white), %.3g (gray)\n", mesh.min_column_width(),
               scene->mesh.columns == "uniform" ? "" : " at the narrowest column", mesh.max_aspect_ratio(Region::White),

@@ -471,8 +471,8 @@ void GrowthRun::write_view() const {
     const SeamView view = seam_view(mesh_);
     const bool mode = write_view_file(request_.output_path, view.source, view.reference, view.cells);
     const std::string name = std::filesystem::path(view_path_for(request_.output_path)).filename().string();
-    write_xdmf(xdmf_path_for(request_.output_path),
-               {name, view.source.size(), std::size_t(mesh_.num_cells()), stored_thetas_, mode});
+    write_xdmf(xdmf_path_for(request_.output_path), {name, view.source.size(), std::size_t(mesh_.num_cells()),
+                                                     mesh_.nodes_per_cell(), stored_thetas_, mode});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gyrify run: the ParaView view was not written (%s is complete): %s\n",
                  request_.output_path.c_str(), e.what());

@@ -205,11 +205,14 @@ RCP<Vector> Assembler::lumped_area() const {
   const SlabMesh& mesh = dofs_.mesh();
   auto m = create_vector();
   const Map& owned = *dofs_.owned_map();
+  const ElementShape& shape = mesh.shape();
   for (std::int64_t c : dofs_.local_cells()) {
-    const double quarter = 0.25 * quad_area(mesh.cell_coords(c));
-    for (auto n : mesh.cell_nodes(c))
-      if (dofs_.owns(n))
-        for (int i = 0; i < 2; ++i) m->sumIntoLocalValue(owned.getLocalElement(dofs_.dof(n, i)), quarter);
+    const double area = quad_area(shape, mesh.cell_coords(c));
+    const auto nodes = mesh.cell_nodes(c);
+    for (int a = 0; a < nodes.count; ++a)
+      if (dofs_.owns(nodes[a]))
+        for (int i = 0; i < 2; ++i)
+          m->sumIntoLocalValue(owned.getLocalElement(dofs_.dof(nodes[a], i)), shape.lumped[a] * area);
   }
   return m;
 }
@@ -219,7 +222,7 @@ RCP<MultiVector> Assembler::node_coordinates() const {
   const Map& nodes = *dofs_.owned_node_map();
   auto X = Teuchos::rcp(new MultiVector(dofs_.owned_node_map(), 2));
   for (LO k = 0; k < LO(nodes.getNodeNumElements()); ++k) {
-    const auto p = mesh.node_position(nodes.getGlobalElement(k) + mesh.nx());
+    const auto p = mesh.node_position(nodes.getGlobalElement(k) + mesh.node_columns());
     X->replaceLocalValue(k, 0, p[0]);
     X->replaceLocalValue(k, 1, p[1]);
   }
@@ -235,7 +238,7 @@ RCP<MultiVector> Assembler::rigid_body_modes() const {
   for (LO k = 0; k < LO(owned.getNodeNumElements()); ++k) {
     const GO g = owned.getGlobalElement(k);
     const int comp = int(g % 2);
-    const auto p = mesh.node_position(g / 2 + mesh.nx());
+    const auto p = mesh.node_position(g / 2 + mesh.node_columns());
     Z->replaceLocalValue(k, comp, 1.0);
     Z->replaceLocalValue(k, 2, comp == 0 ? -(p[1] - yc) : (p[0] - xc));
   }

@@ -25,7 +25,9 @@ LayerGrowthParameters layer_growth_parameters(const GrowthSpec& g) {
 }  // namespace
 
 ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
-    : gray_(layer_law(scene.materials.gray)),
+    : shape_(dofs.mesh().shape()),
+      dofs_(2 * shape_.nodes),
+      gray_(layer_law(scene.materials.gray)),
       white_(layer_law(scene.materials.white)),
       growth_(layer_growth_parameters(scene.growth)) {
   const SlabMesh& mesh = dofs.mesh();
@@ -39,7 +41,7 @@ ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
     cell.gray = mesh.cell_region(c) == Region::Gray;
     const auto nodes = mesh.cell_nodes(c);
     cell.counted = dofs.owner(nodes[3]) == rank;
-    for (int a = 0; a < 4; ++a)
+    for (int a = 0; a < shape_.nodes; ++a)
       for (int i = 0; i < 2; ++i) {
         const int k = 2 * a + i;
         if (!dofs.is_free(nodes[a])) {
@@ -58,18 +60,18 @@ ElasticGrowthTerm::ElasticGrowthTerm(const DofMap& dofs, const Scene& scene)
 
 void ElasticGrowthTerm::bind(const Map& col_map) {
   for (Cell& c : cells_)
-    for (int k = 0; k < 8; ++k) c.col[k] = c.gid[k] >= 0 ? col_map.getLocalElement(c.gid[k]) : -1;
+    for (int k = 0; k < dofs_; ++k) c.col[k] = c.gid[k] >= 0 ? col_map.getLocalElement(c.gid[k]) : -1;
 }
 
 CellVector ElasticGrowthTerm::gather(const Cell& c, const double* u) const {
   CellVector ue{};
-  for (int k = 0; k < 8; ++k) ue[k] = c.overlap[k] >= 0 ? u[c.overlap[k]] : 0.0;
+  for (int k = 0; k < dofs_; ++k) ue[k] = c.overlap[k] >= 0 ? u[c.overlap[k]] : 0.0;
   return ue;
 }
 
 void ElasticGrowthTerm::evaluate(const Cell& c, const AssemblyState& s, unsigned request,
                                  QuadElementResult& out) const {
-  evaluate_quad(c.X, gather(c, s.u), law(c), growth(c, s), request, out);
+  evaluate_quad(shape_, c.X, gather(c, s.u), law(c), growth(c, s), request, out);
 }
 
 double ElasticGrowthTerm::energy(const AssemblyState& s) const {
@@ -89,7 +91,7 @@ bool ElasticGrowthTerm::add_residual(const AssemblyState& s, double* r) const {
   const double inf = std::numeric_limits<double>::infinity();
   for (const Cell& c : cells_) {
     evaluate(c, s, kResidual, res);
-    for (int k = 0; k < 8; ++k)
+    for (int k = 0; k < dofs_; ++k)
       if (c.owned[k] >= 0) r[c.owned[k]] = res.valid ? r[c.owned[k]] + res.residual[k] : inf;
     valid = valid && res.valid;
   }
@@ -98,21 +100,21 @@ bool ElasticGrowthTerm::add_residual(const AssemblyState& s, double* r) const {
 
 void ElasticGrowthTerm::add_jacobian(const AssemblyState& s, CrsMatrix& K) const {
   QuadElementResult res;
-  std::array<LO, 8> cols;
-  std::array<double, 8> vals;
+  std::array<LO, kMaxCellDofs> cols;
+  std::array<double, kMaxCellDofs> vals;
   for (const Cell& c : cells_) {
     evaluate(c, s, kTangent, res);
     if (!res.valid) continue;  // the residual is infinite there; Newton never accepts this state
     int n = 0;
-    std::array<int, 8> which;
-    for (int k = 0; k < 8; ++k)
+    std::array<int, kMaxCellDofs> which;
+    for (int k = 0; k < dofs_; ++k)
       if (c.col[k] >= 0) {
         cols[n] = c.col[k];
         which[n++] = k;
       }
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < dofs_; ++k) {
       if (c.owned[k] < 0) continue;
-      for (int m = 0; m < n; ++m) vals[m] = res.tangent[k * 8 + which[m]];
+      for (int m = 0; m < n; ++m) vals[m] = res.tangent[cell_entry(k, which[m])];
       K.sumIntoLocalValues(c.owned[k], Teuchos::ArrayView<const LO>(cols.data(), n),
                            Teuchos::ArrayView<const double>(vals.data(), n));
     }
@@ -132,7 +134,7 @@ double ElasticGrowthTerm::min_det_F(const AssemblyState& s) const {
 std::vector<CellStress> ElasticGrowthTerm::cell_stresses(const AssemblyState& s) const {
   std::vector<CellStress> out;
   for (const Cell& c : cells_)
-    if (c.counted) out.push_back(cell_stress(c.X, gather(c, s.u), law(c), growth(c, s)));
+    if (c.counted) out.push_back(cell_stress(shape_, c.X, gather(c, s.u), law(c), growth(c, s)));
   return out;
 }
 

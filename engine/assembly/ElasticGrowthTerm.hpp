@@ -34,10 +34,10 @@ class ElasticGrowthTerm : public AssemblyTerm {
  private:
   struct Cell {
     CellCoords X;
-    std::array<int, 8> overlap;  // overlap-map LID of each cell DOF, -1 for clamped nodes
-    std::array<int, 8> owned;    // owned-map LID, -1 if another rank owns it or it is clamped
-    std::array<GO, 8> gid;       // global DOF id, -1 for clamped nodes
-    std::array<int, 8> col;      // Jacobian column LID, -1 for clamped nodes
+    std::array<int, kMaxCellDofs> overlap;  // overlap-map LID of each cell DOF, -1 for clamped nodes
+    std::array<int, kMaxCellDofs> owned;    // owned-map LID, -1 if another rank owns it or it is clamped
+    std::array<GO, kMaxCellDofs> gid;       // global DOF id, -1 for clamped nodes
+    std::array<int, kMaxCellDofs> col;      // Jacobian column LID, -1 for clamped nodes
     bool gray = false;
     bool counted = false;  // this rank counts its energy
   };
@@ -48,6 +48,8 @@ class ElasticGrowthTerm : public AssemblyTerm {
   const MaterialLaw& law(const Cell& c) const { return c.gray ? *gray_ : *white_; }
   void evaluate(const Cell& c, const AssemblyState& s, unsigned request, QuadElementResult& out) const;
 
+  const ElementShape& shape_;
+  int dofs_ = 8;  // per cell: 2 x the shape's nodes
   std::vector<Cell> cells_;
   std::unique_ptr<MaterialLaw> gray_, white_;
   LayerGrowth growth_;

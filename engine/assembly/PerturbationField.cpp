@@ -18,18 +18,19 @@ namespace {
 
 std::uint64_t stream_of(const NoiseSpec& noise, int step) { return noise.redraw_each_step ? std::uint64_t(step) : 0; }
 
-// Sums per owned gray node (in global id order) of `load(cell coords)`'s four values over the
-// local gray cells.
-std::vector<NodalForce> gather(const DofMap& dofs,
-                               const std::function<std::array<double, 4>(const CellCoords&)>& load) {
+using CellLoads = std::array<double, kMaxCellNodes>;
+
+// Sums per owned gray node (in global id order) of `load(cell coords)`'s values (one per node of
+// the cell) over the local gray cells.
+std::vector<NodalForce> gather(const DofMap& dofs, const std::function<CellLoads(const CellCoords&)>& load) {
   const SlabMesh& mesh = dofs.mesh();
   std::map<std::int64_t, double> sum;
   for (std::int64_t c : dofs.local_cells()) {
     if (mesh.cell_region(c) != Region::Gray) continue;
     const auto n = mesh.cell_nodes(c);
     const auto F = load(mesh.cell_coords(c));
-    for (int a = 0; a < 4; ++a)
-      if (dofs.owns(n[a])) sum[n[a]] += F[a];
+    for (int a = 0; a < n.count; ++a)
+      if (dofs.owns(n[a])) sum[n[a]] += F[std::size_t(a)];
   }
   const Map& owned = *dofs.owned_map();
   std::vector<NodalForce> forces;
@@ -39,9 +40,12 @@ std::vector<NodalForce> gather(const DofMap& dofs,
 }
 
 std::vector<NodalForce> nodal_forces(const DofMap& dofs, const Scene& scene, int step) {
-  std::vector<NodalForce> forces = gather(dofs, [](const CellCoords& X) {
-    const double quarter = 0.25 * quad_area(X);
-    return std::array<double, 4>{quarter, quarter, quarter, quarter};
+  const ElementShape& shape = dofs.mesh().shape();
+  std::vector<NodalForce> forces = gather(dofs, [&](const CellCoords& X) {  // the lumped cell area
+    const double area = quad_area(shape, X);
+    CellLoads F{};
+    for (int a = 0; a < shape.nodes; ++a) F[std::size_t(a)] = shape.lumped[a] * area;
+    return F;
   });
   const NoiseSpec& noise = scene.effects.noise;
   const double scale = Scales::of(scene).load();
@@ -86,11 +90,12 @@ class BandLimitedDensity {
 
 std::vector<NodalForce> band_limited_forces(const DofMap& dofs, const Scene& scene, int step) {
   const BandLimitedDensity q(scene, step);
+  const ElementShape& shape = dofs.mesh().shape();
   return gather(dofs, [&](const CellCoords& X) {
-    std::array<double, 4> F{};
-    for (const QuadPoint& p : quad_points(X)) {
+    CellLoads F{};
+    for (const QuadPoint& p : quad_points(shape, X)) {
       const double w = p.weight * q(p.x);
-      for (int a = 0; a < 4; ++a) F[a] += w * p.N[a];
+      for (int a = 0; a < shape.nodes; ++a) F[std::size_t(a)] += w * p.N[std::size_t(a)];
     }
     return F;
   });

@@ -1,4 +1,4 @@
-// Q1 element kernel of the growing body. See QuadElement.hpp.
+// Element kernel of the growing body, for any order of ElementShape. See QuadElement.hpp.
 //
 // With G = F_g^-1 and the "grown" shape gradients G_aM = sum_J dN_a/dX_J G_JM (so that
 // dF_e_iM / du_ai = G_aM), per Gauss point, s = w j J_g:
@@ -6,8 +6,8 @@
 //   K_aibk += s sum_{M,N} G_aM A_e_iMkN G_bN
 // which is sum_{J,L} dN_a/dX_J dP_iJ/dF_kL dN_b/dX_L with dP_iJ/dF_kL = J_g A_e_iMkN G_JM G_LN.
 // The law gives P_e and A_e (MaterialLaw::at) from H_e = F_e - I, formed from grad u without
-// adding I (GrowthPoint::elastic_H); the contraction is the same for every law and growth law.
-// No heap allocation; only what `request` asks for is computed.
+// adding I (GrowthPoint::elastic_H); the contraction is the same for every law, growth law and
+// element order. No heap allocation; only what `request` asks for is computed.
 #include "engine/assembly/QuadElement.hpp"
 
 #include <cmath>
@@ -17,65 +17,11 @@ namespace gyrify {
 
 namespace {
 
-constexpr double kGauss = 0.57735026918962576451;  // 1/sqrt(3); the 2x2 weights are all 1
-constexpr double kXiNode[4] = {-1.0, 1.0, 1.0, -1.0};
-constexpr double kEtaNode[4] = {-1.0, -1.0, 1.0, 1.0};
-constexpr double kXiGauss[4] = {-kGauss, kGauss, kGauss, -kGauss};
-constexpr double kEtaGauss[4] = {-kGauss, -kGauss, kGauss, kGauss};
-
-// Reference shape gradients dN_a/dxi, dN_a/deta at the Gauss points, and at the cell centre
-// (xi = eta = 0: dN_a/dxi = xi_a / 4, dN_a/deta = eta_a / 4).
-struct RefGrad {
-  double d[4][4][2] = {};  // [q][a][xi/eta]
-};
-
-constexpr RefGrad make_ref_grad() {
-  RefGrad r;
-  for (int q = 0; q < 4; ++q)
-    for (int a = 0; a < 4; ++a) {
-      r.d[q][a][0] = 0.25 * kXiNode[a] * (1.0 + kEtaNode[a] * kEtaGauss[q]);
-      r.d[q][a][1] = 0.25 * kEtaNode[a] * (1.0 + kXiNode[a] * kXiGauss[q]);
-    }
-  return r;
-}
-
-constexpr RefGrad kRef = make_ref_grad();
-
-// Shape functions N_a at the Gauss points.
-struct GaussShape {
-  double N[4][4] = {};  // [q][a]
-};
-
-constexpr GaussShape make_gauss_shape() {
-  GaussShape g;
-  for (int q = 0; q < 4; ++q)
-    for (int a = 0; a < 4; ++a)
-      g.N[q][a] = 0.25 * (1.0 + kXiNode[a] * kXiGauss[q]) * (1.0 + kEtaNode[a] * kEtaGauss[q]);
-  return g;
-}
-
-constexpr GaussShape kShape = make_gauss_shape();
-
-struct CentreGrad {
-  double d[4][2] = {};  // [a][xi/eta]
-};
-
-constexpr CentreGrad make_centre_grad() {
-  CentreGrad c;
-  for (int a = 0; a < 4; ++a) {
-    c.d[a][0] = 0.25 * kXiNode[a];
-    c.d[a][1] = 0.25 * kEtaNode[a];
-  }
-  return c;
-}
-
-constexpr CentreGrad kCentre = make_centre_grad();
-
-// Jacobian determinant j of the reference map at the point whose reference shape gradients are
-// d[a] and, if dN != nullptr, the physical shape gradients dN[a][J] = dN_a/dX_J there.
-inline double reference_map(const CellCoords& X, const double (*d)[2], double (*dN)[2]) {
+// Jacobian determinant j of the isoparametric map at the point whose reference shape gradients
+// are d[a] and, if dN != nullptr, the physical shape gradients dN[a][J] = dN_a/dX_J there.
+inline double reference_map(int n, const CellCoords& X, const double (*d)[2], double (*dN)[2]) {
   double x_xi = 0.0, x_eta = 0.0, y_xi = 0.0, y_eta = 0.0;
-  for (int a = 0; a < 4; ++a) {
+  for (int a = 0; a < n; ++a) {
     x_xi += X[2 * a] * d[a][0];
     x_eta += X[2 * a] * d[a][1];
     y_xi += X[2 * a + 1] * d[a][0];
@@ -84,7 +30,7 @@ inline double reference_map(const CellCoords& X, const double (*d)[2], double (*
   const double j = x_xi * y_eta - x_eta * y_xi;
   if (dN != nullptr) {
     const double inv_j = 1.0 / j;
-    for (int a = 0; a < 4; ++a) {
+    for (int a = 0; a < n; ++a) {
       const double dxi = d[a][0], deta = d[a][1];
       dN[a][0] = (y_eta * dxi - y_xi * deta) * inv_j;
       dN[a][1] = (x_xi * deta - x_eta * dxi) * inv_j;
@@ -94,9 +40,9 @@ inline double reference_map(const CellCoords& X, const double (*d)[2], double (*
 }
 
 // H = grad u = sum_a u_a (x) dN_a/dX, row-major {xx, xy, yx, yy}.
-inline Mat2 displacement_gradient(const double (*dN)[2], const CellVector& u) {
+inline Mat2 displacement_gradient(int n, const double (*dN)[2], const CellVector& u) {
   Mat2 H{};
-  for (int a = 0; a < 4; ++a) {
+  for (int a = 0; a < n; ++a) {
     const double ux = u[2 * a], uy = u[2 * a + 1];
     H[0] += ux * dN[a][0];
     H[1] += ux * dN[a][1];
@@ -106,21 +52,29 @@ inline Mat2 displacement_gradient(const double (*dN)[2], const CellVector& u) {
   return H;
 }
 
+// x of the point whose shape functions are N.
+inline double point_x(int n, const double* N, const CellCoords& X) {
+  double x = 0.0;
+  for (int a = 0; a < n; ++a) x += N[a] * X[2 * a];
+  return x;
+}
+
 }  // namespace
 
-double quad_area(const CellCoords& X) {
+double quad_area(const ElementShape& shape, const CellCoords& X) {
   double area = 0.0;
-  for (int q = 0; q < 4; ++q) area += reference_map(X, kRef.d[q], nullptr);
+  for (int q = 0; q < shape.points; ++q) area += shape.weight[q] * reference_map(shape.nodes, X, shape.dN[q], nullptr);
   return area;
 }
 
-std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
-  std::array<QuadPoint, 4> points;
-  for (int q = 0; q < 4; ++q) {
-    QuadPoint& p = points[q];
-    p.weight = reference_map(X, kRef.d[q], nullptr);
-    for (int a = 0; a < 4; ++a) {
-      p.N[a] = kShape.N[q][a];
+QuadPoints quad_points(const ElementShape& shape, const CellCoords& X) {
+  QuadPoints points;
+  points.count = shape.points;
+  for (int q = 0; q < shape.points; ++q) {
+    QuadPoint& p = points.point[q];
+    p.weight = shape.weight[q] * reference_map(shape.nodes, X, shape.dN[q], nullptr);
+    for (int a = 0; a < shape.nodes; ++a) {
+      p.N[a] = shape.N[q][a];
       p.x += p.N[a] * X[2 * a];
       p.y += p.N[a] * X[2 * a + 1];
     }
@@ -130,21 +84,22 @@ std::array<QuadPoint, 4> quad_points(const CellCoords& X) {
 
 namespace {
 
-// Kinematics at the 4 Gauss points: j_q, dN_a/dX_J and H = grad u.
+// Kinematics at the Gauss points: j_q, dN_a/dX_J and H = grad u.
 struct GaussKinematics {
-  double dN[4][4][2];
-  double j[4];
-  Mat2 H[4];
+  double dN[kMaxCellPoints][kMaxCellNodes][2];
+  double j[kMaxCellPoints];
+  Mat2 H[kMaxCellPoints];
 };
 
 // Fills k; sets out.min_J and out.valid (false: inverted or degenerate somewhere).
-void kinematics(const CellCoords& X, const CellVector& u, GaussKinematics& k, QuadElementResult& out) {
+void kinematics(const ElementShape& shape, const CellCoords& X, const CellVector& u, GaussKinematics& k,
+                QuadElementResult& out) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double min_J = kInf;
   bool valid = true;
-  for (int q = 0; q < 4; ++q) {
-    k.j[q] = reference_map(X, kRef.d[q], k.dN[q]);
-    const Mat2& H = k.H[q] = displacement_gradient(k.dN[q], u);
+  for (int q = 0; q < shape.points; ++q) {
+    k.j[q] = reference_map(shape.nodes, X, shape.dN[q], k.dN[q]);
+    const Mat2& H = k.H[q] = displacement_gradient(shape.nodes, k.dN[q], u);
     const double J = 1.0 + (H[0] + H[3] + (H[0] * H[3] - H[1] * H[2]));
     if (!(k.j[q] > 0.0) || !std::isfinite(J)) {
       // Degenerate/clockwise reference cell or non-finite input: report as inverted.
@@ -160,49 +115,42 @@ void kinematics(const CellCoords& X, const CellVector& u, GaussKinematics& k, Qu
 }
 
 // r_ai += s (P_e G_a)_i
-void add_residual(const Mat2& P, const double (*G)[2], double s, double* r) {
-  for (int a = 0; a < 4; ++a) {
+void add_residual(int n, const Mat2& P, const double (*G)[2], double s, double* r) {
+  for (int a = 0; a < n; ++a) {
     r[2 * a] += s * (P[0] * G[a][0] + P[1] * G[a][1]);
     r[2 * a + 1] += s * (P[2] * G[a][0] + P[3] * G[a][1]);
   }
 }
 
 // K_aibk += s sum_{M,N} G_aM A_iMkN G_bN; the upper block triangle only (mirrored by the caller).
-void add_tangent(const Tangent2& A, const double (*G)[2], double s, double* K) {
-  double B[4][2][2][2];  // B[a][i][k][N] = s sum_M G_aM A_iMkN
-  for (int a = 0; a < 4; ++a)
+void add_tangent(int n, const Tangent2& A, const double (*G)[2], double s, double* K) {
+  double B[kMaxCellNodes][2][2][2];  // B[a][i][k][N] = s sum_M G_aM A_iMkN
+  for (int a = 0; a < n; ++a)
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 2; ++k)
         for (int N = 0; N < 2; ++N)
           B[a][i][k][N] = s * (G[a][0] * A[(2 * i) * 4 + 2 * k + N] + G[a][1] * A[(2 * i + 1) * 4 + 2 * k + N]);
-  for (int a = 0; a < 4; ++a)
-    for (int c = a; c < 4; ++c) {
-      double* Ka = K + (2 * a) * 8 + 2 * c;
+  for (int a = 0; a < n; ++a)
+    for (int c = a; c < n; ++c) {
+      double* Ka = K + cell_entry(2 * a, 2 * c);
       for (int i = 0; i < 2; ++i)
-        for (int k = 0; k < 2; ++k) Ka[8 * i + k] += B[a][i][k][0] * G[c][0] + B[a][i][k][1] * G[c][1];
+        for (int k = 0; k < 2; ++k) Ka[kMaxCellDofs * i + k] += B[a][i][k][0] * G[c][0] + B[a][i][k][1] * G[c][1];
     }
 }
 
-// The growth at Gauss point q of a law that varies along the slab.
-GrowthPoint growth_at(const CellGrowth& growth, const CellCoords& X, int q) {
-  double x = 0.0;
-  for (int a = 0; a < 4; ++a) x += kShape.N[q][a] * X[2 * a];
-  return growth.at(x);
-}
-
-// The full 8 x 8 tangent from its upper block triangle.
-void mirror_tangent(const double* K, CellMatrix& tangent) {
-  for (int i = 0; i < 8; ++i)
-    for (int k = 0; k < 8; ++k)  // rows/cols in the same node block are all filled; across blocks only a < c
-      tangent[i * 8 + k] = ((i >> 1) <= (k >> 1)) ? K[i * 8 + k] : K[k * 8 + i];
+// The full tangent of 2n DOFs from its upper block triangle.
+void mirror_tangent(int dofs, const double* K, CellMatrix& tangent) {
+  for (int i = 0; i < dofs; ++i)
+    for (int k = 0; k < dofs; ++k)  // rows/cols in the same node block are all filled; across blocks only a < c
+      tangent[cell_entry(i, k)] = ((i >> 1) <= (k >> 1)) ? K[cell_entry(i, k)] : K[cell_entry(k, i)];
 }
 
 }  // namespace
 
-void evaluate_quad(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth,
-                   unsigned request, QuadElementResult& out) {
+void evaluate_quad(const ElementShape& shape, const CellCoords& X, const CellVector& u, const MaterialLaw& law,
+                   const CellGrowth& growth, unsigned request, QuadElementResult& out) {
   GaussKinematics k;
-  kinematics(X, u, k, out);
+  kinematics(shape, X, u, k, out);
   if (!out.valid) {
     out.energy = std::numeric_limits<double>::infinity();
     return;
@@ -213,42 +161,45 @@ void evaluate_quad(const CellCoords& X, const CellVector& u, const MaterialLaw& 
   if (!(want_W || want_r || want_K)) return;
   const unsigned parts = (want_W ? MaterialLaw::kEnergy : 0u) | (want_r ? MaterialLaw::kStress : 0u) |
                          (want_K ? MaterialLaw::kTangent : 0u);
+  const int n = shape.nodes, dofs = 2 * n;
   const bool uniform = growth.law.uniform_along_slab();
   const GrowthPoint cell_growth = uniform ? growth.at(0.0) : GrowthPoint{};
   double W = 0.0;
-  double r[8] = {};
-  double K[64] = {};
-  for (int q = 0; q < 4; ++q) {
-    const GrowthPoint g = uniform ? cell_growth : growth_at(growth, X, q);
+  double r[kMaxCellDofs] = {};
+  double K[kMaxCellDofs * kMaxCellDofs];
+  if (want_K)
+    for (int i = 0; i < dofs; ++i)
+      for (int c = 0; c < dofs; ++c) K[cell_entry(i, c)] = 0.0;
+  for (int q = 0; q < shape.points; ++q) {
+    const GrowthPoint g = uniform ? cell_growth : growth.at(point_x(n, shape.N[q], X));
     const LawPoint m = law.at(g.elastic_H(k.H[q]), parts);
-    const double s = k.j[q] * g.J;  // w_q j_q J_g
+    const double s = shape.weight[q] * k.j[q] * g.J;  // w_q j_q J_g
     if (want_W) W += s * m.energy;
     if (!(want_r || want_K)) continue;
-    double G[4][2];  // grown shape gradients G_aM = dN_a/dX_J (F_g^-1)_JM
-    for (int a = 0; a < 4; ++a) {
+    double G[kMaxCellNodes][2];  // grown shape gradients G_aM = dN_a/dX_J (F_g^-1)_JM
+    for (int a = 0; a < n; ++a) {
       G[a][0] = k.dN[q][a][0] * g.inverse[0] + k.dN[q][a][1] * g.inverse[2];
       G[a][1] = k.dN[q][a][0] * g.inverse[1] + k.dN[q][a][1] * g.inverse[3];
     }
-    if (want_r) add_residual(m.stress, G, s, r);
-    if (want_K) add_tangent(m.tangent, G, s, K);
+    if (want_r) add_residual(n, m.stress, G, s, r);
+    if (want_K) add_tangent(n, m.tangent, G, s, K);
   }
   if (want_W) out.energy = W;
   if (want_r)
-    for (int i = 0; i < 8; ++i) out.residual[i] = r[i];
-  if (want_K) mirror_tangent(K, out.tangent);
+    for (int i = 0; i < dofs; ++i) out.residual[i] = r[i];
+  if (want_K) mirror_tangent(dofs, K, out.tangent);
 }
 
-Mat2 centre_gradient(const CellCoords& X, const CellVector& u) {
-  double dN[4][2];
-  reference_map(X, kCentre.d, dN);
-  return displacement_gradient(dN, u);
+Mat2 centre_gradient(const ElementShape& shape, const CellCoords& X, const CellVector& u) {
+  double dN[kMaxCellNodes][2];
+  reference_map(shape.nodes, X, shape.centre_dN, dN);
+  return displacement_gradient(shape.nodes, dN, u);
 }
 
-CellStress cell_stress(const CellCoords& X, const CellVector& u, const MaterialLaw& law, const CellGrowth& growth) {
-  double x = 0.0;
-  for (int a = 0; a < 4; ++a) x += 0.25 * X[2 * a];
-  const GrowthPoint g = growth.at(x);
-  return {cauchy_stress(law, g.elastic_H(centre_gradient(X, u))), g.J};
+CellStress cell_stress(const ElementShape& shape, const CellCoords& X, const CellVector& u, const MaterialLaw& law,
+                       const CellGrowth& growth) {
+  const GrowthPoint g = growth.at(point_x(shape.nodes, shape.centre_N, X));
+  return {cauchy_stress(law, g.elastic_H(centre_gradient(shape, X, u))), g.J};
 }
 
 }  // namespace gyrify

@@ -15,9 +15,10 @@ namespace gyrify {
 
 namespace {
 
-// Node graph of the free nodes in CSR form: two free nodes are adjacent when they share a cell.
+// Node graph of the free nodes in CSR form: two free nodes are adjacent when they are neighbours
+// on the node lattice (those that share a cell of order 1; for METIS the nearest of a cell's).
 void free_node_graph(const SlabMesh& mesh, std::vector<idx_t>& xadj, std::vector<idx_t>& adjncy) {
-  const int nx = mesh.nx(), ny = mesh.ny();
+  const int nx = mesh.node_columns(), ny = mesh.top_row();
   const std::int64_t n_free = mesh.num_nodes() - nx;
   xadj.assign(std::size_t(n_free) + 1, 0);
   adjncy.clear();
@@ -40,7 +41,7 @@ void free_node_graph(const SlabMesh& mesh, std::vector<idx_t>& xadj, std::vector
 
 std::vector<int> partition_nodes(const SlabMesh& mesh, const Comm& comm) {
   const int nparts = comm.getSize();
-  const int nx = mesh.nx();
+  const int nx = mesh.node_columns();
   std::vector<int> owner(std::size_t(mesh.num_nodes()), 0);
   if (nparts == 1) return owner;
   const std::int64_t n_free = mesh.num_nodes() - nx;
@@ -69,7 +70,7 @@ DofMap::DofMap(const SlabMesh& mesh, const RCP<const Comm>& comm)
   const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
 
   std::vector<GO> owned_nodes, owned_dofs;
-  for (std::int64_t n = mesh.nx(); n < mesh.num_nodes(); ++n)
+  for (std::int64_t n = mesh.node_columns(); n < mesh.num_nodes(); ++n)
     if (node_owner_[std::size_t(n)] == rank) {
       owned_nodes.push_back(GO(n - mesh.nx()));
       owned_dofs.push_back(dof(n, 0));

@@ -2,8 +2,8 @@
 //
 // Unknowns are the displacements of the free nodes: every node above the clamped bottom row
 // (u = 0 on X_y = 0 is imposed by leaving those nodes out, not by constraint rows). Periodicity
-// is built into the mesh numbering (column nx is column 0), so no constraint is added either.
-//   free id f = node - nx,   DOF global id = 2 f + component   (both DOFs of a node on one rank)
+// is built into the mesh numbering (the last node column's neighbour is column 0), so no constraint is added either.
+//   free id f = node - (node columns),   DOF global id = 2 f + component   (both DOFs of a node on one rank)
 // Nodes are partitioned with METIS (k-way on the node graph of the cells); each rank owns a set of
 // free nodes, works on the cells that touch them ("local cells") and sees the displacement of all
 // their nodes through the overlap map.
@@ -24,9 +24,9 @@ class DofMap {
   const SlabMesh& mesh() const { return mesh_; }
   const RCP<const Comm>& comm() const { return comm_; }
 
-  bool is_free(std::int64_t node) const { return node >= mesh_.nx(); }
-  GO dof(std::int64_t node, int component) const { return 2 * GO(node - mesh_.nx()) + component; }
-  GO num_global_dofs() const { return 2 * GO(mesh_.num_nodes() - mesh_.nx()); }
+  bool is_free(std::int64_t node) const { return node >= mesh_.node_columns(); }
+  GO dof(std::int64_t node, int component) const { return 2 * GO(node - mesh_.node_columns()) + component; }
+  GO num_global_dofs() const { return 2 * GO(mesh_.num_nodes() - mesh_.node_columns()); }
   int owner(std::int64_t node) const { return node_owner_[std::size_t(node)]; }
   bool owns(std::int64_t node) const { return is_free(node) && owner(node) == comm_->getRank(); }
 
@@ -36,7 +36,7 @@ class DofMap {
   RCP<const Import> importer() const { return importer_; }        // owned -> overlap
 
   // Cells touching at least one owned node, and the subset whose energy this rank counts
-  // (those whose node (i, j+1), always free, it owns): every cell counted once over all ranks.
+  // (those whose top-left corner node, always free, it owns): every cell counted once over all ranks.
   const std::vector<std::int64_t>& local_cells() const { return local_cells_; }
   const std::vector<std::int64_t>& counted_cells() const { return counted_cells_; }
 

@@ -27,7 +27,7 @@ std::vector<double> RootGather::displacement(const Vector& u) const {
   root.doImport(u, *import_, Tpetra::INSERT);
   if (dofs_.comm()->getRank() != 0) return {};
   const auto data = root.getData(0);
-  const std::size_t clamped = all_nodes_ ? 2 * std::size_t(dofs_.mesh().nx()) : 0;
+  const std::size_t clamped = all_nodes_ ? 2 * std::size_t(dofs_.mesh().node_columns()) : 0;
   std::vector<double> out(clamped + data.size(), 0.0);
   std::copy(data.begin(), data.end(), out.begin() + clamped);
   return out;
@@ -35,7 +35,7 @@ std::vector<double> RootGather::displacement(const Vector& u) const {
 
 void RootGather::scatter(const std::vector<double>& full, Vector& u) const {
   const Map& map = *u.getMap();
-  const std::size_t clamped = 2 * std::size_t(dofs_.mesh().nx());
+  const std::size_t clamped = 2 * std::size_t(dofs_.mesh().node_columns());
   for (LO k = 0; k < LO(map.getNodeNumElements()); ++k)
     u.replaceLocalValue(k, full.at(clamped + std::size_t(map.getGlobalElement(k))));
 }

@@ -563,8 +563,11 @@ void ResultFile::set_attribute(const std::string& name, double value) {
 
 void ResultFile::write_mesh(const MeshArrays& mesh) {
   const std::string& file = impl_->partial;
-  const std::size_t n_cells = mesh.cells.size() / 4;
-  if (mesh.nodes.empty() || mesh.nodes.size() % 2 != 0 || mesh.cells.size() % 4 != 0 || mesh.region.size() != n_cells) {
+  const std::size_t per_cell = std::size_t(mesh.nodes_per_cell);
+  if (per_cell != 4 && per_cell != 9) reject(file, "write_mesh with cells of neither 4 nor 9 nodes");
+  const std::size_t n_cells = mesh.cells.size() / per_cell;
+  if (mesh.nodes.empty() || mesh.nodes.size() % 2 != 0 || mesh.cells.size() % per_cell != 0 ||
+      mesh.region.size() != n_cells) {
     reject(file, "write_mesh with inconsistent array sizes");
   }
   impl_->fix_node_count(mesh.nodes.size() / 2);
@@ -574,8 +577,8 @@ void ResultFile::write_mesh(const MeshArrays& mesh) {
   const Handle group = open_or_create_group(impl_->id(), dataset::mesh, file);
   write_dataset(group.get(), dataset::mesh_nodes, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {mesh.nodes.size() / 2, 2},
                 mesh.nodes.data(), file);
-  write_dataset(group.get(), dataset::mesh_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, 4}, mesh.cells.data(),
-                file);
+  write_dataset(group.get(), dataset::mesh_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {n_cells, per_cell},
+                mesh.cells.data(), file);
   write_dataset(group.get(), dataset::mesh_region, H5T_STD_I32LE, H5T_NATIVE_INT32, {n_cells}, mesh.region.data(),
                 file);
   impl_->flush();
@@ -633,11 +636,13 @@ void ResultFile::append_field(double theta, const std::vector<double>& displacem
 
 void ResultFile::write_view_mesh(const std::vector<std::int64_t>& cells, const std::vector<std::int32_t>& region) {
   const std::string& file = impl_->partial;
-  if (cells.size() != 4 * region.size()) reject(file, "write_view_mesh with inconsistent sizes");
+  const std::size_t per_cell = region.empty() ? 0 : cells.size() / region.size();
+  if ((per_cell != 4 && per_cell != 9) || cells.size() != per_cell * region.size())
+    reject(file, "write_view_mesh with inconsistent sizes");
   impl_->ensure_room(36.0 * double(region.size()), dataset::view);
   const Handle group = open_or_create_group(impl_->id(), dataset::view, file);
-  write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {region.size(), 4}, cells.data(),
-                file);
+  write_dataset(impl_->id(), dataset::view_cells, H5T_STD_I64LE, H5T_NATIVE_INT64, {region.size(), per_cell},
+                cells.data(), file);
   write_dataset(impl_->id(), dataset::view_region, H5T_STD_I32LE, H5T_NATIVE_INT32, {region.size()}, region.data(),
                 file);
   impl_->flush();
@@ -811,9 +816,13 @@ MeshArrays ResultReader::mesh() const {
   const std::string& file = impl_->path;
   MeshArrays mesh;
   mesh.nodes = read_table<double>(id, dataset::mesh_nodes, H5T_NATIVE_DOUBLE, {2}, file);
-  mesh.cells = read_table<std::int64_t>(id, dataset::mesh_cells, H5T_NATIVE_INT64, {4}, file);
+  const std::vector<hsize_t> shape =
+      extent(open_dataset(id, dataset::mesh_cells, file).get(), file, dataset::mesh_cells);
+  mesh.nodes_per_cell = shape.size() == 2 && shape[1] == 9 ? 9 : 4;  // read_table refuses any other shape
+  mesh.cells =
+      read_table<std::int64_t>(id, dataset::mesh_cells, H5T_NATIVE_INT64, {hsize_t(mesh.nodes_per_cell)}, file);
   mesh.region = read_table<std::int32_t>(id, dataset::mesh_region, H5T_NATIVE_INT32, {}, file);
-  if (mesh.region.size() * 4 != mesh.cells.size()) {
+  if (mesh.region.size() * std::size_t(mesh.nodes_per_cell) != mesh.cells.size()) {
     reject(file, "/mesh/region and /mesh/cells differ in length");
   }
   return mesh;

@@ -92,7 +92,8 @@ struct StressFields {
 
 struct MeshArrays {
   std::vector<double> nodes;         // 2 per node
-  std::vector<std::int64_t> cells;   // 4 per cell
+  std::vector<std::int64_t> cells;   // nodes_per_cell per cell, in the order of engine/mesh/ElementShape.hpp
+  int nodes_per_cell = 4;            // 4 (mesh.order 1) or 9 (mesh.order 2)
   std::vector<std::int32_t> region;  // 1 per cell
 };
 

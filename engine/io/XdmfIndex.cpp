@@ -50,6 +50,7 @@ std::string hdf(const XdmfLayout& l, const std::string& dataset, const std::stri
 
 std::string xdmf_text(const XdmfLayout& l) {
   const std::string nn = std::to_string(l.n_nodes), nc = std::to_string(l.n_cells);
+  const std::string topology = l.nodes_per_cell == 9 ? "Quadrilateral_9" : "Quadrilateral";
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
     << "<Xdmf Version=\"3.0\">\n <Domain>\n"
@@ -59,8 +60,8 @@ std::string xdmf_text(const XdmfLayout& l) {
     std::snprintf(theta, sizeof theta, "%.17g", l.thetas[k]);
     x << "   <Grid Name=\"theta " << theta << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << theta << "\"/>\n"
-      << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << nc << "\">"
-      << hdf(l, schema::dataset::view_cells, nc + " 4", "Int", 8) << "</Topology>\n"
+      << "    <Topology TopologyType=\"" << topology << "\" NumberOfElements=\"" << nc << "\">"
+      << hdf(l, schema::dataset::view_cells, nc + " " + std::to_string(l.nodes_per_cell), "Int", 8) << "</Topology>\n"
       << "    <Geometry GeometryType=\"XY\">"
       << hdf(l, schema::view_field_path(schema::dataset::view_points, k), nn + " 2", "Float", 8) << "</Geometry>\n"
       << "    <Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"
@@ -151,9 +152,10 @@ bool write_view_file(const std::string& result_path, const std::vector<std::int6
   try {
     const ResultReader result(result_path);
     const std::size_t stored = result.field_thetas().size();
-    check_room(view, source.size(), cells.size() / 4, stored);
+    const MeshArrays mesh = result.mesh();
+    check_room(view, source.size(), mesh.region.size(), stored);
     ResultFile out(view);
-    out.write_view_mesh(cells, result.mesh().region);
+    out.write_view_mesh(cells, mesh.region);
     std::vector<double> u_view(reference.size()), x_view(reference.size());
     for (std::size_t k = 0; k < stored; ++k) {
       const std::vector<double> u = result.displacement(k);

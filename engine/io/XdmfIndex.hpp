@@ -31,6 +31,7 @@ struct XdmfLayout {
   std::string h5_name;      // the view file, as the index refers to it (same directory)
   std::size_t n_nodes = 0;  // of the seam-cut view
   std::size_t n_cells = 0;
+  int nodes_per_cell = 4;      // 4: Quadrilateral, 9: Quadrilateral_9 (mesh.order 2)
   std::vector<double> thetas;  // growth of each stored field, in order
   bool mode = false;           // the view holds the critical mode (/viz/mode)
 };

@@ -16,7 +16,7 @@ namespace gyrify {
 struct SeamView {
   std::vector<std::int64_t> source;  // mesh node of each view node: the mesh's nodes, then the copies
   std::vector<double> reference;     // 2 per view node: the copies at x + L_b
-  std::vector<std::int64_t> cells;   // 4 per cell, the mesh's order; the seam's cells on the copies
+  std::vector<std::int64_t> cells;   // the mesh's nodes of each cell, in its order; the seam's cells on the copies
 };
 
 SeamView seam_view(const SlabMesh& mesh);

@@ -286,54 +286,63 @@ int columns_of(const Scene& scene) {
 
 MeshSize mesh_size(const Scene& scene) {
   MeshSize size;
+  size.order = scene.mesh.order;
   size.nx = columns_of(scene);
   const MeshRows rows = mesh_rows(scene, size.nx);
   size.n_gray = rows.n_gray;
   size.n_white = rows.n_white;
   size.cells = std::int64_t(size.nx) * (size.n_gray + size.n_white);
   if (size.cells > kMaxCells) throw MeshTooLarge("the mesh would have more than 2^28 cells");
-  size.nodes = std::int64_t(size.nx) * (size.n_gray + size.n_white + 1);
-  size.dofs = 2 * (size.nodes - size.nx);  // the bottom row is clamped
+  const std::int64_t columns = std::int64_t(size.order) * size.nx;
+  size.nodes = columns * (size.order * std::int64_t(size.n_gray + size.n_white) + 1);
+  size.dofs = 2 * (size.nodes - columns);  // the bottom row is clamped
   return size;
 }
 
 SlabMesh::SlabMesh(const Scene& scene)
-    : width_(scene.geometry.width), height_(scene.geometry.height), uniform_(!follows_thickness(scene)) {
+    : order_(scene.mesh.order),
+      width_(scene.geometry.width),
+      height_(scene.geometry.height),
+      uniform_(!follows_thickness(scene)) {
   const MeshSize size = mesh_size(scene);
+  element_shape(order_);  // refuses an order without a shape table
   nx_ = size.nx;
   n_gray_ = size.n_gray;
   n_white_ = size.n_white;
-  x_ = column_positions(scene, nx_);
+  x_ = column_positions(scene, node_columns());
   min_width_ = width_ / nx_;
   if (!uniform_)
-    for (int i = 0; i < nx_; ++i) min_width_ = std::min(min_width_, x_[i + 1] - x_[i]);
-  y_.assign(std::size_t(nx_) * (ny() + 1), 0.0);
+    for (int i = 0; i < nx_; ++i) min_width_ = std::min(min_width_, x_[order_ * (i + 1)] - x_[order_ * i]);
+  y_.assign(std::size_t(num_nodes()), 0.0);
   if (uniform_)
     place_uniform(scene);
   else
     place_graded(scene);
 }
 
+// Lattice column i of a cortex of thickness t: white heights (lattice rows, from the interface
+// down), then the gray rows evenly.
 void SlabMesh::place_column(int i, double t, const std::vector<double>& white_heights) {
   const double depth = height_ - t;
+  const int columns = node_columns(), interface = interface_row(), gray = top_row() - interface;
   // White matter: walk down from the interface so the graded cells sit under the cortex.
   double y = depth;
-  y_[std::size_t(n_white_) * nx_ + i] = y;
-  for (int k = 0; k < n_white_; ++k) {
+  y_[std::size_t(interface) * columns + i] = y;
+  for (int k = 0; k < interface; ++k) {
     y -= white_heights[k];
-    y_[std::size_t(n_white_ - 1 - k) * nx_ + i] = std::max(y, 0.0);
+    y_[std::size_t(interface - 1 - k) * columns + i] = std::max(y, 0.0);
   }
   y_[i] = 0.0;
-  for (int k = 1; k <= n_gray_; ++k) y_[std::size_t(n_white_ + k) * nx_ + i] = depth + t * k / n_gray_;
-  y_[std::size_t(ny()) * nx_ + i] = height_;
+  for (int k = 1; k <= gray; ++k) y_[std::size_t(interface + k) * columns + i] = depth + t * k / gray;
+  y_[std::size_t(top_row()) * columns + i] = height_;
 }
 
 void SlabMesh::place_uniform(const Scene& scene) {
   const ThicknessField T(scene.geometry.thickness);
-  const ColumnLayout lay = column_layout(scene, nx_);
-  for (int i = 0; i < nx_; ++i) {
+  const std::vector<double> fractions = subdivided(column_layout(scene, nx_).white_fractions, order_);
+  for (int i = 0; i < node_columns(); ++i) {
     const double depth = height_ - T(x_[i]);
-    std::vector<double> heights = lay.white_fractions;
+    std::vector<double> heights = fractions;
     for (double& h : heights) h *= depth;
     place_column(i, T(x_[i]), heights);
   }
@@ -342,41 +351,50 @@ void SlabMesh::place_uniform(const Scene& scene) {
 // Graded columns at the interface and above, blended to uniform ones with depth (graded_rows).
 void SlabMesh::place_graded(const Scene& scene) {
   const ThicknessField T(scene.geometry.thickness);
-  const GradedRows rows = graded_rows(scene, nx_);
-  for (int i = 0; i < nx_; ++i) {
+  GradedRows rows = graded_rows(scene, nx_);
+  rows.thin = subdivided(rows.thin, order_);
+  rows.thick = subdivided(rows.thick, order_);
+  const int columns = node_columns(), interface = interface_row();
+  for (int i = 0; i < columns; ++i) {
     const double t = T(x_[i]), gamma = (t - T.min()) / (T.max() - T.min());
     std::vector<double> heights(rows.thin.size());
     for (std::size_t k = 0; k < heights.size(); ++k)
       heights[k] = ((1.0 - gamma) * rows.thin[k] + gamma * rows.thick[k]) * (height_ - t);
     place_column(i, t, heights);
   }
-  xw_.assign(std::size_t(n_white_) * nx_, 0.0);  // node rows 0 .. n_white - 1
-  for (int j = 0; j < n_white_; ++j)
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t node = std::size_t(j) * nx_ + i;
-      const double depth = y_[std::size_t(n_white_) * nx_ + i] - y_[node];
+  xw_.assign(std::size_t(interface) * columns, 0.0);  // node rows 0 .. interface - 1
+  for (int j = 0; j < interface; ++j)
+    for (int i = 0; i < columns; ++i) {
+      const std::size_t node = std::size_t(j) * columns + i;
+      const double depth = y_[std::size_t(interface) * columns + i] - y_[node];
       const double b = std::max(0.0, 1.0 - depth / rows.blend_depth);
-      xw_[node] = (1.0 - b) * (width_ * i / nx_) + b * x_[i];
+      xw_[node] = (1.0 - b) * (width_ * i / columns) + b * x_[i];
     }
 }
 
 std::array<double, 2> SlabMesh::node_position(std::int64_t node) const {
-  const bool blended = !xw_.empty() && node_row(node) < n_white_;
+  const bool blended = !xw_.empty() && node_row(node) < interface_row();
   return {blended ? xw_[std::size_t(node)] : x_[std::size_t(node_column(node))], y_[std::size_t(node)]};
 }
 
-std::array<std::int64_t, 4> SlabMesh::cell_nodes(std::int64_t cell) const {
+SlabMesh::CellNodes SlabMesh::cell_nodes(std::int64_t cell) const {
   const int i = int(cell % nx_), j = int(cell / nx_);
-  return {node_id(i, j), node_id(i + 1, j), node_id(i + 1, j + 1), node_id(i, j + 1)};
+  const ElementShape& s = shape();
+  CellNodes nodes;
+  nodes.count = s.nodes;
+  for (int a = 0; a < s.nodes; ++a)
+    nodes.id[std::size_t(a)] = node_id(order_ * i + s.lattice[a][0], order_ * j + s.lattice[a][1]);
+  return nodes;
 }
 
-std::array<double, 8> SlabMesh::cell_coords(std::int64_t cell) const {
+std::array<double, 2 * kMaxCellNodes> SlabMesh::cell_coords(std::int64_t cell) const {
+  const int i = int(cell % nx_);
+  const ElementShape& s = shape();
   const auto n = cell_nodes(cell);
-  std::array<double, 8> X{};
-  for (int a = 0; a < 4; ++a) {
+  std::array<double, 2 * kMaxCellNodes> X{};
+  for (int a = 0; a < s.nodes; ++a) {
     const auto p = node_position(n[a]);
-    const bool right = (a == 1 || a == 2);
-    const bool seam = right && n[a] % nx_ == 0;
+    const bool seam = order_ * i + s.lattice[a][0] == node_columns();
     X[2 * a] = seam ? p[0] + width_ : p[0];  // unwrapped across the seam
     X[2 * a + 1] = p[1];
   }
@@ -388,27 +406,51 @@ double SlabMesh::max_aspect_ratio(Region region) const {
   const int j0 = region == Region::Gray ? n_white_ : 0, j1 = region == Region::Gray ? ny() : n_white_;
   for (int j = j0; j < j1; ++j)
     for (int i = 0; i < nx_; ++i) {
-      const double dx = uniform_
-                            ? width_ / nx_
-                            : cell_coords(std::int64_t(j) * nx_ + i)[2] - cell_coords(std::int64_t(j) * nx_ + i)[0];
-      const double h = y_[std::size_t(j + 1) * nx_ + i] - y_[std::size_t(j) * nx_ + i];
+      const auto X = cell_coords(std::int64_t(j) * nx_ + i);  // corners 0, 1, 2, 3 counter-clockwise
+      const double dx = uniform_ ? width_ / nx_ : X[2] - X[0];
+      const double h = X[7] - X[1];
       if (h <= 0.0) throw std::logic_error("SlabMesh: non-positive cell height");
       worst = std::max(worst, std::max(h / dx, dx / h));
     }
   return worst;
 }
 
+namespace {
+
+// Whether the quadrilateral of corners (x, y)[0..3], counter-clockwise, has a corner whose two
+// edges turn clockwise.
+bool inverted_quad(const double (*c)[2]) {
+  for (int a = 0; a < 4; ++a) {
+    const int b = (a + 1) % 4, d = (a + 3) % 4;
+    const double cross = (c[b][0] - c[a][0]) * (c[d][1] - c[a][1]) - (c[b][1] - c[a][1]) * (c[d][0] - c[a][0]);
+    if (!(cross > 0.0)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::int64_t SlabMesh::inverted_cells() const {
   std::int64_t inverted = 0;
-  for (std::int64_t c = 0; c < num_cells(); ++c) {
-    const auto X = cell_coords(c);
+  const int p = order_, columns = node_columns();
+  const auto corner = [&](int I, int J, double* c) {
+    const auto q = node_position(node_id(I, J));
+    c[0] = I == columns ? q[0] + width_ : q[0];
+    c[1] = q[1];
+  };
+  for (std::int64_t cell = 0; cell < num_cells(); ++cell) {
+    const int i = int(cell % nx_), j = int(cell / nx_);
     bool bad = false;
-    for (int a = 0; a < 4; ++a) {
-      const int b = (a + 1) % 4, d = (a + 3) % 4;
-      const double cross =
-          (X[2 * b] - X[2 * a]) * (X[2 * d + 1] - X[2 * a + 1]) - (X[2 * b + 1] - X[2 * a + 1]) * (X[2 * d] - X[2 * a]);
-      bad = bad || !(cross > 0.0);
-    }
+    for (int b = 0; b < p && !bad; ++b)
+      for (int a = 0; a < p && !bad; ++a) {  // the lattice quadrilaterals of the cell
+        const int I = p * i + a, J = p * j + b;
+        double c[4][2];
+        corner(I, J, c[0]);
+        corner(I + 1, J, c[1]);
+        corner(I + 1, J + 1, c[2]);
+        corner(I, J + 1, c[3]);
+        bad = inverted_quad(c);
+      }
     inverted += bad ? 1 : 0;
   }
   return inverted;

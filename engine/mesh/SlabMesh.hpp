@@ -1,20 +1,27 @@
 // Structured, x-periodic quadrilateral mesh of the slab [0, L_b) x [0, H] (docs/physics.md, The body).
 //
-// Node (i, j), i = 0..nx-1 (periodic: column nx is column 0), j = 0..ny (row 0 is the clamped
-// bottom, row ny the free top), has global id j * nx + i. Cell (i, j), j = 0..ny-1, has id
-// j * nx + i and nodes (i, j), (i+1, j), (i+1, j+1), (i, j+1), counter-clockwise.
-// Row j_interface = n_white is the gray/white interface and lies on y = H - T(x): every cell is
-// wholly gray matter (j >= n_white) or wholly white matter. Each column has n_gray cells of height
-// T(x)/n_gray; the white matter below is graded geometrically with depth (ratio `grading`) from the
-// gray cell height, with cell heights bounded by max_aspect * (L_b / nx), then scaled per column to
-// fill the depth H - T(x). With mesh.columns = follow_thickness the columns stand closer where the
-// cortex is thinner (engine/mesh/ColumnPositions.hpp): every column has n_gray cells about as high
-// as it is wide; below the interface the columns blend back to uniform ones with depth, and the
-// white rows are a blend, by the local thickness, of those graded under the thinnest and under
-// the thickest cortex (SlabMesh.cpp, graded_rows).
+// Cells: cell (i, j), i = 0..nx-1 (periodic), j = 0..ny-1 (row 0 at the clamped bottom), has id
+// j * nx + i. Its nodes lie on a lattice of p = mesh.order lattice steps per cell: node (I, J),
+// I = 0..p nx - 1 (periodic: lattice column p nx is column 0), J = 0..p ny (row 0 the clamped
+// bottom, row p ny the free top), has global id J * (p nx) + I; cell (i, j) holds the nodes
+// (p i + a, p j + b), a, b = 0..p, in the order of engine/mesh/ElementShape.hpp (for p = 1:
+// (i, j), (i+1, j), (i+1, j+1), (i, j+1), counter-clockwise). The lattice of order p is placed
+// as the lattice of order 1 with every cell cut into p x p (its nodes on the columns and rows of
+// the finer mesh, so on the exact interface y = H - T(x) and the exact column lines).
+// Cell row j_interface = n_white (lattice row p n_white) is the gray/white interface and lies on
+// y = H - T(x): every cell is wholly gray matter (j >= n_white) or wholly white matter. Each
+// column has n_gray cells of height T(x)/n_gray; the white matter below is graded geometrically
+// with depth (ratio `grading`) from the gray cell height, with cell heights bounded by
+// max_aspect * (L_b / nx), then scaled per column to fill the depth H - T(x). With mesh.columns =
+// follow_thickness the columns stand closer where the cortex is thinner
+// (engine/mesh/ColumnPositions.hpp): every column has n_gray cells about as high as it is wide;
+// below the interface the columns blend back to uniform ones with depth, and the white rows are
+// a blend, by the local thickness, of those graded under the thinnest and under the thickest
+// cortex (SlabMesh.cpp, graded_rows).
 // mesh.cells_across = k is a self-similar family: the mesh above for one cell across the thinnest
 // cortex (the base map), every cell then cut into k x k (SlabMesh.cpp, refinement), so that the
-// mesh at 2k refines every cell of the mesh at k (docs/accuracy.md, Self-similar refinement).
+// mesh at 2k refines every cell of the mesh at k (docs/accuracy.md, Self-similar refinement); the
+// lattice of order 2 at k is that of order 1 at 2k.
 #pragma once
 
 #include <array>
@@ -23,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/mesh/ElementShape.hpp"
 #include "engine/scene/Scene.hpp"
 
 namespace gyrify {
@@ -38,8 +46,10 @@ struct MeshTooLarge : std::length_error {
   using std::length_error::length_error;
 };
 
-// The sizes of the scene's mesh, computed without building it; throws MeshTooLarge.
+// The sizes of the scene's mesh, computed without building it; throws MeshTooLarge. nx, n_gray,
+// n_white count cells; nodes and dofs those of the scene's element order.
 struct MeshSize {
+  int order = 1;
   int nx = 0, n_gray = 0, n_white = 0;
   std::int64_t cells = 0, nodes = 0, dofs = 0;
 };
@@ -50,39 +60,64 @@ class SlabMesh {
   // Builds the mesh for the scene's geometry and mesh settings.
   explicit SlabMesh(const Scene& scene);
 
+  // Cells along x and up, and of each layer.
   int nx() const { return nx_; }
   int ny() const { return n_white_ + n_gray_; }
   int n_gray() const { return n_gray_; }
   int n_white() const { return n_white_; }
-  std::int64_t num_nodes() const { return std::int64_t(nx_) * (ny() + 1); }
   std::int64_t num_cells() const { return std::int64_t(nx_) * ny(); }
+  // The element order p and the node lattice: p nx columns, p ny + 1 rows; the top (free
+  // surface) and the interface rows of nodes.
+  int order() const { return order_; }
+  const ElementShape& shape() const { return element_shape(order_); }
+  int node_columns() const { return order_ * nx_; }
+  int top_row() const { return order_ * ny(); }
+  int interface_row() const { return order_ * n_white_; }
+  std::int64_t num_nodes() const { return std::int64_t(node_columns()) * (top_row() + 1); }
   double width() const { return width_; }
-  // The narrowest column (L_b / nx for uniform columns).
+  // The narrowest column of cells (L_b / nx for uniform columns), and of nodes (that over p).
   double min_column_width() const { return min_width_; }
+  double min_node_spacing() const { return min_width_ / order_; }
   bool uniform_columns() const { return uniform_; }
   double height() const { return height_; }
 
-  std::int64_t node_id(int i, int j) const { return std::int64_t(j) * nx_ + ((i % nx_ + nx_) % nx_); }
-  int node_row(std::int64_t node) const { return int(node / nx_); }
-  int node_column(std::int64_t node) const { return int(node % nx_); }
+  // Node (I, J) of the lattice, I taken periodically.
+  std::int64_t node_id(int i, int j) const {
+    const int n = node_columns();
+    return std::int64_t(j) * n + ((i % n + n) % n);
+  }
+  int node_row(std::int64_t node) const { return int(node / node_columns()); }
+  int node_column(std::int64_t node) const { return int(node % node_columns()); }
   // Reference position of a node (x in [0, L_b)).
   std::array<double, 2> node_position(std::int64_t node) const;
 
-  std::array<std::int64_t, 4> cell_nodes(std::int64_t cell) const;
-  // Reference positions of the cell's nodes, unwrapped across the periodic seam (x may equal L_b).
-  std::array<double, 8> cell_coords(std::int64_t cell) const;
+  // The cell's nodes in the order of its ElementShape.
+  struct CellNodes {
+    std::array<std::int64_t, kMaxCellNodes> id{};
+    int count = 0;
+    std::int64_t operator[](int a) const { return id[std::size_t(a)]; }
+    const std::int64_t* begin() const { return id.data(); }
+    const std::int64_t* end() const { return id.data() + count; }
+  };
+  CellNodes cell_nodes(std::int64_t cell) const;
+  int nodes_per_cell() const { return shape().nodes; }
+  // Reference positions of the cell's nodes, unwrapped across the periodic seam (x may equal L_b),
+  // x_a, y_a for the first shape().nodes nodes.
+  std::array<double, 2 * kMaxCellNodes> cell_coords(std::int64_t cell) const;
   Region cell_region(std::int64_t cell) const { return (cell / nx_) >= n_white_ ? Region::Gray : Region::White; }
 
   // Largest height/width (or width/height) ratio over the cells of one layer. The white
   // matter's is bounded by mesh.max_aspect; the gray matter's follows from the gray cell count
   // (flat cells where the cortex is thinnest).
   double max_aspect_ratio(Region region) const;
-  // Cells with a corner whose two edges turn clockwise (a non-positive corner Jacobian): 0 for
+  // Cells with a corner whose two edges turn clockwise (a non-positive corner Jacobian) in any of
+  // the p x p lattice quadrilaterals they hold: 0 for
   // uniform columns, and for following columns since their rows and leans are limited (down to
   // periods of 2 T0 at A = 0.95 T0; docs/accuracy.md, Steep cortices on following columns).
   std::int64_t inverted_cells() const;
 
  private:
+  int order_ = 1;
   int nx_ = 0;
   int n_gray_ = 0;
   int n_white_ = 0;
@@ -94,9 +129,10 @@ class SlabMesh {
 
   bool uniform_ = true;
   double min_width_ = 0.0;
-  std::vector<double> x_;   // x_[i]: position of column i at the interface and above, i = 0..nx (x_[nx] = L_b)
-  std::vector<double> xw_;  // graded columns: xw_[j * nx + i], x of the white node (i, j), j < n_white
-  std::vector<double> y_;   // y_[j * nx + i]: height of node (i, j)
+  // On the node lattice (I, J), I < p nx:
+  std::vector<double> x_;   // x_[I]: position of lattice column I at the interface and above, I = 0..p nx
+  std::vector<double> xw_;  // graded columns: xw_[node], x of a white node (below the interface row)
+  std::vector<double> y_;   // y_[node]: height of the node
 };
 
 // Vertical layout of uniform columns: the same in every column, scaled to its depth.

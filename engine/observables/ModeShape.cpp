@@ -18,7 +18,7 @@ void check_size(const SlabMesh& mesh, const std::vector<double>& mode) {
 }
 
 double top_uy(const SlabMesh& mesh, const std::vector<double>& mode, int i) {
-  return mode[2 * std::size_t(mesh.node_id(i, mesh.ny())) + 1];
+  return mode[2 * std::size_t(mesh.node_id(i, mesh.top_row())) + 1];
 }
 
 }  // namespace
@@ -26,11 +26,11 @@ double top_uy(const SlabMesh& mesh, const std::vector<double>& mode, int i) {
 void normalise_mode(const SlabMesh& mesh, std::vector<double>& mode) {
   check_size(mesh, mode);
   double largest = 0.0;
-  for (int i = 0; i < mesh.nx(); ++i) largest = std::max(largest, std::abs(top_uy(mesh, mode, i)));
+  for (int i = 0; i < mesh.node_columns(); ++i) largest = std::max(largest, std::abs(top_uy(mesh, mode, i)));
   if (!(largest > 0.0) || !std::isfinite(largest))
     throw std::invalid_argument("the mode does not move the top surface");
   double crest = 0.0;  // v_y at the first (in x) top node of the largest |v_y|
-  for (int i = 0; i < mesh.nx() && crest == 0.0; ++i) {
+  for (int i = 0; i < mesh.node_columns() && crest == 0.0; ++i) {
     const double v = top_uy(mesh, mode, i);
     if (std::abs(v) >= (1.0 - kTie) * largest) crest = v;
   }
@@ -41,9 +41,9 @@ ModeWavelength mode_wavelength(const SlabMesh& mesh, const std::vector<double>& 
   check_size(mesh, mode);
   SurfaceGeometry g;  // the reference surface: only the spectrum of v_y is asked for
   g.width = mesh.width();
-  for (int i = 0; i < mesh.nx(); ++i) {
-    const auto top = mesh.node_position(mesh.node_id(i, mesh.ny()));
-    const auto interface = mesh.node_position(mesh.node_id(i, mesh.n_white()));
+  for (int i = 0; i < mesh.node_columns(); ++i) {
+    const auto top = mesh.node_position(mesh.node_id(i, mesh.top_row()));
+    const auto interface = mesh.node_position(mesh.node_id(i, mesh.interface_row()));
     g.X.push_back(top[0]);
     g.top.insert(g.top.end(), {top[0], top[1]});
     g.interface.insert(g.interface.end(), {interface[0], interface[1]});

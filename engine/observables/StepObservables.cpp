@@ -10,8 +10,8 @@ namespace gyrify {
 
 std::vector<std::int64_t> surface_nodes(const SlabMesh& mesh) {
   std::vector<std::int64_t> nodes;
-  for (int row : {mesh.ny(), mesh.n_white()})
-    for (int i = 0; i < mesh.nx(); ++i) nodes.push_back(mesh.node_id(i, row));
+  for (int row : {mesh.top_row(), mesh.interface_row()})
+    for (int i = 0; i < mesh.node_columns(); ++i) nodes.push_back(mesh.node_id(i, row));
   return nodes;
 }
 
@@ -24,7 +24,7 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
   g.width = mesh.width();
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const auto p = mesh.node_position(nodes[k]);
-    const bool top = k < std::size_t(mesh.nx());
+    const bool top = k < std::size_t(mesh.node_columns());
     auto& out = top ? g.top : g.interface;
     out.insert(out.end(), {p[0] + u_surface[2 * k], p[1] + u_surface[2 * k + 1]});
     if (top) {
@@ -34,10 +34,10 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
   }
   // A fold is a sulcus at least a quarter of the mean (reference) cortical thickness deep.
   double thickness = 0.0;
-  for (int i = 0; i < mesh.nx(); ++i)
-    thickness +=
-        mesh.node_position(mesh.node_id(i, mesh.ny()))[1] - mesh.node_position(mesh.node_id(i, mesh.n_white()))[1];
-  g.fold_depth = 0.25 * thickness / mesh.nx();
+  for (int i = 0; i < mesh.node_columns(); ++i)
+    thickness += mesh.node_position(mesh.node_id(i, mesh.top_row()))[1] -
+                 mesh.node_position(mesh.node_id(i, mesh.interface_row()))[1];
+  g.fold_depth = 0.25 * thickness / mesh.node_columns();
   SurfaceSelection what;
   what.contour_length = spec.wants("contour_length");
   what.curvature = spec.wants("curvature");

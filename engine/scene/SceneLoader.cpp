@@ -106,7 +106,6 @@ std::vector<Key> keys_of(Scene& s) {
   LayerMaterial& wm = s.materials.white;
   GrowthSpec& gr = s.growth;
   NoiseSpec& no = s.effects.noise;
-  ContactSpec& co = s.effects.contact;
   NewtonSpec& nw = s.solver.newton;
   LinearSpec& li = s.solver.linear;
   MultigridSpec& mg = s.solver.multigrid;
@@ -124,6 +123,7 @@ std::vector<Key> keys_of(Scene& s) {
       {"mesh.grading", &m.grading, closed(1, 2), {}},
       {"mesh.max_aspect", &m.max_aspect, closed(1, 100), {}},
       {"mesh.columns", &m.columns, {}, {"uniform", "follow_thickness"}},
+      {"mesh.order", &m.order, closed(1, 2), {}},
       {"materials.gray.E", &gm.E, above(0), {}},
       {"materials.gray.nu", &gm.nu, closed_open(0, 0.5), {}},
       {"materials.gray.law", &gm.law, {}, law_names},
@@ -146,9 +146,9 @@ std::vector<Key> keys_of(Scene& s) {
       {"effects.noise.min_wavelength", &no.min_wavelength, above(0), {}},
       {"effects.noise.seed", &no.seed, {}, {}},
       {"effects.noise.redraw_each_step", &no.redraw_each_step, {}, {}},
-      {"effects.contact.enabled", &co.enabled, {}, {}},
-      {"effects.contact.distance", &co.distance, open_open(0, 1), {}},
-      {"effects.contact.stiffness", &co.stiffness, above(0), {}},
+      {"effects.contact.enabled", &s.effects.contact.enabled, {}, {}},
+      {"effects.contact.distance", &s.effects.contact.distance, open_open(0, 1), {}},
+      {"effects.contact.stiffness", &s.effects.contact.stiffness, above(0), {}},
       {"solver.newton.abs_tolerance", &nw.abs_tolerance, above(0), {}},
       {"solver.newton.rel_tolerance", &nw.rel_tolerance, above(0), {}},
       {"solver.newton.max_iterations", &nw.max_iterations, at_least(1), {}},

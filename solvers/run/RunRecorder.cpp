@@ -21,6 +21,7 @@ namespace {
 
 MeshArrays mesh_arrays(const SlabMesh& mesh) {
   MeshArrays m;
+  m.nodes_per_cell = mesh.nodes_per_cell();
   m.nodes.reserve(std::size_t(2 * mesh.num_nodes()));
   for (std::int64_t n = 0; n < mesh.num_nodes(); ++n) {
     const auto p = mesh.node_position(n);

@@ -143,9 +143,9 @@ TEST(StressFields, EachCellHoldsItsOwnStressOnTwoRanks) {
       const bool is_gray = mesh.cell_region(c) == Region::Gray;
       CellVector ue{};
       const auto nodes = mesh.cell_nodes(c);
-      for (int a = 0; a < 4; ++a)
+      for (int a = 0; a < nodes.count; ++a)
         for (int i = 0; i < 2; ++i) ue[2 * a + i] = u[2 * std::size_t(nodes[a]) + i];
-      const CellStress s = cell_stress(mesh.cell_coords(c), ue, is_gray ? gray : white,
+      const CellStress s = cell_stress(mesh.shape(), mesh.cell_coords(c), ue, is_gray ? gray : white,
                                        CellGrowth{kStudyGrowth, is_gray ? Layer::gray : Layer::white, thetas[k]});
       const CauchyStress& sigma = s.cauchy;
       const std::vector<double> want = {sigma.sigma[0],   sigma.sigma[3],    sigma.sigma[1], sigma.sigma_zz,

@@ -85,11 +85,11 @@ TEST(LawRegistry, TheKernelEvaluatesARegisteredLaw) {
   const CellVector u = {0.01, -0.02, 0.03, 0.0, -0.01, 0.02, 0.0, 0.01};
   QuadElementResult a, b;
   const unsigned all = kEnergy | kResidual | kTangent;
-  evaluate_quad(X, u, *law, CellGrowth{growth, Layer::gray, 1.3}, all, a);
-  evaluate_quad(X, u, *plain, CellGrowth{growth, Layer::gray, 1.3}, all, b);
+  evaluate_quad(element_shape(1), X, u, *law, CellGrowth{growth, Layer::gray, 1.3}, all, a);
+  evaluate_quad(element_shape(1), X, u, *plain, CellGrowth{growth, Layer::gray, 1.3}, all, b);
   EXPECT_NEAR(a.energy, 2.5 * b.energy, 1e-14 * a.energy);
   for (int i = 0; i < 8; ++i) EXPECT_NEAR(a.residual[i], 2.5 * b.residual[i], 1e-14 * std::fabs(a.energy) + 1e-15);
-  for (int i = 0; i < 64; ++i) EXPECT_NEAR(a.tangent[i], 2.5 * b.tangent[i], 1e-13);
+  for (std::size_t i = 0; i < a.tangent.size(); ++i) EXPECT_NEAR(a.tangent[i], 2.5 * b.tangent[i], 1e-13);
 }
 
 TEST(LawRegistry, AnUnknownLawIsRefusedWithTheListOfLaws) {

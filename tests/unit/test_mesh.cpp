@@ -18,7 +18,7 @@ Scene uneven_scene(int level) {
   s.mesh.level = level;
   return s;
 }
-double signed_area(const std::array<double, 8>& X) {
+double signed_area(const std::array<double, 2 * kMaxCellNodes>& X) {  // of the corners
   double a = 0.0;
   for (int k = 0; k < 4; ++k) {
     const int l = (k + 1) % 4;
@@ -208,6 +208,48 @@ TEST(SlabMesh, CellsAcrossRefinesByCuttingEveryCell) {
                  c = fine.node_position(fine.node_id(2, 0));
       EXPECT_NEAR(b[0] - a[0], c[0] - b[0], 1e-12 + 0.01 * (c[0] - a[0]));
     }
+}
+
+// The node lattice of order 2 at k is that of order 1 at 2k, node for node, for both kinds of
+// columns on an uneven cortex: its mid-edge and centre nodes lie on the exact interface and
+// column lines. Each cell holds the 9 lattice nodes of its 2 x 2 block, in the shape's order.
+TEST(SlabMesh, OrderTwoLatticeIsTheOrderOneMeshCutTwice) {
+  for (const char* columns : {"uniform", "follow_thickness"}) {
+    Scene s = uneven_scene(20);
+    s.mesh.columns = columns;
+    s.mesh.cells_across = 4;
+    const SlabMesh fine(s);
+    s.mesh.cells_across = 2;
+    s.mesh.order = 2;
+    const SlabMesh q2(s);
+    ASSERT_EQ(q2.node_columns(), fine.nx()) << columns;
+    ASSERT_EQ(q2.top_row(), fine.ny());
+    ASSERT_EQ(q2.interface_row(), fine.n_white());
+    ASSERT_EQ(q2.num_nodes(), fine.num_nodes());
+    EXPECT_EQ(q2.num_cells() * 4, fine.num_cells());
+    double apart = 0.0;
+    for (std::int64_t n = 0; n < q2.num_nodes(); ++n) {
+      const auto p = q2.node_position(n), q = fine.node_position(n);
+      apart = std::max({apart, std::abs(p[0] - q[0]), std::abs(p[1] - q[1])});
+    }
+    EXPECT_LT(apart, 1e-12) << columns;
+    const ElementShape& shape = q2.shape();
+    ASSERT_EQ(q2.nodes_per_cell(), 9);
+    for (std::int64_t c : {std::int64_t(0), std::int64_t(q2.nx() - 1), q2.num_cells() - 1}) {
+      const auto nodes = q2.cell_nodes(c);
+      const auto X = q2.cell_coords(c);
+      const int i = int(c % q2.nx()), j = int(c / q2.nx());
+      for (int a = 0; a < 9; ++a) {
+        EXPECT_EQ(nodes[a], q2.node_id(2 * i + shape.lattice[a][0], 2 * j + shape.lattice[a][1]));
+        const auto p = q2.node_position(nodes[a]);
+        const bool seam = 2 * i + shape.lattice[a][0] == q2.node_columns();
+        EXPECT_EQ(X[2 * a], seam ? p[0] + q2.width() : p[0]);
+      }
+      EXPECT_GT(signed_area(X), 0.0);
+    }
+    EXPECT_EQ(q2.inverted_cells(), 0) << columns;
+    EXPECT_EQ(mesh_problem(q2), "");
+  }
 }
 
 // The smallest corner sine of the mesh's cells (1 for rectangles, <= 0 for an inverted cell).

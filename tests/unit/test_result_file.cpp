@@ -394,7 +394,7 @@ TEST_F(ResultFileTest, ErrorsNameTheFileAndOperation) {
 
 TEST(XdmfIndex, ReferencesEveryStoredStepOfTheResultFile) {
   using namespace gyrify;
-  const XdmfLayout layout{"run.h5", 6, 2, {1.0, 1.5}};
+  const XdmfLayout layout{"run.h5", 6, 2, 4, {1.0, 1.5}};
   const std::string x = xdmf_text(layout);
   auto count = [&](const std::string& what) {
     std::size_t n = 0;
