@@ -24,6 +24,9 @@ constexpr double kKiB = 1024.0, kMiB = kKiB * kKiB;
 constexpr double kFootprint = 90.0 * kMiB;
 constexpr double kKrylovPerUnknown = 2.2 * kKiB;
 double direct_per_unknown(double n) { return std::max(2.6, 0.2 * std::log2(std::max(n, 2.0)) - 1.3) * kKiB; }
+// Biquadratic cells couple more nodes per row (on average 32 matrix columns per node against 18):
+// at equal unknowns their runs peaked 1.05x (33k) and 1.10x (130k) above the bilinear ones'.
+constexpr double kOrderTwo = 1.1;
 // On more than one rank the largest process holds more than its share (MUMPS' host; 1.17x
 // measured at 205k unknowns on 2 ranks).
 constexpr double kImbalance = 1.2;
@@ -62,7 +65,8 @@ MemoryEstimate estimate_memory(const Scene& scene, const MeshSize& size, int ran
   MemoryEstimate e;
   const double n = double(size.dofs);
   e.route = linear_method(scene, size.dofs);
-  const double per_unknown = e.route == "direct" ? direct_per_unknown(n) : kKrylovPerUnknown;
+  const double per_unknown =
+      (e.route == "direct" ? direct_per_unknown(n) : kKrylovPerUnknown) * (size.order == 2 ? kOrderTwo : 1.0);
   const double share = ranks > 1 ? kImbalance / ranks : 1.0;
   e.bytes_per_process = kFootprint + n * per_unknown * share;
   return e;

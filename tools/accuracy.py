@@ -37,8 +37,10 @@ predicted error and time, and the --set line for gyrify run; --model reuses a st
 models and runs nothing: for SCENE, if given (a scene of the same class), with its own cell
 counts (the mesh error depends on the cells across the thinnest cortex alone, by scale
 invariance, so the mesh term carries over; docs/accuracy.md shows how far that holds). Several
---model make a class model: at every (k, step) it predicts the largest error and the longest
-time of its members.
+--model of one element order make a class model: at every (k, step) it predicts the largest
+error and the longest time of its members. A model knows the element order (mesh.order) its
+study ran at (--set mesh.order=2 for the biquadratic elements): given models of both orders,
+--target picks the cheapest (order, k, step) that meets every target.
 
 Quantities: theta_c, theta_bifurcation, wavelength, thickness_ratio, folds (docs/phase_map.md).
 Exit status: 0, or 1 when no setting is predicted to meet the targets.
@@ -168,7 +170,7 @@ def checked_scene(args, *extra):
 def scene_values(args):
     """The scene's own values (with --set) of the varied settings."""
     scene = checked_scene(args)[0]
-    return {name: lookup(scene, key) for name, key in SETTING_KEYS.items()}
+    return dict({name: lookup(scene, key) for name, key in SETTING_KEYS.items()}, order=lookup(scene, "mesh.order"))
 
 
 def candidates(models):
@@ -279,7 +281,7 @@ def fit_model(rows, mesh_ref, step_ref, at_cells, defaults):
         r["step"] == defaults["step"] for r in steps) else steps[-1]
     # --target chooses among the measured increments only: beyond them the step term does not hold
     # (at 0.04 a homogeneous cortex passes its snap within one step; theta_c moved by up to 0.02).
-    model = {"at_cells": at_cells, "base_step": base["step"], "steps": sorted(r["step"] for r in steps), "quantities": {},
+    model = {"order": int(defaults["order"]), "at_cells": at_cells, "base_step": base["step"], "steps": sorted(r["step"] for r in steps), "quantities": {},
              "study_k": [r["k"] for r in mesh], "cells_of": {str(r["k"]): r["cells"] for r in mesh},
              "cost": {"wall": base["wall_s"], "cells": base["cells"], "step": base["step"],
                       "cells_exponent": (power_fit([r["cells"] for r in mesh[-3:]], [r["wall_s"] for r in mesh[-3:]])
@@ -329,14 +331,22 @@ def predict_class(models, k, step):
     return ({q: max(p[0][q] for p in predictions) for q in predictions[0][0]}, max(p[1] for p in predictions))
 
 
+def element_order(model):
+    return model.get("order", 1)  # models of studies before mesh.order ran at order 1
+
+
 def choose(models, targets):
+    """The cheapest (order, k, step, errors, wall) predicted to meet the targets, each order's
+    models making one class."""
     best = None
-    steps = sorted(set.intersection(*(set(m["steps"]) for m in models)))
-    for k in candidates(models):
-        for step in steps:
-            errors, wall = predict_class(models, k, step)
-            if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[3]):
-                best = (k, step, errors, wall)
+    for order in sorted({element_order(m) for m in models}):
+        group = [m for m in models if element_order(m) == order]
+        steps = sorted(set.intersection(*(set(m["steps"]) for m in group)))
+        for k in candidates(group):
+            for step in steps:
+                errors, wall = predict_class(group, k, step)
+                if all(errors[q] <= t for q, t in targets.items()) and (best is None or wall < best[4]):
+                    best = (order, k, step, errors, wall)
     return best
 
 
@@ -346,13 +356,15 @@ def print_choice(models, targets):
     if best is None:
         print(f"no setting up to twice the study's finest mesh is predicted to give {wanted}")
         return 1
-    k, step, errors, wall = best
-    print(f"cheapest settings predicted to give {wanted}: mesh.cells_across {k}, growth.step {step:g}")
+    order, k, step, errors, wall = best
+    print(f"cheapest settings predicted to give {wanted}: mesh.order {order}, mesh.cells_across {k}, "
+          f"growth.step {step:g}")
     for q in targets:
         print(f"  {q}: predicted error {errors[q]:.3g} (target {targets[q]:g})")
     print(f"  predicted wall time: {wall:.3g} s on 1 rank")
     perturbation = " ".join(f"--set {key}={value}" for key, value in study_perturbation().items())
-    print(f"  {perturbation} --set mesh.cells_x=0 --set mesh.cells_across={k} --set growth.step={step:g}")
+    print(f"  {perturbation} --set mesh.order={order} --set mesh.cells_x=0 --set mesh.cells_across={k} "
+          f"--set growth.step={step:g}")
     return 0
 
 

@@ -72,7 +72,7 @@ DofMap::DofMap(const SlabMesh& mesh, const RCP<const Comm>& comm)
   std::vector<GO> owned_nodes, owned_dofs;
   for (std::int64_t n = mesh.node_columns(); n < mesh.num_nodes(); ++n)
     if (node_owner_[std::size_t(n)] == rank) {
-      owned_nodes.push_back(GO(n - mesh.nx()));
+      owned_nodes.push_back(GO(n - mesh.node_columns()));
       owned_dofs.push_back(dof(n, 0));
       owned_dofs.push_back(dof(n, 1));
     }

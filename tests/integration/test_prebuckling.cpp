@@ -53,8 +53,9 @@ double thickness_stretch(const LayerLaw& law, double g, double g_y) {
 
 void expect_exact_uniform_thickening(const std::string& linear_method,
                                      const LayerMaterial& gray = Scene{}.materials.gray, double across_ratio = 0.0,
-                                     double white_fraction = 0.0) {
+                                     double white_fraction = 0.0, int order = 1) {
   Scene scene;
+  scene.mesh.order = order;
   scene.materials.gray = gray;
   scene.growth.across_ratio = across_ratio;
   scene.growth.white_fraction = white_fraction;
@@ -93,7 +94,7 @@ void expect_exact_uniform_thickening(const std::string& linear_method,
   double worst_ux = 0.0, worst_wm = 0.0, worst_gm = 0.0;
   for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
     const GO g = map.getGlobalElement(k);
-    const auto p = mesh.node_position(g / 2 + mesh.nx());
+    const auto p = mesh.node_position(g / 2 + mesh.node_columns());
     if (g % 2 == 0) {
       worst_ux = std::max(worst_ux, std::abs(data[k]));
     } else if (p[1] <= interface_y + 1e-12) {
@@ -132,4 +133,15 @@ TEST(PreBuckling, MooneyRivlinCortexMatchesItsExactUniformThickening) {
 // Another growth: across the cortex at half the tangential rate, the white matter at 30 % of the gray's.
 TEST(PreBuckling, GrowthAcrossTheCortexAndOfTheWhiteMatterMatchExactThickening) {
   expect_exact_uniform_thickening("direct", Scene{}.materials.gray, 0.5, 0.3);
+}
+
+// The biquadratic elements hold the same exact states (piecewise linear in y: in their space),
+// on both linear routes, another law and another growth.
+TEST(PreBuckling, BiquadraticElementsMatchTheExactUniformThickening) {
+  expect_exact_uniform_thickening("gmres", Scene{}.materials.gray, 0.0, 0.0, 2);
+  expect_exact_uniform_thickening("direct", Scene{}.materials.gray, 0.0, 0.0, 2);
+  LayerMaterial gray = Scene{}.materials.gray;
+  gray.law = "mooney_rivlin";
+  gray.parameters["mooney_rivlin"]["i2_fraction"] = 0.8;
+  expect_exact_uniform_thickening("direct", gray, 0.5, 0.3, 2);
 }

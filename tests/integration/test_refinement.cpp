@@ -65,3 +65,35 @@ TEST(Refinement, ThetaBifurcationConvergesAtSecondOrderToTheBilayerValue) {
   EXPECT_NEAR(extrapolated, exact, 5e-5);  // measured 1.4e-5 apart
   for (int i = 0; i < 3; ++i) EXPECT_GT(theta[i], exact);  // from above, the bilinear cells too stiff
 }
+
+// The biquadratic elements converge at order 4 (the energy error h^(2p), p = 2): at 2, 3 and 4
+// cells across, from above, and within 2e-5 of the bilayer value already at 4 (the bilinear
+// cells are 0.0087 off there; docs/accuracy.md, Element order). The bracket is narrowed to 1e-7 so
+// that it does not blur the differences of 4e-5 the order is read from.
+TEST(Refinement, BiquadraticThetaBifurcationConvergesAtFourthOrder) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
+  const int cells[3] = {2, 3, 4};
+  double h[3], theta[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::string out = "box_q2_" + std::to_string(cells[i]) + ".h5";
+    const ProcessResult r = run(
+        "run " + scene + " --set mesh.order=2 --set observables.bifurcation_tolerance=1e-7 --set mesh.cells_across=" +
+        std::to_string(cells[i]) + " -o " + out + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const gyrify::ResultReader f((work_dir() / out).string());
+    h[i] = 0.25 / cells[i];
+    theta[i] = f.numeric_attribute("theta_bifurcation");
+    EXPECT_EQ(f.numeric_attribute("theta_bifurcation_wavelength"), 1.5) << "the box's n = 4 mode";
+  }
+  const gyrify::BilayerModel box;
+  const auto admitted = gyrify::bilayer_admitted_modes(box, gyrify::bilayer_critical_wave(box), 2);
+  ASSERT_EQ(admitted.front().n, 4);
+  const double exact = admitted.front().theta_b;
+  const double p = observed_order(h, theta);
+  std::printf("order 2: theta_bifurcation %.8f %.8f %.8f at 2, 3, 4 cells across: order %.4f, bilayer %.8f\n", theta[0],
+              theta[1], theta[2], p, exact);
+  EXPECT_GT(p, 3.5);
+  EXPECT_LT(p, 4.6);
+  EXPECT_LT(theta[2] - exact, 3e-5);
+  for (int i = 0; i < 3; ++i) EXPECT_GT(theta[i], exact);
+}

@@ -3,7 +3,9 @@
 // tolerance, nothing NaN or Inf, det F > 0 at every quadrature point, every Newton iterate of a
 // line-search solve lowering ||R|| (the merit its backtracking works on), and with contact on
 // no self-intersection of the top surface (the independent segment check of
-// engine/observables/SelfIntersection). Cases that must end otherwise say so below.
+// engine/observables/SelfIntersection). Cases that must end otherwise say so below. Every case
+// runs with each element order (mesh.order 1 and 2): the same cells, and for order 2 the
+// biquadratic elements on them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <tuple>
 
 #include "engine/io/ResultFile.hpp"
 #include "tests/integration/GyrifyProcess.hpp"
@@ -31,15 +34,23 @@ struct HardCase {
 // gtest prints a parameter with this (ctest's test list too).
 void PrintTo(const HardCase& c, std::ostream* os) { *os << c.name; }
 
-class HardCases : public ::testing::TestWithParam<HardCase> {};
+using OrderedCase = std::tuple<HardCase, int>;  // the case, mesh.order
+
+std::string case_name(const HardCase& c, int order) {
+  return std::string(c.name) + (order == 1 ? "" : "_order" + std::to_string(order));
+}
+
+class HardCases : public ::testing::TestWithParam<OrderedCase> {};
 
 TEST_P(HardCases, StayNumericallyStable) {
-  const HardCase& c = GetParam();
+  const HardCase& c = std::get<0>(GetParam());
+  const int order = std::get<1>(GetParam());
   const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/stability/" + c.name + ".yaml";
-  const std::string out = std::string(c.name) + ".h5";
-  const ProcessResult r = run("run " + scene + " -o " + out + " --quiet");
+  const std::string name = case_name(c, order), out = name + ".h5";
+  const ProcessResult r =
+      run("run " + scene + " -o " + out + " --set mesh.order=" + std::to_string(order) + " --quiet");
   const ResultReader f((work_dir() / out).string());
-  print_summary(c.name, f);
+  print_summary(name.c_str(), f);
   if (c.converges) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     ASSERT_EQ(f.status(), "converged");
@@ -70,19 +81,25 @@ TEST_P(HardCases, StayNumericallyStable) {
   }
 }
 
-std::string case_name(const ::testing::TestParamInfo<HardCase>& info) { return info.param.name; }
+std::string test_name(const ::testing::TestParamInfo<OrderedCase>& info) {
+  return case_name(std::get<0>(info.param), std::get<1>(info.param));
+}
 
 }  // namespace
 
 #ifdef GYRIFY_SLOW_CASES
-INSTANTIATE_TEST_SUITE_P(Slow, HardCases, ::testing::Values(HardCase{"thin_uneven"}, HardCase{"deep_sulci"}),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(Slow, HardCases,
+                         ::testing::Combine(::testing::Values(HardCase{"thin_uneven"}, HardCase{"deep_sulci"}),
+                                            ::testing::Values(1, 2)),
+                         test_name);
 #else
-INSTANTIATE_TEST_SUITE_P(Stability, HardCases,
-                         ::testing::Values(HardCase{"contact_on"}, HardCase{"contact_off", true, true},
-                                           HardCase{"deep_sulci_contact_off", true, true},
-                                           HardCase{"impossible_tolerance", false}, HardCase{"coarsest_mesh"},
-                                           HardCase{"perfect_bifurcation", true, false, true},
-                                           HardCase{"stiffness_ratio_1"}, HardCase{"stiffness_ratio_10"}),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(
+    Stability, HardCases,
+    ::testing::Combine(::testing::Values(HardCase{"contact_on"}, HardCase{"contact_off", true, true},
+                                         HardCase{"deep_sulci_contact_off", true, true},
+                                         HardCase{"impossible_tolerance", false}, HardCase{"coarsest_mesh"},
+                                         HardCase{"perfect_bifurcation", true, false, true},
+                                         HardCase{"stiffness_ratio_1"}, HardCase{"stiffness_ratio_10"}),
+                       ::testing::Values(1, 2)),
+    test_name);
 #endif

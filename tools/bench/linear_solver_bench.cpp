@@ -302,7 +302,7 @@ bool read_state(const std::string& path, const SlabMesh& mesh, const DofMap& dof
   const Map& owned = *dofs.owned_map();
   for (LO k = 0; k < LO(owned.getNodeNumElements()); ++k) {
     const GO g = owned.getGlobalElement(k);
-    const std::int64_t node = g / 2 + mesh.nx();
+    const std::int64_t node = g / 2 + mesh.node_columns();
     u.replaceLocalValue(k, full[std::size_t(2 * node + g % 2)]);
   }
   return true;
@@ -403,7 +403,7 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
 // Displacement at reference point (x, y) of a field given on every node of `m` (bilinear in the
 // cell containing the point; cells have vertical sides, so the inverse map is explicit).
 std::array<double, 2> sample(const SlabMesh& m, const std::vector<double>& full, double x, double y) {
-  const int nx = m.nx(), ny = m.ny();
+  const int nx = m.node_columns(), ny = m.top_row();  // the node lattice, as bilinear sub-cells
   const double s = x / (m.width() / nx);
   int i = int(std::floor(s));
   const double xi = std::clamp(s - i, 0.0, 1.0);
@@ -475,7 +475,7 @@ double grown_state(const Options& o, const Scene& scene, const SlabMesh& mesh, c
     const Map& owned = *dofs.owned_map();
     for (LO k = 0; k < LO(owned.getNodeNumElements()); ++k) {
       const GO g = owned.getGlobalElement(k);
-      const auto p = mesh.node_position(g / 2 + mesh.nx());
+      const auto p = mesh.node_position(g / 2 + mesh.node_columns());
       u.replaceLocalValue(k, sample(smesh, source, p[0], p[1])[std::size_t(g % 2)]);
     }
   }
@@ -529,7 +529,7 @@ RCP<MultiVector> current_rigid_modes(const Assembler& assembler, const Vector& u
   const double xc = 0.5 * mesh.width(), yc = 0.5 * mesh.height();
   for (LO k = 0; k + 1 < LO(owned.getNodeNumElements()); k += 2) {
     const GO g = owned.getGlobalElement(k);  // the x DOF; k + 1 is the y DOF of the same node
-    const auto p = mesh.node_position(g / 2 + mesh.nx());
+    const auto p = mesh.node_position(g / 2 + mesh.node_columns());
     const double x = p[0] + ud[std::size_t(k)] - xc, y = p[1] + ud[std::size_t(k) + 1] - yc;
     Z->replaceLocalValue(k, 0, 1.0);
     Z->replaceLocalValue(k + 1, 1, 1.0);
