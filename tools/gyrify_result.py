@@ -396,7 +396,7 @@ class Result:
         return self.file[dataset.field_displacement][k]
 
     def mesh(self):
-        """(nodes [n][2], cells [m][4], region [m])."""
+        """(nodes [n][2], cells [m][4] or [m][9] (mesh.order 2), region [m])."""
         f = self.file
         return f[dataset.mesh_nodes][()], f[dataset.mesh_cells][()], f[dataset.mesh_region][()]
 

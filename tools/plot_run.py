@@ -39,10 +39,13 @@ def slab_width(f):
 
 
 def deformed_cells(f, index):
-    """Deformed cell polygons [n_cells][4][2] of stored field `index`, cells across the seam
-    unwrapped, and the region of each cell."""
+    """Deformed cell polygons [n_cells][m][2] of stored field `index`, cells across the seam
+    unwrapped, and the region of each cell: the 4 corners of a bilinear cell, the 8 boundary
+    nodes in turn of a biquadratic one (mesh.order 2: corners, then mid-edges, then the centre)."""
     X = f[gr.dataset.mesh_nodes][:]
     cells = f[gr.dataset.mesh_cells][:]
+    if cells.shape[1] == 9:
+        cells = cells[:, [0, 4, 1, 5, 2, 6, 3, 7]]
     width = slab_width(f)
     polys = (X + f[gr.dataset.field_displacement][index])[cells]
     ref = X[cells][:, :, 0]

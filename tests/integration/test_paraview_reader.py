@@ -4,7 +4,8 @@ result in ParaView), headless, as a user's ParaView 5.11 (Debian's python3-parav
 
   pvpython test_paraview_reader.py GYRIFY WORKDIR
 
-Runs the quickstart scene at level 10 to theta = 2.5 (folded, fields every 10 steps), opens
+Runs the quickstart scene at level 10 to theta = 2.5 (folded, fields every 10 steps), and with
+biquadratic cells (mesh.order 2, XDMF Quadrilateral_9, VTK's biquadratic quad) at level 8, opens
 OUT.xdmf with OpenDataFile (whatever reader ParaView picks for .xdmf), steps through every stored
 time and checks against the HDF5 file read independently with h5py: the reader is Xdmf3ReaderS;
 every time step is there; each has the mesh's cell count, the seam's extra nodes, the bounds of
@@ -81,9 +82,18 @@ def stress_matches(grid, f, k, theta, region):
 def main():
     gyrify, work = sys.argv[1], sys.argv[2]
     os.makedirs(work, exist_ok=True)
-    h5, xdmf = os.path.join(work, "folded.h5"), os.path.join(work, "folded.xdmf")
+    check_folded(gyrify, work, 1, 10)
+    check_folded(gyrify, work, 2, 8)  # biquadratic cells (Quadrilateral_9): 4x the nodes of order 1 at level 8
+    check_mode(gyrify, work)
+    return 1 if failures else 0
+
+
+def check_folded(gyrify, work, order, level):
+    """The folded quickstart scene of element order `order` as ParaView reads it."""
+    h5, xdmf = os.path.join(work, f"folded{order}.h5"), os.path.join(work, f"folded{order}.xdmf")
     subprocess.run([gyrify, "run", os.path.join(REPO, "configs/scenes/quickstart.yaml"), "-o", h5, "--quiet",
-                    "--set", "mesh.level=10", "--set", "output.fields_every=10"], check=True)
+                    "--set", f"mesh.level={level}", "--set", f"mesh.order={order}", "--set", "output.fields_every=10"],
+                   check=True)
     reader = OpenDataFile(os.path.abspath(xdmf))
     check(reader is not None and reader.GetXMLName() == "Xdmf3ReaderS",
           f"ParaView's default reader for .xdmf: {reader.GetXMLName() if reader else None}")
@@ -95,6 +105,9 @@ def main():
         cells_h5, region_h5 = f["/mesh/cells"][()], f["/mesh/region"][()]
         n_nodes = len(f["/mesh/nodes"])
         columns = int(np.sum(np.isclose(f["/mesh/nodes"][:, 1], 0.0)))  # nodes of the bottom row
+        per_cell = cells_h5.shape[1]
+        check(per_cell == (order + 1) ** 2, f"order {order}: /mesh/cells has {per_cell} nodes per cell")
+        node_rows = order * (len(cells_h5) // (columns // order)) + 1
         check(len(times) == len(thetas) and np.allclose(times, thetas), f"{len(times)} times = /fields/theta")
         check(abs(thetas[-1] - 2.5) < 1e-9 and len(thetas) > 10, f"folded result to theta = {thetas[-1]:.6g}")
         worst, worst_stress = 0.0, 0.0
@@ -102,11 +115,10 @@ def main():
             reader.UpdatePipeline(t)
             grid = servermanager.Fetch(reader)
             points = vtk_to_numpy(grid.GetPoints().GetData())[:, :2]
-            conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+            conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, per_cell)
             want = expected(f, k, width)
             got = points[conn]
-            ok = grid.GetNumberOfCells() == len(cells_h5) and grid.GetNumberOfPoints() == n_nodes + (
-                len(cells_h5) // columns + 1)
+            ok = grid.GetNumberOfCells() == len(cells_h5) and grid.GetNumberOfPoints() == n_nodes + node_rows
             ok = ok and np.allclose(got, want, rtol=0, atol=1e-12)
             b = grid.GetBounds()
             ok = ok and np.allclose([b[0], b[1], b[2], b[3]], [want[..., 0].min(), want[..., 0].max(),
@@ -115,7 +127,7 @@ def main():
             ok = ok and np.array_equal(region, region_h5)
             u = vtk_to_numpy(grid.GetPointData().GetArray("displacement"))
             ok = ok and np.allclose(u[:n_nodes], f["/fields/displacement"][k], rtol=0, atol=0)
-            widest = float((got[..., 0].max(axis=1) - got[..., 0].min(axis=1)).max()) / (width / columns)
+            widest = float((got[..., 0].max(axis=1) - got[..., 0].min(axis=1)).max()) / (order * width / columns)
             worst = max(worst, widest)
             if not ok or widest > 4.0:
                 check(False, f"theta = {t}: cells, nodes, positions, bounds, region, displacement, widest {widest:.2f}")
@@ -124,16 +136,15 @@ def main():
             if not stress_ok or stress_err > 1e-13:
                 check(False, f"theta = {t}: cell arrays cauchy_stress, pressure, von_mises, elastic_J, growth "
                       f"(inconsistency {stress_err:.2e})")
-        check(worst <= 4.0, f"every time step: the widest cell spans {worst:.2f} columns (the seam's would span "
-              f"{columns})")
+        check(worst <= 4.0, f"order {order}, every time step: the widest cell spans {worst:.2f} columns (the seam's "
+              f"would span {columns // order})")
         check(worst_stress <= 1e-13, "every time step: the stress state of every cell as in /fields/, pressure and "
               f"von Mises consistent with the components to {worst_stress:.1e}")
         folded = f["/fields/von_mises"][-1][region_h5 == 1]
         print(f"von Mises in the gray matter at theta = {times[-1]}: {folded.min():.4f} .. {folded.max():.4f}")
-        print(f"{len(times)} time steps, {len(cells_h5)} cells, {grid.GetNumberOfPoints()} nodes; bounds at "
-              f"theta = {times[-1]}: x {b[0]:.4f} .. {b[1]:.4f}, y {b[2]:.4f} .. {b[3]:.4f} cm")
-    check_mode(gyrify, work)
-    return 1 if failures else 0
+        print(f"order {order}: {len(times)} time steps, {len(cells_h5)} cells, {grid.GetNumberOfPoints()} nodes "
+              f"(cell type {grid.GetCellType(0)}); bounds at theta = {times[-1]}: x {b[0]:.4f} .. {b[1]:.4f}, "
+              f"y {b[2]:.4f} .. {b[3]:.4f} cm")
 
 
 def check_mode(gyrify, work):

@@ -144,6 +144,24 @@ TEST_F(Restart, SigkillResumesFromTheLastPeriodicCheckpoint) {
   expect_same_result((work_dir() / "reference.h5").string(), (work_dir() / "kill.h5").string());
 }
 
+// The same with biquadratic cells (mesh.order 2, level 7: as many nodes as level 9 of order 1):
+// the checkpoint holds the node lattice's state and the resumed run repeats the uninterrupted one.
+TEST_F(Restart, BiquadraticCellsResumeFromAPeriodicCheckpoint) {
+  const std::string order2 = "--set mesh.order=2 --set mesh.level=7";
+  ASSERT_EQ(run("run " + scene_ + " -o reference2.h5 --quiet " + order2).exit_code, 0);
+  const pid_t pid = spawn(
+      {"run", scene_, "-o", "kill2.h5", "--quiet", "--set", "mesh.order=2", "--set", "mesh.level=7"}, "kill2.log");
+  ASSERT_TRUE(wait_for(work_dir() / "kill2.h5.checkpoint", 60.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // steps past the checkpoint
+  kill(pid, SIGKILL);
+  wait_exit(pid);  // killed, or finished first on a fast machine: both resume to the same result
+  const ProcessResult r = run("run " + scene_ + " -o kill2.h5 --resume " + order2);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const bool resumed = r.output.find("resuming kill2.h5 from its checkpoint") != std::string::npos;
+  expect_same_result((work_dir() / "reference2.h5").string(), (work_dir() / "kill2.h5").string(), resumed);
+  EXPECT_EQ(ResultReader((work_dir() / "kill2.h5").string()).mesh().nodes_per_cell, 9);
+}
+
 // A stop signal during the theta_bifurcation search (after the schedule's last step) ends the run
 // within seconds, interrupted and checkpointed; --resume searches again and ends as the
 // uninterrupted run does.
