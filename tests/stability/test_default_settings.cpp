@@ -8,6 +8,8 @@
 // CI runs the shipped resolutions (label stability) but for the costly corners; those and the finer
 // resolutions are `slow`. The stability scenes on 1 rank at their shipped resolution are
 // tests/stability/test_hard_cases.cpp's, with the same invariants, and are not repeated here.
+// Every scene runs with biquadratic cells too (mesh.order 2) at its shipped resolution, on 1 and 2
+// ranks: CI the cheapest two on 2 ranks (the hard cases run them on 1), the others `slow`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,9 +31,12 @@ struct Corner {
   const char* scene;  // under configs/
   int finer;          // mesh levels finer than shipped
   int ranks;
+  int order = 1;  // mesh.order
 };
 
-void PrintTo(const Corner& c, std::ostream* os) { *os << c.scene << " +" << c.finer << " np" << c.ranks; }
+void PrintTo(const Corner& c, std::ostream* os) {
+  *os << c.scene << " +" << c.finer << " np" << c.ranks << " order " << c.order;
+}
 
 // The --set that makes the scene `finer` levels finer ("" for the shipped mesh).
 std::string refinement(const gyrify::Scene& s, int finer) {
@@ -49,9 +54,11 @@ TEST_P(DefaultSettings, ReachTheStopOfEveryShippedScene) {
   const Corner& c = GetParam();
   const std::string path = std::string(GYRIFY_SOURCE_DIR) + "/configs/" + c.scene + ".yaml";
   const gyrify::Scene scene = gyrify::load_scene(path);
-  std::string name = std::string(c.scene) + "_" + std::to_string(c.finer) + "_" + std::to_string(c.ranks) + ".h5";
+  std::string name = std::string(c.scene) + "_" + std::to_string(c.finer) + "_" + std::to_string(c.ranks) + "_" +
+                     std::to_string(c.order) + ".h5";
   for (char& ch : name) ch = ch == '/' ? '_' : ch;
-  const ProcessResult r = run("run " + path + " -o " + name + " --quiet" + refinement(scene, c.finer), c.ranks);
+  const std::string order = c.order == 1 ? "" : " --set mesh.order=" + std::to_string(c.order);
+  const ProcessResult r = run("run " + path + " -o " + name + " --quiet" + refinement(scene, c.finer) + order, c.ranks);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const ResultReader f((work_dir() / name).string());
   print_summary(name, f);
@@ -62,7 +69,7 @@ TEST_P(DefaultSettings, ReachTheStopOfEveryShippedScene) {
 
 std::string corner_name(const ::testing::TestParamInfo<Corner>& info) {
   std::string n = std::string(info.param.scene) + "_finer" + std::to_string(info.param.finer) + "_np" +
-                  std::to_string(info.param.ranks);
+                  std::to_string(info.param.ranks) + (info.param.order == 1 ? "" : "_order2");
   for (char& ch : n) ch = ch == '/' ? '_' : ch;
   return n;
 }
@@ -97,6 +104,12 @@ bool covered_by_hard_cases(const Corner& c) {
   return c.finer == 0 && c.ranks == 1 && std::string(c.scene).rfind("stability/", 0) == 0;
 }
 
+// The order-2 corners CI runs (about a minute each on 2 ranks).
+bool cheap_order_two(const Corner& c) {
+  return c.ranks == 2 &&
+         (std::string(c.scene) == "stability/contact_on" || std::string(c.scene) == "stability/coarsest_mesh");
+}
+
 std::vector<Corner> corners(bool slow) {
   std::vector<Corner> all;
   for (const char* scene : kScenes)
@@ -106,6 +119,11 @@ std::vector<Corner> corners(bool slow) {
         if (covered_by_hard_cases(c)) continue;
         if ((finer > 0 || costly(c)) == slow) all.push_back(c);
       }
+  for (const char* scene : kScenes)
+    for (int ranks : {1, 2}) {
+      const Corner c{scene, 0, ranks, 2};
+      if (!covered_by_hard_cases(c) && cheap_order_two(c) != slow) all.push_back(c);
+    }
   return all;
 }
 

@@ -28,7 +28,7 @@ inline void smooth_state(const DofMap& dofs, Vector& u, double scale, int seed) 
   const Map& map = *u.getMap();
   for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
     const GO g = map.getGlobalElement(k);
-    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().nx());
+    const auto p = dofs.mesh().node_position(g / 2 + dofs.mesh().node_columns());
     const double x = 2.0 * M_PI * p[0] / dofs.mesh().width();
     const double v = g % 2 == 0 ? std::sin(x + seed) * p[1] : std::cos(2 * x + 0.3 * seed) * p[1] * p[1];
     u.replaceLocalValue(k, scale * v);

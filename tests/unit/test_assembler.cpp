@@ -24,13 +24,18 @@ using gyrify::small_slab::smooth_state;
 
 namespace {
 
+Scene order_scene(Scene s, int order) {
+  s.mesh.order = order;
+  return s;
+}
+
 struct Fixture {
   Scene scene;
   SlabMesh mesh;
   DofMap dofs;
   Assembler assembler;
-  explicit Fixture(bool noise)
-      : scene(small_scene(noise)),
+  explicit Fixture(bool noise, int order = 1)
+      : scene(order_scene(small_scene(noise), order)),
         mesh(scene),
         dofs(mesh, Tpetra::getDefaultComm()),
         assembler(dofs, scene, scene_terms(dofs, scene)) {}
@@ -38,8 +43,11 @@ struct Fixture {
 
 }  // namespace
 
-TEST(Assembler, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
-  Fixture f(true);
+// Both element orders (the kernel, the scatter of 8 or 18 DOFs per cell, the graph).
+class AssemblerOrders : public ::testing::TestWithParam<int> {};
+
+TEST_P(AssemblerOrders, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
+  Fixture f(true, GetParam());
   for (double theta : {1.0, 2.0}) {
     const Growth g{theta, 0};
     auto u = f.assembler.create_vector(), v = f.assembler.create_vector();
@@ -74,14 +82,16 @@ TEST(Assembler, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
   }
 }
 
-TEST(Assembler, UndeformedUngrownSlabHasZeroResidual) {
-  Fixture f(false);
+TEST_P(AssemblerOrders, UndeformedUngrownSlabHasZeroResidual) {
+  Fixture f(false, GetParam());
   const Growth g{1.0, 0};
   auto u = f.assembler.create_vector(), r = f.assembler.create_vector();
   ASSERT_TRUE(f.assembler.residual(*u, g, *r));
   EXPECT_EQ(r->normInf(), 0.0);
   EXPECT_EQ(f.assembler.energy(*u, g), 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Assembler, AssemblerOrders, ::testing::Values(1, 2));
 
 TEST(Assembler, PerturbationForcesAreBoundedAndRankIndependent) {
   Fixture f(true), quiet(false);

@@ -64,8 +64,9 @@ TEST(SurfaceBarrier, BarrierIsC2AtTheActivationDistanceAndDiverges) {
 
 namespace {
 
-Scene contact_scene() {
+Scene contact_scene(int order = 1) {
   Scene s;
+  s.mesh.order = order;
   s.geometry.width = 2.0;
   s.geometry.height = 1.0;
   s.geometry.thickness = {0.2, 0.0, 2.0};
@@ -80,22 +81,26 @@ Scene contact_scene() {
 // activation distance of the segments beside its own; a small vertical wave makes the pairs generic.
 void crowded_surface(const SlabMesh& mesh, Vector& u) {
   const Map& map = *u.getMap();
-  const double dx = mesh.width() / mesh.nx();
+  const int columns = mesh.node_columns();  // the surface's nodes, dx apart
+  const double dx = mesh.width() / columns;
   for (LO k = 0; k < LO(map.getNodeNumElements()); ++k) {
     const GO g = map.getGlobalElement(k);
-    const std::int64_t node = g / 2 + mesh.nx();
-    if (mesh.node_row(node) != mesh.ny()) continue;
+    const std::int64_t node = g / 2 + columns;
+    if (mesh.node_row(node) != mesh.top_row()) continue;
     const double x = mesh.node_position(node)[0], phase = 2.0 * M_PI * x / mesh.width();
-    u.replaceLocalValue(k, g % 2 == 0 ? -0.45 * dx * std::sin(2.0 * phase) / (2.0 * M_PI * 2.0 / mesh.nx()) *
-                                            (2.0 * M_PI * 2.0 / mesh.nx())
-                                      : 0.05 * dx * std::cos(3.0 * phase));
+    u.replaceLocalValue(
+        k, g % 2 == 0 ? -0.45 * dx * std::sin(2.0 * phase) / (2.0 * M_PI * 2.0 / columns) * (2.0 * M_PI * 2.0 / columns)
+                      : 0.05 * dx * std::cos(3.0 * phase));
   }
 }
 
 }  // namespace
 
-TEST(SurfaceContactTerm, ResidualAndJacobianAreConsistentWithTheEnergy) {
-  const Scene scene = contact_scene();
+// Both element orders: the surface is the polyline through every top node.
+class SurfaceContactOrders : public ::testing::TestWithParam<int> {};
+
+TEST_P(SurfaceContactOrders, ResidualAndJacobianAreConsistentWithTheEnergy) {
+  const Scene scene = contact_scene(GetParam());
   const SlabMesh mesh(scene);
   const DofMap dofs(mesh, Tpetra::getDefaultComm());
   Assembler assembler(dofs, scene, scene_terms(dofs, scene));
@@ -139,6 +144,8 @@ TEST(SurfaceContactTerm, ResidualAndJacobianAreConsistentWithTheEnergy) {
   EXPECT_GT(r0->norm2(), 1e-3 * r->norm2());
   EXPECT_EQ(plain.term("contact"), nullptr);
 }
+
+INSTANTIATE_TEST_SUITE_P(SurfaceContactTerm, SurfaceContactOrders, ::testing::Values(1, 2));
 
 TEST(SurfaceContactTerm, NodeBehindTheOppositeWallIsInadmissible) {
   Scene scene = contact_scene();

@@ -15,7 +15,9 @@ after the other (their times are comparable; the machine is shared, so they are 
   uneven cortex configs/accuracy/tiny_fit.yaml: T0 = 0.2, A = 0.1 on a 2 x 2 slab. theta_c against
                 its extrapolation on the order-2 family (jobs/Extrapolation: Richardson through the
                 finest three).
-Each run's wall time (the result's timings), peak memory and Newton / Krylov totals are kept.
+Each run's CPU time, wall time (the result's timings), peak memory and Newton / Krylov totals are
+kept. The cost is the CPU time: on a shared machine a run's wall time grows with what else runs
+(the same run took 4.8 s and 16 s of wall, 4.1 s of CPU both times).
 
 Writes DIR/element_order.csv (one row per run), DIR/element_order.md (the tables, the observed
 orders, the cheapest run of each order within 0.1 % of (theta_b - 1) of theta_b and the ratio of
@@ -42,7 +44,8 @@ ROOT = checkout()
 SCENES = {"bilayer": os.path.join(ROOT, "configs", "accuracy", "bilayer_box.yaml"),
           "uneven": os.path.join(ROOT, "configs", "accuracy", "tiny_fit.yaml")}
 TARGET = 1e-3  # theta_bifurcation within 0.1 % of theta_b - 1
-COLUMNS = ["scene", "order", "k", "cells", "dofs", "theta_c", "theta_bifurcation", "wavelength", "wall_s", "peak_MB",
+COLUMNS = ["scene", "order", "k", "cells", "dofs", "theta_c", "theta_bifurcation", "wavelength", "cpu_s", "wall_s",
+           "peak_MB",
            "newton_iterations", "krylov_iterations", "status"]
 
 
@@ -91,7 +94,7 @@ def row(scene, order, k, path):
         r.update(cells=int(f.file[gr.dataset.mesh_cells].shape[0]), dofs=2 * int(np.count_nonzero(nodes[:, 1] > 0.0)),
                  theta_c=f.theta_c, theta_bifurcation=f.theta_bifurcation,
                  wavelength=float(f.attr(gr.attribute.theta_bifurcation_wavelength, math.nan)),
-                 wall_s=f.timings().get("total", math.nan),
+                 wall_s=f.timings().get("total", math.nan), cpu_s=float(f.attr(gr.attribute.cpu_seconds, math.nan)),
                  peak_MB=float(f.attr(gr.attribute.peak_memory_bytes, math.nan)) / 1e6,
                  newton_iterations=int(np.sum(f.steps(gr.step.newton_iterations))),
                  krylov_iterations=int(np.sum(f.steps(gr.step.linear_iterations))), status=f.status)
@@ -150,7 +153,7 @@ def observed_order(rows, quantity, exact):
 
 def cheapest(rows, quantity, exact, tolerance):
     meeting = [r for r in rows if math.isfinite(r[quantity]) and abs(r[quantity] - exact) <= tolerance]
-    return min(meeting, key=lambda r: r["wall_s"]) if meeting else None
+    return min(meeting, key=lambda r: r["cpu_s"]) if meeting else None
 
 
 def write_table(args, rows, refs):
@@ -168,13 +171,13 @@ def write_table(args, rows, refs):
         for q, (v, e, p) in quantities.items():
             lines.append(f"- {scene} {q}: {v:.7g} +- {e:.2g} (order {p:.3g})")
     lines += ["", "| scene | order | k | cells | dofs | theta_c (error) | theta_bifurcation (error) | wavelength | "
-              "wall [s] | peak [MB] | Newton | Krylov |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "CPU [s] | wall [s] | peak [MB] | Newton | Krylov |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         ref = refs[r["scene"]]
         err = {q: abs(r[q] - ref[q][0]) if q in ref else math.nan for q in ("theta_c", "theta_bifurcation")}
         lines.append(f"| {r['scene']} | {r['order']} | {r['k']} | {r['cells']} | {r['dofs']} | "
                      f"{r['theta_c']:.6f} ({err['theta_c']:.2g}) | {r['theta_bifurcation']:.7f} "
-                     f"({err['theta_bifurcation']:.2g}) | {r['wavelength']:g} | {r['wall_s']:.2f} | "
+                     f"({err['theta_bifurcation']:.2g}) | {r['wavelength']:g} | {r['cpu_s']:.2f} | {r['wall_s']:.2f} | "
                      f"{r['peak_MB']:.0f} | {r['newton_iterations']} | {r['krylov_iterations']} |")
     lines.append("")
     bil = [r for r in rows if r["scene"] == "bilayer"]
@@ -186,9 +189,9 @@ def write_table(args, rows, refs):
             for o in (1, 2)}
     for o, r in best.items():
         lines.append(f"- cheapest order-{o} run within 0.1 % of theta_b - 1 ({TARGET * (theta_b - 1):.2g}): "
-                     + (f"k = {r['k']}, {r['wall_s']:.2f} s, {r['peak_MB']:.0f} MB" if r else "none of the runs"))
+                     + (f"k = {r['k']}, {r['cpu_s']:.2f} s CPU, {r['peak_MB']:.0f} MB" if r else "none of the runs"))
     if best[1] and best[2]:
-        lines.append(f"- cost ratio order 1 / order 2: {best[1]['wall_s'] / best[2]['wall_s']:.1f} in time, "
+        lines.append(f"- cost ratio order 1 / order 2: {best[1]['cpu_s'] / best[2]['cpu_s']:.1f} in CPU time, "
                      f"{best[1]['peak_MB'] / best[2]['peak_MB']:.1f} in memory")
     with open(os.path.join(out, "element_order.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -204,13 +207,17 @@ def draw(args, rows, refs):
         for order, marker in ((1, "o"), (2, "s")):
             sel = sorted((r for r in rows if r["scene"] == scene and r["order"] == order and math.isfinite(r[q])),
                          key=lambda r: r["k"])
-            ax.plot([r["wall_s"] for r in sel], [abs(r[q] - ref) for r in sel], marker=marker, label=f"order {order}")
+            if not sel or not math.isfinite(ref):
+                continue
+            ax.plot([r["cpu_s"] for r in sel], [abs(r[q] - ref) for r in sel], marker=marker, label=f"order {order}")
             for r in sel:
-                ax.annotate(f"{r['k']}", (r["wall_s"], abs(r[q] - ref)), fontsize=7, xytext=(3, 3),
+                ax.annotate(f"{r['k']}", (r["cpu_s"], abs(r[q] - ref)), fontsize=7, xytext=(3, 3),
                             textcoords="offset points")
         if q == "theta_bifurcation":
             ax.axhline(TARGET * (ref - 1.0), color="gray", lw=0.8, ls="--", label="0.1 % of theta_b - 1")
-        ax.set(xscale="log", yscale="log", xlabel="wall time [s], 1 rank", ylabel=f"|{q} - reference|",
+        if not ax.lines:
+            continue
+        ax.set(xscale="log", yscale="log", xlabel="CPU time [s], 1 rank", ylabel=f"|{q} - reference|",
                title=f"{scene}: {q}")
         ax.legend(fontsize=8)
     fig.suptitle("Error against cost, k = cells across the thinnest cortex at each point")
