@@ -12,9 +12,12 @@ after the other (their times are comparable; the machine is shared, so they are 
                 (gyrify stability --bilayer, an independent discretisation converged to 1e-10),
                 the critical mode's wavelength against that problem's box mode, and theta_c
                 against its extrapolation on the order-2 family.
-  uneven cortex configs/accuracy/tiny_fit.yaml: T0 = 0.2, A = 0.1 on a 2 x 2 slab. theta_c against
-                its extrapolation on the order-2 family (jobs/Extrapolation: Richardson through the
-                finest three).
+  uneven cortex configs/accuracy/tiny_fit.yaml: T0 = 0.2, A = 0.1 on a 2 x 2 slab, with the study's
+                perturbation (band-limited, the same field on every mesh: docs/perturbation.md;
+                the scene's own nodal one draws another field on every mesh, and theta_c then
+                jumps between meshes by 0.03). theta_c against its extrapolation on the order-2
+                family (Richardson through the finest three). The bilayer box keeps its own
+                perturbation: theta_bifurcation does not depend on it.
 Each run's CPU time, wall time (the result's timings), peak memory and Newton / Krylov totals are
 kept. The cost is the CPU time: on a shared machine a run's wall time grows with what else runs
 (the same run took 4.8 s and 16 s of wall, 4.1 s of CPU both times).
@@ -37,6 +40,7 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
     __package__ = os.path.basename(_folder) + ".study"
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
+from ..accuracy import study_perturbation  # noqa: E402
 
 h5py, np = require("h5py", "numpy")
 
@@ -77,6 +81,8 @@ def run(args, scene, order, k):
            "--set", f"mesh.cells_across={k}", "--set", f"mesh.order={order}", "--set", "output.fields_every=0"]
     if scene == "bilayer":  # the onset and the critical mode; no step past it is needed
         cmd += ["--set", "observables.compute=[curvature, bifurcation]"]
+    else:
+        cmd += sum((["--set", f"{key}={value}"] for key, value in study_perturbation().items()), [])
     print("$", " ".join(cmd), flush=True)
     code = subprocess.run(cmd).returncode
     if code not in (0, gr.exit_code.failed):
