@@ -140,6 +140,15 @@ void draw_progress(const SweepSpec& spec, std::size_t n, const RunnerCounts& c, 
                c.done, n, running, c.failed, pending, clock_text(elapsed).c_str(), eta.c_str());
 }
 
+// SIGINT and SIGTERM set g_stop: the loop below checkpoints the running points and ends.
+void catch_stop_signals() {
+  g_stop = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
 }  // namespace
 
 int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& points, const LocalRunOptions& o) {
@@ -152,12 +161,7 @@ int run_sweep_locally(const SweepSpec& spec, const std::vector<SweepPoint>& poin
     std::fprintf(stderr, "sweep %s: %zu points, %zu done already, %zu to run, %d at a time%s\n", spec.name.c_str(), n,
                  c.done, queue.size(), o.jobs,
                  c.elsewhere ? (", " + std::to_string(c.elsewhere) + " running elsewhere").c_str() : "");
-  g_stop = 0;
-  struct sigaction sa {};
-  sa.sa_handler = on_stop;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-
+  catch_stop_signals();
   std::map<pid_t, std::size_t> running;
   const auto t0 = clock::now();
   bool stopping = false;

@@ -97,20 +97,15 @@ void add_law_parameter_keys(const std::string& layer, LayerMaterial& m, std::vec
   keys.insert(at + 1, added.begin(), added.end());
 }
 
-// Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
-// must be contiguous). Ranges: configs/README.md; relations between keys: check_relations.
-std::vector<Key> keys_of(Scene& s) {
+// The keys of the body and its growth: geometry, mesh, materials, growth.
+std::vector<Key> body_keys(Scene& s) {
   GeometrySpec& g = s.geometry;
   MeshSpec& m = s.mesh;
   LayerMaterial& gm = s.materials.gray;
   LayerMaterial& wm = s.materials.white;
   GrowthSpec& gr = s.growth;
-  NoiseSpec& no = s.effects.noise;
-  NewtonSpec& nw = s.solver.newton;
-  LinearSpec& li = s.solver.linear;
-  MultigridSpec& mg = s.solver.multigrid;
   const std::vector<std::string> law_names = material_law_list();
-  std::vector<Key> keys = {
+  return {
       {"geometry.width", &g.width, above(0), {}},
       {"geometry.height", &g.height, above(0), {}},
       {"geometry.thickness.base", &g.thickness.base, above(0), {}},
@@ -140,6 +135,16 @@ std::vector<Key> keys_of(Scene& s) {
       {"growth.white_fraction", &gr.white_fraction, closed(0, 1), {}},
       {"growth.field.amplitude", &gr.field.amplitude, open_open(-1, 1), {}},
       {"growth.field.period", &gr.field.period, above(0), {}},
+  };
+}
+
+// The keys of the effects, the solver, the output and the observables.
+std::vector<Key> run_keys(Scene& s) {
+  NoiseSpec& no = s.effects.noise;
+  NewtonSpec& nw = s.solver.newton;
+  LinearSpec& li = s.solver.linear;
+  MultigridSpec& mg = s.solver.multigrid;
+  return {
       {"effects.noise.enabled", &no.enabled, {}, {}},
       {"effects.noise.kind", &no.kind, {}, {"nodal", "band_limited"}},
       {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
@@ -175,8 +180,16 @@ std::vector<Key> keys_of(Scene& s) {
       {"observables.bifurcation_tolerance", &s.observables.bifurcation_tolerance, closed(1e-9, 0.05), {}},
       {"observables.onset_bracket", &s.observables.onset_bracket, closed(0, 0.05), {}},
   };
-  add_law_parameter_keys("materials.gray", gm, keys);
-  add_law_parameter_keys("materials.white", wm, keys);
+}
+
+// Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
+// must be contiguous). Ranges: configs/README.md; relations between keys: check_relations.
+std::vector<Key> keys_of(Scene& s) {
+  std::vector<Key> keys = body_keys(s);
+  const std::vector<Key> more = run_keys(s);
+  keys.insert(keys.end(), more.begin(), more.end());
+  add_law_parameter_keys("materials.gray", s.materials.gray, keys);
+  add_law_parameter_keys("materials.white", s.materials.white, keys);
   return keys;
 }
 
@@ -514,6 +527,21 @@ void check_numerics(const Scene& s, const Report& report) {
                                                           "working precision");
 }
 
+// Each layer's law parameters, by the law's own check ("PARAM: why").
+void check_law_parameters(const Scene& s, const FlatScene& flat, const std::string& origin, Problems& problems) {
+  for (const auto& [layer, m] : {std::pair<std::string, const LayerMaterial*>{"materials.gray", &s.materials.gray},
+                                 std::pair<std::string, const LayerMaterial*>{"materials.white", &s.materials.white}}) {
+    const MaterialLawEntry* law = find_material_law(m->law);
+    const auto given = m->parameters.find(m->law);
+    const std::string problem =
+        law == nullptr ? "" : law->check(m->E, m->nu, given == m->parameters.end() ? LawParameters{} : given->second);
+    if (!problem.empty()) {
+      const std::string key = layer + "." + m->law + "." + problem.substr(0, problem.find(':'));
+      problems.add(where_of(key, flat, origin), key, problem.substr(problem.find(':') + 2));
+    }
+  }
+}
+
 void check_relations(const Scene& s, const FlatScene& flat, const std::string& origin, Problems& problems) {
   auto report = [&](std::initializer_list<const char*> keys, const std::string& what) {
     const char* blamed = *keys.begin();
@@ -558,17 +586,7 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
     report({"mesh.cells_across", "mesh.cells_x"},
            "set one of them: cells_across (" + std::to_string(s.mesh.cells_across) +
                ") fixes the columns itself, cells_x (" + std::to_string(s.mesh.cells_x) + ") would contradict it");
-  for (const auto& [layer, m] : {std::pair<std::string, const LayerMaterial*>{"materials.gray", &s.materials.gray},
-                                 std::pair<std::string, const LayerMaterial*>{"materials.white", &s.materials.white}}) {
-    const MaterialLawEntry* law = find_material_law(m->law);
-    const auto given = m->parameters.find(m->law);
-    const std::string problem =
-        law == nullptr ? "" : law->check(m->E, m->nu, given == m->parameters.end() ? LawParameters{} : given->second);
-    if (!problem.empty()) {
-      const std::string key = layer + "." + m->law + "." + problem.substr(0, problem.find(':'));
-      problems.add(where_of(key, flat, origin), key, problem.substr(problem.find(':') + 2));
-    }
-  }
+  check_law_parameters(s, flat, origin, problems);
   if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");

@@ -22,7 +22,7 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-MAX_FUNCTION_LINES = 80
+MAX_FUNCTION_LINES = 60
 SOURCE_DIRS = ("apps", "solvers", "engine", "jobs")
 
 

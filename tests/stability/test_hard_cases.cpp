@@ -87,19 +87,24 @@ std::string test_name(const ::testing::TestParamInfo<OrderedCase>& info) {
 
 }  // namespace
 
+// The impossible tolerance cuts its steps down to growth.min_step before it fails: 3 minutes on
+// biquadratic cells, so that order runs in the slow label.
 #ifdef GYRIFY_SLOW_CASES
 INSTANTIATE_TEST_SUITE_P(Slow, HardCases,
                          ::testing::Combine(::testing::Values(HardCase{"thin_uneven"}, HardCase{"deep_sulci"}),
                                             ::testing::Values(1, 2)),
                          test_name);
+INSTANTIATE_TEST_SUITE_P(SlowFailing, HardCases,
+                         ::testing::Values(OrderedCase{HardCase{"impossible_tolerance", false}, 2}), test_name);
 #else
 INSTANTIATE_TEST_SUITE_P(
     Stability, HardCases,
     ::testing::Combine(::testing::Values(HardCase{"contact_on"}, HardCase{"contact_off", true, true},
-                                         HardCase{"deep_sulci_contact_off", true, true},
-                                         HardCase{"impossible_tolerance", false}, HardCase{"coarsest_mesh"},
+                                         HardCase{"deep_sulci_contact_off", true, true}, HardCase{"coarsest_mesh"},
                                          HardCase{"perfect_bifurcation", true, false, true},
                                          HardCase{"stiffness_ratio_1"}, HardCase{"stiffness_ratio_10"}),
                        ::testing::Values(1, 2)),
     test_name);
+INSTANTIATE_TEST_SUITE_P(StabilityFailing, HardCases,
+                         ::testing::Values(OrderedCase{HardCase{"impossible_tolerance", false}, 1}), test_name);
 #endif
