@@ -15,7 +15,7 @@ namespace gyrify {
 
 namespace {
 // Candidate radius for the graph at the start of a step, in units of d_hat: pairs this close may
-// become active within the step. Not a multiple of the node spacing h = 2 d_hat: at 4 d_hat = 2 h
+// become active within the step. Not a multiple of the cell width h = 2 d_hat: at 4 d_hat = 2 h
 // the second-next segment of a flat surface sat exactly on the radius and flickered in and out of
 // the graph from step to step, and each change cost the direct route a new symbolic analysis.
 constexpr double kCouplingRadius = 4.5;
@@ -26,7 +26,7 @@ SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) :
   const ContactSpec& c = scene.effects.contact;
   n_ = mesh.node_columns();
   width_ = mesh.width();
-  d_hat_ = c.distance * mesh.min_node_spacing();
+  d_hat_ = c.distance * mesh.min_column_width();
   barrier_.s_hat = d_hat_ * d_hat_;
   barrier_.kappa = c.stiffness * Scales::of(scene).stress / barrier_.s_hat;
   const Map& owned = *dofs.owned_map();

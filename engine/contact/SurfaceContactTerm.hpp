@@ -2,7 +2,9 @@
 // and every top-surface segment not incident to it (SurfaceBarrier.hpp), in the deformed
 // configuration, across the periodic seam and across MPI ranks.
 //   W_contact = kappa * sum_(p, segment) b(s(p, segment)),   kappa = stiffness * E_GM / s_hat,
-//   s_hat = (distance * the spacing of the surface nodes)^2 (SlabMesh::min_node_spacing).
+//   s_hat = (distance * cell width)^2, of either element order: with biquadratic cells a barrier
+//   of a quarter of the cell width (half the node spacing) let the walls of paper/growth_history's
+//   deep sulcus cross from theta = 2.115 on (docs/stability.md).
 // The surface is small (nx + 1 nodes), so every rank imports the displacement of all of it and
 // evaluates all pairs; each rank adds only its owned rows, rank 0 counts the energy.
 // Pairs are found by sorting node images by x and sweeping each segment's box (O(n log n)).

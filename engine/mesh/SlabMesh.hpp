@@ -75,9 +75,8 @@ class SlabMesh {
   int interface_row() const { return order_ * n_white_; }
   std::int64_t num_nodes() const { return std::int64_t(node_columns()) * (top_row() + 1); }
   double width() const { return width_; }
-  // The narrowest column of cells (L_b / nx for uniform columns), and of nodes (that over p).
+  // The narrowest column of cells (L_b / nx for uniform columns).
   double min_column_width() const { return min_width_; }
-  double min_node_spacing() const { return min_width_ / order_; }
   bool uniform_columns() const { return uniform_; }
   double height() const { return height_; }
 

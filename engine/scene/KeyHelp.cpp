@@ -91,7 +91,7 @@ constexpr KeyHelp kKeyHelp[] = {
     {"effects.contact.enabled",
      "Resolve self-contact. Needed as soon as folds close (a few steps past the onset at E_GM/E_WM = 3)."},
     {"effects.contact.distance",
-     "Activation distance d_hat as a fraction of the spacing of the surface nodes, L_b / nx for order-1 cells (of the narrowest column when the columns follow the thickness; half of it with `mesh.order: 2`, whose surface has a node at every cell's middle too): the closest the walls of a closed sulcus come is a fraction of it."},
+     "Activation distance d_hat as a fraction of the cell width L_b / nx (of the narrowest column when the columns follow the thickness), for either element order (`mesh.order: 2` has two surface segments per cell): the closest the walls of a closed sulcus come is a fraction of it."},
     {"effects.contact.stiffness",
      "Dimensionless strength of the barrier."},
     {"solver.newton.abs_tolerance",
