@@ -34,27 +34,37 @@ double observed_order(const double h[3], const double v[3]) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace
-
-TEST(Refinement, ThetaBifurcationConvergesAtSecondOrderToTheBilayerValue) {
+// theta_bifurcation of the bilayer box at each of 3 meshes of `cells` across, with `extra` --set
+// options; h = T / k. Each run must find the box's n = 4 mode.
+void box_runs(const int cells[3], const std::string& extra, double h[3], double theta[3]) {
   const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
-  const int cells[3] = {3, 4, 6};
-  double h[3], theta[3];
   for (int i = 0; i < 3; ++i) {
-    const std::string out = "box" + std::to_string(cells[i]) + ".h5";
-    const ProcessResult r =
-        run("run " + scene + " --set mesh.cells_across=" + std::to_string(cells[i]) + " -o " + out + " --quiet");
+    const std::string out = "box" + std::to_string(cells[i]) + (extra.empty() ? "" : "_q2") + ".h5";
+    const ProcessResult r = run("run " + scene + extra + " --set mesh.cells_across=" + std::to_string(cells[i]) +
+                                " -o " + out + " --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const gyrify::ResultReader f((work_dir() / out).string());
     h[i] = 0.25 / cells[i];
     theta[i] = f.numeric_attribute("theta_bifurcation");
     EXPECT_EQ(f.numeric_attribute("theta_bifurcation_wavelength"), 1.5) << "the box's n = 4 mode";
   }
+}
+
+// The box's theta_b from the bilayer's 1-D Fourier-mode problem (1.3351890).
+double bilayer_box_theta_b() {
   const gyrify::BilayerModel box;  // its defaults are the box's: L_b = 6, H = 3, T = 0.25
-  const auto critical = gyrify::bilayer_critical_wave(box);
-  const auto admitted = gyrify::bilayer_admitted_modes(box, critical, 2);
-  ASSERT_EQ(admitted.front().n, 4);
-  const double exact = admitted.front().theta_b;  // 1.3351890
+  const auto admitted = gyrify::bilayer_admitted_modes(box, gyrify::bilayer_critical_wave(box), 2);
+  EXPECT_EQ(admitted.front().n, 4);
+  return admitted.front().theta_b;
+}
+
+}  // namespace
+
+TEST(Refinement, ThetaBifurcationConvergesAtSecondOrderToTheBilayerValue) {
+  const int cells[3] = {3, 4, 6};
+  double h[3], theta[3];
+  ASSERT_NO_FATAL_FAILURE(box_runs(cells, "", h, theta));
+  const double exact = bilayer_box_theta_b();
   const double p = observed_order(h, theta);
   const double extrapolated = theta[2] - (theta[1] - theta[2]) / (std::pow(h[1] / h[2], p) - 1.0);
   std::printf(
@@ -71,24 +81,11 @@ TEST(Refinement, ThetaBifurcationConvergesAtSecondOrderToTheBilayerValue) {
 // cells are 0.0087 off there; docs/accuracy.md, Element order). The bracket is narrowed to 1e-7 so
 // that it does not blur the differences of 4e-5 the order is read from.
 TEST(Refinement, BiquadraticThetaBifurcationConvergesAtFourthOrder) {
-  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/accuracy/bilayer_box.yaml";
   const int cells[3] = {2, 3, 4};
   double h[3], theta[3];
-  for (int i = 0; i < 3; ++i) {
-    const std::string out = "box_q2_" + std::to_string(cells[i]) + ".h5";
-    const ProcessResult r = run(
-        "run " + scene + " --set mesh.order=2 --set observables.bifurcation_tolerance=1e-7 --set mesh.cells_across=" +
-        std::to_string(cells[i]) + " -o " + out + " --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const gyrify::ResultReader f((work_dir() / out).string());
-    h[i] = 0.25 / cells[i];
-    theta[i] = f.numeric_attribute("theta_bifurcation");
-    EXPECT_EQ(f.numeric_attribute("theta_bifurcation_wavelength"), 1.5) << "the box's n = 4 mode";
-  }
-  const gyrify::BilayerModel box;
-  const auto admitted = gyrify::bilayer_admitted_modes(box, gyrify::bilayer_critical_wave(box), 2);
-  ASSERT_EQ(admitted.front().n, 4);
-  const double exact = admitted.front().theta_b;
+  ASSERT_NO_FATAL_FAILURE(
+      box_runs(cells, " --set mesh.order=2 --set observables.bifurcation_tolerance=1e-7", h, theta));
+  const double exact = bilayer_box_theta_b();
   const double p = observed_order(h, theta);
   std::printf("order 2: theta_bifurcation %.8f %.8f %.8f at 2, 3, 4 cells across: order %.4f, bilayer %.8f\n", theta[0],
               theta[1], theta[2], p, exact);
