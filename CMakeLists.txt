@@ -40,7 +40,7 @@ add_library(gyrify_material STATIC engine/material/MaterialLaw.cpp engine/materi
             engine/material/CauchyStress.cpp)
 target_include_directories(gyrify_material PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(gyrify_scene STATIC engine/scene/SceneLoader.cpp engine/scene/SceneHash.cpp engine/scene/YamlChecks.cpp
-  engine/scene/KeyHelp.cpp)
+  engine/scene/SceneKeyTable.cpp)
 target_include_directories(gyrify_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_scene PUBLIC gyrify_files gyrify_material yaml-cpp)
 

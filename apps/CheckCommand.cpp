@@ -1,5 +1,7 @@
 // gyrify check SCENE.yaml: validate, print the resolved scene and the mesh it gives; no solve.
-// gyrify check --explain [KEY | BLOCK]: what the scene keys mean (the scene's key table).
+// gyrify check --explain [KEY | BLOCK | --markdown]: what the scene keys mean (the scene's key
+// table, engine/scene/SceneKeyTable.cpp); --markdown prints it as the rows of configs/README.md's
+// key tables (tools/key_tables.py puts them there).
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -34,6 +36,20 @@ void print_key(const KeyDescription& k) {
   if (!line.empty()) std::printf("  %s\n", line.c_str());
 }
 
+// A markdown table cell: '|' would end it.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// | `path` | type | default | allowed | meaning |, one row per key.
+void print_markdown_rows() {
+  for (const KeyDescription& k : scene_keys())
+    std::printf("| `%s` | %s | %s | %s | %s |\n", k.path.c_str(), cell(k.type).c_str(), cell(k.default_value).c_str(),
+                cell(k.allowed).c_str(), cell(k.meaning).c_str());
+}
+
 // Every key on one line each without a path; the full description of the key or block at it.
 int explain(const std::vector<std::string>& args, bool root) {
   if (args.size() > 2) {
@@ -44,6 +60,10 @@ int explain(const std::vector<std::string>& args, bool root) {
     if (root)
       for (const KeyDescription& k : scene_keys())
         std::printf("%-48s %-14s %s\n", k.path.c_str(), k.type.c_str(), k.default_value.c_str());
+    return 0;
+  }
+  if (args[1] == "--markdown") {
+    if (root) print_markdown_rows();
     return 0;
   }
   try {

@@ -26,10 +26,11 @@ const char* kRunUsage =
 
 const char* kCheckUsage =
     "usage: gyrify check SCENE.yaml [--set key.path=value ...] [--max-memory SIZE]\n"
-    "       gyrify check --explain [KEY | BLOCK]\n"
+    "       gyrify check --explain [KEY | BLOCK | --markdown]\n"
     "  validate the scene and print it with all defaults, the mesh it gives and the memory it needs;\n"
     "  --explain: what a scene key means (its type, default, allowed values and meaning), every key\n"
-    "  without an argument, every key of a block such as solver.newton with one\n";
+    "  without an argument, every key of a block such as solver.newton with one; --markdown: every\n"
+    "  key as a row of configs/README.md's key tables\n";
 
 const char* kStabilityUsage =
     "usage: gyrify stability [--kappa-ratio R] [--E-hat E] [--gamma G | --threshold] [--modes N]\n"

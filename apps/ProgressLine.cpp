@@ -83,7 +83,7 @@ void ProgressLine::step(const StepRecord& rec) {
   char text[200];
   std::snprintf(text, sizeof text, "step %4d  theta %.4f  Newton %2d  Krylov %4d  cuts %d%s  elapsed %s  left ~%s",
                 rec.index, rec.theta, rec.outcome.newton_iterations, rec.outcome.linear_iterations, rec.cuts,
-                rec.outcome.method == "newton" ? "" : " (descent)", seconds(elapsed()).c_str(),
+                rec.outcome.last_stage == SolveStage::newton ? "" : " (descent)", seconds(elapsed()).c_str(),
                 seconds(seconds_left(rec.theta)).c_str());
   line(text, rec.index == 0 || rec.theta >= stop_ - 1e-9);  // the first and the last always
 }

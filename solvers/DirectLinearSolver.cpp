@@ -8,6 +8,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include "solvers/TangentShift.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -52,7 +54,7 @@ class DirectSolveOp : public Thyra::LinearOpWithSolveBase<double> {
                                        const Teuchos::Ptr<Thyra::MultiVectorBase<double>>& X,
                                        const Teuchos::Ptr<const Thyra::SolveCriteria<double>>) const override {
     Thyra::SolveStatus<double> status;
-    if (factorization_->generation() != generation_ || !factorization_->factored()) factor();
+    if (factorization_->stamp().serial != serial_ || !factorization_->factored()) factor();
     if (!factorization_->factored()) {
       Thyra::assign(X, 0.0);
       status.solveStatus = Thyra::SOLVE_STATUS_UNCONVERGED;
@@ -70,15 +72,15 @@ class DirectSolveOp : public Thyra::LinearOpWithSolveBase<double> {
 
  private:
   void factor() const {
-    factorization_->factor(*K_);
-    generation_ = factorization_->generation();
+    factorization_->factor(*K_, tangent_shift(K_));
+    serial_ = factorization_->stamp().serial;
   }
 
   RCP<const Thyra::LinearOpSourceBase<double>> source_;
   RCP<const Thyra::LinearOpBase<double>> op_;
   RCP<const CrsMatrix> K_;
   RCP<SymmetricFactorization> factorization_;
-  mutable std::uint64_t generation_ = 0;
+  mutable std::uint64_t serial_ = 0;
 };
 
 }  // namespace

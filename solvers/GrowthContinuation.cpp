@@ -18,12 +18,12 @@ namespace {
 void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.newton_iterations += attempt.newton_iterations;
   total.linear_iterations += attempt.linear_iterations;
-  total.pseudo_transient_iterations += attempt.pseudo_transient_iterations;
+  total.descent_iterations += attempt.descent_iterations;
   total.residual_norm = attempt.residual_norm;
   total.converged = attempt.converged;
-  total.method = attempt.method;
+  total.last_stage = attempt.last_stage;
   total.residual_history = attempt.residual_history;
-  total.converged_by_pseudo_transient = attempt.converged_by_pseudo_transient;
+  total.converged_by_descent = attempt.converged_by_descent;
   total.negative_eigenvalues = attempt.negative_eigenvalues;
 }
 
@@ -106,9 +106,9 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
   rec.negative_eigenvalue = b.eigenvalue;
   rec.branch_switched = b.switched;
   if (b.switched) {
-    const std::string method = rec.outcome.method;
+    const SolveStage stage = rec.outcome.last_stage;
     accumulate(rec.outcome, b.descent);
-    rec.outcome.method = method;
+    rec.outcome.last_stage = stage;
   }
 }
 

@@ -1,8 +1,8 @@
 // The growth schedule (docs/physics.md, Loading and Solving a growth step): theta from growth.start to growth.stop in
 // steps of growth.step, each solved to static equilibrium. A step that fails is cut in half and retried from the last
-// converged state; once cut twice the step solver may also use its pseudo-transient stage; below growth.min_step the
-// run stops with status "failed at theta = ..." and the last converged state kept. Steps never cross the nominal grid
-// start + k * step, so after a cut the schedule returns to it. The first step solves the state
+// converged state; once cut twice the step solver may also use its energy descent (solver.newton.descent); below
+// growth.min_step the run stops with status "failed at theta = ..." and the last converged state kept. Steps never
+// cross the nominal grid start + k * step, so after a cut the schedule returns to it. The first step solves the state
 // at theta = start itself (the equilibrium under the perturbation forces).
 #pragma once
 

@@ -33,7 +33,7 @@ bool positive_definite_shift(const SlabModelEvaluator& model, SymmetricFactoriza
   for (mu = from;;) {
     model.shifted_tangent(u, mu, 1.0, K);
     ++factorizations;
-    if (!f.factor(K)) return false;
+    if (!f.factor(K, mu)) return false;
     if (f.negative_eigenvalues() == 0) return true;
     mu = mu < first ? first : kShiftFactor * mu;
     if (mu > mu_max) return false;
@@ -80,7 +80,7 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
   const double mu_max = 1e12 * mu_min;
   double mu = 0.0, from = 0.0, first = mu_min;
   out.residual_history.push_back(norm);
-  for (; out.iterations < scene.solver.newton.pseudo_transient_max_iterations && std::isfinite(norm);) {
+  for (; out.iterations < scene.solver.newton.descent_max_iterations && std::isfinite(norm);) {
     stop_if_requested();
     if (norm <= target) break;
     if (model.refresh_couplings(u)) norm = residual_norm(model, u, *r);

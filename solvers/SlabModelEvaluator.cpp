@@ -8,6 +8,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "engine/io/ResultSchema.hpp"
+#include "solvers/TangentShift.hpp"
 
 namespace gyrify {
 
@@ -105,7 +106,6 @@ void SlabModelEvaluator::shifted_tangent(const Vector& u, double alpha, double b
 void SlabModelEvaluator::shifted_tangent(const Vector& u, const Growth& g, double alpha, double beta,
                                          CrsMatrix& K) const {
   assembler_.jacobian(u, g, K);
-  last_W_shift_ = alpha / beta;
   if (beta == 1.0 && alpha == 0.0) return;
   K.resumeFill();
   if (beta != 1.0) K.scale(beta);
@@ -141,6 +141,7 @@ void SlabModelEvaluator::evalModelImpl(const ModelEvaluatorBase::InArgs<double>&
   if (const auto W_thyra = out.get_W_op(); !W_thyra.is_null()) {
     const RCP<CrsMatrix> K = Teuchos::rcp_dynamic_cast<CrsMatrix>(TOVE::getTpetraOperator(W_thyra), true);
     shifted_tangent(*x, g, alpha, beta, *K);
+    label_tangent_shift(K, alpha / beta);
   }
 }
 

@@ -30,16 +30,14 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   bool residual(const Vector& u, Vector& r) const;  // false if a cell is inverted
   void tangent(const Vector& u, CrsMatrix& K) const;
   double min_det_F(const Vector& u) const;
-  // W = beta K(u) + alpha M.
+  // W = beta K(u) + alpha M. The W of evalModel (NOX) is labelled with its shift alpha / beta
+  // (solvers/TangentShift.hpp).
   void shifted_tangent(const Vector& u, double alpha, double beta, CrsMatrix& W) const;
   // Rebuilds the Jacobian's graph for the contact pairs near each other at u; true if it changed
   // (W operators made before stay on the old graph). Collective.
   bool refresh_couplings(const Vector& u);
   RCP<CrsMatrix> create_tangent() const;  // on the current graph
   RCP<Vector> create_vector() const;      // on the owned DOF map, zero
-  // alpha / beta of the last W assembled (0: the plain tangent; NOX's pseudo-transient steps
-  // shift it by M / delta).
-  double last_W_shift() const { return last_W_shift_; }
   const Assembler& assembler() const { return assembler_; }
   // Tpetra view of a NOX/Thyra vector of this model's space.
   static RCP<const Vector> tpetra(const Thyra::VectorBase<double>& v);
@@ -66,7 +64,6 @@ class SlabModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
   Growth growth_;
   RCP<Thyra::VectorBase<double>> p_;  // the nominal p(0) = [growth_.theta], shared by every in-args made
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
-  mutable double last_W_shift_ = 0.0;
 };
 
 }  // namespace gyrify

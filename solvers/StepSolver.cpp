@@ -60,11 +60,10 @@ class StopPollTest : public NOX::StatusTest::Generic {
 // at once instead of after failed attempts and step cuts.
 class IndefiniteTangent : public NOX::StatusTest::Generic {
  public:
-  IndefiniteTangent(const SymmetricFactorization& f, const SlabModelEvaluator& model)
-      : f_(f), model_(model), start_(f.generation()) {}
+  explicit IndefiniteTangent(const SymmetricFactorization& f) : f_(f), start_(f.stamp().serial) {}
   NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic&, NOX::StatusTest::CheckType) override {
-    const bool indefinite =
-        f_.generation() != start_ && f_.factored() && model_.last_W_shift() == 0.0 && f_.negative_eigenvalues() > 0;
+    const FactorizationStamp& last = f_.stamp();
+    const bool indefinite = last.plain_tangent_since(start_) && last.negative_eigenvalues > 0;
     status_ = indefinite ? NOX::StatusTest::Failed : NOX::StatusTest::Unconverged;
     return status_;
   }
@@ -73,7 +72,6 @@ class IndefiniteTangent : public NOX::StatusTest::Generic {
 
  private:
   const SymmetricFactorization& f_;
-  const SlabModelEvaluator& model_;
   std::uint64_t start_;
   NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unconverged;
 };
@@ -119,21 +117,20 @@ struct StepSolver::Impl {
     const RCP<CrsMatrix> K = model->create_tangent();
     model->shifted_tangent(u, shift, 1.0, *K);
     SymmetricFactorization& f = direct->factorization();
-    return f.factor(*K) ? f.negative_eigenvalues() : -1;
+    return f.factor(*K, shift) ? f.negative_eigenvalues() : -1;
   }
 
   // The inertia at the converged u: the last factorisation's when it was the plain tangent at
   // the last Newton iterate of this solve (within the step's tolerance of u, so the count is the
   // same unless an eigenvalue is within that distance of zero), otherwise a new one at u.
-  long long converged_inertia(const Vector& u, std::uint64_t generation_at_start) const {
+  long long converged_inertia(const Vector& u, std::uint64_t serial_at_start) const {
     if (direct.is_null()) return -1;
-    const SymmetricFactorization& f = direct->factorization();
-    if (f.factored() && f.generation() != generation_at_start && model->last_W_shift() == 0.0)
-      return f.negative_eigenvalues();
+    const FactorizationStamp& last = direct->factorization().stamp();
+    if (last.plain_tangent_since(serial_at_start)) return last.negative_eigenvalues;
     return negative_eigenvalues(u, 0.0);
   }
 
-  std::uint64_t generation() const { return direct.is_null() ? 0 : direct->factorization().generation(); }
+  std::uint64_t last_serial() const { return direct.is_null() ? 0 : direct->factorization().stamp().serial; }
 
   void common_parameters(ParameterList& p) const {
     auto& print = p.sublist("Printing");
@@ -236,7 +233,7 @@ struct StepSolver::Impl {
     model->refresh_couplings(u);
     for (int attempt = 0;; ++attempt) {
       RCP<IndefiniteTangent> test;
-      if (indefinite && !direct.is_null()) test = rcp(new IndefiniteTangent(direct->factorization(), *model));
+      if (indefinite && !direct.is_null()) test = rcp(new IndefiniteTangent(direct->factorization()));
       if (run(group(u), p, scene.solver.newton.max_iterations, u, out, nullptr, test)) return true;
       if (!test.is_null() && test->getStatus() == NOX::StatusTest::Failed) {
         *indefinite = true;
@@ -247,8 +244,8 @@ struct StepSolver::Impl {
   }
 
   // Pseudo-transient continuation with the energy as merit function (see StepSolver.hpp).
-  bool pseudo_transient(Vector& u, StepOutcome& out) const {
-    const int max_ptc = scene.solver.newton.pseudo_transient_max_iterations;
+  bool pseudo_transient_continuation(Vector& u, StepOutcome& out) const {
+    const int max_ptc = scene.solver.newton.descent_max_iterations;
     const double delta0 = Scales::of(scene).pseudo_time();  // shift M/delta ~ E_GM / T0^2
     auto p = rcp(new ParameterList("NOX"));
     p->set("Nonlinear Solver", "Pseudo-Transient");
@@ -271,7 +268,7 @@ struct StepSolver::Impl {
       double delta_end = delta;
       const bool ok = run(group(u), p, chunk + (last ? scene.solver.newton.max_iterations : 0), u, out, &delta_end);
       const int used = out.newton_iterations - before;
-      out.pseudo_transient_iterations += used;
+      out.descent_iterations += used;
       done += std::max(used, 1);
       if (ok || last || !std::isfinite(out.residual_norm)) return ok;
       if (used >= chunk) {
@@ -289,28 +286,28 @@ struct StepSolver::Impl {
   // (where it starts, not where a failed Newton ended).
   bool descent(Vector& u, StepOutcome& out) const {
     model->refresh_couplings(u);
-    if (direct.is_null()) return pseudo_transient(u, out);
+    if (direct.is_null()) return pseudo_transient_continuation(u, out);
     const DescentOutcome d = inertia_descent(*model, direct->factorization(), scene, tolerance, u);
     out.newton_iterations += d.iterations;
-    out.pseudo_transient_iterations += d.iterations;
+    out.descent_iterations += d.iterations;
     out.residual_norm = d.residual_norm;
     out.residual_history = d.residual_history;
     return d.converged;
   }
 
-  StepOutcome solve(Vector& u, bool allow_pseudo_transient) const {
+  StepOutcome solve(Vector& u, bool allow_descent) const {
     StepOutcome out;
     const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
-    const bool may_descend = scene.solver.newton.pseudo_transient;
+    const bool may_descend = scene.solver.newton.descent;
     bool indefinite = false;
     out.converged = newton(u, out, may_descend ? &indefinite : nullptr);
-    if (out.converged || !may_descend || !(allow_pseudo_transient || indefinite)) return out;
-    out.method = "pseudo-transient";
+    if (out.converged || !may_descend || !(allow_descent || indefinite)) return out;
+    out.last_stage = SolveStage::descent;
     u.update(1.0, *start, 0.0);
     // Descend in energy; whatever its own status, finish with Newton from where it ended.
     if (descent(u, out)) {
       out.converged = true;
-      out.converged_by_pseudo_transient = true;
+      out.converged_by_descent = true;
       return out;
     }
     if (!std::isfinite(out.residual_norm)) u.update(1.0, *start, 0.0);
@@ -320,9 +317,9 @@ struct StepSolver::Impl {
 
   StepOutcome descend(Vector& u) const {
     StepOutcome out;
-    out.method = "pseudo-transient";
+    out.last_stage = SolveStage::descent;
     if (descent(u, out)) {
-      out.converged = out.converged_by_pseudo_transient = true;
+      out.converged = out.converged_by_descent = true;
       return out;
     }
     out.converged = newton(u, out);
@@ -336,15 +333,15 @@ StepSolver::~StepSolver() = default;
 
 double StepSolver::tolerance() const { return impl_->tolerance; }
 
-StepOutcome StepSolver::solve(Vector& u, bool allow_pseudo_transient) {
-  const std::uint64_t before = impl_->generation();
-  StepOutcome out = impl_->solve(u, allow_pseudo_transient);
+StepOutcome StepSolver::solve(Vector& u, bool allow_descent) {
+  const std::uint64_t before = impl_->last_serial();
+  StepOutcome out = impl_->solve(u, allow_descent);
   if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;
 }
 
 StepOutcome StepSolver::descend(Vector& u) {
-  const std::uint64_t before = impl_->generation();
+  const std::uint64_t before = impl_->last_serial();
   StepOutcome out = impl_->descend(u);
   if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;

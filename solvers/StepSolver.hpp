@@ -23,14 +23,17 @@ namespace gyrify {
 class SlabModelEvaluator;
 class SymmetricFactorization;
 
+// The stages of a solve: line-search Newton, then (when allowed and needed) the energy descent.
+enum class SolveStage { newton, descent };
+
 struct StepOutcome {
   bool converged = false;
   int newton_iterations = 0;  // all nonlinear iterations, both stages
   int linear_iterations = 0;  // all Krylov iterations
-  int pseudo_transient_iterations = 0;
+  int descent_iterations = 0;
   double residual_norm = 0.0;                  // ||R||_2 at the end
-  std::string method = "newton";               // "newton" | "pseudo-transient" (the stage was used)
-  bool converged_by_pseudo_transient = false;  // the solve that converged was the PTC stage
+  SolveStage last_stage = SolveStage::newton;  // descent: the energy descent was used
+  bool converged_by_descent = false;           // the solve that converged was the descent
   // Negative eigenvalues of the tangent at the converged state (the inertia of its L D L^T
   // factorisation); -1 off the direct route or when not converged.
   long long negative_eigenvalues = -1;
@@ -46,8 +49,8 @@ class StepSolver {
 
   // Starts from u and leaves the final iterate in u (converged or not). First refreshes the
   // Jacobian's graph for the contact pairs near each other at u.
-  StepOutcome solve(Vector& u, bool allow_pseudo_transient);
-  // Descends the energy from u first (the pseudo-transient stage), then converges with Newton
+  StepOutcome solve(Vector& u, bool allow_descent);
+  // Descends the energy from u first (the descent stage), then converges with Newton
   // from where it ended: for leaving an unstable equilibrium (BranchSwitch).
   StepOutcome descend(Vector& u);
 

@@ -54,8 +54,7 @@ struct SymmetricFactorization::Impl {
   std::vector<MUMPS_INT> rows, cols;  // 1-based global indices of the lower-triangle entries
   std::vector<double> values;
   bool analysed = false, factored = false;
-  std::uint64_t generation = 0;
-  long long negative = 0;
+  FactorizationStamp stamp;
   std::string error;
   FactorizationCounts counts;
   std::vector<MUMPS_INT> pivot_order;  // PERM_IN on the host, once fix_pivot_order() ran
@@ -199,9 +198,10 @@ void SymmetricFactorization::fix_pivot_order(const CrsGraph& pattern) {
   m.id.icntl[icntl(7)] = 1;  // given pivot order
 }
 
-bool SymmetricFactorization::factor(const CrsMatrix& K) {
+bool SymmetricFactorization::factor(const CrsMatrix& K, double shift) {
   Impl& m = *impl_;
   m.factored = false;
+  m.stamp = {m.stamp.serial + 1, shift, -1};
   m.maps_for(K);
   const bool new_pattern = m.gather_entries(K);
   m.point_at_entries(K.getGlobalNumRows());
@@ -216,8 +216,7 @@ bool SymmetricFactorization::factor(const CrsMatrix& K) {
   ++m.counts.factorizations;
   if (!ok) return false;
   m.factored = true;
-  m.negative = m.id.infog[11];
-  ++m.generation;
+  m.stamp.negative_eigenvalues = m.id.infog[11];
   return true;
 }
 
@@ -242,8 +241,8 @@ void SymmetricFactorization::solve(const MultiVector& B, MultiVector& X) const {
 }
 
 bool SymmetricFactorization::factored() const { return impl_->factored; }
-long long SymmetricFactorization::negative_eigenvalues() const { return impl_->negative; }
-std::uint64_t SymmetricFactorization::generation() const { return impl_->generation; }
+long long SymmetricFactorization::negative_eigenvalues() const { return impl_->stamp.negative_eigenvalues; }
+const FactorizationStamp& SymmetricFactorization::stamp() const { return impl_->stamp; }
 const std::string& SymmetricFactorization::error() const { return impl_->error; }
 FactorizationCounts SymmetricFactorization::counts() const { return impl_->counts; }
 

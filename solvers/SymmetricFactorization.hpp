@@ -31,6 +31,19 @@
 
 namespace gyrify {
 
+// What the last factor() factored: which call (serial, increasing from 1; 0 = none yet), the
+// shift mu of K = K(u) + mu M its caller declared (0: the plain tangent) and the inertia.
+struct FactorizationStamp {
+  std::uint64_t serial = 0;
+  double shift = 0.0;
+  long long negative_eigenvalues = -1;  // of the factored K; -1 when that factor() failed
+
+  // A plain tangent was factored after the call numbered `earlier`, and is the last one.
+  bool plain_tangent_since(std::uint64_t earlier) const {
+    return serial > earlier && shift == 0.0 && negative_eigenvalues >= 0;
+  }
+};
+
 struct FactorizationCounts {
   int analyses = 0;        // symbolic analyses (a new sparsity pattern)
   int factorizations = 0;  // numerical factorisations
@@ -50,17 +63,18 @@ class SymmetricFactorization {
   // it, each pattern keeps its own ordering.
   void fix_pivot_order(const CrsGraph& pattern);
   // Collective. Factors K (symmetric, square, rows = the owned DOFs; only entries with
-  // column <= row are read). False if MUMPS fails (numerically singular, out of memory): then
-  // error() tells why and nothing is factored.
-  bool factor(const CrsMatrix& K);
+  // column <= row are read), the tangent shifted by `shift` M (recorded in the stamp). False if
+  // MUMPS fails (numerically singular, out of memory): then error() tells why and nothing is
+  // factored.
+  bool factor(const CrsMatrix& K, double shift = 0.0);
   // Collective. X = K^-1 B for the K of the last successful factor(); B and X on K's row map.
   void solve(const MultiVector& B, MultiVector& X) const;
 
   bool factored() const;
-  // Of the last successful factor(): the number of negative eigenvalues of K.
+  // Of the last factor(): the number of negative eigenvalues of K (-1 if it failed).
   long long negative_eigenvalues() const;
-  // Identifies the factored matrix: increases with every successful factor().
-  std::uint64_t generation() const;
+  // Of the last factor() call.
+  const FactorizationStamp& stamp() const;
   const std::string& error() const;
   FactorizationCounts counts() const;
 

@@ -147,7 +147,7 @@ class BranchSearch {
   static Scene unfolded(Scene branch) {
     branch.effects.noise.enabled = false;
     branch.effects.contact.enabled = false;
-    branch.solver.newton.pseudo_transient = false;
+    branch.solver.newton.descent = false;
     return branch;
   }
   // Moves u from its converged state at `from` to `to` along the branch (steps of growth.step).

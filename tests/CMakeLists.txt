@@ -160,13 +160,18 @@ endif()
 set_tests_properties(paraview_reader PROPERTIES LABELS integration TIMEOUT 300)
 
 # Rules of the repository itself (tests/repository/check_repository.py): no reference to a file
-# outside it, every file named in it tracked, no function over 80 lines, every result name from the schema, the keys explained as in
-# configs/README.md, the fresh-machine figures quoted as docs/install.md records them.
-foreach(rule references paths functions schema key_help quoted)
+# outside it, every file named in it tracked, no function over 60 lines, every result name from the schema, the
+# fresh-machine figures quoted as docs/install.md records them.
+foreach(rule references paths functions schema quoted)
   add_test(NAME repository_${rule} COMMAND /usr/bin/python3
                                            ${PROJECT_SOURCE_DIR}/tests/repository/check_repository.py ${rule})
   set_tests_properties(repository_${rule} PROPERTIES LABELS unit)
 endforeach()
+
+# configs/README.md's key tables are those the key table prints (tools/key_tables.py writes them).
+add_test(NAME repository_key_tables COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/key_tables.py --check --gyrify
+                                            $<TARGET_FILE:gyrify>)
+set_tests_properties(repository_key_tables PROPERTIES LABELS unit)
 
 # The one rule of the Python tools (tests/repository/check_tools.py, tools/README.md): the rule on
 # the tree, every tool under a Python without numpy (one line and exit 2, never a traceback), the

@@ -21,7 +21,10 @@ MaterialLawEntry neo_hookean_entry() {
 MaterialLawEntry mooney_rivlin_entry() {
   MaterialLawEntry e;
   e.name = "mooney_rivlin";
-  e.parameters = {{"i2_fraction", 0.0, 0.0, 1.0}};
+  e.parameters = {{"i2_fraction", 0.0, 0.0, 1.0, "<= nu / (1 - 2 nu)",
+                   "beta, the fraction of the small-strain shear modulus carried by the second invariant's term "
+                   "(mu2 = beta mu, mu1 = (1 - beta) mu, lambda lowered by 2 mu2 so that the small-strain moduli stay "
+                   "those of E and nu). 0 is the neo-Hookean law exactly; at most nu / (1 - 2 nu)."}};
   e.check = [](double, double nu, const LawParameters& p) -> std::string {
     const double beta = p.at("i2_fraction"), largest = MooneyRivlin::largest_fraction(nu);
     if (beta <= largest) return "";

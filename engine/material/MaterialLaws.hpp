@@ -19,6 +19,8 @@ struct LawParameter {
   std::string name;
   double value = 0.0;         // default
   double lo = 0.0, hi = 0.0;  // closed range
+  std::string relation;       // what `check` adds to the range, in words ("" = nothing)
+  std::string meaning;        // for the key table (`gyrify check --explain`, configs/README.md)
 };
 
 using LawParameters = std::map<std::string, double>;  // by LawParameter::name

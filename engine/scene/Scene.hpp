@@ -104,9 +104,11 @@ struct NewtonSpec {
   double rel_tolerance = 1.0e-9;  // ||R|| / ||R_0|| of the step
   int max_iterations = 25;
   std::string line_search = "backtrack";  // backtrack | polynomial | full_step
-  // Pseudo-transient fallback (energy-descending) when line-search Newton fails.
-  bool pseudo_transient = true;
-  int pseudo_transient_max_iterations = 200;
+  // The energy descent when line-search Newton fails or meets an indefinite tangent: the
+  // inertia-shifted Newton descent on the direct route, pseudo-transient continuation on the
+  // Krylov route (solvers/StepSolver.hpp). Old names: pseudo_transient(_max_iterations).
+  bool descent = true;
+  int descent_max_iterations = 200;
 };
 
 struct LinearSpec {

@@ -23,7 +23,7 @@
 
 #include "engine/files/SafeFiles.hpp"
 #include "engine/material/MaterialLaws.hpp"
-#include "engine/scene/KeyHelp.hpp"
+#include "engine/scene/SceneKeyTable.hpp"
 #include "engine/scene/YamlChecks.hpp"
 
 namespace gyrify {
@@ -50,148 +50,11 @@ constexpr double kMaxNoiseModes = 65536;  // band-limited perturbation: cost per
 // scale with E; beyond these bounds the arithmetic loses the tangent (under- or overflow).
 constexpr double kMinModulus = 1e-20, kMaxModulus = 1e20, kMaxModulusRatio = 1e6;
 
-// ---------------------------------------------------------------- the key table
+// ---------------------------------------------------------------- the key table (SceneKeyTable.hpp)
 
-// Allowed values of a numeric key: an interval, each end open or closed (infinite = no bound).
-struct Interval {
-  double lo = -kInf;
-  double hi = kInf;
-  bool lo_open = false;
-  bool hi_open = false;
+using Key = SceneKey;
 
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-};
-
-Interval above(double lo) { return {lo, kInf, true, false}; }
-Interval at_least(double lo) { return {lo, kInf, false, false}; }
-Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
-Interval closed_open(double lo, double hi) { return {lo, hi, false, true}; }
-Interval open_open(double lo, double hi) { return {lo, hi, true, true}; }
-
-using Names = std::vector<std::string>;
-using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*, Names*>;
-
-struct Key {
-  std::string path;                  // dotted YAML path, e.g. "geometry.thickness.base"
-  Slot slot;                         // the Scene member it sets
-  Interval range;                    // numeric keys
-  std::vector<std::string> choices;  // name-valued and list-of-names keys (empty = any)
-};
-
-std::vector<std::string> material_law_list() {
-  std::vector<std::string> names;
-  for (const MaterialLawEntry& law : material_laws()) names.push_back(law.name);
-  return names;
-}
-
-// The parameters of every registered law, `<layer>.<law>.<parameter>`, inserted after the
-// layer's `law` key (a block's keys stay contiguous), each slot filled with its default.
-void add_law_parameter_keys(const std::string& layer, LayerMaterial& m, std::vector<Key>& keys) {
-  std::vector<Key> added;
-  for (const MaterialLawEntry& law : material_laws())
-    for (const LawParameter& p : law.parameters) {
-      double& slot = m.parameters[law.name].try_emplace(p.name, p.value).first->second;
-      added.push_back({layer + "." + law.name + "." + p.name, &slot, closed(p.lo, p.hi), {}});
-    }
-  auto at = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return k.path == layer + ".law"; });
-  keys.insert(at + 1, added.begin(), added.end());
-}
-
-// The keys of the body and its growth: geometry, mesh, materials, growth.
-std::vector<Key> body_keys(Scene& s) {
-  GeometrySpec& g = s.geometry;
-  MeshSpec& m = s.mesh;
-  LayerMaterial& gm = s.materials.gray;
-  LayerMaterial& wm = s.materials.white;
-  GrowthSpec& gr = s.growth;
-  const std::vector<std::string> law_names = material_law_list();
-  return {
-      {"geometry.width", &g.width, above(0), {}},
-      {"geometry.height", &g.height, above(0), {}},
-      {"geometry.thickness.base", &g.thickness.base, above(0), {}},
-      {"geometry.thickness.amplitude", &g.thickness.amplitude, at_least(0), {}},
-      {"geometry.thickness.period", &g.thickness.period, above(0), {}},
-      {"mesh.level", &m.level, closed(4, 24), {}},
-      {"mesh.cells_x", &m.cells_x, at_least(0), {}},              // 0 or >= 4: check_relations
-      {"mesh.cells_across", &m.cells_across, closed(0, 64), {}},  // 0 or >= 2: check_relations
-      {"mesh.gray_cells", &m.gray_cells, closed(2, 64), {}},
-      {"mesh.grading", &m.grading, closed(1, 2), {}},
-      {"mesh.max_aspect", &m.max_aspect, closed(1, 100), {}},
-      {"mesh.columns", &m.columns, {}, {"uniform", "follow_thickness"}},
-      {"mesh.order", &m.order, closed(1, 2), {}},
-      {"materials.gray.E", &gm.E, above(0), {}},
-      {"materials.gray.nu", &gm.nu, closed_open(0, 0.5), {}},
-      {"materials.gray.law", &gm.law, {}, law_names},
-      {"materials.white.E", &wm.E, above(0), {}},
-      {"materials.white.nu", &wm.nu, closed_open(0, 0.5), {}},
-      {"materials.white.law", &wm.law, {}, law_names},
-      {"growth.start", &gr.start, above(0), {}},
-      {"growth.stop", &gr.stop, above(0), {}},
-      {"growth.step", &gr.step, above(0), {}},
-      {"growth.min_step", &gr.min_step, above(0), {}},
-      {"growth.stop_after_onset", &gr.stop_after_onset, at_least(0), {}},
-      {"growth.predictor", &gr.predictor, {}, {"secant", "none"}},
-      {"growth.across_ratio", &gr.across_ratio, closed(0, 10), {}},
-      {"growth.white_fraction", &gr.white_fraction, closed(0, 1), {}},
-      {"growth.field.amplitude", &gr.field.amplitude, open_open(-1, 1), {}},
-      {"growth.field.period", &gr.field.period, above(0), {}},
-  };
-}
-
-// The keys of the effects, the solver, the output and the observables.
-std::vector<Key> run_keys(Scene& s) {
-  NoiseSpec& no = s.effects.noise;
-  NewtonSpec& nw = s.solver.newton;
-  LinearSpec& li = s.solver.linear;
-  MultigridSpec& mg = s.solver.multigrid;
-  return {
-      {"effects.noise.enabled", &no.enabled, {}, {}},
-      {"effects.noise.kind", &no.kind, {}, {"nodal", "band_limited"}},
-      {"effects.noise.amplitude", &no.amplitude, at_least(0), {}},
-      {"effects.noise.min_wavelength", &no.min_wavelength, above(0), {}},
-      {"effects.noise.seed", &no.seed, {}, {}},
-      {"effects.noise.redraw_each_step", &no.redraw_each_step, {}, {}},
-      {"effects.contact.enabled", &s.effects.contact.enabled, {}, {}},
-      {"effects.contact.distance", &s.effects.contact.distance, open_open(0, 1), {}},
-      {"effects.contact.stiffness", &s.effects.contact.stiffness, above(0), {}},
-      {"solver.newton.abs_tolerance", &nw.abs_tolerance, above(0), {}},
-      {"solver.newton.rel_tolerance", &nw.rel_tolerance, above(0), {}},
-      {"solver.newton.max_iterations", &nw.max_iterations, at_least(1), {}},
-      {"solver.newton.line_search", &nw.line_search, {}, {"backtrack", "polynomial", "full_step"}},
-      {"solver.newton.pseudo_transient", &nw.pseudo_transient, {}, {}},
-      {"solver.newton.pseudo_transient_max_iterations", &nw.pseudo_transient_max_iterations, at_least(1), {}},
-      {"solver.linear.method", &li.method, {}, {"auto", "gmres", "cg", "direct"}},
-      {"solver.linear.tolerance", &li.tolerance, open_open(0, 1), {}},
-      {"solver.linear.max_iterations", &li.max_iterations, at_least(1), {}},
-      {"solver.linear.restart", &li.restart, at_least(1), {}},
-      {"solver.multigrid.smoother", &mg.smoother, {}, {"chebyshev", "sgs", "jacobi"}},
-      {"solver.multigrid.smoother_sweeps", &mg.smoother_sweeps, at_least(1), {}},
-      {"solver.multigrid.drop_tolerance", &mg.drop_tolerance, closed_open(0, 1), {}},
-      {"solver.multigrid.drop_scheme", &mg.drop_scheme, {}, {"distance laplacian", "classical"}},
-      {"solver.multigrid.coarse_max_size", &mg.coarse_max_size, at_least(1), {}},
-      {"solver.multigrid.max_levels", &mg.max_levels, at_least(1), {}},
-      {"solver.multigrid.reuse", &mg.reuse, {}, {"tP", "none"}},
-      {"solver.branch_switching", &s.solver.branch_switching, {}, {}},
-      {"output.fields_every", &s.output.fields_every, at_least(0), {}},
-      {"output.checkpoint_every", &s.output.checkpoint_every, at_least(0), {}},
-      {"observables.compute", &s.observables.compute, {}, ObservablesSpec::all()},
-      {"observables.curvature_threshold", &s.observables.curvature_threshold, above(0), {}},
-      {"observables.onset_interpolation", &s.observables.onset_interpolation, {}, {"linear", "geometric"}},
-      {"observables.bifurcation_tolerance", &s.observables.bifurcation_tolerance, closed(1e-9, 0.05), {}},
-      {"observables.onset_bracket", &s.observables.onset_bracket, closed(0, 0.05), {}},
-  };
-}
-
-// Every key of `s`, grouped by block in the order resolved_yaml writes them (keys of one block
-// must be contiguous). Ranges: configs/README.md; relations between keys: check_relations.
-std::vector<Key> keys_of(Scene& s) {
-  std::vector<Key> keys = body_keys(s);
-  const std::vector<Key> more = run_keys(s);
-  keys.insert(keys.end(), more.begin(), more.end());
-  add_law_parameter_keys("materials.gray", s.materials.gray, keys);
-  add_law_parameter_keys("materials.white", s.materials.white, keys);
-  return keys;
-}
+std::vector<Key> keys_of(Scene& s) { return scene_key_table(s); }
 
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -240,6 +103,21 @@ const Schema& schema() {
     }
   }
   return built;
+}
+
+// Keys renamed since scenes were written with them: the old path is read as the new one (in a
+// file, a --set, a sweep's axes) and written back under the new name.
+const std::map<std::string, std::string>& renamed_keys() {
+  static const std::map<std::string, std::string> renamed = {
+      {"solver.newton.pseudo_transient", "solver.newton.descent"},
+      {"solver.newton.pseudo_transient_max_iterations", "solver.newton.descent_max_iterations"},
+  };
+  return renamed;
+}
+
+std::string current_path(const std::string& path) {
+  const auto it = renamed_keys().find(path);
+  return it == renamed_keys().end() ? path : it->second;
 }
 
 // ---------------------------------------------------------------- messages
@@ -321,9 +199,10 @@ void add_block(const std::string& block, const YAML::Node& key, const YAML::Node
 }
 
 // Adds the value at `path`: a leaf as it is (its type is checked in stage 2), a block key by key.
-void add_node(const std::string& path, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
+void add_node(const std::string& given, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
               FlatScene& flat, Problems& problems) {
   const Schema& s = schema();
+  const std::string path = current_path(given);
   if (s.leaves.count(path)) {
     const auto [it, inserted] = flat.emplace(path, Entry{value, locate(key)});
     if (!inserted) problems.add(locate(key), path, "duplicate key (first given at " + it->second.where + ")");
@@ -617,15 +496,16 @@ std::string type_of(bool*) { return "true/false"; }
 std::string type_of(std::string*) { return "name"; }
 std::string type_of(Names*) { return "list of names"; }
 
+// The key's own range or names, then its rule with other keys.
 std::string allowed_of(const Key& key) {
+  std::string own;
   if (!key.choices.empty()) {
-    std::string list;
-    for (const std::string& c : key.choices) list += (list.empty() ? "" : ", ") + c;
-    return (std::holds_alternative<Names*>(key.slot) ? "each one of " : "one of ") + list;
+    for (const std::string& c : key.choices) own += (own.empty() ? "" : ", ") + c;
+    own = (std::holds_alternative<Names*>(key.slot) ? "each one of " : "one of ") + own;
   }
   const bool numeric = std::holds_alternative<double*>(key.slot) || std::holds_alternative<int*>(key.slot);
-  const Interval any;
-  return numeric && (key.range.lo != any.lo || key.range.hi != any.hi) ? describe(key.range) : "";
+  if (numeric && key.range.bounded()) own = describe(key.range);
+  return own.empty() || key.relation.empty() ? own + key.relation : own + ", " + key.relation;
 }
 
 KeyDescription description_of(const Key& key) {
@@ -637,8 +517,7 @@ KeyDescription description_of(const Key& key) {
   std::visit([&](auto* member) { emit(out, *member); }, key.slot);
   d.default_value = out.c_str();
   d.allowed = allowed_of(key);
-  const char* meaning = key_help(key.path);
-  d.meaning = meaning ? meaning : "";
+  d.meaning = key.meaning;
   return d;
 }
 
@@ -679,7 +558,8 @@ std::vector<KeyDescription> scene_keys() {
   return all;
 }
 
-std::vector<KeyDescription> explain_keys(const std::string& path) {
+std::vector<KeyDescription> explain_keys(const std::string& given) {
+  const std::string path = current_path(given);
   std::vector<KeyDescription> found;
   for (KeyDescription& d : scene_keys())
     if (d.path == path || d.path.rfind(path + ".", 0) == 0) found.push_back(std::move(d));

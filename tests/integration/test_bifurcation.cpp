@@ -42,7 +42,7 @@ namespace {
 Scene slab() {
   Scene s = gyrify_test::two_wavelength_slab();
   s.effects.noise.enabled = false;
-  s.solver.newton.pseudo_transient = false;
+  s.solver.newton.descent = false;
   return s;
 }
 
@@ -194,7 +194,7 @@ TEST(Inertia, CountsTheDenseEigenvaluesAtASaddle) {
 TEST(Inertia, CountsTheDenseEigenvaluesOfAFoldedState) {
   Fixture f;
   f.scene.effects.noise.enabled = true;
-  f.scene.solver.newton.pseudo_transient = true;
+  f.scene.solver.newton.descent = true;
   Assembler assembler(f.dofs, f.scene, scene_terms(f.dofs, f.scene));
   StepSolver solver(assembler, f.scene);
   GrowthSpec g = f.scene.growth;
@@ -285,7 +285,7 @@ TEST(CriticalMode, BilayerBoxFoldsAtTheAdmittedWavelength) {
   Scene branch = scene;
   branch.effects.noise.enabled = false;
   branch.effects.contact.enabled = false;
-  branch.solver.newton.pseudo_transient = false;
+  branch.solver.newton.descent = false;
   SlabMesh mesh(branch);
   DofMap dofs(mesh, comm);
   Assembler assembler(dofs, branch, scene_terms(dofs, branch));

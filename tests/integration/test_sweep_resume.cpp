@@ -181,7 +181,7 @@ TEST(SweepReduce, AFailedPointKeepsTheThetaCItReached) {
   geometry: {width: 2.0, height: 2.0, thickness: {base: 0.1, amplitude: 0.0, period: 2.0}}
   mesh: {cells_x: 40, gray_cells: 2}
   growth: {start: 1.0, stop: 2.0, step: 0.02, min_step: 0.02}
-  solver: {newton: {max_iterations: 6, pseudo_transient: false}}
+  solver: {newton: {max_iterations: 6, descent: false}}
   observables: {compute: [curvature, spectrum]}
   output: {fields_every: 0}
 axes:

@@ -7,8 +7,6 @@
   functions    no function in apps/, solvers/, engine/ or jobs/ longer than MAX_FUNCTION_LINES
   schema       no result dataset or attribute name spelled outside the schema
                (engine/io/ResultSchema.hpp and its Python twin tools/gyrify_result.py)
-  key_help     the meaning of every scene key that `gyrify check --explain` prints
-               (engine/scene/KeyHelp.cpp) is word for word the one of configs/README.md
   quoted       the install and run figures README.md and the quickstart scene quote are those
                of the latest fresh-machine run recorded in docs/install.md
 
@@ -213,38 +211,6 @@ def check_schema():
     return problems
 
 
-# -- key_help ----------------------------------------------------------------------------------
-def readme_meanings():
-    """{key.path: meaning} from the key tables of configs/README.md (block from each ## `block` title)."""
-    meanings, block = {}, None
-    for line in (ROOT / "configs/README.md").read_text().splitlines():
-        title = re.match(r"^## `([a-z_.]+)`", line)
-        if line.startswith("## "):
-            block = title.group(1) if title else None
-        elif block and line.startswith("| `"):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            meanings[f"{block}.{cells[0].strip('`')}"] = cells[4]
-    return meanings
-
-
-def help_meanings():
-    """{key.path: meaning} from the table of engine/scene/KeyHelp.cpp."""
-    text = (ROOT / "engine/scene/KeyHelp.cpp").read_text()
-    entry = re.compile(r'\{"([A-Za-z0-9_.]+)",\s*((?:"(?:[^"\\]|\\.)*"\s*)+)\}')
-    literal = re.compile(r'"((?:[^"\\]|\\.)*)"')
-    unescape = lambda t: re.sub(r"\\(.)", r"\1", t)
-    return {m.group(1): "".join(unescape(t) for t in literal.findall(m.group(2))) for m in entry.finditer(text)}
-
-
-def check_key_help():
-    readme, table = readme_meanings(), help_meanings()
-    problems = [f"configs/README.md: {k}: not in engine/scene/KeyHelp.cpp" for k in readme if k not in table]
-    problems += [f"engine/scene/KeyHelp.cpp: {k}: not in configs/README.md" for k in table if k not in readme]
-    problems += [f"engine/scene/KeyHelp.cpp: {k}: meaning differs from configs/README.md"
-                 for k in readme if k in table and readme[k] != table[k]]
-    return problems
-
-
 # -- quoted ------------------------------------------------------------------------------------
 # The latest "- Run N ..." bullet of docs/install.md, where the fresh-machine figures are recorded.
 # Within one bullet: the gaps never cross the next "- Run N".
@@ -280,7 +246,7 @@ def check_quoted():
 
 
 RULES = {"references": check_references, "paths": check_paths, "functions": check_functions, "schema": check_schema,
-         "key_help": check_key_help, "quoted": check_quoted}
+         "quoted": check_quoted}
 
 
 def main(argv, rules=RULES):

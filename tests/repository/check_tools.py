@@ -35,6 +35,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
 INTERPRETER = "#!/usr/bin/python3"
 PVBATCH = {pathlib.Path("tools/render_paraview.py"): "#!/usr/bin/env pvbatch"}
+# Tools that need none of the modules (the standard library and the gyrify program only): run
+# without arguments they do their work, so only their --help is run here.
+NO_MODULES = {pathlib.Path("tools/key_tables.py")}
 NOT_INSTALLED = ("tools/bench/",)  # stays in the checkout (tools/README.md)
 SKIPPED = 77
 
@@ -176,6 +179,8 @@ def check_without_modules():
             if out.returncode != 0 or not out.stdout.startswith("usage:") or "Traceback" in out.stdout + out.stderr:
                 problems.append(f"{rel} --help without numpy: exit {out.returncode}, "
                                 f"{(out.stderr.strip() or out.stdout.strip()).splitlines()[-1:]}")
+            if rel in NO_MODULES:
+                continue
             out = run([python, str(ROOT / rel)], work)
             lines = out.stderr.strip().splitlines()
             needs = "paraview" if rel in PVBATCH else "numpy"

@@ -49,7 +49,7 @@ inline void expect_invariants(const ResultReader& f, bool contact_must_hold) {
   const double abs_tol = f.numeric_attribute("newton_tolerance");
   const double rel_tol = f.numeric_attribute("newton_rel_tolerance");
   const auto step = f.array("/newton/step"), residual = f.array("/newton/residual");
-  const auto by_ptc = f.step_series("converged_by_pseudo_transient");
+  const auto by_ptc = f.step_series("converged_by_descent");
   for (std::size_t s = 0; s < theta.size(); ++s) {
     std::vector<double> r;
     for (std::size_t i = 0; i < step.size(); ++i)

@@ -114,3 +114,31 @@ TEST(SymmetricFactorization, AFixedPivotOrderServesOtherPatterns) {
   }
   EXPECT_EQ(f.negative_eigenvalues(), exact_negative(3.9));
 }
+
+// Every factorisation is stamped with its call's serial number, the shift its caller declared
+// and its inertia; a failed one with the inertia -1, so that no caller mistakes an earlier
+// factorisation's inertia for the one it asked for (solvers/StepSolver.cpp).
+TEST(SymmetricFactorization, StampsEachFactorisationWithItsShiftAndInertia) {
+  const auto comm = Tpetra::getDefaultComm();
+  const auto map = Teuchos::rcp(new Map(kSize, 0, comm));
+  SymmetricFactorization f(comm);
+  EXPECT_EQ(f.stamp().serial, 0u);
+  ASSERT_TRUE(f.factor(*laplacian(map, 0.5, {}, false)));
+  EXPECT_EQ(f.stamp().serial, 1u);
+  EXPECT_EQ(f.stamp().shift, 0.0);
+  EXPECT_EQ(f.stamp().negative_eigenvalues, exact_negative(0.5));
+  EXPECT_TRUE(f.stamp().plain_tangent_since(0));
+  EXPECT_FALSE(f.stamp().plain_tangent_since(1));
+  ASSERT_TRUE(f.factor(*laplacian(map, 1.3, {}, false), 0.25));  // declared as K + 0.25 M
+  EXPECT_EQ(f.stamp().serial, 2u);
+  EXPECT_EQ(f.stamp().shift, 0.25);
+  EXPECT_EQ(f.stamp().negative_eigenvalues, exact_negative(1.3));
+  EXPECT_FALSE(f.stamp().plain_tangent_since(0));  // the last one factored was shifted
+  std::vector<GO> every_coupling(kSize);
+  for (GO i = 0; i < kSize; ++i) every_coupling[i] = i;
+  EXPECT_FALSE(f.factor(*laplacian(map, 2.0, every_coupling, false)));  // the zero matrix
+  EXPECT_FALSE(f.factored());
+  EXPECT_EQ(f.stamp().serial, 3u);
+  EXPECT_EQ(f.stamp().negative_eigenvalues, -1);
+  EXPECT_FALSE(f.stamp().plain_tangent_since(2));
+}

@@ -42,7 +42,7 @@ class StiffenedNeoHookean : public MaterialLaw {
 void register_test_law() {
   if (find_material_law("stiffened_neo_hookean") != nullptr) return;
   register_material_law({"stiffened_neo_hookean",
-                         {{"stiffening", 1.0, 0.5, 4.0}},
+                         {{"stiffening", 1.0, 0.5, 4.0, "", "the factor on the shear modulus"}},
                          [](double, double, const LawParameters&) { return std::string(); },
                          [](double E, double nu, const LawParameters& p) {
                            return std::unique_ptr<MaterialLaw>(new StiffenedNeoHookean(E, nu, p.at("stiffening")));

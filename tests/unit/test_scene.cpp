@@ -52,8 +52,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.solver.newton.rel_tolerance, b.solver.newton.rel_tolerance);
   EXPECT_EQ(a.solver.newton.max_iterations, b.solver.newton.max_iterations);
   EXPECT_EQ(a.solver.newton.line_search, b.solver.newton.line_search);
-  EXPECT_EQ(a.solver.newton.pseudo_transient, b.solver.newton.pseudo_transient);
-  EXPECT_EQ(a.solver.newton.pseudo_transient_max_iterations, b.solver.newton.pseudo_transient_max_iterations);
+  EXPECT_EQ(a.solver.newton.descent, b.solver.newton.descent);
+  EXPECT_EQ(a.solver.newton.descent_max_iterations, b.solver.newton.descent_max_iterations);
   EXPECT_EQ(a.solver.linear.method, b.solver.linear.method);
   EXPECT_EQ(a.solver.linear.tolerance, b.solver.linear.tolerance);
   EXPECT_EQ(a.solver.linear.max_iterations, b.solver.linear.max_iterations);
@@ -113,8 +113,8 @@ solver:
     rel_tolerance: 1.0e-12
     max_iterations: 40
     line_search: polynomial
-    pseudo_transient: false
-    pseudo_transient_max_iterations: 50
+    descent: false
+    descent_max_iterations: 50
   linear:
     method: cg
     tolerance: 0.001
@@ -205,8 +205,8 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.solver.newton.rel_tolerance, 1.0e-12);
   EXPECT_EQ(s.solver.newton.max_iterations, 40);
   EXPECT_EQ(s.solver.newton.line_search, "polynomial");
-  EXPECT_FALSE(s.solver.newton.pseudo_transient);
-  EXPECT_EQ(s.solver.newton.pseudo_transient_max_iterations, 50);
+  EXPECT_FALSE(s.solver.newton.descent);
+  EXPECT_EQ(s.solver.newton.descent_max_iterations, 50);
   EXPECT_EQ(s.solver.linear.method, "cg");
   EXPECT_EQ(s.solver.linear.tolerance, 0.001);
   EXPECT_EQ(s.solver.linear.max_iterations, 1000);
@@ -265,7 +265,7 @@ TEST(SceneRoundTrip, DoublesNeedingAllDigits) {
 TEST(SceneRoundTrip, WritesEveryKeyOnce) {
   const std::string yaml = resolved_yaml(Scene{});
   for (const char* key : {"width:", "base:", "level:", "nu:", "min_step:", "redraw_each_step:",
-                          "pseudo_transient_max_iterations:", "drop_scheme: distance laplacian", "fields_every:"})
+                          "descent_max_iterations:", "drop_scheme: distance laplacian", "fields_every:"})
     EXPECT_NE(yaml.find(key), std::string::npos) << key << "\n" << yaml;
   // Real numbers always have a '.' so that YAML 1.1 readers (PyYAML) see floats.
   EXPECT_NE(yaml.find("width: 10.0"), std::string::npos) << yaml;
@@ -292,6 +292,21 @@ TEST(SceneOverrides, AddKeysAbsentFromTheFileAndWholeBlocks) {
   EXPECT_EQ(s.effects.noise.seed, 7u);
   EXPECT_EQ(s.effects.noise.amplitude, 0.035);
   EXPECT_TRUE(s.effects.noise.enabled);
+}
+
+// The energy descent's keys were called pseudo_transient(_max_iterations): the old names are read
+// as the new ones, in a file and in --set, and written back under the new names.
+TEST(SceneRenamedKeys, OldNamesAreReadAsTheNewOnes) {
+  const Scene s = parse_scene("solver:\n  newton:\n    pseudo_transient: false\n", "old.yaml",
+                              {"solver.newton.pseudo_transient_max_iterations=70"});
+  EXPECT_FALSE(s.solver.newton.descent);
+  EXPECT_EQ(s.solver.newton.descent_max_iterations, 70);
+  const std::string yaml = resolved_yaml(s);
+  EXPECT_NE(yaml.find("descent: false"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("pseudo_transient"), std::string::npos) << yaml;
+  EXPECT_EQ(error_of("solver:\n  newton:\n    descent: true\n    pseudo_transient: false\n"),
+            "bad.yaml:4: solver.newton.descent: duplicate key (first given at bad.yaml:3)");
+  EXPECT_EQ(explain_keys("solver.newton.pseudo_transient").front().path, "solver.newton.descent");
 }
 
 TEST(SceneOverrides, AreValidated) {
@@ -340,8 +355,8 @@ TEST(SceneErrors, WrongType) {
 TEST(SceneErrors, BoolMustBeTrueOrFalse) {
   EXPECT_EQ(error_of("effects:\n  noise:\n    enabled: yes\n"),
             "bad.yaml:3: effects.noise.enabled: expected true or false (got 'yes')");
-  EXPECT_EQ(error_of("solver:\n  newton:\n    pseudo_transient: 1\n"),
-            "bad.yaml:3: solver.newton.pseudo_transient: expected true or false (got '1')");
+  EXPECT_EQ(error_of("solver:\n  newton:\n    descent: 1\n"),
+            "bad.yaml:3: solver.newton.descent: expected true or false (got '1')");
 }
 
 TEST(SceneErrors, ThicknessBaseMustBePositive) {

@@ -57,7 +57,7 @@ def run_one(args, level, ranks, method):
         s = f["steps"]
         newton = s["newton_iterations"][1:]  # step 0 is the equilibrium at theta = start
         krylov = s["linear_iterations"][1:]
-        descent = s["pseudo_transient_iterations"][1:]
+        descent = s["descent_iterations"][1:]
         wall = s["wall_seconds"][1:]
         dofs = 2 * (f["mesh/nodes"].shape[0] - int(np.sum(f["mesh/nodes"][:, 1] == 0.0)))
         status = f["status"][()].decode()

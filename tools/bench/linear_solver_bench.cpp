@@ -387,7 +387,7 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
     if (root)
       std::printf("# level %d step %2d: theta %.4f  newton %3d  krylov %5d  ptc %3d  cuts %d  %.1f s\n",
                   scene.mesh.level, r.index, r.theta, r.outcome.newton_iterations, r.outcome.linear_iterations,
-                  r.outcome.pseudo_transient_iterations, r.cuts, r.wall_seconds);
+                  r.outcome.descent_iterations, r.cuts, r.wall_seconds);
     std::fflush(stdout);
     return true;
   };

@@ -69,7 +69,7 @@ def invariants(f):
     rel_tol = float(f.attrs["newton_rel_tolerance"])
     n = f["newton"]
     step, res = n["step"][()], n["residual"][()]
-    ptc = s["converged_by_pseudo_transient"][()]
+    ptc = s["converged_by_descent"][()]
     for k in range(len(s["theta"])):
         r = res[step == k]
         if r.size == 0:
@@ -97,7 +97,7 @@ def report(args):
             rows.append(dict(
                 name=name, status=gr.text(f["status"][()]), steps=len(s["theta"]), cuts=int(np.sum(s["cuts"][()])),
                 newton=int(np.sum(s["newton_iterations"][()])), krylov=int(np.sum(s["linear_iterations"][()])),
-                ptc=int(np.sum(s["pseudo_transient_iterations"][()])),
+                ptc=int(np.sum(s["descent_iterations"][()])),
                 contacts=int(np.max(s["active_contacts"][()])) if "active_contacts" in s else 0,
                 crossings=crossings, contact=gr.text(f.attrs["effect_contact"]),
                 share=float(f.attrs["effect_contact_time_share"]), seconds=total,
