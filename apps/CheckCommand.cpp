@@ -119,10 +119,10 @@ int check_command(const std::vector<std::string>& args) {
   std::printf("dofs: %lld\n", 2LL * (mesh.num_nodes() - mesh.node_columns()));
   std::printf("cells across the thinnest cortex: %d  (T from %.4g to %.4g cm)\n", mesh.n_gray(), T.min(), T.max());
   std::printf("cell width: %.4g cm%s, largest cell aspect ratio: %.3g (white), %.3g (gray)\n", mesh.min_column_width(),
-              scene->mesh.columns == "uniform" ? "" : " at the narrowest column", mesh.max_aspect_ratio(Region::White),
-              mesh.max_aspect_ratio(Region::Gray));
+              scene->mesh.columns == ColumnWidths::uniform ? "" : " at the narrowest column",
+              mesh.max_aspect_ratio(Region::White), mesh.max_aspect_ratio(Region::Gray));
   std::printf("# memory\nestimated peak: %s on 1 process (%s route); available: %s%s\n",
-              format_bytes(memory.bytes_per_process).c_str(), memory.route.c_str(), format_bytes(budget).c_str(),
+              format_bytes(memory.bytes_per_process).c_str(), name_of(memory.route), format_bytes(budget).c_str(),
               a.max_memory > 0.0 ? " (--max-memory)" : "");
   return 0;
 }

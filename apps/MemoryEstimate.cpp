@@ -65,8 +65,8 @@ MemoryEstimate estimate_memory(const Scene& scene, const MeshSize& size, int ran
   MemoryEstimate e;
   const double n = double(size.dofs);
   e.route = linear_method(scene, size.dofs);
-  const double per_unknown =
-      (e.route == "direct" ? direct_per_unknown(n) : kKrylovPerUnknown) * (size.order == 2 ? kOrderTwo : 1.0);
+  const double per_unknown = (e.route == LinearMethod::direct ? direct_per_unknown(n) : kKrylovPerUnknown) *
+                             (size.order == 2 ? kOrderTwo : 1.0);
   const double share = ranks > 1 ? kImbalance / ranks : 1.0;
   e.bytes_per_process = kFootprint + n * per_unknown * share;
   return e;
@@ -116,8 +116,8 @@ std::string memory_problem(const MemoryEstimate& estimate, int ranks_here, doubl
   const double needed = estimate.bytes_per_process * ranks_here;
   if (needed <= budget) return "";
   return "needs about " + format_bytes(needed) + " (" + std::to_string(ranks_here) + " process(es) of " +
-         format_bytes(estimate.bytes_per_process) + ", " + estimate.route + " route) but " + format_bytes(budget) +
-         " is available; use a coarser mesh, more nodes, or --max-memory SIZE to override";
+         format_bytes(estimate.bytes_per_process) + ", " + name_of(estimate.route) + " route) but " +
+         format_bytes(budget) + " is available; use a coarser mesh, more nodes, or --max-memory SIZE to override";
 }
 
 std::string scene_fit_problem(const Scene& scene, int ranks, int ranks_here, double budget) {

@@ -12,7 +12,7 @@
 namespace gyrify {
 
 struct MemoryEstimate {
-  std::string route;  // direct | gmres | cg
+  LinearMethod route = LinearMethod::direct;  // direct, gmres or cg
   double bytes_per_process = 0.0;
 };
 

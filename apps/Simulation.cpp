@@ -253,7 +253,8 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
                 scene_.observables.wants("bifurcation")),
-      onset_(scene_.observables.curvature_threshold, scene_.observables.onset_interpolation == "geometric"),
+      onset_(scene_.observables.curvature_threshold,
+             scene_.observables.onset_interpolation == OnsetInterpolation::geometric),
       last_theta_(scene_.growth.start) {
   if (scene_.solver.branch_switching) {
     branch_switch_ = std::make_unique<BranchSwitch>(solver_, scene_);
@@ -281,7 +282,8 @@ std::map<std::string, std::string> GrowthRun::header_provenance() const {
   std::string terms;
   for (const auto& t : assembler_.term_names()) terms += (terms.empty() ? "" : ",") + t;
   prov[attribute::terms] = terms;
-  prov[attribute::linear_route] = solver_.direct() ? "direct" : scene_.solver.linear.method;  // `auto` resolved
+  prov[attribute::linear_route] =
+      name_of(solver_.direct() ? LinearMethod::direct : scene_.solver.linear.method);  // `auto` resolved
   return prov;
 }
 

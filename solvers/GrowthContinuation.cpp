@@ -52,7 +52,7 @@ void GrowthContinuation::remember(const Vector& u, double theta) {
 
 bool GrowthContinuation::predict(Vector& trial, const Vector& u, double theta, double target) {
   trial.update(1.0, u, 0.0);
-  if (growth_.predictor != "secant" || !has_previous_ || !(theta > previous_theta_)) return false;
+  if (growth_.predictor != GrowthPredictor::secant || !has_previous_ || !(theta > previous_theta_)) return false;
   const bool finite_last = model_.residual(u, *scratch_);
   const double last = finite_last ? scratch_->norm2() : std::numeric_limits<double>::infinity();
   const double s = (target - theta) / (theta - previous_theta_);

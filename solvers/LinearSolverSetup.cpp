@@ -55,18 +55,18 @@ Teuchos::ParameterList muelu_parameters(const Scene& scene, const Assembler& ass
   p.set("coarse: max size", mg.coarse_max_size);
   p.set("coarse: type", "KLU2");
   p.set("aggregation: type", "uncoupled");
-  p.set("aggregation: drop scheme", mg.drop_scheme == "classical" ? "classical" : "distance laplacian");
+  p.set("aggregation: drop scheme", std::string(name_of(mg.drop_scheme)));
   p.set("aggregation: drop tol", mg.drop_tolerance);
-  if (mg.smoother == "chebyshev") {
+  if (mg.smoother == Smoother::chebyshev) {
     p.set("smoother: type", "CHEBYSHEV");
     p.sublist("smoother: params").set("chebyshev: degree", mg.smoother_sweeps);
     p.sublist("smoother: params").set("chebyshev: ratio eigenvalue", 20.0);
   } else {
     p.set("smoother: type", "RELAXATION");
     auto& s = p.sublist("smoother: params");
-    s.set("relaxation: type", mg.smoother == "sgs" ? "Symmetric Gauss-Seidel" : "Jacobi");
+    s.set("relaxation: type", mg.smoother == Smoother::sgs ? "Symmetric Gauss-Seidel" : "Jacobi");
     s.set("relaxation: sweeps", mg.smoother_sweeps);
-    s.set("relaxation: damping factor", mg.smoother == "sgs" ? 1.0 : 0.6);
+    s.set("relaxation: damping factor", mg.smoother == Smoother::sgs ? 1.0 : 0.6);
   }
   if (assembler.dofs().comm()->getSize() > 1) {
     p.set("repartition: enable", true);
@@ -80,7 +80,7 @@ Teuchos::ParameterList muelu_parameters(const Scene& scene, const Assembler& ass
   // later ones (MueLu's "tP" reuse: the prolongator smoothing and the coarse operators are
   // recomputed); "RP" (also keep the smoothed prolongator) breaks once the contact couplings
   // change the coarse operators' pattern (docs/performance.md).
-  p.set("reuse: type", mg.reuse);
+  p.set("reuse: type", std::string(name_of(mg.reuse)));
   p.set("Coordinates", periodic_coordinates(assembler));
   p.set("Nullspace", Teuchos::RCP<Tpetra::MultiVector<>>(assembler.rigid_body_modes()));
   return p;
@@ -93,12 +93,12 @@ RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Ass
   auto p = Teuchos::rcp(new Teuchos::ParameterList("Stratimikos"));
   p->set("Linear Solver Type", "Belos");
   auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
-  const std::string type = lin.method == "cg" ? "Pseudo Block CG" : "Block GMRES";
+  const std::string type = lin.method == LinearMethod::cg ? "Pseudo Block CG" : "Block GMRES";
   belos.set("Solver Type", type);
   auto& s = belos.sublist("Solver Types").sublist(type);
   s.set("Convergence Tolerance", lin.tolerance);
   s.set("Maximum Iterations", lin.max_iterations);
-  if (lin.method != "cg") s.set("Num Blocks", lin.restart);
+  if (lin.method != LinearMethod::cg) s.set("Num Blocks", lin.restart);
   s.set("Verbosity", 0);
   belos.sublist("VerboseObject").set("Verbosity Level", "none");
   p->set("Preconditioner Type", "MueLu");
@@ -107,7 +107,7 @@ RCP<Teuchos::ParameterList> stratimikos_parameters(const Scene& scene, const Ass
 }
 
 RCP<Thyra::LinearOpWithSolveFactoryBase<double>> make_linear_solver(const Scene& scene, const Assembler& assembler) {
-  if (linear_method(scene, assembler.dofs().num_global_dofs()) == "direct")
+  if (linear_method(scene, assembler.dofs().num_global_dofs()) == LinearMethod::direct)
     return Teuchos::rcp(new DirectSolveFactory(assembler.dofs().comm(), assembler.reference_graph()));
   Stratimikos::DefaultLinearSolverBuilder builder;
   Stratimikos::enableMueLu<LO, GO, Tpetra::Map<>::node_type>(builder);

@@ -157,13 +157,13 @@ struct StepSolver::Impl {
     newton.sublist("Linear Solver").set("Tolerance", scene.solver.linear.tolerance);
   }
 
-  void backtracking(ParameterList& p, const std::string& method) const {
+  void backtracking(ParameterList& p, LineSearch method) const {
     auto& ls = p.sublist("Line Search");
-    if (method == "full_step") {
+    if (method == LineSearch::full_step) {
       ls.set("Method", "Full Step");
       return;
     }
-    const std::string nox_name = method == "polynomial" ? "Polynomial" : "Backtrack";
+    const std::string nox_name = method == LineSearch::polynomial ? "Polynomial" : "Backtrack";
     ls.set("Method", nox_name);
     auto& bt = ls.sublist(nox_name);
     bt.set("Minimum Step", 1.0e-6);
@@ -250,7 +250,7 @@ struct StepSolver::Impl {
     auto p = rcp(new ParameterList("NOX"));
     p->set("Nonlinear Solver", "Pseudo-Transient");
     common_parameters(*p);
-    backtracking(*p, "backtrack");
+    backtracking(*p, LineSearch::backtrack);
     p->sublist("Solver Options").set<RCP<NOX::MeritFunction::Generic>>("User Defined Merit Function", merit);
     auto& ptc = p->sublist("Pseudo-Transient");
     const double delta_max = 1.0e6 * delta0, delta_min = 1.0e-3 * delta0;

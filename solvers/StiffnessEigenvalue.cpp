@@ -55,7 +55,7 @@ struct StiffnessEigenvalue::Impl {
   Impl(const SlabModelEvaluator& evaluator, const Scene& scene)
       : model(evaluator), zero_tolerance(StiffnessEigenvalue::zero_tolerance(scene)) {
     Scene inner = scene;  // the inner solves must be accurate: the eigenvalue is only as good
-    inner.solver.linear.method = "gmres";
+    inner.solver.linear.method = LinearMethod::gmres;
     inner.solver.linear.tolerance = 1e-7;
     inner.solver.linear.max_iterations = std::max(inner.solver.linear.max_iterations, 1000);
     const Assembler& a = evaluator.assembler();

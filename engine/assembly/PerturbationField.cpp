@@ -112,8 +112,8 @@ int band_modes(const Scene& scene) {
 double band_limited_density(const Scene& scene, double x, int step) { return BandLimitedDensity(scene, step)(x); }
 
 std::vector<NodalForce> perturbation_forces(const DofMap& dofs, const Scene& scene, int step) {
-  return scene.effects.noise.kind == "band_limited" ? band_limited_forces(dofs, scene, step)
-                                                    : nodal_forces(dofs, scene, step);
+  return scene.effects.noise.kind == NoiseKind::band_limited ? band_limited_forces(dofs, scene, step)
+                                                             : nodal_forces(dofs, scene, step);
 }
 
 }  // namespace gyrify

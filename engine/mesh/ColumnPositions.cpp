@@ -20,7 +20,7 @@ double inverse_thickness_integral(const ThicknessSpec& t, double x) {
 }
 
 bool follows_thickness(const Scene& scene) {
-  return scene.mesh.columns == "follow_thickness" && scene.geometry.thickness.amplitude > 0.0;
+  return scene.mesh.columns == ColumnWidths::follow_thickness && scene.geometry.thickness.amplitude > 0.0;
 }
 
 double thickness_per_width(const Scene& scene, int nx) {

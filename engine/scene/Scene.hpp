@@ -6,10 +6,58 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace gyrify {
+
+// ---- the choices of name-valued keys, parsed once into these enums --------------------------
+// ChoiceNames<E>::names[i] is the scene's name of the enumerator with value i (the key table
+// offers them in this order; engine/scene/SceneKeyTable.cpp).
+template <class E>
+struct ChoiceNames;
+
+#define GYRIFY_CHOICE(Enum, ...)                                   \
+  template <>                                                      \
+  struct ChoiceNames<Enum> {                                       \
+    static constexpr const char* names[] = {__VA_ARGS__};          \
+    static constexpr int count = sizeof(names) / sizeof(names[0]); \
+  }
+
+enum class ColumnWidths { uniform, follow_thickness };
+GYRIFY_CHOICE(ColumnWidths, "uniform", "follow_thickness");
+enum class GrowthPredictor { secant, none };
+GYRIFY_CHOICE(GrowthPredictor, "secant", "none");
+enum class NoiseKind { nodal, band_limited };
+GYRIFY_CHOICE(NoiseKind, "nodal", "band_limited");
+enum class LineSearch { backtrack, polynomial, full_step };
+GYRIFY_CHOICE(LineSearch, "backtrack", "polynomial", "full_step");
+enum class LinearMethod { automatic, gmres, cg, direct };
+GYRIFY_CHOICE(LinearMethod, "auto", "gmres", "cg", "direct");
+enum class Smoother { chebyshev, sgs, jacobi };
+GYRIFY_CHOICE(Smoother, "chebyshev", "sgs", "jacobi");
+enum class DropScheme { distance_laplacian, classical };
+GYRIFY_CHOICE(DropScheme, "distance laplacian", "classical");
+enum class MultigridReuse { tP, none };
+GYRIFY_CHOICE(MultigridReuse, "tP", "none");
+enum class OnsetInterpolation { linear, geometric };
+GYRIFY_CHOICE(OnsetInterpolation, "linear", "geometric");
+
+#undef GYRIFY_CHOICE
+
+template <class E>
+const char* name_of(E choice) {
+  return ChoiceNames<E>::names[static_cast<int>(choice)];
+}
+
+// The choice named `name`, if it is one.
+template <class E>
+std::optional<E> choice_named(const std::string& name) {
+  for (int i = 0; i < ChoiceNames<E>::count; ++i)
+    if (name == ChoiceNames<E>::names[i]) return static_cast<E>(i);
+  return std::nullopt;
+}
 
 // T(x) = base + amplitude * sin(2 pi x / period)   (docs/physics.md, The body)
 struct ThicknessSpec {
@@ -35,8 +83,8 @@ struct MeshSpec {
   int order = 1;            // element order: 1 bilinear (Q1), 2 biquadratic (Q2) quadrilaterals
   double grading = 1.2;     // ratio of successive WM cell heights, going down
   double max_aspect = 8.0;  // bound on WM cell height / width
-  // uniform | follow_thickness: column widths proportional to T(x) (engine/mesh/ColumnPositions.hpp)
-  std::string columns = "uniform";
+  // follow_thickness: column widths proportional to T(x) (engine/mesh/ColumnPositions.hpp)
+  ColumnWidths columns = ColumnWidths::uniform;
 };
 
 // E and nu are the small-strain moduli of the layer whatever its law; `law` names a law of the
@@ -62,9 +110,9 @@ struct GrowthSpec {
   // End the run this many accepted steps after theta_c is reached (0: run to `stop`); the run
   // still ends at `stop` if theta_c is never reached. Needs the curvature observable.
   int stop_after_onset = 0;
-  // Start of each step's Newton iterations: "secant" extrapolates the last two accepted states
-  // to the new growth (kept only where it lowers the residual), "none" takes the last state.
-  std::string predictor = "secant";
+  // Start of each step's Newton iterations: secant extrapolates the last two accepted states
+  // to the new growth (kept only where it lowers the residual), none takes the last state.
+  GrowthPredictor predictor = GrowthPredictor::secant;
   // The growth law beyond the study's (engine/material/LayerGrowth.hpp; 0 = the study's law):
   double across_ratio = 0.0;    // r: growth across the cortex, 1 + r (theta - 1)
   double white_fraction = 0.0;  // w: the white matter grows by 1 + w (theta - 1)
@@ -78,7 +126,7 @@ struct GrowthSpec {
 // study's) or a band-limited force density, the same field on every mesh ("band_limited").
 struct NoiseSpec {
   bool enabled = true;
-  std::string kind = "nodal";
+  NoiseKind kind = NoiseKind::nodal;
   double amplitude = 0.07;      // a: xi uniform in [-a, a); the same root-mean-square density for both kinds
   double min_wavelength = 2.0;  // band_limited: shortest wavelength, in units of the thinnest cortex T0 - A
   std::uint64_t seed = 1;
@@ -103,7 +151,7 @@ struct NewtonSpec {
   double abs_tolerance = 1.0e-8;  // ||R||_2 (unscaled) at convergence, in units of E_GM * T0
   double rel_tolerance = 1.0e-9;  // ||R|| / ||R_0|| of the step
   int max_iterations = 25;
-  std::string line_search = "backtrack";  // backtrack | polynomial | full_step
+  LineSearch line_search = LineSearch::backtrack;
   // The energy descent when line-search Newton fails or meets an indefinite tangent: the
   // inertia-shifted Newton descent on the direct route, pseudo-transient continuation on the
   // Krylov route (solvers/StepSolver.hpp). Old names: pseudo_transient(_max_iterations).
@@ -114,20 +162,20 @@ struct NewtonSpec {
 struct LinearSpec {
   // auto: direct up to a size, gmres above (solvers/LinearSolverSetup.hpp) | gmres | cg |
   // direct (MUMPS L D L^T; it also counts the tangent's negative eigenvalues)
-  std::string method = "auto";
+  LinearMethod method = LinearMethod::automatic;
   double tolerance = 1.0e-6;  // relative Krylov tolerance (NOX forcing term)
   int max_iterations = 300;
   int restart = 100;  // GMRES Krylov subspace size
 };
 
 struct MultigridSpec {
-  std::string smoother = "sgs";                    // chebyshev | sgs | jacobi (docs/multigrid.md)
-  int smoother_sweeps = 2;                         // relaxation sweeps or Chebyshev degree
-  double drop_tolerance = 0.02;                    // aggregation drop tolerance (distance Laplacian)
-  std::string drop_scheme = "distance laplacian";  // distance laplacian | classical
+  Smoother smoother = Smoother::sgs;  // docs/multigrid.md
+  int smoother_sweeps = 2;            // relaxation sweeps or Chebyshev degree
+  double drop_tolerance = 0.02;       // aggregation drop tolerance (distance Laplacian)
+  DropScheme drop_scheme = DropScheme::distance_laplacian;
   int coarse_max_size = 500;
   int max_levels = 10;
-  std::string reuse = "tP";  // tP | none: keep the aggregation across the Newton systems of a solve
+  MultigridReuse reuse = MultigridReuse::tP;  // tP: keep the aggregation across the Newton systems of a solve
 };
 
 struct SolverSpec {
@@ -164,10 +212,11 @@ struct ObservablesSpec {
     return false;
   }
   std::vector<std::string> compute = all();
-  double curvature_threshold = 2.0;            // theta_c: growth at which <C^2> first reaches this [cm^-2]
-  std::string onset_interpolation = "linear";  // theta_c between steps: linear or geometric (in log <C^2>)
-  double bifurcation_tolerance = 1e-5;         // width of theta_bifurcation's final bracket in theta
-  double onset_bracket = 1e-3;                 // width of theta_c's final bracket in theta (0: between the steps)
+  double curvature_threshold = 2.0;  // theta_c: growth at which <C^2> first reaches this [cm^-2]
+  OnsetInterpolation onset_interpolation =
+      OnsetInterpolation::linear;       // theta_c between steps (geometric: in log <C^2>)
+  double bifurcation_tolerance = 1e-5;  // width of theta_bifurcation's final bracket in theta
+  double onset_bracket = 1e-3;          // width of theta_c's final bracket in theta (0: between the steps)
 };
 
 struct Scene {

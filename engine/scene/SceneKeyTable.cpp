@@ -12,7 +12,7 @@ namespace gyrify {
 namespace {
 
 // The member of Scene a key sets.
-#define GYRIFY_SLOT(member) [](Scene& s) -> Slot { return &s.member; }
+#define GYRIFY_SLOT(member) [](Scene& s) { return slot_of(s.member); }
 
 struct KeyEntry {
   const char* path;
@@ -50,7 +50,7 @@ const KeyEntry kKeys[] = {
      "Ratio of the heights of successive WM cells, going down from the interface; 1 is uniform. With `cells_across`: the ratio between successive cells of the base map (one cell across the thinnest cortex), each then cut into k x k."},
     {"mesh.max_aspect", GYRIFY_SLOT(mesh.max_aspect), closed(1, 100), {}, "",
      "Upper bound on WM cell height / cell width, which stops the geometric coarsening from producing needle cells."},
-    {"mesh.columns", GYRIFY_SLOT(mesh.columns), {}, {"uniform", "follow_thickness"}, "",
+    {"mesh.columns", GYRIFY_SLOT(mesh.columns), {}, {}, "",
      "`uniform`: columns of equal width L_b / nx. `follow_thickness`: column widths proportional to the local thickness T(x), so that every column has the same number of cells per local thickness and the thin cortex gets as many cells across as the thick one at a fraction of the columns (docs/accuracy.md); below the cortex the columns turn back to uniform ones with depth. With amplitude 0 both are uniform. Where the cortex thickens steeply the white rows are flattened and the columns lean less, so that no cell's corner falls below about 10 degrees (tested down to periods of 2 T0 with A = 0.95 T0)."},
     {"mesh.order", GYRIFY_SLOT(mesh.order), closed(1, 2), {}, "",
      "Element order: 1 bilinear quadrilaterals (Q1, 2 x 2 Gauss points), 2 biquadratic ones (Q2, 9 nodes, 3 x 3 Gauss points). Every other mesh key counts cells, so order 2 has the same cells with 4 times the nodes; its node lattice is that of order 1 with every cell cut into 2 x 2 (nodes on the exact interface). Order 2 converges at twice the rate on smooth states (theta_bifurcation: h^4 against h^2; docs/accuracy.md, Element order)."},
@@ -76,7 +76,7 @@ const KeyEntry kKeys[] = {
      "Smallest increment tried when steps are cut after a failed solve."},
     {"growth.stop_after_onset", GYRIFY_SLOT(growth.stop_after_onset), at_least(0), {}, "",
      "End the run this many accepted steps after theta_c is reached (0: always run to `stop`). The run still ends at `stop` if theta_c is never reached. For onset studies and phase maps, which need theta_c and the first folds only. Needs `curvature` in `observables.compute`."},
-    {"growth.predictor", GYRIFY_SLOT(growth.predictor), {}, {"secant", "none"}, "",
+    {"growth.predictor", GYRIFY_SLOT(growth.predictor), {}, {}, "",
      "Start of each step's Newton iterations: `secant` extrapolates the last two accepted states linearly in theta to the new growth, and keeps the extrapolation only if it lowers the residual there; `none` starts from the last accepted state."},
     {"growth.across_ratio", GYRIFY_SLOT(growth.across_ratio), closed(0, 10), {}, "",
      "r: the cortex also grows across its thickness, by 1 + r (theta(x) - 1), F_g = diag(theta(x), 1 + r (theta(x) - 1)); 0 is the study's tangential growth, 1 isotropic growth (docs/physics.md, Material and growth)."},
@@ -88,7 +88,7 @@ const KeyEntry kKeys[] = {
      "L_g, wavelength of the growth field [cm]. width / period must be an integer when amplitude is not 0 (so that the growth is periodic with the slab). x = 0 is where the cortex's thickness T(x) crosses T0 going up: the same phase for B > 0 puts the growth maximum over the thickness maximum, B < 0 in antiphase."},
     {"effects.noise.enabled", GYRIFY_SLOT(effects.noise.enabled), {}, {}, "",
      "Apply the perturbation. Without it the flat state stays a (non-generic) equilibrium past the instability."},
-    {"effects.noise.kind", GYRIFY_SLOT(effects.noise.kind), {}, {"nodal", "band_limited"}, "",
+    {"effects.noise.kind", GYRIFY_SLOT(effects.noise.kind), {}, {}, "",
      "`nodal`: one random force per GM node (the study's perturbation; it changes with the mesh). `band_limited`: a random force density made of the Fourier modes of wavelength >= `min_wavelength` x (base - amplitude), the same field on every mesh."},
     {"effects.noise.amplitude", GYRIFY_SLOT(effects.noise.amplitude), at_least(0), {}, "",
      "a, relative amplitude of the forces (0.07 is the study's). The study found no significant change when a was doubled or halved; that holds only for a small a: the scenes of configs/paper/ use `band_limited` at 5e-5 (1e-3 for the homogeneous one), under which theta_c changes by at most 0.005 between seeds and over a/2 to 2a (docs/perturbation.md)."},
@@ -110,13 +110,13 @@ const KeyEntry kKeys[] = {
      "Convergence when the residual norm has dropped by this factor relative to the start of the step."},
     {"solver.newton.max_iterations", GYRIFY_SLOT(solver.newton.max_iterations), at_least(1), {}, "",
      "Newton iterations before the step counts as failed."},
-    {"solver.newton.line_search", GYRIFY_SLOT(solver.newton.line_search), {}, {"backtrack", "polynomial", "full_step"}, "",
+    {"solver.newton.line_search", GYRIFY_SLOT(solver.newton.line_search), {}, {}, "",
      "Step-length rule along the Newton direction: backtracking, polynomial (interpolating) line search, or always the full Newton step."},
     {"solver.newton.descent", GYRIFY_SLOT(solver.newton.descent), {}, {}, "",
      "When line-search Newton fails, retry the step with an energy descent, which can reach an equilibrium where Newton diverges (typically at a snap-through): on the direct route the inertia-shifted Newton descent, entered as soon as a factored tangent is indefinite; on the Krylov route pseudo-transient continuation, after two step cuts (docs/solver.md). The steps it converged are flagged in `/steps/converged_by_descent`, its iterations counted in `/steps/descent_iterations`. Formerly `pseudo_transient`, a name still read."},
     {"solver.newton.descent_max_iterations", GYRIFY_SLOT(solver.newton.descent_max_iterations), at_least(1), {}, "",
      "Iteration limit of that descent. Formerly `pseudo_transient_max_iterations`, a name still read."},
-    {"solver.linear.method", GYRIFY_SLOT(solver.linear.method), {}, {"auto", "gmres", "cg", "direct"}, "",
+    {"solver.linear.method", GYRIFY_SLOT(solver.linear.method), {}, {}, "",
      "`direct`: sparse L D L^T factorisation with MUMPS (symmetric indefinite, any number of ranks), which also counts the tangent's negative eigenvalues (`/steps/negative_eigenvalues`, theta_bifurcation by inertia, the descent across snap-throughs). `gmres` / `cg`: Krylov method preconditioned by multigrid (`solver.multigrid`); cg needs a positive definite tangent, which fails near and past the buckling point. `auto` picks direct up to 500 000 unknowns and gmres above (docs/performance.md: direct was the faster at every size measured, up to 493 000 unknowns). The settings below apply to the Krylov route only."},
     {"solver.linear.tolerance", GYRIFY_SLOT(solver.linear.tolerance), open_open(0, 1), {}, "",
      "Relative residual reduction of the linear solve (the inexact-Newton forcing term)."},
@@ -124,19 +124,19 @@ const KeyEntry kKeys[] = {
      "Krylov iterations per linear solve."},
     {"solver.linear.restart", GYRIFY_SLOT(solver.linear.restart), at_least(1), {}, "",
      "GMRES restart length (Krylov subspace size); unused by cg."},
-    {"solver.multigrid.smoother", GYRIFY_SLOT(solver.multigrid.smoother), {}, {"chebyshev", "sgs", "jacobi"}, "",
+    {"solver.multigrid.smoother", GYRIFY_SLOT(solver.multigrid.smoother), {}, {}, "",
      "Smoother on each level: symmetric Gauss-Seidel (on several ranks: Gauss-Seidel within each rank), Chebyshev polynomial, or Jacobi. sgs needs about half the Krylov iterations of chebyshev past the folding onset (docs/multigrid.md)."},
     {"solver.multigrid.smoother_sweeps", GYRIFY_SLOT(solver.multigrid.smoother_sweeps), at_least(1), {}, "",
      "Number of relaxation sweeps for sgs and jacobi, or Chebyshev polynomial degree."},
     {"solver.multigrid.drop_tolerance", GYRIFY_SLOT(solver.multigrid.drop_tolerance), closed_open(0, 1), {}, "",
      "Aggregation drop tolerance: weak couplings below it are ignored when forming aggregates. This matters on graded, anisotropic cells; 0 keeps all couplings."},
-    {"solver.multigrid.drop_scheme", GYRIFY_SLOT(solver.multigrid.drop_scheme), {}, {"distance laplacian", "classical"}, "",
+    {"solver.multigrid.drop_scheme", GYRIFY_SLOT(solver.multigrid.drop_scheme), {}, {}, "",
      "How coupling strength is measured: from node distances (usually more robust on stretched cells) or from matrix entries."},
     {"solver.multigrid.coarse_max_size", GYRIFY_SLOT(solver.multigrid.coarse_max_size), at_least(1), {}, "",
      "Coarsening stops once a level has at most this many unknowns; that level goes to the coarse solver."},
     {"solver.multigrid.max_levels", GYRIFY_SLOT(solver.multigrid.max_levels), at_least(1), {}, "",
      "Maximum number of multigrid levels."},
-    {"solver.multigrid.reuse", GYRIFY_SLOT(solver.multigrid.reuse), {}, {"tP", "none"}, "",
+    {"solver.multigrid.reuse", GYRIFY_SLOT(solver.multigrid.reuse), {}, {}, "",
      "Reuse of the multigrid set-up across the Newton systems of one solve: `tP` keeps the aggregates and the tentative prolongator of the first system (MueLu recomputes the prolongator smoothing and the coarse operators), `none` rebuilds everything at every Newton iteration. Measured in docs/performance.md."},
     {"solver.branch_switching", GYRIFY_SLOT(solver.branch_switching), {}, {}, "",
      "After each accepted step, test the tangent stiffness for a negative eigenvalue (Anasazi, as for theta_bifurcation) and, when there is one, push the state along that unstable mode and let the energy descend (the descent stage, then Newton) to the stable branch. Meant for perfect scenes (noise off, uniform cortex), which otherwise follow the unstable flat branch past the bifurcation. Each test costs an eigenvalue solve (tens of linear solves); the tests stop after the first switch. docs/stability.md."},
@@ -148,7 +148,7 @@ const KeyEntry kKeys[] = {
      "The observable groups to compute; a group not listed is never computed (and costs nothing). `curvature`: /steps/mean_sq_curvature and theta_c. `thickness`: /steps/{mean,sulcal,gyral}_thickness. `spectrum`: /steps/{mean_wavenumber,mean_wavelength} and /fields/spectrum. `self_intersections`: /steps/self_intersections. `folds`: /steps/folds, the number of sulci (minima of the top surface deeper than the crests on either side by a tenth of its height range and by a quarter of the mean cortical thickness). `bifurcation`: theta_bifurcation, from a second, noise-free continuation of the unfolded branch, and its critical mode (/bifurcation/mode, theta_bifurcation_eigenvalue, theta_bifurcation_wavelength; docs/observables.md); the costliest group. Example: `compute: [curvature, spectrum]`."},
     {"observables.curvature_threshold", GYRIFY_SLOT(observables.curvature_threshold), above(0), {}, "",
      "theta_c is the growth at which the mean squared curvature <C^2> of the top surface first reaches this value (cm^-2), interpolated between steps (`onset_interpolation`). The study found the same picture for thresholds 1 to 3."},
-    {"observables.onset_interpolation", GYRIFY_SLOT(observables.onset_interpolation), {}, {"linear", "geometric"}, "",
+    {"observables.onset_interpolation", GYRIFY_SLOT(observables.onset_interpolation), {}, {}, "",
      "How theta_c is placed between the step before the threshold and the step that reaches it. `linear`: linearly in <C^2> (the study's). `geometric`: linearly in log <C^2>, exact for a <C^2> that grows exponentially between the two steps; where <C^2> shoots up over a few steps (a snap, an uneven cortex) linear interpolation puts theta_c early by a fraction of the step, and geometric removes most of that (docs/accuracy.md, The increment and theta_c)."},
     {"observables.bifurcation_tolerance", GYRIFY_SLOT(observables.bifurcation_tolerance), closed(1e-9, 0.05), {}, "",
      "The width in theta of the final bracket of theta_bifurcation: the loss of positive definiteness of the unfolded branch's tangent is bisected down to it, each bisection one Newton solve and one probe (on the direct route one factorisation, whose inertia counts the negative eigenvalues). The default lies well below the discretisation error of the finest meshes a refinement study uses (at 16 cells across the cortex theta_bifurcation is still about 0.3 % of theta - 1, some 1e-3, from its limit), so that an extrapolation over meshes sees the mesh, not the bracket; theta_bifurcation is the bracket's midpoint, within half of it."},
@@ -183,13 +183,21 @@ void add_law_parameter_keys(const std::string& layer, LayerMaterial& m, std::vec
   keys.insert(at + 1, added.begin(), added.end());
 }
 
+// The names a key may take: a law's from the registry, an enum's from Scene.hpp.
+Names choices_of(const KeyEntry& k, const Slot& slot) {
+  if (k.choices == kRegisteredLaws) return material_law_list();
+  if (const auto* choice = std::get_if<ChoiceSlot>(&slot)) return Names(choice->names, choice->names + choice->count);
+  return k.choices;
+}
+
 }  // namespace
 
 std::vector<SceneKey> scene_key_table(Scene& s) {
   std::vector<SceneKey> keys;
-  for (const KeyEntry& k : kKeys)
-    keys.push_back({k.path, k.slot(s), k.range, k.choices == kRegisteredLaws ? material_law_list() : k.choices,
-                    k.relation, k.meaning});
+  for (const KeyEntry& k : kKeys) {
+    const Slot slot = k.slot(s);
+    keys.push_back({k.path, slot, k.range, choices_of(k, slot), k.relation, k.meaning});
+  }
   add_law_parameter_keys("materials.gray", s.materials.gray, keys);
   add_law_parameter_keys("materials.white", s.materials.white, keys);
   return keys;

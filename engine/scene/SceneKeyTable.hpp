@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -34,13 +35,36 @@ inline Interval closed_open(double lo, double hi) { return {lo, hi, false, true}
 inline Interval open_open(double lo, double hi) { return {lo, hi, true, true}; }
 
 using Names = std::vector<std::string>;
-using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*, Names*>;
+
+// A name-valued key whose member is an enum of Scene.hpp (ChoiceNames gives the names).
+struct ChoiceSlot {
+  void* member;
+  int (*get)(const void* member);
+  void (*set)(void* member, int index);
+  const char* const* names;
+  int count;
+
+  const char* name() const { return names[get(member)]; }
+};
+
+using Slot = std::variant<double*, int*, std::uint64_t*, bool*, std::string*, Names*, ChoiceSlot>;
+
+template <class T>
+Slot slot_of(T& member) {
+  if constexpr (std::is_enum_v<T>) {
+    return ChoiceSlot{&member, [](const void* m) { return static_cast<int>(*static_cast<const T*>(m)); },
+                      [](void* m, int i) { *static_cast<T*>(m) = static_cast<T>(i); }, ChoiceNames<T>::names,
+                      ChoiceNames<T>::count};
+  } else {
+    return &member;
+  }
+}
 
 struct SceneKey {
   std::string path;      // dotted YAML path, e.g. "geometry.thickness.base"
   Slot slot;             // the Scene member it sets
   Interval range;        // numeric keys
-  Names choices;         // name-valued and list-of-names keys (empty = any)
+  Names choices;         // name-valued and list-of-names keys (empty = any; an enum's names)
   std::string relation;  // the rule with other keys, in words ("" = none)
   std::string meaning;
 };

@@ -56,6 +56,13 @@ using Key = SceneKey;
 
 std::vector<Key> keys_of(Scene& s) { return scene_key_table(s); }
 
+// What a slot holds: the member a pointer points to, or the enum behind a ChoiceSlot.
+template <class T>
+T& held(T* member) {
+  return *member;
+}
+const ChoiceSlot& held(const ChoiceSlot& choice) { return choice; }
+
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::stringstream in(path);
@@ -327,11 +334,35 @@ std::string read_value(const YAML::Node& v, Names& out) {
   return "";
 }
 
+// "" if `value` is one of `names` (or names is empty: any), else why not.
+std::string name_problem(const Names& names, const std::string& value) {
+  if (names.empty() || std::find(names.begin(), names.end(), value) != names.end()) return "";
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  const auto near = nearest(value, names);
+  return "must be one of " + list + " (got '" + value + "')" + (near ? "; did you mean '" + *near + "'?" : "");
+}
+
+template <class T>
+std::string read_slot(const YAML::Node& v, T* member, const Key&) {
+  return read_value(v, *member);
+}
+
+// A choice is checked against its names as it is read: its member can only hold one of them.
+std::string read_slot(const YAML::Node& v, const ChoiceSlot& choice, const Key& key) {
+  std::string name;
+  if (auto bad = read_value(v, name); !bad.empty()) return bad;
+  if (auto bad = name_problem(key.choices, name); !bad.empty()) return bad;
+  const auto at = std::find(key.choices.begin(), key.choices.end(), name);
+  choice.set(choice.member, int(at - key.choices.begin()));
+  return "";
+}
+
 void read_values(const FlatScene& flat, Scene& scene, Problems& problems) {
   for (const Key& key : keys_of(scene)) {
     const auto it = flat.find(key.path);
     if (it == flat.end()) continue;  // default stays
-    const std::string bad = std::visit([&](auto* member) { return read_value(it->second.value, *member); }, key.slot);
+    const std::string bad = std::visit([&](auto member) { return read_slot(it->second.value, member, key); }, key.slot);
     if (!bad.empty()) problems.add(it->second.where, key.path, bad);
   }
 }
@@ -354,14 +385,8 @@ std::string range_problem(const Key& key, Number* value) {
 std::string range_problem(const Key&, std::uint64_t*) { return ""; }
 std::string range_problem(const Key&, bool*) { return ""; }
 
-std::string range_problem(const Key& key, std::string* value) {
-  const auto& names = key.choices;
-  if (names.empty() || std::find(names.begin(), names.end(), *value) != names.end()) return "";
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  const auto near = nearest(*value, names);
-  return "must be one of " + list + " (got '" + *value + "')" + (near ? "; did you mean '" + *near + "'?" : "");
-}
+std::string range_problem(const Key& key, std::string* value) { return name_problem(key.choices, *value); }
+std::string range_problem(const Key&, const ChoiceSlot&) { return ""; }  // checked as read
 
 std::string range_problem(const Key& key, Names* value) {
   std::set<std::string> seen;
@@ -374,7 +399,7 @@ std::string range_problem(const Key& key, Names* value) {
 
 void check_ranges(Scene& scene, const FlatScene& flat, const std::string& origin, Problems& problems) {
   for (const Key& key : keys_of(scene)) {
-    const std::string bad = std::visit([&](auto* member) { return range_problem(key, member); }, key.slot);
+    const std::string bad = std::visit([&](auto member) { return range_problem(key, member); }, key.slot);
     if (!bad.empty()) problems.add(where_of(key.path, flat, origin), key.path, bad);
   }
 }
@@ -453,7 +478,7 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   check_period("geometry.thickness.period", t.amplitude, t.period);
   check_period("growth.field.period", s.growth.field.amplitude, s.growth.field.period);
   const double modes = s.geometry.width / (s.effects.noise.min_wavelength * (t.base - t.amplitude));
-  if (s.effects.noise.kind == "band_limited" && t.amplitude < t.base && !(modes <= kMaxNoiseModes))
+  if (s.effects.noise.kind == NoiseKind::band_limited && t.amplitude < t.base && !(modes <= kMaxNoiseModes))
     report({"effects.noise.min_wavelength", "geometry.thickness.amplitude", "geometry.width"},
            "the band-limited field would need " + n(std::floor(modes)) +
                " modes (width / (min_wavelength (base - amplitude))), more than " + n(kMaxNoiseModes));
@@ -486,6 +511,7 @@ void emit(YAML::Emitter& out, std::uint64_t v) { out << v; }
 void emit(YAML::Emitter& out, bool v) { out << (v ? "true" : "false"); }
 void emit(YAML::Emitter& out, const std::string& v) { out << v; }
 void emit(YAML::Emitter& out, const Names& v) { out << YAML::Flow << v; }
+void emit(YAML::Emitter& out, const ChoiceSlot& v) { out << v.name(); }
 
 // ---------------------------------------------------------------- describing
 
@@ -495,6 +521,7 @@ std::string type_of(std::uint64_t*) { return "integer >= 0"; }
 std::string type_of(bool*) { return "true/false"; }
 std::string type_of(std::string*) { return "name"; }
 std::string type_of(Names*) { return "list of names"; }
+std::string type_of(const ChoiceSlot&) { return "name"; }
 
 // The key's own range or names, then its rule with other keys.
 std::string allowed_of(const Key& key) {
@@ -511,10 +538,10 @@ std::string allowed_of(const Key& key) {
 KeyDescription description_of(const Key& key) {
   KeyDescription d;
   d.path = key.path;
-  d.type = std::visit([](auto* member) { return type_of(member); }, key.slot);
+  d.type = std::visit([](auto member) { return type_of(member); }, key.slot);
   YAML::Emitter out;
   out << YAML::Flow;
-  std::visit([&](auto* member) { emit(out, *member); }, key.slot);
+  std::visit([&](auto member) { emit(out, held(member)); }, key.slot);
   d.default_value = out.c_str();
   d.allowed = allowed_of(key);
   d.meaning = key.meaning;
@@ -588,7 +615,7 @@ std::string resolved_yaml(const Scene& scene) {
       open_blocks.push_back(parts[i]);
     }
     out << YAML::Key << name << YAML::Value;
-    std::visit([&](auto* member) { emit(out, *member); }, key.slot);
+    std::visit([&](auto member) { emit(out, held(member)); }, key.slot);
   }
   for (std::size_t i = 0; i < open_blocks.size(); ++i) out << YAML::EndMap;
   out << YAML::EndMap;

@@ -40,7 +40,7 @@ OnsetBracket bracket_onset(StepSolver& solver, const Vector& state_below, OnsetE
     }
   }
   b.theta_c = first_crossing({b.below.theta, b.above.theta}, {b.below.mean_sq_curvature, b.above.mean_sq_curvature},
-                             spec.curvature_threshold, spec.onset_interpolation == "geometric");
+                             spec.curvature_threshold, spec.onset_interpolation == OnsetInterpolation::geometric);
   return b;
 }
 

@@ -214,7 +214,7 @@ TEST(UnfoldedBranch, InertiaAndEigensolverFindTheSameBifurcation) {
   BifurcationSearch search;
   search.theta_max = 1.6;
   Scene krylov = f.scene;
-  krylov.solver.linear.method = "gmres";
+  krylov.solver.linear.method = LinearMethod::gmres;
   const BifurcationEstimate by_eigensolver = find_bifurcation(f.dofs, krylov, search);
   const BifurcationEstimate by_inertia = find_bifurcation(f.dofs, f.scene, search);
   EXPECT_EQ(by_eigensolver.method, "eigensolver");

@@ -59,7 +59,7 @@ void expect_exact_uniform_thickening(const std::string& linear_method,
   scene.materials.gray = gray;
   scene.growth.across_ratio = across_ratio;
   scene.growth.white_fraction = white_fraction;
-  scene.solver.linear.method = linear_method;
+  scene.solver.linear.method = *choice_named<LinearMethod>(linear_method);
   scene.geometry.width = 2.0;
   scene.geometry.height = 2.0;
   scene.geometry.thickness = {0.25, 0.0, 2.0};

@@ -67,7 +67,7 @@ TEST(SlabMesh, InterfaceIsAMeshLineAndAspectIsBounded) {
 TEST(SlabMesh, CellsArePositiveAndWhollyInOneLayer) {
   for (const char* columns : {"uniform", "follow_thickness", "thin"}) {
     Scene s = uneven_scene(12);
-    s.mesh.columns = columns == std::string("thin") ? "follow_thickness" : columns;
+    s.mesh.columns = *choice_named<ColumnWidths>(columns == std::string("thin") ? "follow_thickness" : columns);
     if (columns == std::string("thin")) s.geometry.thickness = {0.1, 0.09, 10.0};  // the study's thinnest, A = 0.9 T0
     const SlabMesh mesh(s);
     const ThicknessField T(s.geometry.thickness);
@@ -107,7 +107,7 @@ TEST(SlabMesh, NumberingIsPeriodic) {
 TEST(SlabMesh, ColumnsFollowTheThickness) {
   Scene s = uneven_scene(13);
   s.geometry.thickness = {0.2, 0.18, 10.0};
-  s.mesh.columns = "follow_thickness";
+  s.mesh.columns = ColumnWidths::follow_thickness;
   const ThicknessField T(s.geometry.thickness);
   // F(x) = integral of 1 / T: closed form against the midpoint rule (periodic, spectrally accurate).
   const int N = 200000;
@@ -145,7 +145,7 @@ TEST(SlabMesh, ColumnsFollowTheThickness) {
   // Uniform columns with as many cells across the thinnest cortex need T0 sqrt(1 - 0.81) / (T0 - A)
   // = 4.36 times the columns.
   Scene u = s;
-  u.mesh.columns = "uniform";
+  u.mesh.columns = ColumnWidths::uniform;
   u.mesh.cells_x = int(std::ceil(mesh.nx() * std::sqrt(0.2 * 0.2 - 0.18 * 0.18) / 0.02));
   u.mesh.gray_cells = mesh.n_gray();
   const SlabMesh uniform(u);
@@ -173,7 +173,7 @@ TEST(SlabMesh, CellsAcrossTheThinnestCortexAreSquare) {
   EXPECT_EQ(uniform.n_gray(), 4 * int(std::lround(0.45 / (4 * dx))));  // about square cells of T0, cut 4 ways
 
   Scene g = u;  // following columns: exactly k rows, cells at most as high as wide, nearly square
-  g.mesh.columns = "follow_thickness";
+  g.mesh.columns = ColumnWidths::follow_thickness;
   const SlabMesh graded(g);
   EXPECT_EQ(graded.n_gray(), 4);
   EXPECT_GE(graded.min_column_width(), T_min / 4 * (1 - 1e-3));
@@ -188,7 +188,7 @@ TEST(SlabMesh, CellsAcrossRefinesByCuttingEveryCell) {
   for (const char* columns : {"uniform", "follow_thickness"})
     for (int k : {2, 3}) {
       Scene s = uneven_scene(20);
-      s.mesh.columns = columns;
+      s.mesh.columns = *choice_named<ColumnWidths>(columns);
       s.mesh.cells_across = k;
       const SlabMesh coarse(s);
       s.mesh.cells_across = 2 * k;
@@ -216,7 +216,7 @@ TEST(SlabMesh, CellsAcrossRefinesByCuttingEveryCell) {
 TEST(SlabMesh, OrderTwoLatticeIsTheOrderOneMeshCutTwice) {
   for (const char* columns : {"uniform", "follow_thickness"}) {
     Scene s = uneven_scene(20);
-    s.mesh.columns = columns;
+    s.mesh.columns = *choice_named<ColumnWidths>(columns);
     s.mesh.cells_across = 4;
     const SlabMesh fine(s);
     s.mesh.cells_across = 2;
@@ -285,7 +285,7 @@ TEST(SlabMesh, SteepCortexKeepsTheCellsUpright) {
     Scene s;
     s.geometry = {c.width, c.height, {c.T0, c.A, c.period}};
     s.mesh.cells_across = c.k;
-    s.mesh.columns = "follow_thickness";
+    s.mesh.columns = ColumnWidths::follow_thickness;
     const SlabMesh mesh(s);
     EXPECT_EQ(mesh.inverted_cells(), 0) << c.T0 << " +- " << c.A << " over " << c.period;
     EXPECT_GT(smallest_corner_sine(mesh), std::sin(10.0 * M_PI / 180.0))
@@ -294,7 +294,7 @@ TEST(SlabMesh, SteepCortexKeepsTheCellsUpright) {
   Scene s;
   s.geometry = {0.5, 10.0, {0.5, 0.475, 0.5}};
   s.mesh.cells_across = 2;
-  s.mesh.columns = "follow_thickness";
+  s.mesh.columns = ColumnWidths::follow_thickness;
   EXPECT_EQ(SlabMesh(s).inverted_cells(), 0);
   EXPECT_GT(smallest_corner_sine(SlabMesh(s)), 0.0);
 }
@@ -304,7 +304,7 @@ TEST(SlabMesh, ColumnsFollowingAUniformThicknessAreUniform) {
   Scene s;
   s.mesh.level = 11;
   Scene g = s;
-  g.mesh.columns = "follow_thickness";
+  g.mesh.columns = ColumnWidths::follow_thickness;
   const SlabMesh a(s), b(g);
   ASSERT_EQ(a.num_nodes(), b.num_nodes());
   for (std::int64_t n = 0; n < a.num_nodes(); ++n) EXPECT_EQ(a.node_position(n), b.node_position(n)) << n;

@@ -30,7 +30,7 @@ Scene slab(const std::string& kind, int nx) {
   s.geometry.thickness = {0.2, 0.08, 1.0};
   s.mesh.cells_x = nx;
   s.mesh.gray_cells = nx / 8;  // square-ish gray cells, halved with the columns
-  s.effects.noise.kind = kind;
+  s.effects.noise.kind = *choice_named<NoiseKind>(kind);
   return s;
 }
 

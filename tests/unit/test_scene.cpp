@@ -167,7 +167,7 @@ TEST(SceneDefaults, MatchTheSpec) {
   EXPECT_EQ(s.effects.noise.amplitude, 0.07);
   EXPECT_TRUE(s.effects.noise.enabled);
   EXPECT_FALSE(s.effects.noise.redraw_each_step);
-  EXPECT_EQ(s.solver.newton.line_search, "backtrack");  // docs/physics.md, Solving a growth step
+  EXPECT_EQ(s.solver.newton.line_search, LineSearch::backtrack);  // docs/physics.md, Solving a growth step
 }
 
 TEST(SceneDefaults, EmptyBlocksKeepDefaults) {
@@ -196,7 +196,7 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.growth.step, 0.02);
   EXPECT_EQ(s.growth.min_step, 1.0e-5);
   EXPECT_FALSE(s.effects.noise.enabled);
-  EXPECT_EQ(s.effects.noise.kind, "band_limited");
+  EXPECT_EQ(s.effects.noise.kind, NoiseKind::band_limited);
   EXPECT_EQ(s.effects.noise.amplitude, 0.14);
   EXPECT_EQ(s.effects.noise.min_wavelength, 3.5);
   EXPECT_EQ(s.effects.noise.seed, 18446744073709551615ull);
@@ -204,17 +204,17 @@ TEST(SceneParse, AllKeys) {
   EXPECT_EQ(s.solver.newton.abs_tolerance, 1.0e-10);
   EXPECT_EQ(s.solver.newton.rel_tolerance, 1.0e-12);
   EXPECT_EQ(s.solver.newton.max_iterations, 40);
-  EXPECT_EQ(s.solver.newton.line_search, "polynomial");
+  EXPECT_EQ(s.solver.newton.line_search, LineSearch::polynomial);
   EXPECT_FALSE(s.solver.newton.descent);
   EXPECT_EQ(s.solver.newton.descent_max_iterations, 50);
-  EXPECT_EQ(s.solver.linear.method, "cg");
+  EXPECT_EQ(s.solver.linear.method, LinearMethod::cg);
   EXPECT_EQ(s.solver.linear.tolerance, 0.001);
   EXPECT_EQ(s.solver.linear.max_iterations, 1000);
   EXPECT_EQ(s.solver.linear.restart, 30);
-  EXPECT_EQ(s.solver.multigrid.smoother, "chebyshev");
+  EXPECT_EQ(s.solver.multigrid.smoother, Smoother::chebyshev);
   EXPECT_EQ(s.solver.multigrid.smoother_sweeps, 3);
   EXPECT_EQ(s.solver.multigrid.drop_tolerance, 0.0);
-  EXPECT_EQ(s.solver.multigrid.drop_scheme, "classical");
+  EXPECT_EQ(s.solver.multigrid.drop_scheme, DropScheme::classical);
   EXPECT_EQ(s.solver.multigrid.coarse_max_size, 1000);
   EXPECT_EQ(s.solver.multigrid.max_levels, 6);
   EXPECT_EQ(s.output.fields_every, 0);
@@ -223,7 +223,7 @@ TEST(SceneParse, AllKeys) {
   EXPECT_TRUE(s.observables.wants("curvature"));
   EXPECT_FALSE(s.observables.wants("thickness"));
   EXPECT_EQ(s.observables.curvature_threshold, 1.5);
-  EXPECT_EQ(s.observables.onset_interpolation, "geometric");
+  EXPECT_EQ(s.observables.onset_interpolation, OnsetInterpolation::geometric);
   EXPECT_EQ(s.source_text, kFullScene);
 }
 
@@ -280,7 +280,7 @@ TEST(SceneOverrides, ChangeValues) {
                    " geometry.height = 9.5", "growth.stop=2.0", "growth.stop=2.25"});
   EXPECT_EQ(s.mesh.level, 16);
   EXPECT_TRUE(s.effects.noise.enabled);
-  EXPECT_EQ(s.solver.multigrid.drop_scheme, "distance laplacian");
+  EXPECT_EQ(s.solver.multigrid.drop_scheme, DropScheme::distance_laplacian);
   EXPECT_EQ(s.geometry.height, 9.5);
   EXPECT_EQ(s.growth.stop, 2.25);        // the last override wins
   EXPECT_EQ(s.mesh.cells_x, 256);        // untouched keys keep the file's values
