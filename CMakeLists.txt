@@ -78,7 +78,7 @@ target_link_libraries(gyrify_dofs PUBLIC gyrify_mesh trilinos_iface ${METIS_LIBR
 
 add_library(gyrify_assembly STATIC engine/assembly/Assembler.cpp engine/assembly/ElasticGrowthTerm.cpp
   engine/assembly/PerturbationField.cpp engine/assembly/PerturbationTerm.cpp engine/assembly/QuadElement.cpp)
-target_link_libraries(gyrify_assembly PUBLIC gyrify_dofs gyrify_material)
+target_link_libraries(gyrify_assembly PUBLIC gyrify_dofs gyrify_material gyrify_schema)
 
 add_library(gyrify_contact STATIC engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)
 target_link_libraries(gyrify_contact PUBLIC gyrify_dofs)  # and assembly's AssemblyTerm.hpp (header only)

@@ -51,22 +51,15 @@ namespace {
 
 namespace attribute = schema::attribute;
 
-// The Teuchos timer of a phase of schema::timing::phases ("assemble_residual" ->
-// "gyrify: assemble residual", the name the assembler and the solvers time under).
-std::string timer_name(const std::string& phase) {
-  std::string name = "gyrify: " + phase;
-  for (char& ch : name) ch = ch == '_' ? ' ' : ch;
-  return name;
-}
-
-Teuchos::RCP<Teuchos::Time> timer(const std::string& phase) {
-  return Teuchos::TimeMonitor::getNewCounter(timer_name(phase));
+// The Teuchos timer of a phase of schema::timing::phases.
+Teuchos::RCP<Teuchos::Time> timer(const char* phase) {
+  return Teuchos::TimeMonitor::getNewCounter(schema::timer_name(phase));
 }
 
 std::map<std::string, double> timer_totals() {
   std::map<std::string, double> t;
   for (const char* phase : schema::timing::phases) {
-    const auto counter = Teuchos::TimeMonitor::lookupCounter(timer_name(phase));
+    const auto counter = Teuchos::TimeMonitor::lookupCounter(schema::timer_name(phase));
     t[phase] = counter.is_null() ? 0.0 : counter->totalElapsedTime();
   }
   return t;
@@ -250,9 +243,9 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       probe_(mesh_, dofs_, scene_.observables),
       stress_(assembler_),
       continuation_(solver_, scene_.growth),
-      contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term("contact"))),
+      contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term(schema::term::contact))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
-                scene_.observables.wants("bifurcation")),
+                scene_.observables.wants(schema::group::bifurcation)),
       onset_(scene_.observables.curvature_threshold,
              scene_.observables.onset_interpolation == OnsetInterpolation::geometric),
       last_theta_(scene_.growth.start) {
@@ -337,7 +330,8 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   if (root_) {
     recorder_->append_step(scene_, rec, obs, contact_ ? contact_->active_pairs() : 0.0);
     spectrum_ = std::move(obs.spectrum);
-    if (scene_.observables.wants("curvature")) onset_.add(rec.theta, obs.series.at(schema::step::mean_sq_curvature));
+    if (scene_.observables.wants(schema::group::curvature))
+      onset_.add(rec.theta, obs.series.at(schema::step::mean_sq_curvature));
     const int after = scene_.growth.stop_after_onset;
     if (after > 0 && onset_.steps_past_onset() >= after) flags[0] = 0;
     flags[1] = onset_.steps_past_onset() == 0 ? 1 : 0;
@@ -530,7 +524,7 @@ int GrowthRun::finish(const ContinuationResult& result, const Vector& u) {
   if (result.steps > 0 && last_stored_ != last_index_) store_field(last_index_, last_theta_, u);
   double theta_c = root_ ? onset_.theta_c() : 0.0;
   Teuchos::broadcast(*comm_, 0, Teuchos::outArg(theta_c));
-  if (scene_.observables.wants("bifurcation")) {
+  if (scene_.observables.wants(schema::group::bifurcation)) {
     try {
       record_bifurcation(theta_c);
     } catch (const StopRequested&) {  // the schedule is done; --resume searches again

@@ -14,6 +14,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include "engine/io/ResultSchema.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -27,17 +29,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The phases' Teuchos timers ("gyrify: <phase>", written to /timings of the result file), one each.
+// The phases' Teuchos timers (schema::timer_name, written to /timings of the result file), one each.
 Teuchos::Time& analysis_timer() {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: direct analysis");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::direct_analysis));
   return *timer;
 }
 Teuchos::Time& factorization_timer() {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: direct factorization");
+  static const auto timer =
+      Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::direct_factorization));
   return *timer;
 }
 Teuchos::Time& solve_timer() {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: direct solve");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::direct_solve));
   return *timer;
 }
 

@@ -151,9 +151,40 @@ class attribute:
 class timing:
     """The datasets under /timings/ (seconds)."""
 
+    total = 'total'
+    setup = 'setup'
+    energy = 'energy'
+    assemble_residual = 'assemble_residual'
+    assemble_jacobian = 'assemble_jacobian'
+    bifurcation = 'bifurcation'
+    direct_analysis = 'direct_analysis'
+    direct_factorization = 'direct_factorization'
+    direct_solve = 'direct_solve'
+    stress_fields = 'stress_fields'
     term_prefix = 'term_'
     phases = ("total", "setup", "energy", "assemble_residual", "assemble_jacobian", "bifurcation",
               "direct_analysis", "direct_factorization", "direct_solve", "stress_fields")
+
+
+class term:
+    """The assembly terms (the attribute terms, the timings term_<name>)."""
+
+    elastic_growth = 'elastic_growth'
+    noise = 'noise'
+    contact = 'contact'
+
+
+class group:
+    """The observable groups of the scene key observables.compute."""
+
+    contour_length = 'contour_length'
+    curvature = 'curvature'
+    thickness = 'thickness'
+    spectrum = 'spectrum'
+    self_intersections = 'self_intersections'
+    folds = 'folds'
+    bifurcation = 'bifurcation'
+    all = ("contour_length", "curvature", "thickness", "spectrum", "self_intersections", "folds", "bifurcation")
 
 
 class bifurcation_method:

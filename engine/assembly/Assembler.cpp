@@ -15,6 +15,7 @@
 
 #include "engine/assembly/ElasticGrowthTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
@@ -97,7 +98,7 @@ AssemblyState Assembler::state(const Vector& u, const Growth& g) const {
 }
 
 double Assembler::energy(const Vector& u, const Growth& g) const {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: energy");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::energy));
   Teuchos::TimeMonitor tm(*timer);
   const AssemblyState s = state(u, g);
   double W = 0.0;
@@ -115,7 +116,7 @@ double Assembler::energy(const Vector& u, const Growth& g) const {
 }
 
 bool Assembler::residual(const Vector& u, const Growth& g, Vector& r) const {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble residual");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::assemble_residual));
   Teuchos::TimeMonitor tm(*timer);
   const AssemblyState s = state(u, g);
   r.putScalar(0.0);
@@ -135,7 +136,7 @@ bool Assembler::residual(const Vector& u, const Growth& g, Vector& r) const {
 }
 
 void Assembler::jacobian(const Vector& u, const Growth& g, CrsMatrix& K) const {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: assemble jacobian");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::assemble_jacobian));
   Teuchos::TimeMonitor tm(*timer);
   if (K.getCrsGraph() != graph_)
     throw std::logic_error("Assembler::jacobian: matrix made on an earlier graph (update_couplings)");

@@ -11,6 +11,7 @@
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/assembly/QuadElement.hpp"
 #include "engine/dofs/DofMap.hpp"
+#include "engine/io/ResultSchema.hpp"
 #include "engine/material/LayerGrowth.hpp"
 
 namespace gyrify {
@@ -21,7 +22,7 @@ class ElasticGrowthTerm : public AssemblyTerm {
   // Binds the Jacobian's column map (local column indices); again whenever the graph changes.
   void bind(const Map& col_map);
 
-  std::string name() const override { return "elastic_growth"; }
+  std::string name() const override { return schema::term::elastic_growth; }
   double energy(const AssemblyState& s) const override;
   bool add_residual(const AssemblyState& s, double* r) const override;
   void add_jacobian(const AssemblyState& s, CrsMatrix& K) const override;

@@ -8,6 +8,7 @@
 
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/assembly/PerturbationField.hpp"
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
@@ -15,7 +16,7 @@ class PerturbationTerm : public AssemblyTerm {
  public:
   PerturbationTerm(const DofMap& dofs, const Scene& scene);
 
-  std::string name() const override { return "noise"; }
+  std::string name() const override { return schema::term::noise; }
   double energy(const AssemblyState& s) const override;
   bool add_residual(const AssemblyState& s, double* r) const override;
   void add_jacobian(const AssemblyState&, CrsMatrix&) const override {}

@@ -20,6 +20,7 @@
 #include "engine/assembly/AssemblyTerm.hpp"
 #include "engine/contact/SurfaceBarrier.hpp"
 #include "engine/dofs/DofMap.hpp"
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
@@ -27,7 +28,7 @@ class SurfaceContactTerm : public AssemblyTerm {
  public:
   SurfaceContactTerm(const DofMap& dofs, const Scene& scene);
 
-  std::string name() const override { return "contact"; }
+  std::string name() const override { return schema::term::contact; }
   double energy(const AssemblyState& s) const override;
   bool add_residual(const AssemblyState& s, double* r) const override;
   void add_jacobian(const AssemblyState& s, CrsMatrix& K) const override;

@@ -22,6 +22,12 @@ std::string view_field_path(const char* group, std::size_t k) {
   return group + std::string(name);
 }
 
+std::string timer_name(const char* phase) {
+  std::string name = std::string("gyrify: ") + phase;
+  for (char& ch : name) ch = ch == '_' ? ' ' : ch;
+  return name;
+}
+
 std::string at_theta(const char* what, double theta) {
   char buf[192];
   std::snprintf(buf, sizeof buf, "%s at theta = %.6g", what, theta);

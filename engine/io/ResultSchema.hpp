@@ -167,20 +167,55 @@ inline constexpr char checksum[] = "checksum";
 }  // namespace attribute
 
 // The datasets under /timings/ (seconds): the program's phases, then "term_<name>" per enabled
-// assembly term.
+// assembly term. Each phase is timed by the Teuchos timer timer_name(phase).
 namespace timing {
-inline constexpr const char* phases[] = {"total",
-                                         "setup",
-                                         "energy",
-                                         "assemble_residual",
-                                         "assemble_jacobian",
-                                         "bifurcation",
-                                         "direct_analysis",
-                                         "direct_factorization",
-                                         "direct_solve",
-                                         "stress_fields"};
+inline constexpr char total[] = "total";
+inline constexpr char setup[] = "setup";
+inline constexpr char energy[] = "energy";
+inline constexpr char assemble_residual[] = "assemble_residual";
+inline constexpr char assemble_jacobian[] = "assemble_jacobian";
+inline constexpr char bifurcation[] = "bifurcation";
+inline constexpr char direct_analysis[] = "direct_analysis";
+inline constexpr char direct_factorization[] = "direct_factorization";
+inline constexpr char direct_solve[] = "direct_solve";
+inline constexpr char stress_fields[] = "stress_fields";
+inline constexpr const char* phases[] = {total,
+                                         setup,
+                                         energy,
+                                         assemble_residual,
+                                         assemble_jacobian,
+                                         bifurcation,
+                                         direct_analysis,
+                                         direct_factorization,
+                                         direct_solve,
+                                         stress_fields};
 inline constexpr char term_prefix[] = "term_";
 }  // namespace timing
+
+// "assemble_residual" -> "gyrify: assemble residual": the Teuchos timer a phase is timed under.
+std::string timer_name(const char* phase);
+
+// The assembly terms (engine/assembly/AssemblyTerm.hpp, name()): the attribute `terms`, the
+// timings term_<name>.
+namespace term {
+inline constexpr char elastic_growth[] = "elastic_growth";
+inline constexpr char noise[] = "noise";
+inline constexpr char contact[] = "contact";
+}  // namespace term
+
+// The observable groups a scene computes (observables.compute; engine/scene/Scene.hpp): each
+// writes the /steps series (and the values) docs/observables.md lists for it.
+namespace group {
+inline constexpr char contour_length[] = "contour_length";
+inline constexpr char curvature[] = "curvature";
+inline constexpr char thickness[] = "thickness";
+inline constexpr char spectrum[] = "spectrum";
+inline constexpr char self_intersections[] = "self_intersections";
+inline constexpr char folds[] = "folds";
+inline constexpr char bifurcation[] = "bifurcation";
+inline constexpr const char* all[] = {contour_length,     curvature, thickness,  spectrum,
+                                      self_intersections, folds,     bifurcation};
+}  // namespace group
 
 // ---- the run status (/status) ------------------------------------------------------------------
 // "running" while the run goes on, "converged", or "<kind> at theta = <theta>[: why]" for a run

@@ -39,11 +39,11 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
                  mesh.node_position(mesh.node_id(i, mesh.interface_row()))[1];
   g.fold_depth = 0.25 * thickness / mesh.node_columns();
   SurfaceSelection what;
-  what.contour_length = spec.wants("contour_length");
-  what.curvature = spec.wants("curvature");
-  what.thickness = spec.wants("thickness");
-  what.spectrum = spec.wants("spectrum");
-  what.folds = spec.wants("folds");
+  what.contour_length = spec.wants(schema::group::contour_length);
+  what.curvature = spec.wants(schema::group::curvature);
+  what.thickness = spec.wants(schema::group::thickness);
+  what.spectrum = spec.wants(schema::group::spectrum);
+  what.folds = spec.wants(schema::group::folds);
 
   StepObservations obs;
   auto& v = obs.series;
@@ -63,7 +63,7 @@ StepObservations observe_surface(const SlabMesh& mesh, const ObservablesSpec& sp
     }
     if (what.folds) v[schema::step::folds] = o.folds;
   }
-  if (spec.wants("self_intersections"))
+  if (spec.wants(schema::group::self_intersections))
     v[schema::step::self_intersections] = double(count_self_intersections(g.top, g.width));
   return obs;
 }

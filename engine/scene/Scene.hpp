@@ -5,10 +5,13 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "engine/io/ResultSchema.hpp"
 
 namespace gyrify {
 
@@ -195,7 +198,8 @@ struct OutputSpec {
 
 // Observables of the deformed surface (docs/physics.md, What is measured; engine/observables/).
 struct ObservablesSpec {
-  // Every observable group a run may compute; a group not in `compute` is never computed.
+  // Every observable group a run may compute (schema::group); a group not in `compute` is
+  // never computed.
   //   contour_length      /steps/contour_length
   //   curvature           /steps/mean_sq_curvature and theta_c
   //   thickness           /steps/{mean,sulcal,gyral}_thickness
@@ -203,9 +207,7 @@ struct ObservablesSpec {
   //   self_intersections  /steps/self_intersections
   //   folds               /steps/folds (sulci: engine/observables/SurfaceObservables.hpp)
   //   bifurcation         theta_bifurcation (a second, noise-free continuation; solvers/)
-  static std::vector<std::string> all() {
-    return {"contour_length", "curvature", "thickness", "spectrum", "self_intersections", "folds", "bifurcation"};
-  }
+  static std::vector<std::string> all() { return {std::begin(schema::group::all), std::end(schema::group::all)}; }
   bool wants(const std::string& group) const {
     for (const auto& g : compute)
       if (g == group) return true;

@@ -491,7 +491,7 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
            "set one of them: cells_across (" + std::to_string(s.mesh.cells_across) +
                ") fixes the columns itself, cells_x (" + std::to_string(s.mesh.cells_x) + ") would contradict it");
   check_law_parameters(s, flat, origin, problems);
-  if (s.growth.stop_after_onset > 0 && !s.observables.wants("curvature"))
+  if (s.growth.stop_after_onset > 0 && !s.observables.wants(schema::group::curvature))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");
   if (s.growth.stop < s.growth.start)

@@ -51,7 +51,7 @@ std::map<std::string, double> step_values(const StepRecord& r) {
 }
 
 std::string theta_c_reason(const Scene& scene, const RunSummary& s) {
-  if (!scene.observables.wants("curvature")) return "curvature not in observables.compute";
+  if (!scene.observables.wants(schema::group::curvature)) return "curvature not in observables.compute";
   if (!std::isfinite(s.theta_c)) return "<C^2> stayed below the threshold up to the last converged step";
   const std::string reached = "<C^2> reached the threshold";
   if (!s.onset) return reached + "; theta_c between the steps: " + s.onset_note;
@@ -97,7 +97,7 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
     throw std::runtime_error(path + ": the checkpoint is of another scene (remove it to start over)");
   Resumption r;
   r.state = ck.checkpoint();
-  if (scene.observables.wants("curvature") && ck.has(schema::step_path(step::mean_sq_curvature))) {
+  if (scene.observables.wants(schema::group::curvature) && ck.has(schema::step_path(step::mean_sq_curvature))) {
     r.thetas = ck.step_series(step::theta);
     r.curvatures = ck.step_series(step::mean_sq_curvature);
     r.onset = read_onset(ck);
@@ -188,7 +188,7 @@ void RunRecorder::record_bifurcation(const BifurcationEstimate& b) {
 void RunRecorder::record_onset(const OnsetBracket& bracket) { write_onset(file_, bracket, std::nan("")); }
 
 void RunRecorder::record_summary(const Scene& scene, const ContinuationResult& result, const RunSummary& s) {
-  const auto noise = s.term_seconds.find("noise"), contact = s.term_seconds.find("contact");
+  const auto noise = s.term_seconds.find(schema::term::noise), contact = s.term_seconds.find(schema::term::contact);
   const bool noise_on = noise != s.term_seconds.end(), contact_on = contact != s.term_seconds.end();
   file_.set_attribute(attribute::effect_noise, noise_on ? "on" : "off");
   file_.set_attribute(attribute::effect_noise_time_share, noise_on ? noise->second / s.total_seconds : 0.0);

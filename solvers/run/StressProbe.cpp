@@ -2,6 +2,8 @@
 
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "engine/io/ResultSchema.hpp"
+
 namespace gyrify {
 
 namespace {
@@ -13,7 +15,7 @@ constexpr std::size_t kPerCell = 8;
 StressProbe::StressProbe(const Assembler& assembler) : assembler_(assembler), gather_(assembler.dofs()) {}
 
 StressFields StressProbe::observe(const Vector& u, const Growth& g) const {
-  static const auto timer = Teuchos::TimeMonitor::getNewCounter("gyrify: stress fields");
+  static const auto timer = Teuchos::TimeMonitor::getNewCounter(schema::timer_name(schema::timing::stress_fields));
   Teuchos::TimeMonitor tm(*timer);
   const std::vector<CellStress> cells = assembler_.cell_stresses(u, g);  // collective
   std::vector<double> rows;

@@ -139,12 +139,6 @@ SCHEMA_TWIN = pathlib.Path("tools/gyrify_result.py")
 # Literals that equal a schema name but mean something else there (file, literal): the scene's
 # observable groups, its keys, and the names of sweep axes and parameters.
 OTHER_MEANINGS = {
-    ("engine/scene/Scene.hpp", "contour_length"),  # observable groups (observables.compute)
-    ("engine/scene/Scene.hpp", "self_intersections"),
-    ("engine/scene/Scene.hpp", "folds"),
-    ("engine/observables/StepObservables.cpp", "contour_length"),
-    ("engine/observables/StepObservables.cpp", "self_intersections"),
-    ("engine/observables/StepObservables.cpp", "folds"),
     ("jobs/SlurmScript.cpp", "points"),  # the sweep's points/ folder
     ("jobs/SweepPoints.cpp", "points"),
     ("jobs/SweepSpec.cpp", "ranks"),  # the sweep key resources.ranks
@@ -164,9 +158,15 @@ def header_schema():
             namespaces.pop()
         elif m := re.match(r'inline constexpr char (\w+)\[\] = "([^"]*)";', s):
             groups.setdefault(".".join(namespaces) or "top", {})[m.group(1)] = m.group(2)
-    for name, body in re.findall(r"inline constexpr const char\* (\w+)\[\] = \{([^}]*)\};", text):
-        group = "timing" if name == "phases" else "phase_map"
-        groups.setdefault(group, {})[name] = tuple(re.findall(r'"([^"]*)"', body))
+    # String arrays, of literals or of the names of their namespace's constants.
+    for m in re.finditer(r"inline constexpr const char\* (\w+)\[\] = \{([^}]*)\};", text):
+        opened = re.findall(r"^namespace (\w+) \{$|^\}  // namespace (\w+)$", text[:m.start()], re.M)
+        stack = []
+        for name_open, name_close in opened:
+            stack.append(name_open) if name_open else stack.pop()
+        group = ".".join(stack)
+        items = re.findall(r'"([^"]*)"|(\w+)', m.group(2))
+        groups.setdefault(group, {})[m.group(1)] = tuple(lit or groups[group][ident] for lit, ident in items)
     states = re.search(r"enum class PointState \{([^}]*)\}", text).group(1)
     groups["point_state"] = {k: int(v) for k, v in re.findall(r"(\w+) = (\d+)", states)}
     methods = re.search(r"enum class ExtrapolationMethod \{([^}]*)\}", text).group(1)
@@ -181,8 +181,8 @@ def twin_schema():
     import gyrify_result as twin
 
     groups = {}
-    for group in ("dataset", "step", "attribute", "timing", "status", "bifurcation_method", "phase_map", "plate",
-                  "bilayer", "point_state", "extrapolation_method", "exit_code"):
+    for group in ("dataset", "step", "attribute", "timing", "term", "group", "status", "bifurcation_method",
+                  "phase_map", "plate", "bilayer", "point_state", "extrapolation_method", "exit_code"):
         cls = getattr(twin, group)
         groups[group] = {k: v for k, v in vars(cls).items() if not k.startswith("_")}
     groups["top"] = {"status_codes_text": twin.status_codes_text,
