@@ -103,9 +103,9 @@ target_include_directories(gyrify_solvers SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
 target_link_libraries(gyrify_solvers PUBLIC gyrify_effects gyrify_observables gyrify_schema gyrify_scene ${DMUMPS_LIBRARY}
   ${MUMPS_COMMON_LIBRARY} MPI::MPI_C)
 
-# The run layer: probe, recorder (the last stage: step -> observables -> result file).
+# The run layer: probes, step observers, recorder (the last stage: step -> observables -> result file).
 add_library(gyrify_run STATIC solvers/run/SurfaceProbe.cpp solvers/run/StressProbe.cpp solvers/run/RunRecorder.cpp
-  solvers/run/OnsetBracket.cpp)
+  solvers/run/OnsetBracket.cpp solvers/run/StepObservers.cpp)
 target_link_libraries(gyrify_run PUBLIC gyrify_solvers gyrify_observables gyrify_io)
 
 # --- the program ---------------------------------------------------------------------------------

@@ -42,6 +42,7 @@
 #include "solvers/UnfoldedBranch.hpp"
 #include "solvers/run/OnsetBracket.hpp"
 #include "solvers/run/RunRecorder.hpp"
+#include "solvers/run/StepObservers.hpp"
 #include "solvers/run/StressProbe.hpp"
 #include "solvers/run/SurfaceProbe.hpp"
 
@@ -206,9 +207,9 @@ class GrowthRun {
   const Scene& scene_;
   RCP<const Comm> comm_;
   bool root_;
-  RCP<Teuchos::Time> total_timer_ = timer("total");
+  RCP<Teuchos::Time> total_timer_ = timer(schema::timing::total);
   std::optional<Teuchos::TimeMonitor> total_tm_{std::in_place, *total_timer_};
-  std::optional<Teuchos::TimeMonitor> setup_tm_{std::in_place, *timer("setup")};
+  std::optional<Teuchos::TimeMonitor> setup_tm_{std::in_place, *timer(schema::timing::setup)};
   SlabMesh mesh_;
   DofMap dofs_;
   Assembler assembler_;
@@ -216,8 +217,8 @@ class GrowthRun {
   RootGather gather_;
   SurfaceProbe probe_;
   StressProbe stress_;
+  StepObservers observers_;
   GrowthContinuation continuation_;
-  const SurfaceContactTerm* contact_;  // nullptr without contact
   std::unique_ptr<BranchSwitch> branch_switch_;
   std::unique_ptr<RunRecorder> recorder_;  // rank 0
   ProgressLine progress_;
@@ -242,8 +243,9 @@ GrowthRun::GrowthRun(const SimulationRequest& request, RunStart& start, const RC
       gather_(dofs_),
       probe_(mesh_, dofs_, scene_.observables),
       stress_(assembler_),
+      observers_(scene_, solver_.model(), probe_,
+                 dynamic_cast<const SurfaceContactTerm*>(assembler_.term(schema::term::contact))),
       continuation_(solver_, scene_.growth),
-      contact_(dynamic_cast<const SurfaceContactTerm*>(assembler_.term(schema::term::contact))),
       progress_(root_ && !request.quiet, scene_.growth.start, scene_.growth.stop,
                 scene_.observables.wants(schema::group::bifurcation)),
       onset_(scene_.observables.curvature_threshold,
@@ -325,10 +327,10 @@ void GrowthRun::write_checkpoint(const ScheduleState& at, const Vector& u) {
 bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   last_index_ = rec.index;
   last_theta_ = rec.theta;
-  StepObservations obs = probe_.observe(u);  // collective
-  int flags[2] = {1, 0};                     // go on; the threshold was reached at this step
+  StepObservations obs = observers_.observe(rec, u);  // collective
+  int flags[2] = {1, 0};                              // go on; the threshold was reached at this step
   if (root_) {
-    recorder_->append_step(scene_, rec, obs, contact_ ? contact_->active_pairs() : 0.0);
+    recorder_->append_step(rec, obs);
     spectrum_ = std::move(obs.spectrum);
     if (scene_.observables.wants(schema::group::curvature))
       onset_.add(rec.theta, obs.series.at(schema::step::mean_sq_curvature));
@@ -476,7 +478,7 @@ void GrowthRun::write_view() const {
 }
 
 void GrowthRun::record_bifurcation(double theta_c) {
-  Teuchos::TimeMonitor tm(*timer("bifurcation"));
+  Teuchos::TimeMonitor tm(*timer(schema::timing::bifurcation));
   if (root_) progress_.branch_started();
   const BifurcationEstimate b = estimate_bifurcation(dofs_, scene_, theta_c, [this](double lo, double hi) {
     if (root_) progress_.branch(lo, hi);

@@ -102,9 +102,7 @@ void GrowthContinuation::test_branch(Vector& u, const Vector& converged, double 
     branch_switch_ = nullptr;
     at.branch_switch_failure = at_theta(schema::status::failed, theta) + ": " + e.what();
   }
-  rec.stability_tested = b.tested;
-  rec.negative_eigenvalue = b.eigenvalue;
-  rec.branch_switched = b.switched;
+  rec.branch = b;
   if (b.switched) {
     const SolveStage stage = rec.outcome.last_stage;
     accumulate(rec.outcome, b.descent);
@@ -159,11 +157,9 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       return at;
     }
     if (!first) remember(u, at.last_theta);
-    if (rec.branch_switched) has_previous_ = false;  // the secant through the old branch points nowhere useful
+    if (rec.branch.switched) has_previous_ = false;  // the secant through the old branch points nowhere useful
     u.update(1.0, trial, 0.0);
     rec.increment = rec.theta - at.last_theta;
-    rec.energy = model_.energy(u);
-    rec.min_det_F = model_.min_det_F(u);
     rec.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     at.last_theta = rec.theta;
     at.total_cuts += rec.cuts;

@@ -21,17 +21,13 @@ using schema::at_theta;
 struct StepRecord {
   int index = 0;  // accepted steps so far (0 = the state at theta = start)
   double theta = 1.0;
-  double increment = 0.0;  // theta - previous theta
-  int cuts = 0;            // failed attempts before this step was accepted
-  StepOutcome outcome;     // counts summed over all attempts of this step
-  double energy = 0.0;
-  double min_det_F = 0.0;
+  double increment = 0.0;     // theta - previous theta
+  int cuts = 0;               // failed attempts before this step was accepted
+  StepOutcome outcome;        // counts summed over all attempts of this step
   double wall_seconds = 0.0;  // time spent on this step, all attempts
-  // With branch switching (solver.branch_switching): the state was tested, the negative
-  // stiffness eigenvalue found (+inf: none), and whether it was moved to another branch.
-  bool stability_tested = false;
-  double negative_eigenvalue = 0.0;
-  bool branch_switched = false;
+  // With branch switching (solver.branch_switching): the stability test of the state (its
+  // descent's counts are in `outcome`).
+  BranchSwitchRecord branch;
   ScheduleState schedule;  // where the schedule stands after this step (for a checkpoint)
 };
 

@@ -35,21 +35,6 @@ MeshArrays mesh_arrays(const SlabMesh& mesh) {
   return m;
 }
 
-std::map<std::string, double> step_values(const StepRecord& r) {
-  return {{step::theta, r.theta},
-          {step::increment, r.increment},
-          {step::newton_iterations, r.outcome.newton_iterations},
-          {step::linear_iterations, r.outcome.linear_iterations},
-          {step::descent_iterations, r.outcome.descent_iterations},
-          {step::converged_by_descent, r.outcome.converged_by_descent ? 1.0 : 0.0},
-          {step::cuts, r.cuts},
-          {step::wall_seconds, r.wall_seconds},
-          {step::residual_norm, r.outcome.residual_norm},
-          {step::energy, r.energy},
-          {step::min_det_F, r.min_det_F},
-          {step::negative_eigenvalues, double(r.outcome.negative_eigenvalues)}};
-}
-
 std::string theta_c_reason(const Scene& scene, const RunSummary& s) {
   if (!scene.observables.wants(schema::group::curvature)) return "curvature not in observables.compute";
   if (!std::isfinite(s.theta_c)) return "<C^2> stayed below the threshold up to the last converged step";
@@ -149,18 +134,8 @@ void RunRecorder::note_resumption(const Resumption& r, const std::map<std::strin
   file_.set_status(schema::status::running);
 }
 
-void RunRecorder::append_step(const Scene& scene, const StepRecord& rec, const StepObservations& obs,
-                              double active_contacts) {
-  auto values = step_values(rec);
-  values.insert(obs.series.begin(), obs.series.end());
-  if (scene.effects.contact.enabled) values[step::active_contacts] = active_contacts;
-  if (scene.solver.branch_switching) {
-    values[step::stability_tested] = rec.stability_tested ? 1.0 : 0.0;
-    // 0 where the stiffness was not tested or found positive definite
-    values[step::negative_eigenvalue] = rec.negative_eigenvalue < 0.0 ? rec.negative_eigenvalue : 0.0;
-    values[step::branch_switched] = rec.branch_switched ? 1.0 : 0.0;
-  }
-  file_.append_step(values);
+void RunRecorder::append_step(const StepRecord& rec, const StepObservations& obs) {
+  file_.append_step(obs.series);
   file_.append_newton_history(rec.index, rec.outcome.residual_history);
 }
 

@@ -61,9 +61,9 @@ class RunRecorder {
   void write_header(const Scene& scene, const SlabMesh& mesh, const std::map<std::string, std::string>& provenance);
   // A resumed run: its entry appended to the resumption history (the header is the checkpoint's).
   void note_resumption(const Resumption& resumption, const std::map<std::string, std::string>& provenance);
-  // One accepted step under /steps/ (with contact: the active node-segment pairs) and its
-  // Newton history under /newton/.
-  void append_step(const Scene& scene, const StepRecord& rec, const StepObservations& obs, double active_contacts);
+  // One accepted step: its values under /steps/ (solvers/run/StepObservers.hpp) and its Newton
+  // history under /newton/.
+  void append_step(const StepRecord& rec, const StepObservations& obs);
   void append_field(double theta, const std::vector<double>& field, const std::vector<double>& spectrum,
                     const StressFields& stress);
   void write_checkpoint(const RunCheckpoint& state);

@@ -282,6 +282,17 @@ TEST(Cli, ObservablesNotAskedForAreNotComputed) {
   EXPECT_TRUE(std::isnan(f.numeric_attribute("theta_c")));  // <C^2> stays small up to 1.1
   EXPECT_EQ(f.string_attribute("theta_c_reason"), "<C^2> stayed below the threshold up to the last converged step");
   EXPECT_EQ(f.timings().at("bifurcation"), 0.0);
+  // No group at all: the step observers of the solve and the state only (solvers/run/StepObservers).
+  const ProcessResult none =
+      run("run " + scene.string() + " -o selection/none.h5 --quiet --set 'observables.compute=[]'");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  const ResultReader g((work_dir() / "selection" / "none.h5").string());
+  for (const char* d : {"/steps/theta", "/steps/newton_iterations", "/steps/energy", "/steps/min_det_F"})
+    EXPECT_TRUE(g.has(d)) << d;
+  for (const char* d : {"/steps/mean_sq_curvature", "/steps/contour_length", "/steps/folds", "/steps/mean_thickness",
+                        "/steps/self_intersections", "/fields/spectrum"})
+    EXPECT_FALSE(g.has(d)) << d;
+  EXPECT_EQ(g.step_series("energy"), f.step_series("energy"));  // the state does not depend on what is observed
 }
 
 TEST(Cli, UnwritableResultStopsWithAMessage) {

@@ -385,7 +385,7 @@ double continuation_state(const Options& o, const Scene& scene, const SlabMesh& 
   const auto t0 = clock_type::now();
   auto on_step = [&](const StepRecord& r, const Vector&) {
     if (root)
-      std::printf("# level %d step %2d: theta %.4f  newton %3d  krylov %5d  ptc %3d  cuts %d  %.1f s\n",
+      std::printf("# level %d step %2d: theta %.4f  newton %3d  krylov %5d  descent %3d  cuts %d  %.1f s\n",
                   scene.mesh.level, r.index, r.theta, r.outcome.newton_iterations, r.outcome.linear_iterations,
                   r.outcome.descent_iterations, r.cuts, r.wall_seconds);
     std::fflush(stdout);
