@@ -58,7 +58,7 @@ add_library(gyrify_observables STATIC engine/observables/SurfaceObservables.cpp
 target_include_directories(gyrify_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_observables PUBLIC gyrify_mesh gyrify_schema)
 
-add_library(gyrify_io STATIC engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp
+add_library(gyrify_io STATIC engine/io/Hdf5Arrays.cpp engine/io/ResultFile.cpp engine/io/XdmfIndex.cpp engine/io/OutputPath.cpp
   engine/io/Hdf5Support.cpp engine/io/ResultChecksums.cpp engine/io/FileRoom.cpp)
 target_include_directories(gyrify_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gyrify_io PUBLIC gyrify_files gyrify_schema hdf5::hdf5 MPI::MPI_C)
