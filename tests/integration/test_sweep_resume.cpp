@@ -140,7 +140,7 @@ TEST(SweepStatus, FailedPointsAreReportedSkippedAndRetriedOnRequest) {
 axes:
   - {key: solver.newton.abs_tolerance, values: [1.0e-8, 1.0e-30]}
   - {key: solver.newton.rel_tolerance, values: [1.0e-9, 1.0e-30]}
-  - {key: solver.newton.pseudo_transient, values: [true, false]}
+  - {key: solver.newton.pseudo_transient, values: [true, false]}  # the old name of solver.newton.descent
   - {key: effects.noise.seed, values: [1, 2]}
 combine: zip
 output: failing
