@@ -37,6 +37,7 @@
 #include "engine/observables/OnsetTracker.hpp"
 #include "engine/scene/SceneHash.hpp"
 #include "solvers/GrowthContinuation.hpp"
+#include "solvers/LinearRoute.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/StopRequest.hpp"
 #include "solvers/UnfoldedBranch.hpp"
@@ -277,8 +278,7 @@ std::map<std::string, std::string> GrowthRun::header_provenance() const {
   std::string terms;
   for (const auto& t : assembler_.term_names()) terms += (terms.empty() ? "" : ",") + t;
   prov[attribute::terms] = terms;
-  prov[attribute::linear_route] =
-      name_of(solver_.direct() ? LinearMethod::direct : scene_.solver.linear.method);  // `auto` resolved
+  prov[attribute::linear_route] = name_of(linear_method(scene_, dofs_.num_global_dofs()));  // `auto` resolved
   return prov;
 }
 

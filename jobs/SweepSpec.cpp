@@ -354,7 +354,7 @@ void check_axes(const SweepSpec& spec, Problems& problems) {
   std::set<std::string> keys;
   bool fraction = false, amplitude = false;
   for (const SweepAxis& a : spec.axes) {
-    if (!keys.insert(a.key).second) problems.add(a.where, a.key, "two axes vary the same key");
+    if (!keys.insert(current_key_path(a.key)).second) problems.add(a.where, a.key, "two axes vary the same key");
     fraction |= a.key == kAmplitudeFraction;
     amplitude |= a.key == "geometry.thickness.amplitude";
     if (a.key == kAmplitudeFraction) {

@@ -4,6 +4,8 @@
 // (solvers/SymmetricFactorization.hpp), so that nothing has to remember what was assembled last.
 #pragma once
 
+#include <limits>
+
 #include <Teuchos_RCP.hpp>
 
 #include "engine/dofs/TpetraTypes.hpp"
@@ -17,10 +19,11 @@ inline void label_tangent_shift(const RCP<CrsMatrix>& W, double shift) {
   Teuchos::set_extra_data(shift, kTangentShiftLabel, Teuchos::inOutArg(labelled), Teuchos::POST_DESTROY, false);
 }
 
-// 0 for a matrix never labelled.
+// NaN for a matrix never labelled (a copy on another RCP node, say): its factorisation is then
+// never taken for one of the plain tangent (FactorizationStamp::plain_tangent_since).
 inline double tangent_shift(const RCP<const CrsMatrix>& W) {
   const Teuchos::Ptr<const double> shift = Teuchos::get_optional_extra_data<double>(W, kTangentShiftLabel);
-  return shift.is_null() ? 0.0 : *shift;
+  return shift.is_null() ? std::numeric_limits<double>::quiet_NaN() : *shift;
 }
 
 }  // namespace gyrify

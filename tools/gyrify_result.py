@@ -162,8 +162,8 @@ class timing:
     direct_solve = 'direct_solve'
     stress_fields = 'stress_fields'
     term_prefix = 'term_'
-    phases = ("total", "setup", "energy", "assemble_residual", "assemble_jacobian", "bifurcation",
-              "direct_analysis", "direct_factorization", "direct_solve", "stress_fields")
+    phases = (total, setup, energy, assemble_residual, assemble_jacobian, bifurcation, direct_analysis,
+              direct_factorization, direct_solve, stress_fields)
 
 
 class term:
@@ -184,7 +184,7 @@ class group:
     self_intersections = 'self_intersections'
     folds = 'folds'
     bifurcation = 'bifurcation'
-    all = ("contour_length", "curvature", "thickness", "spectrum", "self_intersections", "folds", "bifurcation")
+    all = (contour_length, curvature, thickness, spectrum, self_intersections, folds, bifurcation)
 
 
 class bifurcation_method:

@@ -11,21 +11,62 @@ namespace {
 constexpr unsigned kDeflateLevel = 1;
 constexpr hsize_t kMaxChunkBytes = hsize_t(1) << 30;  // HDF5 takes chunks below 4 GiB
 
-}  // namespace
-
-namespace {
-
 Handle simple_space(const std::vector<hsize_t>& dims, const std::vector<hsize_t>& max_dims, const std::string& file) {
   return checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), H5Sclose, file,
                  "create dataspace");
 }
 
-}  // namespace
-
-namespace {
-
 Handle scalar_space(const std::string& file) {
   return checked(H5Screate(H5S_SCALAR), H5Sclose, file, "create scalar dataspace");
+}
+
+void delete_if_exists(hid_t loc, const std::string& name, const std::string& file) {
+  if (link_exists(loc, name, file)) {
+    check(H5Ldelete(loc, name.c_str(), H5P_DEFAULT), file, "delete " + name);
+  }
+}
+
+Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t space, hid_t create_plist,
+                      const std::string& file) {
+  return checked(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, create_plist, H5P_DEFAULT), H5Dclose, file,
+                 "create dataset " + name);
+}
+
+bool deflate_available() {
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
+  unsigned config = 0;
+  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
+  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
+}
+
+// The creation properties of a chunked dataset: chunks of shape `chunk`, checksummed by HDF5
+// (Fletcher32: a damaged chunk fails to read), compressed when asked and available.
+Handle chunked_properties(const std::vector<hsize_t>& chunk, bool compress, const std::string& file,
+                          const std::string& name) {
+  Handle plist = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
+  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file, "set chunk size of " + name);
+  if (compress && deflate_available()) check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "compress " + name);
+  check(H5Pset_fletcher32(plist.get()), file, "set the checksum filter of " + name);
+  return plist;
+}
+
+// Row `row` of a dataset whose current extent is `dims`: the file dataspace with that row
+// selected, and the memory dataspace of one row.
+struct RowSpaces {
+  Handle file_space;
+  Handle mem_space;
+};
+
+RowSpaces select_row(hid_t dataset, std::vector<hsize_t> dims, hsize_t row, const std::string& file,
+                     const std::string& name) {
+  std::vector<hsize_t> start(dims.size(), 0);
+  start[0] = row;
+  dims[0] = 1;
+  RowSpaces r{checked(H5Dget_space(dataset), H5Sclose, file, "get dataspace of " + name),
+              simple_space(dims, dims, file)};
+  check(H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr), file,
+        "select row of " + name);
+  return r;
 }
 
 }  // namespace
@@ -46,52 +87,6 @@ Handle open_or_create_group(hid_t file_id, const std::string& name, const std::s
   return checked(H5Gcreate2(file_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, file,
                  "create group " + name);
 }
-
-namespace {
-
-void delete_if_exists(hid_t loc, const std::string& name, const std::string& file) {
-  if (link_exists(loc, name, file)) {
-    check(H5Ldelete(loc, name.c_str(), H5P_DEFAULT), file, "delete " + name);
-  }
-}
-
-}  // namespace
-
-namespace {
-
-Handle create_dataset(hid_t loc, const std::string& name, hid_t type, hid_t space, hid_t create_plist,
-                      const std::string& file) {
-  return checked(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, create_plist, H5P_DEFAULT), H5Dclose, file,
-                 "create dataset " + name);
-}
-
-}  // namespace
-
-namespace {
-
-bool deflate_available() {
-  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
-  unsigned config = 0;
-  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
-  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
-}
-
-}  // namespace
-
-namespace {
-
-// The creation properties of a chunked dataset: chunks of shape `chunk`, checksummed by HDF5
-// (Fletcher32: a damaged chunk fails to read), compressed when asked and available.
-Handle chunked_properties(const std::vector<hsize_t>& chunk, bool compress, const std::string& file,
-                          const std::string& name) {
-  Handle plist = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, "create property list");
-  check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), file, "set chunk size of " + name);
-  if (compress && deflate_available()) check(H5Pset_deflate(plist.get(), kDeflateLevel), file, "compress " + name);
-  check(H5Pset_fletcher32(plist.get()), file, "set the checksum filter of " + name);
-  return plist;
-}
-
-}  // namespace
 
 // (Re)writes a fixed-size dataset; an existing dataset of that name is replaced. One that holds
 // values is a single chunk (or rows of at most kMaxChunkBytes), so that it is checksummed too.
@@ -153,33 +148,6 @@ std::vector<hsize_t> extent(hid_t dataset, const std::string& file, const std::s
   }
   return dims;
 }
-
-namespace {
-
-// Row `row` of a dataset whose current extent is `dims`: the file dataspace with that row
-// selected, and the memory dataspace of one row.
-struct RowSpaces {
-  Handle file_space;
-  Handle mem_space;
-};
-
-}  // namespace
-
-namespace {
-
-RowSpaces select_row(hid_t dataset, std::vector<hsize_t> dims, hsize_t row, const std::string& file,
-                     const std::string& name) {
-  std::vector<hsize_t> start(dims.size(), 0);
-  start[0] = row;
-  dims[0] = 1;
-  RowSpaces r{checked(H5Dget_space(dataset), H5Sclose, file, "get dataspace of " + name),
-              simple_space(dims, dims, file)};
-  check(H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, dims.data(), nullptr), file,
-        "select row of " + name);
-  return r;
-}
-
-}  // namespace
 
 // Appends one row (all dimensions but the first, `values` holding all of it) to `name`.
 void append_row(hid_t loc, const std::string& name, const double* values, const std::string& file) {

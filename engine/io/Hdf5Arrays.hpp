@@ -27,7 +27,7 @@ inline std::string padded(const std::string& text) { return text.empty() ? std::
 Handle open_or_create_group(hid_t file_id, const std::string& name, const std::string& file);
 
 // (Re)writes a fixed-size dataset; an existing dataset of that name is replaced. One that holds
-// values is a single chunk (or rows of at most kMaxChunkBytes), so that it is checksummed too.
+// values is a single chunk (or chunks of rows below 1 GiB), so that it is checksummed too.
 void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                    const std::vector<hsize_t>& dims, const void* data, const std::string& file);
 

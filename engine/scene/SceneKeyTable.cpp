@@ -21,10 +21,8 @@ struct KeyEntry {
   Names choices;
   const char* relation;
   const char* meaning;
+  bool law_names = false;  // a `law` key: its choices are the registered material laws, when read
 };
-
-// The choices of a `law` key: the names of the registered material laws, when the table is read.
-const Names kRegisteredLaws = {"<registered material laws>"};
 
 // clang-format off
 const KeyEntry kKeys[] = {
@@ -58,14 +56,14 @@ const KeyEntry kKeys[] = {
      "Young modulus of the cortex (relative)."},
     {"materials.gray.nu", GYRIFY_SLOT(materials.gray.nu), closed_open(0, 0.5), {}, "",
      "Poisson ratio of the cortex. 0.5 (incompressible) is excluded: lambda diverges."},
-    {"materials.gray.law", GYRIFY_SLOT(materials.gray.law), {}, kRegisteredLaws, "",
-     "The material law of the cortex: `neo_hookean` (the study's) or `mooney_rivlin` (docs/physics.md, Material laws). E and nu are its small-strain moduli whatever the law. An unknown name is refused with the list of the laws."},
+    {"materials.gray.law", GYRIFY_SLOT(materials.gray.law), {}, {}, "",
+     "The material law of the cortex: `neo_hookean` (the study's) or `mooney_rivlin` (docs/physics.md, Material laws). E and nu are its small-strain moduli whatever the law. An unknown name is refused with the list of the laws.", true},
     {"materials.white.E", GYRIFY_SLOT(materials.white.E), above(0), {}, "",
      "Young modulus of the white matter (relative)."},
     {"materials.white.nu", GYRIFY_SLOT(materials.white.nu), closed_open(0, 0.5), {}, "",
      "Poisson ratio of the white matter."},
-    {"materials.white.law", GYRIFY_SLOT(materials.white.law), {}, kRegisteredLaws, "",
-     "The material law of the white matter, as `gray.law`."},
+    {"materials.white.law", GYRIFY_SLOT(materials.white.law), {}, {}, "",
+     "The material law of the white matter, as `gray.law`.", true},
     {"growth.start", GYRIFY_SLOT(growth.start), above(0), {}, "",
      "Initial growth theta (1 = ungrown reference)."},
     {"growth.stop", GYRIFY_SLOT(growth.stop), above(0), {}, ">= start",
@@ -183,9 +181,9 @@ void add_law_parameter_keys(const std::string& layer, LayerMaterial& m, std::vec
   keys.insert(at + 1, added.begin(), added.end());
 }
 
-// The names a key may take: a law's from the registry, an enum's from Scene.hpp.
+// The names a key may take: a law key's from the registry, an enum's from Scene.hpp.
 Names choices_of(const KeyEntry& k, const Slot& slot) {
-  if (k.choices == kRegisteredLaws) return material_law_list();
+  if (k.law_names) return material_law_list();
   if (const auto* choice = std::get_if<ChoiceSlot>(&slot)) return Names(choice->names, choice->names + choice->count);
   return k.choices;
 }

@@ -113,18 +113,13 @@ const Schema& schema() {
 }
 
 // Keys renamed since scenes were written with them: the old path is read as the new one (in a
-// file, a --set, a sweep's axes) and written back under the new name.
+// file, a --set, a sweep's axes) and written back under the new name (current_key_path).
 const std::map<std::string, std::string>& renamed_keys() {
   static const std::map<std::string, std::string> renamed = {
       {"solver.newton.pseudo_transient", "solver.newton.descent"},
       {"solver.newton.pseudo_transient_max_iterations", "solver.newton.descent_max_iterations"},
   };
   return renamed;
-}
-
-std::string current_path(const std::string& path) {
-  const auto it = renamed_keys().find(path);
-  return it == renamed_keys().end() ? path : it->second;
 }
 
 // ---------------------------------------------------------------- messages
@@ -209,10 +204,13 @@ void add_block(const std::string& block, const YAML::Node& key, const YAML::Node
 void add_node(const std::string& given, const YAML::Node& key, const YAML::Node& value, const Locate& locate,
               FlatScene& flat, Problems& problems) {
   const Schema& s = schema();
-  const std::string path = current_path(given);
+  const std::string path = current_key_path(given);
   if (s.leaves.count(path)) {
     const auto [it, inserted] = flat.emplace(path, Entry{value, locate(key)});
-    if (!inserted) problems.add(locate(key), path, "duplicate key (first given at " + it->second.where + ")");
+    if (!inserted)
+      problems.add(locate(key), path,
+                   "duplicate key (first given at " + it->second.where + ")" +
+                       (given == path ? "" : "; " + last_part(given) + " is its old name"));
   } else if (s.blocks.count(path)) {
     add_block(path, key, value, locate, flat, problems);
   } else {
@@ -586,12 +584,17 @@ std::vector<KeyDescription> scene_keys() {
 }
 
 std::vector<KeyDescription> explain_keys(const std::string& given) {
-  const std::string path = current_path(given);
+  const std::string path = current_key_path(given);
   std::vector<KeyDescription> found;
   for (KeyDescription& d : scene_keys())
     if (d.path == path || d.path.rfind(path + ".", 0) == 0) found.push_back(std::move(d));
   if (found.empty()) throw SceneError(path + ": unknown key" + suggestion(path));
   return found;
+}
+
+std::string current_key_path(const std::string& path) {
+  const auto it = renamed_keys().find(path);
+  return it == renamed_keys().end() ? path : it->second;
 }
 
 std::string resolved_yaml(const Scene& scene) {

@@ -44,15 +44,19 @@ struct KeyDescription {
   std::string path;           // dotted, e.g. "geometry.thickness.base"
   std::string type;           // number, integer, integer >= 0, true/false, name, list of names
   std::string default_value;  // as the resolved scene writes it
-  std::string allowed;        // the key's own range or names ("" = any); relations: configs/README.md
-  std::string meaning;        // configs/README.md, word for word
+  std::string allowed;        // the key's own range or names, then its rule with other keys ("" = any)
+  std::string meaning;        // from the key table (configs/README.md's tables are written from it)
 };
 
 // Every key, in the order the resolved scene writes them.
 std::vector<KeyDescription> scene_keys();
-// The key at `path`, or every key of the block at `path` ("solver.newton"); throws SceneError
-// ("<path>: unknown key (did you mean ...?)") if there is none.
+// The key at `path` (or at the path it was renamed to: current_key_path), or every key of the
+// block at `path` ("solver.newton"); throws SceneError ("<path>: unknown key (did you mean
+// ...?)") if there is none.
 std::vector<KeyDescription> explain_keys(const std::string& path);
+// The path a key has now: `path` itself, or the new path of a renamed key (an old name a scene
+// may still be written with, e.g. solver.newton.pseudo_transient -> solver.newton.descent).
+std::string current_key_path(const std::string& path);
 
 // Every key with the value in force, as YAML that parse_scene reads back to an equal scene
 // (numbers are written with the fewest digits that read back to the same double).

@@ -80,6 +80,10 @@ std::optional<Resumption> read_resumption(const std::string& output, const Scene
   const ResultReader ck(path);
   if (canonical_scene_text(parse_scene(ck.scene(), path)) != canonical_scene_text(scene))
     throw std::runtime_error(path + ": the checkpoint is of another scene (remove it to start over)");
+  if (ck.has(schema::step_path(step::theta)) && !ck.has(schema::step_path(step::descent_iterations)))
+    throw std::runtime_error(path +
+                             ": the checkpoint's /steps series are named as by an earlier version; remove it to "
+                             "start over");
   Resumption r;
   r.state = ck.checkpoint();
   if (scene.observables.wants(schema::group::curvature) && ck.has(schema::step_path(step::mean_sq_curvature))) {

@@ -4,6 +4,7 @@
 
 #include "engine/contact/SurfaceContactTerm.hpp"
 #include "engine/io/ResultSchema.hpp"
+#include "engine/scene/Scene.hpp"
 #include "solvers/GrowthContinuation.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/run/SurfaceProbe.hpp"

@@ -11,10 +11,10 @@
 
 #include "engine/dofs/TpetraTypes.hpp"
 #include "engine/observables/StepObservables.hpp"
-#include "engine/scene/Scene.hpp"
 
 namespace gyrify {
 
+struct Scene;
 struct StepRecord;
 class SlabModelEvaluator;
 class SurfaceProbe;

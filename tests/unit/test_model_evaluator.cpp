@@ -1,10 +1,12 @@
 // The growth enters the model evaluator as its parameter p(0) = [theta], on 1 and 2 ranks: a
 // Thyra evaluation with p(0) given is the assembler's residual and tangent at that growth, one
 // without it is at the nominal growth set by set_growth, and the model's own evaluations agree.
-// Also: the inertia descent never converges from a state whose residual is not finite.
+// Also: every assembled W carries its shift into the factorisation's stamp, and the inertia
+// descent never converges from a state whose residual is not finite.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include <Thyra_DetachedVectorView.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -18,6 +20,7 @@
 #include "solvers/InertiaDescent.hpp"
 #include "solvers/SlabModelEvaluator.hpp"
 #include "solvers/SymmetricFactorization.hpp"
+#include "solvers/TangentShift.hpp"
 #include "tests/unit/SmallSlab.hpp"
 
 using namespace gyrify;
@@ -102,6 +105,31 @@ TEST(SlabModelEvaluator, GrowthIsTheParameter) {
   const auto early = f.model.createInArgs();
   f.model.set_growth(1.5, 1);
   EXPECT_EQ(Thyra::get_ele(*early.get_p(0), 0), 1.5);
+}
+
+// Each W the model assembles for NOX (W = alpha M + beta K) carries its shift alpha / beta, and
+// the direct route's factorisation of it is stamped with that shift and the inertia of the
+// matrix itself: a shifted W is never taken for the plain tangent (solvers/TangentShift.hpp).
+TEST(SlabModelEvaluator, EveryAssembledTangentCarriesItsShift) {
+  Fixture f;
+  using TOE = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Tpetra::Map<>::node_type>;
+  SymmetricFactorization factorization(f.dofs.comm());
+  const RCP<Thyra::LinearOpBase<double>> W = f.model.create_W_op();
+  EXPECT_TRUE(std::isnan(tangent_shift(Teuchos::rcp_dynamic_cast<const CrsMatrix>(TOE::getConstTpetraOperator(W)))));
+  for (const auto& [alpha, beta] : {std::pair{0.0, 1.0}, std::pair{3.0, 2.0}, std::pair{0.0, 1.0}}) {
+    auto in = f.model.createInArgs();
+    in.set_x(Thyra::createConstVector(Teuchos::rcp_implicit_cast<const Vector>(f.u), f.model.get_x_space()));
+    in.set_alpha(alpha);
+    in.set_beta(beta);
+    auto out = f.model.createOutArgs();
+    out.set_W_op(W);
+    f.model.evalModel(in, out);
+    const auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(TOE::getConstTpetraOperator(W), true);
+    EXPECT_EQ(tangent_shift(K), alpha / beta);
+    ASSERT_TRUE(factorization.factor(*K, tangent_shift(K)));
+    EXPECT_EQ(factorization.stamp().shift, alpha / beta);
+    EXPECT_EQ(factorization.stamp().plain_tangent_since(factorization.stamp().serial - 1), alpha == 0.0);
+  }
 }
 
 // A state with an inverted cell (infinite residual) is never a converged descent, not even

@@ -305,7 +305,8 @@ TEST(SceneRenamedKeys, OldNamesAreReadAsTheNewOnes) {
   EXPECT_NE(yaml.find("descent: false"), std::string::npos) << yaml;
   EXPECT_EQ(yaml.find("pseudo_transient"), std::string::npos) << yaml;
   EXPECT_EQ(error_of("solver:\n  newton:\n    descent: true\n    pseudo_transient: false\n"),
-            "bad.yaml:4: solver.newton.descent: duplicate key (first given at bad.yaml:3)");
+            "bad.yaml:4: solver.newton.descent: duplicate key (first given at bad.yaml:3); pseudo_transient is its "
+            "old name");
   EXPECT_EQ(explain_keys("solver.newton.pseudo_transient").front().path, "solver.newton.descent");
 }
 
