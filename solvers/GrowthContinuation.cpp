@@ -15,6 +15,10 @@ namespace gyrify {
 
 namespace {
 
+// The most a step's retries multiply the descent's budget by (doubling after each attempt whose
+// descent ran out of iterations).
+constexpr int kMaxDescentBudget = 8;
+
 void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.newton_iterations += attempt.newton_iterations;
   total.linear_iterations += attempt.linear_iterations;
@@ -24,6 +28,7 @@ void accumulate(StepOutcome& total, const StepOutcome& attempt) {
   total.last_stage = attempt.last_stage;
   total.residual_history = attempt.residual_history;
   total.converged_by_descent = attempt.converged_by_descent;
+  total.descent_ran_out = attempt.descent_ran_out;
   total.negative_eigenvalues = attempt.negative_eigenvalues;
 }
 
@@ -68,15 +73,18 @@ bool GrowthContinuation::solve_step(Vector& trial, const Vector& u, bool first, 
   const double eps = 1e-9 * growth_.step;
   const double theta = at.last_theta;
   double& increment = at.next_increment;
+  int descent_budget = 1;  // times solver.newton.descent_max_iterations
   for (;;) {
     const double target = first ? theta : next_target(theta, increment);
     model_.set_growth(target, rec.index);
     predict(trial, u, theta, target);
     const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
-    const StepOutcome attempt = solver_.solve(trial, allow_ptc);
+    const StepOutcome attempt = solver_.solve(trial, allow_ptc, descent_budget);
     accumulate(rec.outcome, attempt);
     rec.theta = target;
     if (attempt.converged) return true;
+    // A descent that ran out of iterations was still going downhill: the retry gets more.
+    if (attempt.descent_ran_out) descent_budget = std::min(2 * descent_budget, kMaxDescentBudget);
     ++rec.cuts;
     increment *= 0.5;
     if (first || increment < growth_.min_step * (1.0 - 1e-12)) {

@@ -64,7 +64,7 @@ int energy_line_search(const SlabModelEvaluator& m, Vector& u, const Vector& du,
 }  // namespace
 
 DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization& factorization, const Scene& scene,
-                               double tolerance, Vector& u) {
+                               double tolerance, int max_iterations, Vector& u) {
   const double mu_min = Scales::of(scene).stiffness(1e-4);
   DescentOutcome out;
   RCP<Vector> r = model.create_vector(), du = model.create_vector(), trial = model.create_vector();
@@ -80,7 +80,7 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
   const double mu_max = 1e12 * mu_min;
   double mu = 0.0, from = 0.0, first = mu_min;
   out.residual_history.push_back(norm);
-  for (; out.iterations < scene.solver.newton.descent_max_iterations && std::isfinite(norm);) {
+  for (; out.iterations < max_iterations && std::isfinite(norm);) {
     stop_if_requested();
     if (norm <= target) break;
     if (model.refresh_couplings(u)) norm = residual_norm(model, u, *r);
@@ -106,6 +106,7 @@ DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization
   }
   out.residual_norm = norm;
   out.converged = std::isfinite(norm) && norm <= target;
+  out.ran_out = !out.converged && out.iterations >= max_iterations;
   return out;
 }
 

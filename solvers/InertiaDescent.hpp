@@ -25,6 +25,7 @@ struct DescentOutcome {
   bool converged = false;
   int iterations = 0;      // accepted steps
   int factorizations = 0;  // including those rejected for their inertia
+  bool ran_out = false;    // stopped by max_iterations, every step of it lowering the energy
   double residual_norm = 0.0;
   std::vector<double> residual_history;  // ||R|| of every accepted iterate, the start first
 };
@@ -32,6 +33,6 @@ struct DescentOutcome {
 // Collective. Descends from u (left at the last iterate) until ||R|| <= max(tolerance,
 // rel_tolerance ||R(u0)||) or max_iterations steps, at the model's nominal growth.
 DescentOutcome inertia_descent(SlabModelEvaluator& model, SymmetricFactorization& factorization, const Scene& scene,
-                               double tolerance, Vector& u);
+                               double tolerance, int max_iterations, Vector& u);
 
 }  // namespace gyrify

@@ -244,8 +244,7 @@ struct StepSolver::Impl {
   }
 
   // Pseudo-transient continuation with the energy as merit function (see StepSolver.hpp).
-  bool pseudo_transient_continuation(Vector& u, StepOutcome& out) const {
-    const int max_ptc = scene.solver.newton.descent_max_iterations;
+  bool pseudo_transient_continuation(Vector& u, StepOutcome& out, int max_ptc) const {
     const double delta0 = Scales::of(scene).pseudo_time();  // shift M/delta ~ E_GM / T0^2
     auto p = rcp(new ParameterList("NOX"));
     p->set("Nonlinear Solver", "Pseudo-Transient");
@@ -270,6 +269,7 @@ struct StepSolver::Impl {
       const int used = out.newton_iterations - before;
       out.descent_iterations += used;
       done += std::max(used, 1);
+      out.descent_ran_out = !ok && last && used >= chunk;
       if (ok || last || !std::isfinite(out.residual_norm)) return ok;
       if (used >= chunk) {
         delta = std::min(delta_max, kBoost * delta_end);
@@ -284,10 +284,12 @@ struct StepSolver::Impl {
   // The energy descent across a snap-through: the inertia-shifted Newton descent on the direct
   // route, the pseudo-transient continuation otherwise; on the graph of the contact pairs at u
   // (where it starts, not where a failed Newton ended).
-  bool descent(Vector& u, StepOutcome& out) const {
+  bool descent(Vector& u, StepOutcome& out, int budget_factor = 1) const {
     model->refresh_couplings(u);
-    if (direct.is_null()) return pseudo_transient_continuation(u, out);
-    const DescentOutcome d = inertia_descent(*model, direct->factorization(), scene, tolerance, u);
+    const int budget = budget_factor * scene.solver.newton.descent_max_iterations;
+    if (direct.is_null()) return pseudo_transient_continuation(u, out, budget);
+    const DescentOutcome d = inertia_descent(*model, direct->factorization(), scene, tolerance, budget, u);
+    out.descent_ran_out = d.ran_out;
     out.newton_iterations += d.iterations;
     out.descent_iterations += d.iterations;
     out.residual_norm = d.residual_norm;
@@ -295,7 +297,7 @@ struct StepSolver::Impl {
     return d.converged;
   }
 
-  StepOutcome solve(Vector& u, bool allow_descent) const {
+  StepOutcome solve(Vector& u, bool allow_descent, int budget_factor) const {
     StepOutcome out;
     const RCP<Vector> start = rcp(new Vector(u, Teuchos::Copy));
     const bool may_descend = scene.solver.newton.descent;
@@ -305,7 +307,7 @@ struct StepSolver::Impl {
     out.last_stage = SolveStage::descent;
     u.update(1.0, *start, 0.0);
     // Descend in energy; whatever its own status, finish with Newton from where it ended.
-    if (descent(u, out)) {
+    if (descent(u, out, budget_factor)) {
       out.converged = true;
       out.converged_by_descent = true;
       return out;
@@ -333,9 +335,9 @@ StepSolver::~StepSolver() = default;
 
 double StepSolver::tolerance() const { return impl_->tolerance; }
 
-StepOutcome StepSolver::solve(Vector& u, bool allow_descent) {
+StepOutcome StepSolver::solve(Vector& u, bool allow_descent, int descent_budget_factor) {
   const std::uint64_t before = impl_->last_serial();
-  StepOutcome out = impl_->solve(u, allow_descent);
+  StepOutcome out = impl_->solve(u, allow_descent, descent_budget_factor);
   if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;
 }

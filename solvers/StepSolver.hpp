@@ -34,6 +34,7 @@ struct StepOutcome {
   double residual_norm = 0.0;                  // ||R||_2 at the end
   SolveStage last_stage = SolveStage::newton;  // descent: the energy descent was used
   bool converged_by_descent = false;           // the solve that converged was the descent
+  bool descent_ran_out = false;                // the descent stopped at its iteration budget
   // Negative eigenvalues of the tangent at the converged state (the inertia of its L D L^T
   // factorisation); -1 off the direct route or when not converged.
   long long negative_eigenvalues = -1;
@@ -49,7 +50,8 @@ class StepSolver {
 
   // Starts from u and leaves the final iterate in u (converged or not). First refreshes the
   // Jacobian's graph for the contact pairs near each other at u.
-  StepOutcome solve(Vector& u, bool allow_descent);
+  // The descent's budget is solver.newton.descent_max_iterations times `descent_budget_factor`.
+  StepOutcome solve(Vector& u, bool allow_descent, int descent_budget_factor = 1);
   // Descends the energy from u first (the descent stage), then converges with Newton
   // from where it ended: for leaving an unstable equilibrium (BranchSwitch).
   StepOutcome descend(Vector& u);

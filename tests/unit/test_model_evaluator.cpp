@@ -140,7 +140,8 @@ TEST(InertiaDescent, NeverConvergesFromAnInfiniteResidual) {
   auto r = f.assembler.create_vector();
   ASSERT_FALSE(f.model.residual(*f.u, *r));
   SymmetricFactorization factorization(Tpetra::getDefaultComm());
-  const DescentOutcome d = inertia_descent(f.model, factorization, f.scene, 1e-8, *f.u);
+  const DescentOutcome d =
+      inertia_descent(f.model, factorization, f.scene, 1e-8, f.scene.solver.newton.descent_max_iterations, *f.u);
   EXPECT_FALSE(d.converged);
   EXPECT_FALSE(std::isfinite(d.residual_norm));
 }
