@@ -5,7 +5,7 @@ geometry:
   width: 6.0
   height: 3.0
   thickness: {base: 0.25, amplitude: 0.0}
-mesh: {cells_x: 0}
+mesh: {cells_x: 0, order: 1}
 growth: {start: 1.0, stop: 1.6, step: 0.01, stop_after_onset: 1}
 effects:
   noise: {amplitude: 0.0007}

@@ -8,6 +8,8 @@ geometry:
     amplitude: 0.0
 mesh:
   level: 12
+  gray_cells: 4
+  order: 1
 growth:
   start: 1.0
   stop: 2.5

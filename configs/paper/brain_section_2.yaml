@@ -1,10 +1,11 @@
 # Second of the three shapes the study compares with brain sections (docs/physics.md, The runs of the study): T0 =
 # 0.500, A = 0.180, L_t = L_b = 10 cm.
 #
-# Resolution: about 2^12 cells, the reduced default for a 2-core machine (the thinnest cortex
-# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 cells: on a
+# Resolution: about 2^10 biquadratic cells (the default mesh.order 2; the node lattice of the
+# study's 2^12 bilinear ones), the reduced default for a 2-core machine (the thinnest cortex
+# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 bilinear cells: on a
 # cluster, e.g.
-#   mpirun -np 16 gyrify run configs/paper/brain_section_2.yaml --set mesh.level=16
+#   mpirun -np 16 gyrify run configs/paper/brain_section_2.yaml --set mesh.level=14
 # Every key not written here takes its default; see configs/README.md.
 
 geometry:
@@ -16,7 +17,7 @@ geometry:
     period: 10.0
 
 mesh:
-  level: 12
+  level: 10
 
 growth:
   start: 1.0

@@ -4,9 +4,10 @@
 #
 # Resolution: cells_x sets the cell width dx = L_b / cells_x; the study sweeps dx = T0 / 1.5,
 # T0 / 2 and T0 / 3 (tools/study/wavelength_study.py) and extrapolates to dx -> 0.
-# 800 columns (dx = T0 / 2, about 19 000 cells) run to the onset on a 2-core machine in
-# minutes; to theta = 2.5 with self-contact it is a cluster job. Change it with, e.g.,
-#   --set mesh.cells_x=1600      (dx = T0 / 4)
+# 400 biquadratic columns (dx = T0, their nodes T0 / 2 apart, about 4 800 cells) run to the
+# onset on a 2-core machine in minutes; to theta = 2.5 with self-contact it is a cluster job.
+# Change it with, e.g.,
+#   --set mesh.cells_x=800      (dx = T0 / 2)
 # Every key not written here takes its default; see configs/README.md.
 
 geometry:
@@ -16,12 +17,13 @@ geometry:
     base: 0.25
     amplitude: 0.0
 
-# Four gray cells across the cortex; the white matter coarsens by 1.5 per cell going down and
+# Two biquadratic cells across the cortex (the node lattice of four bilinear ones, the mesh's
+# default order); the white matter coarsens by 1.5 per cell going down and
 # may reach 100 cell widths in height deep down, where the folds do not reach (their
 # displacement decays over about one wavelength).
 mesh:
-  cells_x: 800
-  gray_cells: 4
+  cells_x: 400
+  gray_cells: 2
   grading: 1.5
   max_aspect: 100
 

@@ -2,10 +2,11 @@
 # study varies T0 in [0.1, 0.5] and A in [0, 0.9] T0 and shows the shapes at theta = 2.5 for
 # several A. This file: T0 = 0.3, A = 0.5 T0.
 #
-# Resolution: about 2^12 cells, the reduced default for a 2-core machine (the thinnest cortex
-# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 cells: on a
+# Resolution: about 2^10 biquadratic cells (the default mesh.order 2; the node lattice of the
+# study's 2^12 bilinear ones), the reduced default for a 2-core machine (the thinnest cortex
+# gets mesh.gray_cells cells across). The study used 2^12 to 2^20 bilinear cells: on a
 # cluster, e.g.
-#   mpirun -np 16 gyrify run configs/paper/inhomogeneous.yaml --set mesh.level=16
+#   mpirun -np 16 gyrify run configs/paper/inhomogeneous.yaml --set mesh.level=14
 # Every key not written here takes its default; see configs/README.md.
 
 geometry:
@@ -17,7 +18,7 @@ geometry:
     period: 10.0
 
 mesh:
-  level: 12
+  level: 10
 
 growth:
   start: 1.0

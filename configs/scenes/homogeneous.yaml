@@ -1,5 +1,5 @@
 # Homogeneous cortex (A = 0, docs/physics.md, The runs of the study): constant thickness T0 = 0.25 on a
-# 20 x 20 slab, about 2^12 cells. The study's production runs use width 100 (much
+# 20 x 20 slab, about 2^10 biquadratic cells (the default mesh.order 2). The study's production runs use width 100 (much
 # larger than the fold wavelength, about 5.96 T0 = 1.5): try --set geometry.width=100.
 # Every key not written here takes its default; see configs/README.md.
 
@@ -14,7 +14,7 @@ geometry:
 
 # Resolution: about 2^level cells.
 mesh:
-  level: 12
+  level: 10
 
 # Tangential growth theta of the cortex, from start to stop in quasi-static steps.
 growth:

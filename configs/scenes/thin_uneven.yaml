@@ -11,7 +11,7 @@ geometry:
     period: 10.0
 
 mesh:
-  level: 13
+  level: 11
   columns: follow_thickness
 
 # The mesh-independent perturbation, for refinement studies.

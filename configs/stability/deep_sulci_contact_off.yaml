@@ -5,7 +5,7 @@ geometry:
   width: 10.0
   height: 10.0
   thickness: {base: 0.45, amplitude: 0.315, period: 10.0}
-mesh: {level: 11}
+mesh: {level: 11, gray_cells: 4, order: 1}
 growth: {start: 1.0, stop: 1.45, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}

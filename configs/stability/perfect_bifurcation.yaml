@@ -8,7 +8,7 @@ geometry:
   width: 6.0
   height: 6.0
   thickness: {base: 0.25, amplitude: 0.0}
-mesh: {cells_x: 96, gray_cells: 4}
+mesh: {cells_x: 96, gray_cells: 4, order: 1}
 growth: {start: 1.0, stop: 1.6, step: 0.01}
 effects:
   noise: {enabled: false}

@@ -4,7 +4,7 @@ geometry:
   width: 10.0
   height: 10.0
   thickness: {base: 0.25, amplitude: 0.08, period: 10.0}
-mesh: {level: 10}
+mesh: {level: 10, gray_cells: 4, order: 1}
 materials:
   gray: {E: 10.0, nu: 0.45}
   white: {E: 1.0, nu: 0.45}

@@ -5,7 +5,7 @@ geometry:
   width: 10.0
   height: 10.0
   thickness: {base: 0.1, amplitude: 0.09, period: 10.0}
-mesh: {cells_x: 200, gray_cells: 2}
+mesh: {cells_x: 200, gray_cells: 2, order: 1}
 growth: {start: 1.0, stop: 2.5, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}

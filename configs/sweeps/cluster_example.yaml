@@ -11,7 +11,7 @@ scene:  # the scene of phase_map_small.yaml
     width: 10.0
     height: 4.0
     thickness: {base: 0.3, amplitude: 0.0, period: 10.0}
-  mesh: {cells_x: 128, gray_cells: 4}
+  mesh: {cells_x: 64, gray_cells: 2}  # biquadratic (the default order): the node lattice of 128 x 4 bilinear cells
   growth: {start: 1.0, stop: 2.0, step: 0.01, stop_after_onset: 2}
   output: {fields_every: 0, checkpoint_every: 10}
   observables: {compute: [contour_length, curvature, thickness, spectrum]}

@@ -4,6 +4,7 @@
 #   gyrify sweep run configs/sweeps/columns_uniform_09.yaml && gyrify sweep reduce configs/sweeps/columns_uniform_09.yaml
 scene: ../accuracy/tiny_uneven09.yaml
 set:
+  mesh.order: 1  # the order of the measurement docs quote (docs/accuracy.md)
   mesh.columns: uniform
 axes:
   - {key: mesh.cells_across, values: [2, 3, 4]}

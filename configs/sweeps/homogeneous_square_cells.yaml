@@ -7,6 +7,7 @@
 # gives theta_c extrapolated to the refined mesh (Richardson, observed order about 1.4).
 scene: ../scenes/homogeneous.yaml
 set:
+  mesh.order: 1  # the order of the measurement docs quote (docs/accuracy.md)
   effects.noise.kind: band_limited
   effects.noise.amplitude: 5.0e-5  # the study's perturbation (configs/paper; docs/perturbation.md)
   growth.stop_after_onset: 3

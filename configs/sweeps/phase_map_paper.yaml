@@ -17,6 +17,7 @@
 # configs/sweeps/phase_map_paper_sub.yaml is the part that runs on a 2-core machine.
 scene: ../paper/inhomogeneous.yaml
 set:
+  mesh.order: 1  # the order of the measurement docs quote (docs/accuracy.md)
   mesh.columns: follow_thickness
   mesh.cells_x: 0
   output.fields_every: 0

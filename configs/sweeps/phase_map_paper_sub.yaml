@@ -13,6 +13,7 @@
 # or tools/reproduce.py phase_map.
 scene: ../paper/inhomogeneous.yaml
 set:
+  mesh.order: 1  # the order of the measurement docs quote (docs/accuracy.md)
   mesh.columns: follow_thickness
   mesh.cells_x: 0
   growth.stop_after_onset: 3

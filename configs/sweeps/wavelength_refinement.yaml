@@ -13,6 +13,7 @@
 # the tables of docs/wavelength.md).
 scene: ../paper/homogeneous.yaml
 set:
+  mesh.order: 1  # the order of the measurement docs quote (docs/accuracy.md)
   geometry.width: 25.0
   geometry.height: 10.0
   mesh.cells_x: 0

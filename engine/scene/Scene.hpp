@@ -79,11 +79,11 @@ struct GeometrySpec {
 // along x) or `level` (about 2^level cells in all) sets the resolution; the vertical distribution
 // follows from gray_cells (or cells_across), grading and max_aspect.
 struct MeshSpec {
-  int level = 12;           // used when cells_x == 0 and cells_across == 0
+  int level = 10;           // used when cells_x == 0 and cells_across == 0
   int cells_x = 0;          // explicit cells along x (0 = derive from level)
   int cells_across = 0;     // square cells across the thinnest cortex (0 = off)
-  int gray_cells = 4;       // minimum cells across the cortex (every column has the same count)
-  int order = 1;            // element order: 1 bilinear (Q1), 2 biquadratic (Q2) quadrilaterals
+  int gray_cells = 2;       // minimum cells across the cortex (every column has the same count)
+  int order = 2;            // element order: 1 bilinear (Q1), 2 biquadratic (Q2) quadrilaterals
   double grading = 1.2;     // ratio of successive WM cell heights, going down
   double max_aspect = 8.0;  // bound on WM cell height / width
   // follow_thickness: column widths proportional to T(x) (engine/mesh/ColumnPositions.hpp)

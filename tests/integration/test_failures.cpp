@@ -170,7 +170,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(TooLarge{"columns", "check --set mesh.cells_x=100000000", "mesh: the cortex would need"},
                       TooLarge{"huge_box", "check --set geometry.width=1e300 --set geometry.height=1e300",
                                "mesh: the white matter would need"},
-                      TooLarge{"level_24", "run --set mesh.cells_x=0 --set mesh.level=24 --max-memory 24G",
+                      TooLarge{"level_24",
+                               "run --set mesh.cells_x=0 --set mesh.level=24 --set mesh.order=1 --max-memory 24G",
                                "needs about 70.6 GiB"},
                       TooLarge{"budget", "run --set mesh.cells_x=2000 --max-memory 100M", "but 100 MiB is available"}),
     [](const auto& info) { return std::string(info.param.name); });

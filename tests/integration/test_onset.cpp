@@ -21,7 +21,7 @@ const char* kHomogeneous = R"(geometry:
   width: 6.0
   height: 6.0
   thickness: {base: 0.25, amplitude: 0.0, period: 6.0}
-mesh: {cells_x: 96, gray_cells: 4}
+mesh: {cells_x: 48, gray_cells: 2}
 growth: {start: 1.0, stop: 1.6, step: 0.01}
 effects:
   noise: {enabled: true, amplitude: 0.07, seed: 1}
@@ -74,7 +74,7 @@ TEST(Onset, HomogeneousSlabGrowsWellPastItsOnset) {
   EXPECT_GT(theta_c, 1.1);
   EXPECT_LT(theta_c, 1.6);
   // The threshold-free estimate: the unfolded branch loses positive definiteness before the
-  // folds are deep enough for theta_c (1.3441 at this resolution; test_bifurcation checks the
+  // folds are deep enough for theta_c (1.3355 at this resolution; test_bifurcation checks the
   // eigenvalues against a dense solver).
   const double theta_b = f.numeric_attribute("theta_bifurcation");
   std::printf("theta_bifurcation = %.4f (%s)\n", theta_b, f.string_attribute("theta_bifurcation_reason").c_str());

@@ -233,7 +233,8 @@ TEST(Cli, ResultFileHasTheDocumentedLayout) {
   EXPECT_DOUBLE_EQ(theta.front(), 1.0);
   EXPECT_NEAR(theta.back(), 1.1, 1e-12);
   const auto mesh = f.mesh();
-  EXPECT_EQ(mesh.nodes.size() / 2, mesh.cells.size() / 4 + 32);  // nx * (ny + 1) nodes, nx * ny cells
+  // Biquadratic cells (the default order): 9 nodes each, 2 nx node columns, 2 ny + 1 node rows.
+  EXPECT_EQ(mesh.nodes.size() / 2, 4 * (mesh.cells.size() / 9) + 64);  // 2 nx (2 ny + 1) nodes, nx ny cells
   EXPECT_EQ(f.displacement(0).size(), mesh.nodes.size());
   // Every observable group by default: their series, the spectrum with the fields, the
   // bifurcation probes, and the XDMF index next to the file.
@@ -241,7 +242,7 @@ TEST(Cli, ResultFileHasTheDocumentedLayout) {
                         "/steps/sulcal_thickness", "/steps/gyral_thickness", "/steps/mean_wavelength",
                         "/steps/self_intersections", "/fields/spectrum", "/bifurcation/theta"})
     EXPECT_TRUE(f.has(d)) << d;
-  EXPECT_EQ(f.spectrum(0).size(), 16u);  // 32 top nodes
+  EXPECT_EQ(f.spectrum(0).size(), 32u);  // 64 top nodes
   EXPECT_TRUE(fs::exists(work_dir() / "layout.xdmf"));
   EXPECT_EQ(f.string_attribute("stop_reason"), "growth.stop reached");
   // Effects: both on (contact by default), each with its time and share of the run.

@@ -8,8 +8,11 @@
 // CI runs the shipped resolutions (label stability) but for the costly corners; those and the finer
 // resolutions are `slow`. The stability scenes on 1 rank at their shipped resolution are
 // tests/stability/test_hard_cases.cpp's, with the same invariants, and are not repeated here.
-// Every scene runs with biquadratic cells too (mesh.order 2) at its shipped resolution, on 1 and 2
-// ranks: CI the cheapest two on 2 ranks (the hard cases run them on 1), the others `slow`.
+// Every scene runs with the other element order too, at its shipped resolution on 1 and 2 ranks:
+// a scene of the study (shipped biquadratic, the default order) runs bilinear cells on the same
+// node lattice (twice the cells each way: mesh.level + 2 or twice cells_x, twice gray_cells), the
+// meshes of the hard cases (configs/stability, bilinear) run biquadratic on the same cells. CI
+// runs the cheapest two of those on 2 ranks (the hard cases run them on 1), the others are `slow`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,21 +34,32 @@ struct Corner {
   const char* scene;  // under configs/
   int finer;          // mesh levels finer than shipped
   int ranks;
-  int order = 1;  // mesh.order
+  bool other_order = false;  // the element order the scene is not shipped with
 };
 
 void PrintTo(const Corner& c, std::ostream* os) {
-  *os << c.scene << " +" << c.finer << " np" << c.ranks << " order " << c.order;
+  *os << c.scene << " +" << c.finer << " np" << c.ranks << (c.other_order ? " other order" : "");
 }
 
-// The --set that makes the scene `finer` levels finer ("" for the shipped mesh).
-std::string refinement(const gyrify::Scene& s, int finer) {
-  if (finer == 0) return "";
-  if (s.mesh.cells_x > 0) {
-    const long columns = std::lround(s.mesh.cells_x * (finer == 1 ? 1.5 : 2.0));
-    return " --set mesh.cells_x=" + std::to_string(columns);
+// The --set that makes the scene `finer` levels finer, in the other element order if asked
+// ("" for the shipped mesh).
+std::string mesh_settings(const gyrify::Scene& s, const Corner& c) {
+  gyrify::MeshSpec m = s.mesh;
+  const bool lattice = c.other_order && m.order == 2;  // bilinear cells on the biquadratic nodes
+  if (c.other_order) m.order = m.order == 1 ? 2 : 1;
+  if (lattice) m.gray_cells *= 2;
+  std::string set;
+  if (m.cells_x > 0) {
+    const double factor = (c.finer == 0 ? 1.0 : c.finer == 1 ? 1.5 : 2.0) * (lattice ? 2.0 : 1.0);
+    m.cells_x = static_cast<int>(std::lround(m.cells_x * factor));
+    if (m.cells_x != s.mesh.cells_x) set += " --set mesh.cells_x=" + std::to_string(m.cells_x);
+  } else {
+    m.level += c.finer + (lattice ? 2 : 0);
+    if (m.level != s.mesh.level) set += " --set mesh.level=" + std::to_string(m.level);
   }
-  return " --set mesh.level=" + std::to_string(s.mesh.level + finer);
+  if (m.gray_cells != s.mesh.gray_cells) set += " --set mesh.gray_cells=" + std::to_string(m.gray_cells);
+  if (m.order != s.mesh.order) set += " --set mesh.order=" + std::to_string(m.order);
+  return set;
 }
 
 class DefaultSettings : public ::testing::TestWithParam<Corner> {};
@@ -54,11 +68,10 @@ TEST_P(DefaultSettings, ReachTheStopOfEveryShippedScene) {
   const Corner& c = GetParam();
   const std::string path = std::string(GYRIFY_SOURCE_DIR) + "/configs/" + c.scene + ".yaml";
   const gyrify::Scene scene = gyrify::load_scene(path);
-  std::string name = std::string(c.scene) + "_" + std::to_string(c.finer) + "_" + std::to_string(c.ranks) + "_" +
-                     std::to_string(c.order) + ".h5";
+  std::string name = std::string(c.scene) + "_" + std::to_string(c.finer) + "_" + std::to_string(c.ranks) +
+                     (c.other_order ? "_other_order" : "") + ".h5";
   for (char& ch : name) ch = ch == '/' ? '_' : ch;
-  const std::string order = c.order == 1 ? "" : " --set mesh.order=" + std::to_string(c.order);
-  const ProcessResult r = run("run " + path + " -o " + name + " --quiet" + refinement(scene, c.finer) + order, c.ranks);
+  const ProcessResult r = run("run " + path + " -o " + name + " --quiet" + mesh_settings(scene, c), c.ranks);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const ResultReader f((work_dir() / name).string());
   print_summary(name, f);
@@ -69,7 +82,7 @@ TEST_P(DefaultSettings, ReachTheStopOfEveryShippedScene) {
 
 std::string corner_name(const ::testing::TestParamInfo<Corner>& info) {
   std::string n = std::string(info.param.scene) + "_finer" + std::to_string(info.param.finer) + "_np" +
-                  std::to_string(info.param.ranks) + (info.param.order == 1 ? "" : "_order2");
+                  std::to_string(info.param.ranks) + (info.param.other_order ? "_other_order" : "");
   for (char& ch : n) ch = ch == '/' ? '_' : ch;
   return n;
 }
@@ -104,8 +117,9 @@ bool covered_by_hard_cases(const Corner& c) {
   return c.finer == 0 && c.ranks == 1 && std::string(c.scene).rfind("stability/", 0) == 0;
 }
 
-// The order-2 corners CI runs (about a minute each on 2 ranks).
-bool cheap_order_two(const Corner& c) {
+// The corners of the other order CI runs (biquadratic on the hard cases' cells, about a minute
+// each on 2 ranks).
+bool cheap_other_order(const Corner& c) {
   return c.ranks == 2 &&
          (std::string(c.scene) == "stability/contact_on" || std::string(c.scene) == "stability/coarsest_mesh");
 }
@@ -121,8 +135,8 @@ std::vector<Corner> corners(bool slow) {
       }
   for (const char* scene : kScenes)
     for (int ranks : {1, 2}) {
-      const Corner c{scene, 0, ranks, 2};
-      if (!covered_by_hard_cases(c) && cheap_order_two(c) != slow) all.push_back(c);
+      const Corner c{scene, 0, ranks, true};
+      if (!covered_by_hard_cases(c) && cheap_other_order(c) != slow) all.push_back(c);
     }
   return all;
 }

@@ -12,10 +12,14 @@
 using namespace gyrify;
 
 namespace {
+// Bilinear cells, four across the cortex: the node lattice whose counts the tests below derive
+// (the order-2 mesh is that lattice's cells taken 2 x 2: OrderTwoLatticeIsTheOrderOneMeshCutTwice).
 Scene uneven_scene(int level) {
   Scene s;
   s.geometry.thickness = {0.45, 0.315, 10.0};
   s.mesh.level = level;
+  s.mesh.gray_cells = 4;
+  s.mesh.order = 1;
   return s;
 }
 double signed_area(const std::array<double, 2 * kMaxCellNodes>& X) {  // of the corners

@@ -569,7 +569,9 @@ TEST(SceneFiles, Quickstart) {
   EXPECT_EQ(s.geometry.thickness.base, 0.25);
   EXPECT_EQ(s.geometry.thickness.amplitude, 0.08);
   EXPECT_EQ(s.geometry.thickness.period, 10.0);
-  EXPECT_EQ(s.mesh.level, 11);
+  EXPECT_EQ(s.mesh.level, 9);
+  EXPECT_EQ(s.mesh.order, 2);  // the default order, its node lattice that of 2^11 bilinear cells
+  EXPECT_EQ(s.mesh.gray_cells, 2);
   EXPECT_TRUE(s.effects.contact.enabled);
   EXPECT_EQ(s.growth.start, 1.0);
   EXPECT_EQ(s.growth.stop, 2.5);
@@ -588,7 +590,7 @@ TEST(SceneFiles, Homogeneous) {
   EXPECT_EQ(s.geometry.width, 20.0);
   EXPECT_EQ(s.geometry.height, 20.0);
   EXPECT_EQ(s.mesh.level, 13);
-  EXPECT_EQ(load_scene(source_file("configs/scenes/homogeneous.yaml")).mesh.level, 12);
+  EXPECT_EQ(load_scene(source_file("configs/scenes/homogeneous.yaml")).mesh.level, 10);
 }
 
 TEST(SceneFiles, ErrorsNameTheFile) {
