@@ -81,7 +81,7 @@ add_library(gyrify_assembly STATIC engine/assembly/Assembler.cpp engine/assembly
 target_link_libraries(gyrify_assembly PUBLIC gyrify_dofs gyrify_material gyrify_schema)
 
 add_library(gyrify_contact STATIC engine/contact/SurfaceBarrier.cpp engine/contact/SurfaceContactTerm.cpp)
-target_link_libraries(gyrify_contact PUBLIC gyrify_dofs)  # and assembly's AssemblyTerm.hpp (header only)
+target_link_libraries(gyrify_contact PUBLIC gyrify_dofs gyrify_observables)  # and assembly's AssemblyTerm.hpp (header only)
 
 # The terms of the effects a scene enables: the one library that sees both assembly and contact.
 add_library(gyrify_effects STATIC engine/effects/SceneTerms.cpp)

@@ -47,9 +47,10 @@ PAPER = os.path.join(ROOT, "configs", "paper")
 
 
 def homogeneous_box(T):
-    """The homogeneous scene at thickness T in a box of 40 T (about 7 wavelengths), dx = T / 2."""
+    """The homogeneous scene at thickness T in a box of 40 T (about 7 wavelengths): biquadratic cells
+    T wide, two across the cortex (nodes T / 2 apart along x, the lattice of bilinear cells T / 2 wide)."""
     return [f"geometry.thickness.base={T}", f"geometry.width={40 * T:g}", f"geometry.height={40 * T:g}",
-            "mesh.cells_x=80"]
+            "mesh.cells_x=40"]
 
 
 FIGURES = {

@@ -9,6 +9,7 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "engine/observables/SelfIntersection.hpp"
 #include "engine/scene/Scales.hpp"
 
 namespace gyrify {
@@ -105,7 +106,7 @@ bool SurfaceContactTerm::admissible(const std::vector<double>& x, const std::vec
     const SquaredDistance d = point_segment_squared_distance(q, false);
     if (d.s <= 0.0 || (d.interior && side_of_segment(q) <= 0.0)) return false;
   }
-  return true;
+  return count_self_intersections(x, width_) == 0;
 }
 
 double SurfaceContactTerm::energy(const AssemblyState& s) const {
@@ -124,7 +125,12 @@ bool SurfaceContactTerm::add_residual(const AssemblyState& s, double* r) const {
   const std::vector<double> x = positions(s);
   const auto pairs = pairs_within(x, d_hat_);
   active_ = int(pairs.size());
-  const bool ok = admissible(x, pairs);
+  if (!admissible(x, pairs)) {  // every owned surface row infinite: the line search steps back
+    for (const auto& own : owned_)
+      for (int lid : own)
+        if (lid >= 0) r[lid] = std::numeric_limits<double>::infinity();
+    return false;
+  }
   for (const Pair& p : pairs) {
     const SquaredDistance d = point_segment_squared_distance(coords(x, p), false);
     const double f = barrier_.kappa * barrier_.first(d.s);
@@ -132,11 +138,10 @@ bool SurfaceContactTerm::add_residual(const AssemblyState& s, double* r) const {
     for (int a = 0; a < 3; ++a)
       for (int i = 0; i < 2; ++i) {
         const int lid = owned_[std::size_t(nodes[a])][i];
-        if (lid < 0) continue;
-        r[lid] = ok ? r[lid] + f * d.grad[2 * a + i] : std::numeric_limits<double>::infinity();
+        if (lid >= 0) r[lid] += f * d.grad[2 * a + i];
       }
   }
-  return ok;
+  return true;
 }
 
 void SurfaceContactTerm::add_jacobian(const AssemblyState& s, CrsMatrix& K) const {

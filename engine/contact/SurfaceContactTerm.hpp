@@ -49,7 +49,9 @@ class SurfaceContactTerm : public AssemblyTerm {
   std::vector<double> positions(const AssemblyState& s) const;
   Coords6 coords(const std::vector<double>& x, const Pair& p) const;
   std::vector<Pair> pairs_within(const std::vector<double>& x, double radius) const;
-  // False if a pair has s <= 0 or a node behind a segment it is close to (inside the body).
+  // False if a pair has s <= 0 or a node behind a segment it is close to (inside the body), or
+  // if any two segments of the surface cross: a node that moves past a wall by more than d_hat
+  // in one iterate is in no pair, and only the crossing tells (docs/stability.md).
   bool admissible(const std::vector<double>& x, const std::vector<Pair>& pairs) const;
   std::array<int, 3> nodes_of(const Pair& p) const;
 

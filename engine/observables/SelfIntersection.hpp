@@ -1,7 +1,8 @@
-// Self-intersection of the deformed top surface: how many pairs of its segments cross. An
-// independent check of self-contact (docs/physics.md, Self-contact: no surface node may end a step inside
-// another cell), computed from positions alone, with no knowledge of the contact barrier.
-// Pure function: no Trilinos, no MPI.
+// Self-intersection of the deformed top surface: how many pairs of its segments cross. A check
+// of self-contact (docs/physics.md, Self-contact: no surface node may end a step inside
+// another cell), computed from positions alone, with no knowledge of the contact barrier; the
+// contact term also refuses any trial state it finds crossed (its line search then backtracks:
+// engine/contact/SurfaceContactTerm.hpp). Pure function: no Trilinos, no MPI.
 #pragma once
 
 #include <vector>

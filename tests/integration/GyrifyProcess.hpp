@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,10 +24,12 @@ struct ProcessResult {
 };
 
 inline fs::path work_dir() {
+  // A new folder of this process's own (mkdtemp): a folder left by an earlier process of the
+  // same pid is never reused.
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("gyrify_cli_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
+    std::string name = (fs::temp_directory_path() / ("gyrify_cli_" + std::to_string(getpid()) + "_XXXXXX")).string();
+    if (!mkdtemp(name.data())) throw std::runtime_error("cannot create a scratch folder " + name);
+    return fs::path(name);
   }();
   return dir;
 }

@@ -3,6 +3,7 @@
 // and residual on a surface whose nodes crowd together (1 and 2 ranks); inadmissible states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -166,4 +167,44 @@ TEST(SurfaceContactTerm, NodeBehindTheOppositeWallIsInadmissible) {
   auto r = assembler.create_vector();
   EXPECT_FALSE(assembler.residual(*u, g, *r));
   EXPECT_TRUE(std::isinf(assembler.energy(*u, g)));
+}
+
+// Walls that have passed through each other by more than d_hat: top node 2 lifted and node 3
+// pushed down, both over segment (5, 6), half a cell from it, so that segment (2, 3) crosses
+// (5, 6) while no node is within d_hat (0.1 cell) of a segment it is not incident to. No pair is
+// active, and only the crossing tells the contact term the state is inadmissible (the term reads
+// the surface alone; the cells under it may be inverted, which the elastic term refuses too).
+TEST(SurfaceContactTerm, WallsCrossedBeyondTheBarrierAreInadmissible) {
+  Scene scene = contact_scene();
+  scene.effects.contact.distance = 0.1;
+  const SlabMesh mesh(scene);
+  const DofMap dofs(mesh, Tpetra::getDefaultComm());
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
+  const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
+  ASSERT_NE(contact, nullptr);
+  auto u = assembler.create_vector();
+  const double dx = mesh.width() / mesh.nx();
+  const Map& map = *u->getMap();
+  const auto place = [&](int column, double x, double y) {  // top node `column` to (x, y) dx from its rest
+    const std::int64_t node = mesh.node_id(column, mesh.ny());
+    const LO lx = map.getLocalElement(dofs.dof(node, 0)), ly = map.getLocalElement(dofs.dof(node, 1));
+    if (lx == Teuchos::OrdinalTraits<LO>::invalid()) return;
+    u->replaceLocalValue(lx, x * dx);
+    u->replaceLocalValue(ly, y * dx);
+  };
+  const AssemblyState state{nullptr, u.get(), 1.0, 0};
+  std::vector<double> r(map.getNodeNumElements(), 0.0);
+  place(2, 3.5, 0.5);
+  place(3, 2.5, -0.5);
+  EXPECT_TRUE(std::isinf(contact->energy(state)));
+  EXPECT_EQ(contact->active_pairs(), 0) << "no pair: the crossing alone must tell";
+  EXPECT_FALSE(contact->add_residual(state, r.data()));
+  EXPECT_TRUE(std::any_of(r.begin(), r.end(), [](double v) { return std::isinf(v); }) ||
+              !dofs.owns(mesh.node_id(2, mesh.ny())));
+  // Both nodes above the surface, node 2 over node 3: nothing crosses, the state is admissible.
+  place(2, 3.5, 1.0);
+  place(3, 2.5, 0.5);
+  EXPECT_TRUE(std::isfinite(contact->energy(state)));
+  std::fill(r.begin(), r.end(), 0.0);
+  EXPECT_TRUE(contact->add_residual(state, r.data()));
 }

@@ -600,7 +600,7 @@ TEST(SceneFiles, ErrorsNameTheFile) {
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
     // The override made the file's amplitude (0.08) too large: reported at its line.
-    EXPECT_EQ(std::string(e.what()).rfind(path + ":16: geometry.thickness.amplitude: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":18: geometry.thickness.amplitude: ", 0), 0u) << e.what();
   }
 }
 

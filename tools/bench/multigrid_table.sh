@@ -34,7 +34,8 @@ for n in $ranks; do
     for config in before after; do
       extra=()
       [ "$config" = before ] && extra=(--coords plain --set solver.multigrid.smoother=chebyshev)
-      "${mpi[@]}" -np "$n" "$bench" "$scene" "${case_args[@]}" --set mesh.level="$level" --state-dir "$states" \
+      "${mpi[@]}" -np "$n" "$bench" "$scene" "${case_args[@]}" --set mesh.level="$level" --set mesh.order=1 --set mesh.gray_cells=4 \
+        --state-dir "$states" \
         "${extra[@]}" --label "$config" $header | grep -v '^NOX'
       header=--no-header
     done

@@ -12,7 +12,7 @@ bench="$root/tools/bench/growth_bench.py"
 
 echo "## Quickstart scene, whole schedule (theta 1.0 -> 2.5)"
 "$bench" --scene "$root/configs/scenes/quickstart.yaml" --levels 11 --ranks 1 2 --methods direct gmres \
-  --stop 2.5 --work "$work/quickstart"
+  --set mesh.order=1 --set mesh.gray_cells=4 --stop 2.5 --work "$work/quickstart"  # the bilinear tables
 echo
 echo "## W = 12 slab through the onset (theta 1.0 -> 1.45, contact on)"
 "$bench" --scene "$root/tools/bench/w12_slab.yaml" --cells-x 360 --ranks 1 2 --methods direct \

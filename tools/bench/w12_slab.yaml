@@ -8,6 +8,7 @@ geometry:
 mesh:
   cells_x: 360
   gray_cells: 8
+  order: 1  # the bilinear benchmark of docs/performance.md
 growth:
   start: 1.0
   stop: 1.45

@@ -73,7 +73,8 @@ from ..accuracy import sweep_text  # noqa: E402
 ROOT = checkout()
 SCENE = os.path.join(ROOT, "configs", "paper", "inhomogeneous.yaml")
 OBSERVABLES = "[contour_length, curvature, thickness, spectrum, self_intersections, folds]"
-FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0, "output.fields_every": 0,  # the last step only
+FIXED = {"mesh.order": 1,  # the order docs/outlook.md measured at
+         "mesh.columns": "follow_thickness", "mesh.cells_x": 0, "output.fields_every": 0,  # the last step only
          "observables.compute": OBSERVABLES}
 THICK_MAX, THICK_MIN = 0.25, 0.75  # where T(x) is largest and smallest, in periods from x = 0
 

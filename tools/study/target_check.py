@@ -59,13 +59,14 @@ def main():
         models = sum((["--model", m] for m in args.model if os.path.abspath(m) != own), [])
         chosen = subprocess.run([sys.executable, ACCURACY, scene, *models, "--target", f"theta_c={args.target}",
                                  "--gyrify", args.gyrify], capture_output=True, text=True).stdout
-        m = re.search(r"--set mesh.cells_x=0 --set mesh.cells_across=(\d+) --set growth.step=([0-9.e-]+)", chosen)
+        m = re.search(r"--set mesh.order=(\d) --set mesh.cells_x=0 --set mesh.cells_across=(\d+) "
+                      r"--set growth.step=([0-9.e-]+)", chosen)
         predicted = re.search(r"theta_c: predicted error ([0-9.e-]+)", chosen)
         if not m:  # no setting is predicted to meet the target: nothing to check, a failed check
             print(f"| {name} | none predicted to meet it | {args.target} | | | | | |")
             worst = 1
             continue
-        k, step = m.groups()
+        order, k, step = m.groups()
         at_cells = ["--at-cells", args.at_cells] if args.at_cells else []
         sets = sum((["--set", kv] for kv in args.set), [])
         subprocess.run([sys.executable, ACCURACY, scene, "-o", study, "--cells", args.cells, "-j", args.jobs,
@@ -76,7 +77,8 @@ def main():
             os.remove(result)
         perturbation = [a for key, value in study_perturbation().items() for a in ("--set", f"{key}={value}")]
         subprocess.run([args.gyrify, "run", scene, "-o", result, "--quiet"] + perturbation + [
-                        "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}", "--set", f"growth.step={step}",
+                        "--set", f"mesh.order={order}", "--set", "mesh.cells_x=0", "--set", f"mesh.cells_across={k}",
+                        "--set", f"growth.step={step}",
                         "--set", "output.fields_every=0"] + sets,
                        check=True)
         with gr.Result(result) as r:

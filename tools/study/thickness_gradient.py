@@ -53,7 +53,8 @@ from .wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
 
 ROOT = checkout()
 SCENE = os.path.join(ROOT, "configs", "paper", "inhomogeneous.yaml")
-FIXED = {"mesh.columns": "follow_thickness", "mesh.cells_x": 0,  # the scene's perturbation (docs/perturbation.md)
+FIXED = {"mesh.order": 1,  # the order docs/study.md measured at
+         "mesh.columns": "follow_thickness", "mesh.cells_x": 0,  # the scene's perturbation (docs/perturbation.md)
          "growth.stop_after_onset": 3, "output.fields_every": 0}
 
 
