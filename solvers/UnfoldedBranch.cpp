@@ -134,12 +134,15 @@ class BranchSearch {
   // Probes every search.probe from search.first_probe until K has a negative eigenvalue; false
   // (the reason set) if the branch is lost or stays positive definite up to search.theta_max.
   bool bracket(const BifurcationSearch& search);
-  // Halves the bracket down to `width`, each trial solved again from u_lo; false if lost.
-  bool bisect(const BifurcationSearch& search, double width);
+  // Halves the bracket down to `width`, each trial solved again from u_lo; stops where the
+  // branch is lost (the bracket reached stands, lost_ says where).
+  void bisect(const BifurcationSearch& search, double width);
   void finish(const DofMap& dofs) {
     est_.theta = 0.5 * (theta_lo_ + theta_hi_);
+    est_.low = theta_lo_;
+    est_.high = theta_hi_;
     est_.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo_) +
-                  " and " + growth(theta_hi_);
+                  " and " + growth(theta_hi_) + lost_;
     add_critical_mode(dofs, solver_, branch_, u_hi_, theta_hi_, hi_probe_, est_);
   }
 
@@ -170,6 +173,7 @@ class BranchSearch {
   Vector u_lo_, u_hi_;
   double theta_lo_ = 0.0, theta_hi_ = 0.0;
   std::size_t hi_probe_ = 0;
+  std::string lost_;  // where the bisection lost the branch ("" if it did not)
 };
 
 bool BranchSearch::bracket(const BifurcationSearch& search) {
@@ -205,13 +209,13 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
   }
 }
 
-bool BranchSearch::bisect(const BifurcationSearch& search, double width) {
+void BranchSearch::bisect(const BifurcationSearch& search, double width) {
   while (theta_hi_ - theta_lo_ > width) {
     const double theta_m = 0.5 * (theta_lo_ + theta_hi_);
     u_->update(1.0, u_lo_, 0.0);
-    if (!advance(theta_lo_, theta_m)) {
-      est_.reason = at_theta("the unfolded branch did not converge", theta_m);
-      return false;
+    if (!advance(theta_lo_, theta_m)) {  // the bracket reached stands
+      lost_ = " (bisection stopped: the unfolded branch did not converge at theta = " + growth(theta_m) + ")";
+      return;
     }
     const bool found = indefinite_(*u_, theta_m);
     if (search.on_probe) search.on_probe(found ? theta_lo_ : theta_m, theta_m);
@@ -224,7 +228,6 @@ bool BranchSearch::bisect(const BifurcationSearch& search, double width) {
       u_lo_.update(1.0, *u_, 0.0);
     }
   }
-  return true;
 }
 
 }  // namespace
@@ -233,7 +236,10 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   BifurcationEstimate est;
   est.theta = std::numeric_limits<double>::quiet_NaN();
   BranchSearch branch(dofs, scene, est);
-  if (branch.bracket(search) && branch.bisect(search, scene.observables.bifurcation_tolerance)) branch.finish(dofs);
+  if (branch.bracket(search)) {
+    branch.bisect(search, scene.observables.bifurcation_tolerance);
+    branch.finish(dofs);
+  }
   return est;
 }
 

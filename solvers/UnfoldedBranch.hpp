@@ -9,7 +9,11 @@
 // from `first_probe` on (K is taken as positive definite at growth.start, the ungrown body);
 // the first probe that finds one brackets the loss of positive definiteness with the last that
 // did not, and the bracket is bisected down to observables.bifurcation_tolerance, each trial state solved again from
-// the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint. At the
+// the state at the bracket's lower end. theta_bifurcation is the final bracket's midpoint. If the
+// branch is lost inside the bracket (Newton fails where the tangent is nearly singular, two fold
+// modes of an uneven cortex crossing zero together), the bracket reached stands, wider than the
+// tolerance, and the reason says so: its ends are still states of the branch, positive definite
+// and indefinite. At the
 // bracket's upper end (the first state known indefinite) the critical mode is computed
 // (solvers/CriticalMode.hpp): the eigenvector whose eigenvalue just crossed zero, normalised
 // (engine/observables/ModeShape.hpp), with the wavelength of its dominant Fourier mode.
@@ -26,16 +30,18 @@
 namespace gyrify {
 
 struct BifurcationEstimate {
-  double theta = 0.0;                   // theta_bifurcation (NaN when not found; see reason)
-  std::string reason;                   // how it was found, or why it was not
-  std::vector<double> thetas;           // every growth at which lambda was computed, in order
-  std::vector<double> eigenvalues;      // the negative eigenvalue of (K, M) nearest zero there
-                                        // (E / cm^2); NaN where K was positive definite
-  std::vector<double> negative_counts;  // eigenvalues below zero there (the inertia; NaN off
-                                        // the direct route)
-  int eigen_iterations = 0;             // Krylov-Schur iterations in all (one inner solve each)
-  int factorizations = 0;               // inertia probes (one factorisation each)
-  std::string method;                   // schema::bifurcation_method: inertia | eigensolver | failed
+  double theta = 0.0;                                      // theta_bifurcation (NaN when not found; see reason)
+  double low = std::numeric_limits<double>::quiet_NaN();   // the final bracket: positive definite
+  double high = std::numeric_limits<double>::quiet_NaN();  // at low, indefinite at high
+  std::string reason;                                      // how it was found, or why it was not
+  std::vector<double> thetas;                              // every growth at which lambda was computed, in order
+  std::vector<double> eigenvalues;                         // the negative eigenvalue of (K, M) nearest zero there
+                                                           // (E / cm^2); NaN where K was positive definite
+  std::vector<double> negative_counts;                     // eigenvalues below zero there (the inertia; NaN off
+                                                           // the direct route)
+  int eigen_iterations = 0;                                // Krylov-Schur iterations in all (one inner solve each)
+  int factorizations = 0;                                  // inertia probes (one factorisation each)
+  std::string method;                                      // schema::bifurcation_method: inertia | eigensolver | failed
   // The critical mode at the final bracket's upper end; NaN and empty without one (the reason
   // then says why).
   double mode_eigenvalue = std::numeric_limits<double>::quiet_NaN();  // E / cm^2, < 0

@@ -122,6 +122,8 @@ class attribute:
     curvature_threshold = 'curvature_threshold'
     theta_bifurcation = 'theta_bifurcation'
     theta_bifurcation_reason = 'theta_bifurcation_reason'
+    theta_bifurcation_low = 'theta_bifurcation_low'
+    theta_bifurcation_high = 'theta_bifurcation_high'
     theta_bifurcation_eigenvalue = 'theta_bifurcation_eigenvalue'
     theta_bifurcation_wavelength = 'theta_bifurcation_wavelength'
     bifurcation_eigen_iterations = 'bifurcation_eigen_iterations'

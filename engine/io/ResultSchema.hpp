@@ -135,6 +135,11 @@ inline constexpr char theta_c_bracket_solves[] = "theta_c_bracket_solves";
 inline constexpr char curvature_threshold[] = "curvature_threshold";
 inline constexpr char theta_bifurcation[] = "theta_bifurcation";
 inline constexpr char theta_bifurcation_reason[] = "theta_bifurcation_reason";
+// theta_bifurcation's final bracket: the unfolded branch's tangent positive definite at
+// theta_bifurcation_low, indefinite at theta_bifurcation_high; NaN when not bracketed. Its width
+// is observables.bifurcation_tolerance unless the branch was lost inside it (the reason says so).
+inline constexpr char theta_bifurcation_low[] = "theta_bifurcation_low";
+inline constexpr char theta_bifurcation_high[] = "theta_bifurcation_high";
 // Of the critical mode (NaN without one): its eigenvalue (E / cm^2) and the wavelength L_b / n of
 // its dominant Fourier mode n along the top surface (cm).
 inline constexpr char theta_bifurcation_eigenvalue[] = "theta_bifurcation_eigenvalue";

@@ -153,6 +153,8 @@ void RunRecorder::write_checkpoint(const RunCheckpoint& state) { file_.write_che
 void RunRecorder::record_bifurcation(const BifurcationEstimate& b) {
   file_.set_attribute(attribute::theta_bifurcation, b.theta);
   file_.set_attribute(attribute::theta_bifurcation_reason, b.reason);
+  file_.set_attribute(attribute::theta_bifurcation_low, b.low);
+  file_.set_attribute(attribute::theta_bifurcation_high, b.high);
   file_.set_attribute(attribute::bifurcation_eigen_iterations, b.eigen_iterations);
   file_.write_array(schema::dataset::bifurcation_theta, b.thetas);
   file_.write_array(schema::dataset::bifurcation_negative_eigenvalue, b.eigenvalues);

@@ -146,3 +146,43 @@ TEST(Onset, ThetaCIsLocatedInsideItsCrossingStep) {
   EXPECT_TRUE(std::isnan(fine.numeric_attribute("theta_c_low")));
   EXPECT_EQ(fine.numeric_attribute("theta_c"), fine.numeric_attribute("theta_c_between_steps"));
 }
+
+// An uneven cortex (the quickstart, A = 0.32 T0, biquadratic cells at its shipped level): two
+// fold modes of the thin part cross zero together on the unfolded branch and, inside the bracket,
+// Newton on that branch fails where the tangent is nearly singular. The bracket reached stands
+// (solvers/UnfoldedBranch.hpp): theta_bifurcation is its midpoint, its ends are recorded, the
+// reason says where the bisection stopped, and the stored probes (their inertia) agree with it:
+// none at or below the lower end found a negative eigenvalue, every one at or above the upper
+// end did. Before, the search gave NaN there.
+TEST(Onset, TheBracketStandsWhereTheUnfoldedBranchIsLost) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/scenes/quickstart.yaml";
+  const ProcessResult r = run("run " + scene +
+                              " -o lost.h5 --quiet --set growth.stop_after_onset=2 --set output.fields_every=0"
+                              " --set observables.compute=[curvature,bifurcation]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "lost.h5").string());
+  const double theta_b = f.numeric_attribute("theta_bifurcation"), low = f.numeric_attribute("theta_bifurcation_low"),
+               high = f.numeric_attribute("theta_bifurcation_high");
+  const std::string reason = f.string_attribute("theta_bifurcation_reason");
+  std::printf("theta_bifurcation = %.6f in [%.6f, %.6f]: %s\n", theta_b, low, high, reason.c_str());
+  EXPECT_NE(reason.find("bisection stopped"), std::string::npos) << reason;
+  EXPECT_DOUBLE_EQ(theta_b, 0.5 * (low + high));
+  EXPECT_GT(high - low, 1e-5) << "wider than observables.bifurcation_tolerance";
+  EXPECT_LT(high - low, 1e-3);
+  const auto thetas = f.array("/bifurcation/theta"), counts = f.array("/bifurcation/negative_eigenvalue_count");
+  ASSERT_EQ(thetas.size(), counts.size());
+  int below = 0, above = 0;
+  for (std::size_t i = 0; i < thetas.size(); ++i) {
+    if (thetas[i] <= low) {
+      EXPECT_EQ(counts[i], 0.0) << "probe at " << thetas[i];
+      ++below;
+    }
+    if (thetas[i] >= high) {
+      EXPECT_GT(counts[i], 0.0) << "probe at " << thetas[i];
+      ++above;
+    }
+  }
+  EXPECT_GE(below, 2);
+  EXPECT_GE(above, 2);
+  EXPECT_LT(theta_b, f.numeric_attribute("theta_c")) << "the branch loses stability before the folds are deep";
+}
