@@ -24,8 +24,8 @@ struct ProcessResult {
 };
 
 inline fs::path work_dir() {
-  // A new folder of this process's own (mkdtemp): a folder left by an earlier process of the
-  // same pid is never reused.
+  // A new folder of this process's own (mkdtemp, which replaces the template's six X with a
+  // unique suffix): a folder left by an earlier process of the same pid is never reused.
   static const fs::path dir = [] {
     std::string name = (fs::temp_directory_path() / ("gyrify_cli_" + std::to_string(getpid()) + "_XXXXXX")).string();
     if (!mkdtemp(name.data())) throw std::runtime_error("cannot create a scratch folder " + name);
