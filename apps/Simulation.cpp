@@ -328,7 +328,7 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
   last_index_ = rec.index;
   last_theta_ = rec.theta;
   StepObservations obs = observers_.observe(rec, u);  // collective
-  int flags[2] = {1, 0};                              // go on; the threshold was reached at this step
+  int flags[3] = {1, 0, 0};  // go on; the threshold was reached at this step; theta_c is reached
   if (root_) {
     recorder_->append_step(rec, obs);
     spectrum_ = std::move(obs.spectrum);
@@ -337,8 +337,10 @@ bool GrowthRun::on_step(const StepRecord& rec, const Vector& u) {
     const int after = scene_.growth.stop_after_onset;
     if (after > 0 && onset_.steps_past_onset() >= after) flags[0] = 0;
     flags[1] = onset_.steps_past_onset() == 0 ? 1 : 0;
+    flags[2] = onset_.steps_past_onset() >= 0 ? 1 : 0;
   }
-  Teuchos::broadcast(*comm_, 0, 2, flags);
+  Teuchos::broadcast(*comm_, 0, 3, flags);
+  if (flags[2]) continuation_.hold_fine_steps();  // growth.max_step: what follows theta_c in fine steps
   if (flags[1]) locate_onset(continuation_.previous(), rec.index, rec.theta);
   const int every = scene_.output.fields_every;
   if (every > 0 && rec.index % every == 0) store_field(rec.index, rec.theta, u);
@@ -424,6 +426,9 @@ ContinuationResult GrowthRun::follow_schedule(Vector& u, const Vector* previous,
     result.status = schema::status::converged;
     return result;
   }
+  int onset_reached = resume_at && root_ && onset_.steps_past_onset() >= 0;
+  Teuchos::broadcast(*comm_, 0, Teuchos::outArg(onset_reached));
+  if (onset_reached) continuation_.hold_fine_steps();
   try {
     return continuation_.run(
         u, [this](const StepRecord& rec, const Vector& v) { return on_step(rec, v); }, stop_requested(*comm_),

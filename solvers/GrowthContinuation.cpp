@@ -43,10 +43,19 @@ GrowthContinuation::GrowthContinuation(StepSolver& solver, const GrowthSpec& gro
       growth_(growth) {}
 
 double GrowthContinuation::next_target(double theta, double increment) const {
-  // Never cross the nominal grid start + k * step.
+  // Never cross the nominal grid start + k * step (a coarse increment: its m-th point).
   const double k = std::floor((theta - growth_.start) / growth_.step + 1e-6);
-  const double next_grid = growth_.start + (k + 1.0) * growth_.step;
+  const double m = std::max(1.0, std::floor(increment / growth_.step + 1e-6));
+  const double next_grid = growth_.start + (k + m) * growth_.step;
   return std::min({theta + increment, next_grid, growth_.stop});
+}
+
+double GrowthContinuation::grown_increment(const StepRecord& rec, double increment) const {
+  const StepOutcome& o = rec.outcome;
+  const bool stable =
+      coarse_steps_ && o.last_stage == SolveStage::newton && o.negative_eigenvalues == 0 && !rec.branch.switched;
+  const double largest = stable ? std::max(growth_.step, growth_.max_step) : growth_.step;
+  return std::min(largest, 2.0 * increment);
 }
 
 void GrowthContinuation::remember(const Vector& u, double theta) {
@@ -78,10 +87,19 @@ bool GrowthContinuation::solve_step(Vector& trial, const Vector& u, bool first, 
     const double target = first ? theta : next_target(theta, increment);
     model_.set_growth(target, rec.index);
     predict(trial, u, theta, target);
+    // A coarse step (growth.max_step) is a trial of Newton alone that only a plainly stable state
+    // ends; else the schedule goes on from u in the fine steps it would have taken without it.
+    const bool coarse = !first && increment > growth_.step + eps;
     const bool allow_ptc = first || increment <= 0.25 * growth_.step + eps;
-    const StepOutcome attempt = solver_.solve(trial, allow_ptc, descent_budget);
+    const StepOutcome attempt =
+        coarse ? solver_.solve_by_newton(trial) : solver_.solve(trial, allow_ptc, descent_budget);
     accumulate(rec.outcome, attempt);
     rec.theta = target;
+    if (coarse && !(attempt.converged && attempt.negative_eigenvalues == 0)) {
+      coarse_steps_ = false;
+      increment = growth_.step;
+      continue;
+    }
     if (attempt.converged) return true;
     // A descent that ran out of iterations was still going downhill: the retry gets more.
     if (attempt.descent_ran_out) descent_budget = std::min(2 * descent_budget, kMaxDescentBudget);
@@ -150,6 +168,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
       at.status = at_theta(schema::status::interrupted, at.last_theta);
       return at;
     }
+    if (!coarse_steps_) at.next_increment = std::min(at.next_increment, growth_.step);
     StepRecord rec;
     rec.index = at.steps;
     const auto t0 = clock::now();
@@ -172,7 +191,7 @@ ContinuationResult GrowthContinuation::run(Vector& u, const StepCallback& on_ste
     at.last_theta = rec.theta;
     at.total_cuts += rec.cuts;
     ++at.steps;
-    if (rec.cuts == 0) at.next_increment = std::min(growth_.step, 2.0 * at.next_increment);
+    if (rec.cuts == 0) at.next_increment = grown_increment(rec, at.next_increment);
     first = false;
     rec.schedule = at;
     if (on_step && !on_step(rec, u)) break;

@@ -2,8 +2,9 @@
 // steps of growth.step, each solved to static equilibrium. A step that fails is cut in half and retried from the last
 // converged state; once cut twice the step solver may also use its energy descent (solver.newton.descent); below
 // growth.min_step the run stops with status "failed at theta = ..." and the last converged state kept. Steps never
-// cross the nominal grid start + k * step, so after a cut the schedule returns to it. The first step solves the state
-// at theta = start itself (the equilibrium under the perturbation forces).
+// cross the nominal grid start + k * step, so after a cut the schedule returns to it. With growth.max_step the
+// increment doubles on the plainly stable branch up to it (grown_increment). The first step solves the state at
+// theta = start itself (the equilibrium under the perturbation forces).
 #pragma once
 
 #include <functional>
@@ -58,6 +59,10 @@ class GrowthContinuation {
                          const ScheduleState* start = nullptr, const Vector* previous = nullptr,
                          double previous_theta = 0.0);
 
+  // Ends the coarse steps of growth.max_step: from the next step on, increments of at most
+  // growth.step (called once theta_c is reached; collective, every rank alike).
+  void hold_fine_steps() { coarse_steps_ = false; }
+
   // Tests (and switches) every accepted state before on_step sees it; nullptr: none.
   void set_branch_switch(BranchSwitch* branch_switch) { branch_switch_ = branch_switch; }
 
@@ -74,6 +79,10 @@ class GrowthContinuation {
   void remember(const Vector& u, double theta);
   // The growth the step from theta tries with this increment (never past the next grid point).
   double next_target(double theta, double increment) const;
+  // The increment after an accepted step without cuts: doubled, up to growth.max_step while the
+  // state is plainly stable (Newton alone, a positive definite tangent) and coarse steps are
+  // allowed, else up to growth.step.
+  double grown_increment(const StepRecord& rec, double increment) const;
   // Solves the step from `at`, cutting the increment until it converges; false (with the status
   // set) below growth.min_step. `trial` ends at the converged state, rec.theta at its growth.
   bool solve_step(Vector& trial, const Vector& u, bool first, ContinuationResult& at, StepRecord& rec);
@@ -88,6 +97,7 @@ class GrowthContinuation {
   double previous_theta_ = 0.0;
   bool has_previous_ = false;
   BranchSwitch* branch_switch_ = nullptr;
+  bool coarse_steps_ = true;
   StepSolver& solver_;
   GrowthSpec growth_;
 };

@@ -317,6 +317,13 @@ struct StepSolver::Impl {
     return out;
   }
 
+  StepOutcome solve_by_newton(Vector& u) const {
+    StepOutcome out;
+    bool indefinite = false;
+    out.converged = newton(u, out, &indefinite);
+    return out;
+  }
+
   StepOutcome descend(Vector& u) const {
     StepOutcome out;
     out.last_stage = SolveStage::descent;
@@ -338,6 +345,13 @@ double StepSolver::tolerance() const { return impl_->tolerance; }
 StepOutcome StepSolver::solve(Vector& u, bool allow_descent, int descent_budget_factor) {
   const std::uint64_t before = impl_->last_serial();
   StepOutcome out = impl_->solve(u, allow_descent, descent_budget_factor);
+  if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
+  return out;
+}
+
+StepOutcome StepSolver::solve_by_newton(Vector& u) {
+  const std::uint64_t before = impl_->last_serial();
+  StepOutcome out = impl_->solve_by_newton(u);
   if (out.converged) out.negative_eigenvalues = impl_->converged_inertia(u, before);
   return out;
 }

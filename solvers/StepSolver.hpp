@@ -52,6 +52,9 @@ class StepSolver {
   // Jacobian's graph for the contact pairs near each other at u.
   // The descent's budget is solver.newton.descent_max_iterations times `descent_budget_factor`.
   StepOutcome solve(Vector& u, bool allow_descent, int descent_budget_factor = 1);
+  // Line-search Newton alone (no descent; on the direct route it stops at the first indefinite
+  // tangent): for a trial that only a plainly stable state may end (growth.max_step).
+  StepOutcome solve_by_newton(Vector& u);
   // Descends the energy from u first (the descent stage), then converges with Newton
   // from where it ended: for leaving an unstable equilibrium (BranchSwitch).
   StepOutcome descend(Vector& u);

@@ -110,6 +110,10 @@ struct GrowthSpec {
   double stop = 2.5;
   double step = 0.01;
   double min_step = 1.0e-4;
+  // Largest increment on the stable branch before theta_c (0: growth.step, the fixed schedule).
+  // Steps double up to it while Newton alone converges to a positive definite tangent; they
+  // return to growth.step once theta_c is reached or a step needs more (docs/physics.md).
+  double max_step = 0.0;
   // End the run this many accepted steps after theta_c is reached (0: run to `stop`); the run
   // still ends at `stop` if theta_c is never reached. Needs the curvature observable.
   int stop_after_onset = 0;

@@ -72,6 +72,8 @@ const KeyEntry kKeys[] = {
      "Growth increment per step."},
     {"growth.min_step", GYRIFY_SLOT(growth.min_step), above(0), {}, "<= step",
      "Smallest increment tried when steps are cut after a failed solve."},
+    {"growth.max_step", GYRIFY_SLOT(growth.max_step), at_least(0), {}, "0 or >= step, a multiple of step",
+     "Largest increment on the stable branch before theta_c; 0 (the study's fixed schedule) is `step`. Each step that Newton alone converges to a state whose tangent stiffness is positive definite (the inertia of its factorisation: the direct route only) doubles the next increment, up to this; a step that needs the energy descent, a cut, or theta_c reached returns to `step`, so that the onset and what follows are grown as without it. Steps land on the grid start + k step. For onset studies and phase maps (docs/physics.md, Solving a growth step)."},
     {"growth.stop_after_onset", GYRIFY_SLOT(growth.stop_after_onset), at_least(0), {}, "",
      "End the run this many accepted steps after theta_c is reached (0: always run to `stop`). The run still ends at `stop` if theta_c is never reached. For onset studies and phase maps, which need theta_c and the first folds only. Needs `curvature` in `observables.compute`."},
     {"growth.predictor", GYRIFY_SLOT(growth.predictor), {}, {}, "",

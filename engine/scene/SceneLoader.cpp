@@ -498,6 +498,13 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   if (s.growth.min_step > s.growth.step)
     report({"growth.min_step", "growth.step"},
            "min_step (" + n(s.growth.min_step) + ") must be <= step (" + n(s.growth.step) + ")");
+  if (s.growth.max_step > 0.0) {
+    const double multiple = s.growth.max_step / s.growth.step;
+    if (multiple < 1.0 - 1e-9 || std::abs(multiple - std::round(multiple)) > 1e-6 * multiple)
+      report(
+          {"growth.max_step", "growth.step"},
+          "max_step (" + n(s.growth.max_step) + ") must be 0 or a whole multiple of step (" + n(s.growth.step) + ")");
+  }
   check_numerics(s, report);
 }
 

@@ -186,3 +186,37 @@ TEST(Onset, TheBracketStandsWhereTheUnfoldedBranchIsLost) {
   EXPECT_GE(above, 2);
   EXPECT_LT(theta_b, f.numeric_attribute("theta_c")) << "the branch loses stability before the folds are deep";
 }
+
+// growth.max_step: on the plainly stable branch before the onset the steps double up to it, and a
+// coarse step that Newton alone cannot end in a stable state sends the schedule back to
+// growth.step (solvers/GrowthContinuation.hpp). The folds, theta_c's bracket and theta_bifurcation
+// are then those of the fixed schedule: the states before the onset are the same equilibria, and
+// the snap and what follows are grown in the same steps. Every step lands on the grid start + k step.
+TEST(Onset, CoarseStepsOnTheStableBranchLeaveTheOnsetAsItWas) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/scenes/quickstart.yaml";
+  const std::string sets =
+      " --quiet --set growth.stop_after_onset=2 --set output.fields_every=0"
+      " --set observables.compute=[curvature,bifurcation]";
+  ASSERT_EQ(run("run " + scene + " -o fixed.h5" + sets).exit_code, 0);
+  const ProcessResult r = run("run " + scene + " -o coarse.h5 --set growth.max_step=0.08" + sets);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader fixed((work_dir() / "fixed.h5").string()), coarse((work_dir() / "coarse.h5").string());
+  const double theta_c = coarse.numeric_attribute("theta_c");
+  std::printf("theta_c %.9f (fixed schedule %.9f), steps %g (%g)\n", theta_c, fixed.numeric_attribute("theta_c"),
+              coarse.numeric_attribute("accepted_steps"), fixed.numeric_attribute("accepted_steps"));
+  EXPECT_NEAR(theta_c, fixed.numeric_attribute("theta_c"), 1e-7);
+  for (const char* name : {"theta_c_low", "theta_c_high", "theta_bifurcation_low", "theta_bifurcation_high"})
+    EXPECT_DOUBLE_EQ(coarse.numeric_attribute(name), fixed.numeric_attribute(name)) << name;
+  EXPECT_LT(coarse.numeric_attribute("accepted_steps"), fixed.numeric_attribute("accepted_steps") - 10);
+  const auto thetas = coarse.array("/steps/theta"), increments = coarse.array("/steps/increment");
+  double largest = 0.0;
+  for (std::size_t i = 0; i < thetas.size(); ++i) {
+    EXPECT_NEAR(std::remainder(thetas[i] - 1.0, 0.01), 0.0, 1e-9) << "step " << i << " at " << thetas[i];
+    largest = std::max(largest, increments[i]);
+    if (thetas[i] > theta_c) {
+      EXPECT_LE(increments[i], 0.01 + 1e-9) << "after theta_c: step " << i;
+    }
+  }
+  EXPECT_GT(largest, 0.05);
+  EXPECT_LE(largest, 0.08 + 1e-9);
+}

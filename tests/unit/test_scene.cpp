@@ -392,6 +392,11 @@ TEST(SceneErrors, GrowthStepMustBePositive) {
   EXPECT_EQ(error_of("growth:\n  step: 0.01\n  min_step: 0.02\n"),
             "bad.yaml:3: growth.min_step: min_step (0.02) must be <= step (0.01)");
   EXPECT_EQ(error_of("growth:\n  start: 2\n  stop: 1.5\n"), "bad.yaml:3: growth.stop: stop (1.5) must be >= start (2)");
+  EXPECT_EQ(error_of("growth:\n  step: 0.01\n  max_step: 0.025\n"),
+            "bad.yaml:3: growth.max_step: max_step (0.025) must be 0 or a whole multiple of step (0.01)");
+  EXPECT_EQ(error_of("growth:\n  step: 0.01\n  max_step: 0.005\n"),
+            "bad.yaml:3: growth.max_step: max_step (0.005) must be 0 or a whole multiple of step (0.01)");
+  EXPECT_EQ(error_of("growth:\n  max_step: 0.08\n"), "");
 }
 
 TEST(SceneErrors, PeriodMustDivideWidth) {
