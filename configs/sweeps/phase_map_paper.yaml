@@ -4,7 +4,7 @@
 # with k = 2 and 3 square cells across the thinnest cortex (columns that follow the thickness),
 # the study's band-limited perturbation (the same field on every mesh, docs/perturbation.md),
 # grown in coarse steps on the stable branch and in the study's 0.01 from the onset on, and
-# stopped one step after theta_c. Seed 1 here; seeds 2 and 3 (k = 2, theta_c only) are
+# stopped one step after theta_c (located to 2.5e-4). Seed 1 here; seeds 2 and 3 (k = 2, theta_c only) are
 # phase_map_paper_seeds.yaml, and phase_map_paper_order.yaml adds k = 4 where it is cheap, to
 # measure the order of convergence. tools/study/phase_map.py turns the three into
 # docs/data/phase_map.csv with its error bars (docs/phase_map.md); 180 runs. On this machine:
@@ -21,6 +21,7 @@ set:
   growth.max_step: 0.08
   growth.stop_after_onset: 1
   observables.compute: [curvature, bifurcation]
+  observables.onset_bracket: 2.5e-4
   output.fields_every: 0
   output.checkpoint_every: 5
 axes:

@@ -9,6 +9,7 @@ set:
   growth.max_step: 0.08
   growth.stop_after_onset: 1
   observables.compute: [curvature]
+  observables.onset_bracket: 2.5e-4
   output.fields_every: 0
   output.checkpoint_every: 5
 axes:
