@@ -28,9 +28,6 @@ namespace gyrify {
 
 namespace {
 
-// The Newton budget of a bisection trial (BranchSearch::bisect).
-constexpr int kBisectionNewtonIterations = 10;
-
 // A growth to the digits a bracket of 1e-9 needs.
 std::string growth(double theta) {
   std::ostringstream out;
@@ -216,10 +213,6 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
 }
 
 void BranchSearch::bisect(const BifurcationSearch& search, double width) {
-  // A trial half a bracket beyond a converged state converges in a few Newton iterations (3 to 6
-  // measured on the study's slab); one that needs more is where the branch ends (a limit point of
-  // the unfolded branch, or a tangent too nearly singular to follow), and would spend the full budget.
-  branch_.solver.newton.max_iterations = std::min(branch_.solver.newton.max_iterations, kBisectionNewtonIterations);
   while (theta_hi_ - theta_lo_ > width) {
     const double theta_m = 0.5 * (theta_lo_ + theta_hi_);
     u_->update(1.0, u_lo_, 0.0);
