@@ -153,14 +153,12 @@ class BranchSearch {
     branch.solver.newton.descent = false;
     return branch;
   }
-  // Moves u from its converged state at `from` to `to` along the branch (the scene's steps); with
-  // `cut` false a step that fails is not retried smaller (a bisection's trial: the bracket reached
-  // stands, and retries near the singular tangent only cost).
-  bool advance(double from, double to, bool cut = true) {
+  // Moves u from its converged state at `from` to `to` along the branch (the scene's steps, coarse
+  // ones where growth.max_step allows: solvers/GrowthContinuation.hpp).
+  bool advance(double from, double to) {
     GrowthSpec g = branch_.growth;
     g.start = from;
     g.stop = to;
-    if (!cut) g.min_step = std::min(g.step, to - from);
     GrowthContinuation continuation(solver_, g);
     const ContinuationResult r = continuation.run(*u_, {}, {});
     if (schema::run_status(r.status) == schema::RunStatus::interrupted) throw StopRequested();
@@ -216,7 +214,7 @@ void BranchSearch::bisect(const BifurcationSearch& search, double width) {
   while (theta_hi_ - theta_lo_ > width) {
     const double theta_m = 0.5 * (theta_lo_ + theta_hi_);
     u_->update(1.0, u_lo_, 0.0);
-    if (!advance(theta_lo_, theta_m, false)) {  // the bracket reached stands
+    if (!advance(theta_lo_, theta_m)) {  // the bracket reached stands
       lost_ = " (bisection stopped: the unfolded branch did not converge at theta = " + growth(theta_m) + ")";
       return;
     }
