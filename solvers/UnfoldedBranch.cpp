@@ -141,9 +141,13 @@ class BranchSearch {
     est_.theta = 0.5 * (theta_lo_ + theta_hi_);
     est_.low = theta_lo_;
     est_.high = theta_hi_;
-    est_.reason = "the tangent stiffness of the unfolded branch turns indefinite between theta = " + growth(theta_lo_) +
-                  " and " + growth(theta_hi_) + lost_;
-    add_critical_mode(dofs, solver_, branch_, u_hi_, theta_hi_, hi_probe_, est_);
+    est_.reason = (ended_ ? "the unfolded branch ends at a limit point (K singular) between theta = "
+                          : "the tangent stiffness of the unfolded branch turns indefinite between theta = ") +
+                  growth(theta_lo_) + " and " + growth(theta_hi_) + lost_;
+    if (ended_)
+      est_.reason += "; no critical mode: no state beyond the limit point";
+    else
+      add_critical_mode(dofs, solver_, branch_, u_hi_, theta_hi_, hi_probe_, est_);
   }
 
  private:
@@ -162,8 +166,14 @@ class BranchSearch {
     GrowthContinuation continuation(solver_, g);
     const ContinuationResult r = continuation.run(*u_, {}, {});
     if (schema::run_status(r.status) == schema::RunStatus::interrupted) throw StopRequested();
+    reached_ = r.last_theta;
+    failed_at_ = r.last_theta + 2.0 * r.next_increment;  // the last trial (its increment was halved once more)
     return r.converged;
   }
+  // The branch ended between probes (advance failed from theta_lo_ on): where it was last
+  // followed is the bracket's lower end if K is positive definite there (the loss of stability is
+  // then the branch's limit point, K singular, between it and the growth it failed at); false if not.
+  bool ended_between_probes();
 
   Scene branch_;
   Assembler assembler_;
@@ -174,8 +184,21 @@ class BranchSearch {
   Vector u_lo_, u_hi_;
   double theta_lo_ = 0.0, theta_hi_ = 0.0;
   std::size_t hi_probe_ = 0;
-  std::string lost_;  // where the bisection lost the branch ("" if it did not)
+  std::string lost_;                        // where the bisection lost the branch ("" if it did not)
+  double reached_ = 0.0, failed_at_ = 0.0;  // the last advance: its last converged growth, the growth it failed at
+  bool ended_ = false;                      // the branch ended between probes (ended_between_probes)
 };
+
+bool BranchSearch::ended_between_probes() {
+  if (!(reached_ > theta_lo_) || indefinite_(*u_, reached_)) return false;
+  theta_lo_ = reached_;
+  u_lo_.update(1.0, *u_, 0.0);
+  theta_hi_ = failed_at_;
+  u_hi_.update(1.0, *u_, 0.0);
+  hi_probe_ = est_.thetas.size() - 1;
+  ended_ = true;
+  return true;
+}
 
 bool BranchSearch::bracket(const BifurcationSearch& search) {
   const double start = branch_.growth.start;
@@ -189,6 +212,7 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
   for (;;) {
     theta_hi_ = std::min(theta_hi_, search.theta_max);
     if (!advance(theta_lo_, theta_hi_)) {
+      if (ended_between_probes()) return true;
       est_.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo_);
       return false;
     }

@@ -41,6 +41,7 @@ from ._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 h5py, np, yaml = require("h5py", "numpy", "yaml")
 plt = pyplot()
 from . import plot_run  # noqa: E402
+from .study import phase_map  # noqa: E402
 
 ROOT = checkout()
 PAPER = os.path.join(ROOT, "configs", "paper")
@@ -52,6 +53,11 @@ def homogeneous_box(T):
     return [f"geometry.thickness.base={T}", f"geometry.width={40 * T:g}", f"geometry.height={40 * T:g}",
             "mesh.cells_x=40"]
 
+
+# The whole map's measured cost on this 2-core machine (docs/phase_map.md, The cost), one point's
+# from 10 s (T0 = 0.5, A = 0) to an hour (T0 = 0.1, A = 0.9 T0).
+EXPECTED_MAP_SECONDS = 10 * 3600
+MAP_AXES = {"T0": "geometry.thickness.base", "A_over_T0": "A_over_T0"}
 
 FIGURES = {
     "homogeneous_observables": dict(
@@ -79,9 +85,10 @@ FIGURES = {
              "against T), refined and extrapolated with its error bar, beside the study's 6.04 T0 and its estimate 5.96 T0",
         sweep="wavelength_refinement.yaml", expected_s=30 * 60, draw="wavelength"),
     "phase_map": dict(
-        text="theta_c over (T0, A/T0) refined on three meshes and extrapolated, with error bars "
-             "(the sub-map that runs here; configs/sweeps/phase_map_paper.yaml is the full one)",
-        sweep="phase_map_paper_sub.yaml", expected_s=7 * 60, draw="phase_map"),
+        text="the study's map: theta_c and theta_bifurcation over T0 = 0.1 ... 0.5 and A/T0 = 0 ... 0.9 on "
+             "biquadratic meshes of 2, 3 (and 4) cells across, extrapolated with error bars (configs/sweeps/"
+             "phase_map_paper*.yaml, docs/phase_map.md); --only T0=V,A_over_T0=V recomputes one point",
+        map=True, expected_s=EXPECTED_MAP_SECONDS, draw="phase_map"),
     "plate_modes": dict(
         text="the plate model's critical modes and the modes below the threshold", plate=True, expected_s=30,
         draw="plate"),
@@ -163,6 +170,81 @@ def run_sweep(fig, args):
         output = yaml.safe_load(f)["output"]
     path = os.path.join(args.out, output, "phase_map.h5")
     return path if os.path.exists(path) else None
+
+
+def only_point(text):
+    """--only T0=V,A_over_T0=V as {axis key: value}."""
+    point = {}
+    for part in text.split(","):
+        name, _, value = part.partition("=")
+        if name.strip() not in MAP_AXES or not value:
+            raise argparse.ArgumentTypeError(f"--only: expected T0=V,A_over_T0=V, got '{text}'")
+        point[MAP_AXES[name.strip()]] = float(value)
+    if len(point) != len(MAP_AXES):
+        raise argparse.ArgumentTypeError(f"--only: expected T0=V,A_over_T0=V, got '{text}'")
+    return point
+
+
+def axis_values(axis):
+    if "values" in axis:
+        return [float(v) for v in axis["values"]]
+    r = axis["range"]
+    n = int(round((r["to"] - r["from"]) / r["step"])) + 1
+    return [r["from"] + i * r["step"] for i in range(n)]
+
+
+def map_sweeps(args):
+    """The map's sweep files; with --only, copies in args.out of those that hold the point,
+    narrowed to it (the same scene, settings, seeds and meshes)."""
+    paths = []
+    for name in phase_map.SWEEPS:
+        source = os.path.join(SWEEPS, name + ".yaml")
+        if not args.only:
+            paths.append(source)
+            continue
+        with open(source) as f:
+            spec = yaml.safe_load(f)
+        spec["scene"] = os.path.normpath(os.path.join(SWEEPS, spec["scene"]))
+        for axis in spec["axes"]:
+            if axis["key"] in args.only:
+                want = args.only[axis["key"]]
+                if not any(abs(v - want) < 1e-9 for v in axis_values(axis)):
+                    break
+                axis.pop("range", None)
+                axis["values"] = [want]
+        else:
+            path = os.path.join(args.out, name + ".yaml")
+            with open(path, "w") as f:
+                yaml.safe_dump(spec, f, sort_keys=False)
+            paths.append(path)
+    if not paths:
+        sys.exit(f"tools/reproduce.py: the map has no point {args.only}")
+    return paths
+
+
+def run_phase_map(args):
+    """Runs (unless --draw-only) the map's sweeps in args.out; prints each point's values with
+    their error bars, beside the map's (docs/data/phase_map.csv); [rows]."""
+    if not args.draw_only:
+        for sweep in map_sweeps(args):
+            cmd = [args.gyrify, "sweep", "run", sweep, "-j", str(args.ranks), "--quiet"]
+            print(" ".join(cmd), flush=True)
+            code = subprocess.call(cmd, cwd=args.out)
+            if code not in (0, gr.exit_code.failed):
+                sys.exit(f"tools/reproduce.py: {' '.join(cmd)} exited with {code}")
+    p_min = phase_map.map_orders(os.path.join(ROOT, "docs", "data", "phase_map_orders.csv"))
+    _, _, _, rows = phase_map.collect(args.out, p_min)
+    stored = phase_map.stored_map(os.path.join(ROOT, "docs", "data", "phase_map.csv"))
+    for row in rows:
+        print(f"T0 = {row['T0']:g}, A_over_T0 = {row['A_over_T0']:g} ({row['meshes']} meshes, {row['seeds']} seeds):")
+        for name in ("theta_c", "theta_bifurcation"):
+            print(f"  {name} = {row[name]:.5f} +- {row[name + '_error']:.5f}")
+            ref = stored.get(phase_map.point_key(row["T0"], row["A_over_T0"]))
+            if ref:
+                inside = abs(row[name] - ref[name]) <= ref[name + "_error"]
+                print(f"    docs/data/phase_map.csv: {ref[name]:.5f} +- {ref[name + '_error']:.5f} "
+                      f"({'inside' if inside else 'OUTSIDE'} its bar)")
+    return rows
 
 
 def run_all(name, fig, args):
@@ -247,7 +329,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("figure", nargs="?", choices=sorted(FIGURES))
     ap.add_argument("--list", action="store_true", help="the figures and their runs")
-    ap.add_argument("--out", default=None)
+    ap.add_argument("--out", "--output", dest="out", default=None)
+    ap.add_argument("--only", type=only_point, default=None,
+                    help="phase_map: the one point T0=V,A_over_T0=V, recomputed from scratch")
     ap.add_argument("--ranks", type=int, default=1)
     ap.add_argument("--set", action="append", help="override for every run (repeatable)")
     add_gyrify_option(ap)
@@ -264,6 +348,13 @@ def main():
     if "plate" in fig:
         draw_plate(args, figure_png(args.figure, args))
         return 0
+    if args.only and "map" not in fig:
+        ap.error("--only is for the phase_map figure")
+    if "map" in fig:
+        rows = run_phase_map(args)
+        if not args.only and rows:
+            phase_map.draw(rows, args.out)
+        return 0 if rows else 1
     results = run_sweep(fig, args) if "sweep" in fig else run_all(args.figure, fig, args)
     if not results:
         print("no results to draw", file=sys.stderr)

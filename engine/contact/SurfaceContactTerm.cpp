@@ -20,6 +20,14 @@ namespace {
 // the second-next segment of a flat surface sat exactly on the radius and flickered in and out of
 // the graph from step to step, and each change cost the direct route a new symbolic analysis.
 constexpr double kCouplingRadius = 4.5;
+// A node and a segment closer than this along the reference surface, in units of d_hat, are
+// neighbours on one wall, never the two walls of a sulcus: they form no pair. It excludes the
+// segments incident to the node and, on biquadratic cells (nodes d_hat apart where the columns are
+// narrowest), the next ones, which a flat surface put exactly at d_hat, so that any compression of
+// the surface switched the barrier on between them (a spurious snap of the smooth folds at
+// T0 = 0.5: docs/phase_map.md). On bilinear cells (nodes 2 d_hat apart) it excludes only the
+// incident segments, as before.
+constexpr double kNeighbourExclusion = 1.5;
 }  // namespace
 
 SurfaceContactTerm::SurfaceContactTerm(const DofMap& dofs, const Scene& scene) : dofs_(dofs) {
@@ -69,6 +77,14 @@ Coords6 SurfaceContactTerm::coords(const std::vector<double>& x, const Pair& p) 
       x[2 * p.node] + p.shift * width_, x[2 * p.node + 1], x[2 * a], x[2 * a + 1], x[2 * b] + b_shift, x[2 * b + 1]};
 }
 
+double SurfaceContactTerm::apart_along_surface(int node, int segment) const {
+  const auto along = [&](int a, int b) {
+    const double d = std::abs(X_[2 * std::size_t(a)] - X_[2 * std::size_t(b)]);
+    return std::min(d, width_ - d);
+  };
+  return std::min(along(node, segment), along(node, (segment + 1) % n_));
+}
+
 std::vector<SurfaceContactTerm::Pair> SurfaceContactTerm::pairs_within(const std::vector<double>& x,
                                                                        double radius) const {
   // Node images sorted by x: each node at shifts -1, 0, +1 periods.
@@ -90,7 +106,7 @@ std::vector<SurfaceContactTerm::Pair> SurfaceContactTerm::pairs_within(const std
     auto it = std::lower_bound(images.begin(), images.end(), x0, [](const Image& im, double v) { return im.x < v; });
     for (; it != images.end() && it->x <= x1; ++it) {
       if (it->y < y0 || it->y > y1) continue;
-      if (it->node == k || it->node == (k + 1) % n_) continue;  // incident to the segment
+      if (apart_along_surface(it->node, k) < kNeighbourExclusion * d_hat_) continue;
       const Pair p{it->node, it->shift, k};
       if (point_segment_squared_distance(coords(x, p), false).s < r2) pairs.push_back(p);
     }

@@ -1,5 +1,5 @@
 // Self-contact of the top surface (docs/physics.md, Self-contact): a barrier between every top-surface node
-// and every top-surface segment not incident to it (SurfaceBarrier.hpp), in the deformed
+// and every top-surface segment not next to it along the surface (SurfaceBarrier.hpp), in the deformed
 // configuration, across the periodic seam and across MPI ranks.
 //   W_contact = kappa * sum_(p, segment) b(s(p, segment)),   kappa = stiffness * E_GM / s_hat,
 //   s_hat = (distance * cell width)^2, of either element order: with biquadratic cells a barrier
@@ -48,7 +48,11 @@ class SurfaceContactTerm : public AssemblyTerm {
   // Deformed positions of the surface nodes (2 per node), from the overlap state.
   std::vector<double> positions(const AssemblyState& s) const;
   Coords6 coords(const std::vector<double>& x, const Pair& p) const;
+  // The pairs within `radius` of each other at x, but for neighbours along the surface.
   std::vector<Pair> pairs_within(const std::vector<double>& x, double radius) const;
+  // Distance along the reference (flat, periodic) top surface from the node to the nearer end of
+  // segment (segment, segment + 1).
+  double apart_along_surface(int node, int segment) const;
   // False if a pair has s <= 0 or a node behind a segment it is close to (inside the body), or
   // if any two segments of the surface cross: a node that moves past a wall by more than d_hat
   // in one iterate is in no pair, and only the crossing tells (docs/stability.md).

@@ -220,3 +220,29 @@ TEST(Onset, CoarseStepsOnTheStableBranchLeaveTheOnsetAsItWas) {
   EXPECT_GT(largest, 0.05);
   EXPECT_LE(largest, 0.08 + 1e-9);
 }
+
+// On an uneven cortex the unfolded branch does not bifurcate: it ends at a limit point, where K is
+// singular and beyond which Newton finds no equilibrium near it (the thickness breaks the symmetry
+// a pitchfork needs). The search brackets that end (the last state followed, positive definite, and
+// the growth it failed at, then bisected); and the perturbed body snaps there, so theta_c, the
+// threshold crossed in the snap, is the same growth. T0 = 0.5, A = 0.1 on the study's slab, two
+// biquadratic cells across the thinnest cortex: both 1.31514 to 2e-5.
+TEST(Onset, TheUnevenCortexSnapsWhereItsUnfoldedBranchEnds) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
+  const ProcessResult r =
+      run("run " + scene +
+          " -o ends.h5 --quiet --set geometry.thickness.base=0.5 --set geometry.thickness.amplitude=0.1"
+          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=2"
+          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
+          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "ends.h5").string());
+  const double theta_b = f.numeric_attribute("theta_bifurcation"), theta_c = f.numeric_attribute("theta_c");
+  const std::string reason = f.string_attribute("theta_bifurcation_reason");
+  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", theta_b, theta_c, reason.c_str());
+  EXPECT_NE(reason.find("limit point"), std::string::npos) << reason;
+  EXPECT_LT(f.numeric_attribute("theta_bifurcation_high") - f.numeric_attribute("theta_bifurcation_low"), 2e-4);
+  EXPECT_NEAR(theta_c, theta_b, 2e-4);
+  const auto counts = f.array("/bifurcation/negative_eigenvalue_count");
+  for (double c : counts) EXPECT_EQ(c, 0.0) << "every state followed is positive definite";
+}

@@ -78,9 +78,10 @@ Scene contact_scene(int order = 1) {
   return s;
 }
 
-// Top-surface nodes crowd together where u_x compresses the surface, so each comes within the
-// activation distance of the segments beside its own; a small vertical wave makes the pairs generic.
-void crowded_surface(const SlabMesh& mesh, Vector& u) {
+// Top-surface nodes crowd together where u_x compresses the surface (to 1 - compression of its
+// length at the most: at 0.8 each comes within the activation distance of segments a few nodes
+// along, beyond the neighbours that form no pair); a small vertical wave makes the pairs generic.
+void crowded_surface(const SlabMesh& mesh, Vector& u, double compression = 0.8) {
   const Map& map = *u.getMap();
   const int columns = mesh.node_columns();  // the surface's nodes, dx apart
   const double dx = mesh.width() / columns;
@@ -89,9 +90,9 @@ void crowded_surface(const SlabMesh& mesh, Vector& u) {
     const std::int64_t node = g / 2 + columns;
     if (mesh.node_row(node) != mesh.top_row()) continue;
     const double x = mesh.node_position(node)[0], phase = 2.0 * M_PI * x / mesh.width();
-    u.replaceLocalValue(
-        k, g % 2 == 0 ? -0.45 * dx * std::sin(2.0 * phase) / (2.0 * M_PI * 2.0 / columns) * (2.0 * M_PI * 2.0 / columns)
-                      : 0.05 * dx * std::cos(3.0 * phase));
+    // u_x' = -compression cos(2 phase): the spacing shrinks to 1 - compression where cos = 1.
+    u.replaceLocalValue(k, g % 2 == 0 ? -compression * mesh.width() / (4.0 * M_PI) * std::sin(2.0 * phase)
+                                      : 0.05 * dx * std::cos(3.0 * phase));
   }
 }
 
@@ -113,7 +114,7 @@ TEST_P(SurfaceContactOrders, ResidualAndJacobianAreConsistentWithTheEnergy) {
   ASSERT_TRUE(assembler.residual(*u, g, *r));
   const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
   ASSERT_NE(contact, nullptr);
-  EXPECT_GT(contact->active_pairs(), 4) << "the test state must activate the barrier";
+  EXPECT_GE(contact->active_pairs(), 4) << "the test state must activate the barrier";
 
   auto v = assembler.create_vector();
   v->randomize();
@@ -147,6 +148,31 @@ TEST_P(SurfaceContactOrders, ResidualAndJacobianAreConsistentWithTheEnergy) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SurfaceContactTerm, SurfaceContactOrders, ::testing::Values(1, 2));
+
+// Neighbours along the surface are one wall, never the two walls of a sulcus. On biquadratic cells
+// with the default d_hat (half the cell width: the node spacing) a node sat at d_hat from the
+// segment after the next on a flat surface, so any compression switched the barrier on between
+// them; with the surface compressed to 0.7 of its length no pair may be active (the nearest pairs
+// left are two node spacings apart along the surface, 1.4 d_hat in space).
+TEST(SurfaceContactTerm, NeighboursAlongACompressedSurfaceFormNoPair) {
+  Scene scene = contact_scene(2);
+  scene.effects.contact.distance = 0.5;
+  const SlabMesh mesh(scene);
+  const DofMap dofs(mesh, Tpetra::getDefaultComm());
+  Assembler assembler(dofs, scene, scene_terms(dofs, scene));
+  auto u = assembler.create_vector();
+  crowded_surface(mesh, *u, 0.3);
+  assembler.update_couplings(*u);
+  auto r = assembler.create_vector();
+  ASSERT_TRUE(assembler.residual(*u, Growth{1.0, 0}, *r));
+  const auto* contact = dynamic_cast<const SurfaceContactTerm*>(assembler.term("contact"));
+  ASSERT_NE(contact, nullptr);
+  EXPECT_EQ(contact->active_pairs(), 0);
+  // The same surface pressed to 0.2 of its length brings pairs beyond the neighbours within d_hat.
+  crowded_surface(mesh, *u, 0.8);
+  ASSERT_TRUE(assembler.residual(*u, Growth{1.0, 0}, *r));
+  EXPECT_GT(contact->active_pairs(), 0);
+}
 
 TEST(SurfaceContactTerm, NodeBehindTheOppositeWallIsInadmissible) {
   Scene scene = contact_scene();

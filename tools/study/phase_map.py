@@ -1,0 +1,287 @@
+#!/usr/bin/python3
+"""The study's phase map with its error bars, from the runs of its three sweeps (docs/phase_map.md).
+
+  tools/study/phase_map.py [--runs DIR] [--data DIR] [--figures DIR]
+
+DIR of --runs (default: the working folder) holds the folders that `gyrify sweep run` fills for
+configs/sweeps/phase_map_paper.yaml (seed 1 on k = 2 and 3 square cells across the thinnest cortex,
+with theta_bifurcation), phase_map_paper_seeds.yaml (seeds 2 and 3 on k = 2) and
+phase_map_paper_order.yaml (seed 1 on k = 4 at twelve points). Points not yet run are left out, so
+the tool can follow a map that is still being computed. Writes into --data (default docs/data):
+  phase_map.csv         one row per (T0, A/T0): theta_c, theta_c_error, theta_c_spread,
+                        theta_bifurcation, theta_bifurcation_error, cells, core_seconds
+  phase_map_runs.csv    every run: its mesh, theta_c and theta_bifurcation with their brackets, its cost
+  phase_map_orders.csv  the observed orders of convergence where three meshes exist
+and into --figures (default docs/img) phase_map_theta_c.png (the map and the cuts at fixed T0 with
+their error bars) and phase_map_cost.png; it prints the cost by T0 and by phase of the run.
+
+The error bars (docs/phase_map.md, The error bars). On a self-similar family the value on cells h
+is v(h) = v + C h^p + ..., with p at least the lowest order p_min the family shows. Between the two
+finest meshes (ratio r of their cell sizes, values v_c and v_f, each known to its bracket w_c, w_f:
+theta_c's onset bracket, theta_bifurcation's bisection bracket) the converged value lies in
+  [v_f, v_f + c],  c = (v_f - v_c) / (r^p_min - 1),
+widened by the brackets (w_f, and (w_c + w_f) / (r^p_min - 1) on c). The quoted value is that
+interval's midpoint and the discretisation error its half-width. p_min is the lowest order observed
+at the points with three meshes (phase_map_orders.csv), else the method's (ORDER_IF_UNMEASURED).
+theta_c also depends on the perturbation's seed: each seed's value on k = 2 is moved by seed 1's
+discretisation correction; theta_c is the midpoint of those, theta_c_spread their range, and
+theta_c_error = discretisation error + spread / 2 + the largest k = 2 bracket of seeds 2 and 3
+(bounds added, not in quadrature: every seed's converged value lies inside the bar).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import checkout, pyplot, require  # noqa: E402
+
+np, yaml, _ = require("numpy", "yaml", "h5py")
+
+SWEEPS = ("phase_map_paper", "phase_map_paper_seeds", "phase_map_paper_order")
+# The orders assumed where no point has three meshes: theta_c 2 (docs/accuracy.md measured 2.3 to
+# 2.7 on biquadratic cells), theta_bifurcation 4 (the energy's h^(2p), measured 4.00).
+ORDER_IF_UNMEASURED = {"theta_c": 2.0, "theta_bifurcation": 4.0}
+MAP_COLUMNS = ("T0", "A_over_T0", "theta_c", "theta_c_error", "theta_c_spread", "theta_bifurcation",
+               "theta_bifurcation_error", "cells", "core_seconds")
+RUN_COLUMNS = ("T0", "A_over_T0", "seed", "k", "cells", "unknowns", "theta_c", "theta_c_low", "theta_c_high",
+               "theta_bifurcation", "theta_bifurcation_low", "theta_bifurcation_high", "steps", "newton",
+               "core_seconds", "stable_branch_seconds", "onset_seconds", "bifurcation_seconds", "status")
+ORDER_COLUMNS = ("T0", "A_over_T0", "order_theta_c", "order_theta_bifurcation")
+NAN = math.nan
+
+
+def point_key(T0, a):
+    return (round(float(T0), 6), round(float(a), 6))
+
+
+def read_run(path):
+    """What the map needs of one finished run's result file."""
+    with gr.Result(path) as r:
+        at = gr.attribute
+        times = r.timings()
+        theta = r.steps(gr.step.theta)
+        wall = r.steps(gr.step.wall_seconds)
+        low = float(r.attr(at.theta_c_low, NAN))
+        stable = float(np.sum(wall[theta <= low])) if math.isfinite(low) else NAN
+        bif = times.get(gr.timing.bifurcation, 0.0)
+        ranks = int(r.attr(at.ranks, 1))
+        cells = int(r.file[gr.dataset.mesh_cells].shape[0])
+        nodes = int(r.file[gr.dataset.mesh_nodes].shape[0])
+        return dict(cells=cells, unknowns=2 * nodes, theta_c=r.theta_c, theta_c_low=low,
+                    theta_c_high=float(r.attr(at.theta_c_high, NAN)), theta_bifurcation=r.theta_bifurcation,
+                    theta_bifurcation_low=float(r.attr(at.theta_bifurcation_low, NAN)),
+                    theta_bifurcation_high=float(r.attr(at.theta_bifurcation_high, NAN)),
+                    steps=int(r.attr(at.accepted_steps, 0)), newton=int(np.sum(r.steps(gr.step.newton_iterations))),
+                    core_seconds=float(r.attr(at.cpu_seconds, NAN)) * ranks,
+                    stable_branch_seconds=stable * ranks,
+                    onset_seconds=(times.get(gr.timing.total, NAN) - bif - stable) * ranks,
+                    bifurcation_seconds=bif * ranks, status=r.status)
+
+
+def sweep_runs(folder):
+    """[run dict] of one sweep folder's finished points (manifest order)."""
+    manifest = os.path.join(folder, "manifest.yaml")
+    if not os.path.exists(manifest):
+        return []
+    with open(manifest) as f:
+        points = yaml.safe_load(f)["points"]
+    runs = []
+    for p in points:
+        path = os.path.join(folder, p["result"])
+        if not os.path.exists(path):
+            continue
+        q = p["parameters"]
+        run = dict(T0=float(q["geometry.thickness.base"]), A_over_T0=float(q["A_over_T0"]),
+                   seed=int(q["effects.noise.seed"]), k=int(q["mesh.cells_across"]))
+        run.update(read_run(path))
+        runs.append(run)
+    return runs
+
+
+def half_width(run, name):
+    w = 0.5 * (run[name + "_high"] - run[name + "_low"])
+    return w if math.isfinite(w) else 0.0
+
+
+def converged_interval(coarse, fine, name, order):
+    """[lo, hi] holding the converged value of `name` from two runs of the family (coarse, fine)."""
+    g = (fine["k"] / coarse["k"]) ** order - 1.0
+    w_c, w_f = half_width(coarse, name), half_width(fine, name)
+    c = (fine[name] - coarse[name]) / g
+    d = (w_c + w_f) / g
+    return fine[name] - w_f + min(0.0, c - d), fine[name] + w_f + max(0.0, c + d)
+
+
+def observed_order(runs, name):
+    """The order p of v(k) = v + C k^-p through three runs of k = 2, 3, 4 (NaN if not monotone)."""
+    (h1, v1), (h2, v2), (h3, v3) = [(1.0 / r["k"], r[name]) for r in runs]
+    if not ((v1 - v2) * (v2 - v3) > 0.0):
+        return NAN
+    target = (v1 - v2) / (v2 - v3)
+    ratio = lambda p: (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)  # noqa: E731 (grows with p)
+    lo, hi = 0.25, 12.0
+    if not (ratio(lo) <= target <= ratio(hi)):
+        return NAN
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ratio(mid) < target else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def group_points(runs):
+    points = {}
+    for r in runs:
+        points.setdefault(point_key(r["T0"], r["A_over_T0"]), []).append(r)
+    return points
+
+
+def orders(points):
+    """[(T0, A/T0, order of theta_c, of theta_bifurcation)] where seed 1 has k = 2, 3 and 4."""
+    rows = []
+    for (T0, a), runs in sorted(points.items()):
+        family = sorted((r for r in runs if r["seed"] == 1), key=lambda r: r["k"])
+        if [r["k"] for r in family] == [2, 3, 4]:
+            rows.append((T0, a, observed_order(family, "theta_c"), observed_order(family, "theta_bifurcation")))
+    return rows
+
+
+def lowest_orders(order_rows):
+    """p_min of each quantity: the lowest order observed, else ORDER_IF_UNMEASURED."""
+    found = {}
+    for i, name in ((2, "theta_c"), (3, "theta_bifurcation")):
+        values = [row[i] for row in order_rows if math.isfinite(row[i])]
+        found[name] = min(values) if values else ORDER_IF_UNMEASURED[name]
+    return found
+
+
+def estimate(runs, p_min):
+    """The map's row of one point from its runs (None until seed 1 has two meshes)."""
+    family = sorted((r for r in runs if r["seed"] == 1), key=lambda r: r["k"])
+    if len(family) < 2:
+        return None
+    coarse, fine = family[-2], family[-1]
+    c_lo, c_hi = converged_interval(coarse, fine, "theta_c", p_min["theta_c"])
+    correction = 0.5 * (c_lo + c_hi) - family[0]["theta_c"]
+    seeds = [r for r in runs if r["k"] == family[0]["k"]]
+    moved = [r["theta_c"] + correction for r in seeds]
+    spread = max(moved) - min(moved)
+    others = max([half_width(r, "theta_c") for r in seeds if r["seed"] != 1] or [0.0])
+    b_lo, b_hi = converged_interval(coarse, fine, "theta_bifurcation", p_min["theta_bifurcation"])
+    return dict(T0=fine["T0"], A_over_T0=fine["A_over_T0"], theta_c=0.5 * (max(moved) + min(moved)),
+                theta_c_error=0.5 * (c_hi - c_lo) + 0.5 * spread + others, theta_c_spread=spread,
+                theta_bifurcation=0.5 * (b_lo + b_hi), theta_bifurcation_error=0.5 * (b_hi - b_lo),
+                cells=fine["cells"], core_seconds=sum(r["core_seconds"] for r in runs), seeds=len(seeds),
+                meshes=len(family))
+
+
+def map_orders(path):
+    """p_min of the map (lowest_orders) from its phase_map_orders.csv."""
+    rows = []
+    if os.path.exists(path):
+        with open(path) as f:
+            rows = [(float(r["T0"]), float(r["A_over_T0"]), float(r["order_theta_c"]),
+                     float(r["order_theta_bifurcation"])) for r in csv.DictReader(f)]
+    return lowest_orders(rows)
+
+
+def stored_map(path):
+    """{point_key: row} of a phase_map.csv (values as floats); {} without the file."""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    return {point_key(r["T0"], r["A_over_T0"]): r for r in rows}
+
+
+def collect(folder, p_min=None):
+    """(runs, order rows, p_min, map rows) of the sweeps in folder/sweeps; p_min, if not given, from
+    the points there that have three meshes."""
+    runs = []
+    for name in SWEEPS:
+        runs += sweep_runs(os.path.join(folder, "sweeps", name))
+    points = group_points(runs)
+    order_rows = orders(points)
+    p_min = p_min or lowest_orders(order_rows)
+    rows = [row for row in (estimate(points[key], p_min) for key in sorted(points)) if row]
+    return runs, order_rows, p_min, rows
+
+
+def write_csv(path, columns, rows):
+    tmp = path + ".partial"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(columns)
+        for row in rows:
+            values = [row[c] for c in columns] if isinstance(row, dict) else list(row)
+            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in values])
+    os.replace(tmp, path)
+
+
+def print_cost(runs):
+    total = sum(r["core_seconds"] for r in runs)
+    print(f"{len(runs)} runs, {total / 3600:.2f} core-hours")
+    by_T0 = {}
+    for r in runs:
+        by_T0[r["T0"]] = by_T0.get(r["T0"], 0.0) + r["core_seconds"]
+    for T0 in sorted(by_T0):
+        print(f"  T0 = {T0:.2f}: {by_T0[T0] / 3600:.2f} core-hours")
+    for phase in ("stable_branch_seconds", "onset_seconds", "bifurcation_seconds"):
+        s = sum(r[phase] for r in runs if math.isfinite(r[phase]))
+        print(f"  {phase.replace('_seconds', '')}: {s / 3600:.2f} core-hours ({100 * s / total:.0f} %)")
+
+
+def draw(rows, figures):
+    plt = pyplot()
+    T0s = sorted({r["T0"] for r in rows})
+    As = sorted({r["A_over_T0"] for r in rows})
+    grid = np.full((len(T0s), len(As)), np.nan)
+    for r in rows:
+        grid[T0s.index(r["T0"]), As.index(r["A_over_T0"])] = r["theta_c"]
+    fig, (ax, cuts) = plt.subplots(1, 2, figsize=(12, 4.8))
+    mesh = ax.pcolormesh(As, T0s, grid, shading="nearest", cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label="theta_c")
+    ax.set_xlabel("A / T0")
+    ax.set_ylabel("T0 [cm]")
+    ax.set_title("theta_c on the study's 10 cm slab (order 2, extrapolated)")
+    for T0 in T0s:
+        cut = sorted((r for r in rows if r["T0"] == T0), key=lambda r: r["A_over_T0"])
+        cuts.errorbar([r["A_over_T0"] for r in cut], [r["theta_c"] for r in cut],
+                      yerr=[r["theta_c_error"] for r in cut], capsize=2, marker="o", ms=3, label=f"T0 = {T0:.2f}")
+    cuts.set_xlabel("A / T0")
+    cuts.set_ylabel("theta_c")
+    cuts.legend(fontsize=7, ncol=2)
+    cuts.set_title("cuts at fixed T0, with the error bars")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "phase_map_theta_c.png"), dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs", default=".")
+    ap.add_argument("--data", default=os.path.join(checkout(), "docs", "data"))
+    ap.add_argument("--figures", default=os.path.join(checkout(), "docs", "img"))
+    args = ap.parse_args(argv)
+    runs, order_rows, p_min, rows = collect(args.runs)
+    if not rows:
+        sys.exit(f"tools/study/phase_map.py: no point of {args.runs}/sweeps has two meshes yet")
+    write_csv(os.path.join(args.data, "phase_map.csv"), MAP_COLUMNS, rows)
+    write_csv(os.path.join(args.data, "phase_map_runs.csv"), RUN_COLUMNS, runs)
+    write_csv(os.path.join(args.data, "phase_map_orders.csv"), ORDER_COLUMNS, order_rows)
+    print(f"{len(rows)} points; p_min: theta_c {p_min['theta_c']:.2f}, theta_bifurcation "
+          f"{p_min['theta_bifurcation']:.2f}; largest errors: theta_c "
+          f"{max(r['theta_c_error'] for r in rows):.4f}, theta_bifurcation "
+          f"{max(r['theta_bifurcation_error'] for r in rows):.4f}")
+    print_cost(runs)
+    draw(rows, args.figures)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
