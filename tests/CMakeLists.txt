@@ -148,6 +148,10 @@ add_test(NAME phase_map_pipeline COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/
                                          $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/phase_map_pipeline)
 set_tests_properties(phase_map_pipeline PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
 
+# The phase map's error model against known limits, and docs/data/phase_map.csv against its runs.
+add_test(NAME phase_map_errors COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_phase_map_errors.py)
+set_tests_properties(phase_map_errors PROPERTIES LABELS unit TIMEOUT 60)
+
 # The result as ParaView's default XDMF reader draws it (python3-paraview, tools/install-deps.sh).
 find_program(GYRIFY_PVPYTHON pvpython)
 if(GYRIFY_PVPYTHON)

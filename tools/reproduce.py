@@ -3,15 +3,20 @@
 
   tools/reproduce.py --list [--set key.path=value ...]
   tools/reproduce.py FIGURE [--out DIR] [--ranks N] [--set key.path=value ...] [--draw-only]
+  tools/reproduce.py phase_map --only T0=V,A_over_T0=V --output DIR
 
-Each figure is one of three kinds, and prints its expected run time before it starts:
+Each figure is one of four kinds, and prints its expected run time before it starts:
   runs   a scene of configs/paper/ per run, plus --set overrides; a run whose result file is
          already in DIR (default build/reproduce/FIGURE) is not run again, so an interrupted
          figure resumes; extra --set options apply to every run (e.g. --set mesh.level=16 on a
          cluster);
   sweep  a sweep file of configs/sweeps/, run in DIR (gyrify sweep run -j RANKS, which skips
          the points that are done) and reduced; the figure is drawn from its phase map;
-  plate  the plate model (gyrify stability through tools/plot_stability.py), seconds.
+  plate  the plate model (gyrify stability through tools/plot_stability.py), seconds;
+  map    the study's phase map: its three sweeps (configs/sweeps/phase_map_paper*.yaml) run in DIR,
+         each point's theta_c and theta_bifurcation printed with its error bar beside
+         docs/data/phase_map.csv's (tools/study/phase_map.py, docs/phase_map.md); with --only, one
+         point of the map recomputed from scratch (its copies of the sweeps narrowed to it).
 A finished figure is redrawn from the stored results without recomputing (and --draw-only
 never computes). Exit status: 0; 3 when a run of the figure did not converge (the figure is
 still drawn, as far as the run went); 1 when there is nothing to draw.
@@ -292,10 +297,6 @@ def draw(name, fig, results, args):
             plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))
     elif fig["draw"] == "wavelength":
         draw_wavelength(args, png)
-    elif fig["draw"] == "phase_map":
-        subprocess.run([sys.executable, os.path.join(ROOT, "tools", "plot_phase_map.py"), results,
-                        "-o", png[:-len(".png")]], check=True)
-        os.replace(png[:-len(".png")] + "_map.png", png)
     print(png)
 
 
@@ -342,7 +343,9 @@ def main():
         return 0
     fig = FIGURES[args.figure]
     seconds, how, _ = expected_time(args.figure, fig, args)
-    print(f"{args.figure}: {fig['text']}\nexpected run time: {how} {duration(seconds)} on 1 rank", flush=True)
+    expected = (f"{how} {duration(seconds)} on 1 rank" if not args.only else
+                "one point of the map, 10 s (T0 = 0.5, A = 0) to about an hour (T0 = 0.1, A = 0.9 T0) on 1 rank")
+    print(f"{args.figure}: {fig['text']}\nexpected run time: {expected}", flush=True)
     args.out = figure_dir(args.figure, args)
     os.makedirs(args.out, exist_ok=True)
     if "plate" in fig:

@@ -6,7 +6,7 @@
 #   gyrify sweep reduce configs/sweeps/phase_map_small.yaml
 #   tools/plot_phase_map.py sweeps/phase_map_small/phase_map.h5
 # theta_bifurcation (observables `bifurcation`) is left out here: its search costs four times the
-# run itself; configs/sweeps/phase_map_paper.yaml has it. docs/phase_map.md shows the result.
+# run itself; configs/sweeps/phase_map_paper.yaml (the study's map) has it. docs/phase_map.md shows the result.
 # T0 starts at 0.3: 64 columns (dx = 0.156 cm, nodes 0.078 cm apart) do not resolve the folds of a thinner cortex at
 # A/T0 = 0.9 (T = 0.02 cm at the minimum, wavelength about 0.12 cm), whose theta_c then comes out
 # too high; docs/phase_map.md has the mesh study.

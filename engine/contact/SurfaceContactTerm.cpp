@@ -24,8 +24,8 @@ constexpr double kCouplingRadius = 4.5;
 // neighbours on one wall, never the two walls of a sulcus: they form no pair. It excludes the
 // segments incident to the node and, on biquadratic cells (nodes d_hat apart where the columns are
 // narrowest), the next ones, which a flat surface put exactly at d_hat, so that any compression of
-// the surface switched the barrier on between them (a spurious snap of the smooth folds at
-// T0 = 0.5: docs/phase_map.md). On bilinear cells (nodes 2 d_hat apart) it excludes only the
+// the surface switched the barrier on between them and stiffened it (theta_c 0.014 to 0.03 late
+// at T0 = 0.5 on the study's slab: docs/phase_map.md). On bilinear cells (nodes 2 d_hat apart) it excludes only the
 // incident segments, as before.
 constexpr double kNeighbourExclusion = 1.5;
 }  // namespace

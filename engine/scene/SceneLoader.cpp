@@ -444,6 +444,20 @@ void check_law_parameters(const Scene& s, const FlatScene& flat, const std::stri
   }
 }
 
+// The growth schedule's keys against each other (report as in check_relations).
+template <class Report>
+void check_schedule(const GrowthSpec& g, Report& report) {
+  const auto n = [](double v) { return format_number(v); };
+  if (g.stop < g.start)
+    report({"growth.stop", "growth.start"}, "stop (" + n(g.stop) + ") must be >= start (" + n(g.start) + ")");
+  if (g.min_step > g.step)
+    report({"growth.min_step", "growth.step"}, "min_step (" + n(g.min_step) + ") must be <= step (" + n(g.step) + ")");
+  const double multiple = g.max_step / g.step;
+  if (g.max_step > 0.0 && (multiple < 1.0 - 1e-9 || std::abs(multiple - std::round(multiple)) > 1e-6 * multiple))
+    report({"growth.max_step", "growth.step"},
+           "max_step (" + n(g.max_step) + ") must be 0 or a whole multiple of step (" + n(g.step) + ")");
+}
+
 void check_relations(const Scene& s, const FlatScene& flat, const std::string& origin, Problems& problems) {
   auto report = [&](std::initializer_list<const char*> keys, const std::string& what) {
     const char* blamed = *keys.begin();
@@ -492,19 +506,7 @@ void check_relations(const Scene& s, const FlatScene& flat, const std::string& o
   if (s.growth.stop_after_onset > 0 && !s.observables.wants(schema::group::curvature))
     report({"growth.stop_after_onset", "observables.compute"},
            "needs theta_c, so observables.compute must list 'curvature'");
-  if (s.growth.stop < s.growth.start)
-    report({"growth.stop", "growth.start"},
-           "stop (" + n(s.growth.stop) + ") must be >= start (" + n(s.growth.start) + ")");
-  if (s.growth.min_step > s.growth.step)
-    report({"growth.min_step", "growth.step"},
-           "min_step (" + n(s.growth.min_step) + ") must be <= step (" + n(s.growth.step) + ")");
-  if (s.growth.max_step > 0.0) {
-    const double multiple = s.growth.max_step / s.growth.step;
-    if (multiple < 1.0 - 1e-9 || std::abs(multiple - std::round(multiple)) > 1e-6 * multiple)
-      report(
-          {"growth.max_step", "growth.step"},
-          "max_step (" + n(s.growth.max_step) + ") must be 0 or a whole multiple of step (" + n(s.growth.step) + ")");
-  }
+  check_schedule(s.growth, report);
   check_numerics(s, report);
 }
 

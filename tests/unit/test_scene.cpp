@@ -615,7 +615,7 @@ TEST(SceneFiles, ErrorsNameTheFile) {
 TEST(SceneKeys, EveryKeyIsExplained) {
   const std::vector<KeyDescription> keys = scene_keys();
   const std::string resolved = resolved_yaml(Scene{});
-  EXPECT_EQ(keys.size(), 65u);
+  EXPECT_EQ(keys.size(), 66u);
   for (const KeyDescription& k : keys) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_FALSE(k.type.empty()) << k.path;

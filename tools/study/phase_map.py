@@ -12,8 +12,11 @@ the tool can follow a map that is still being computed. Writes into --data (defa
                         theta_bifurcation, theta_bifurcation_error, cells, core_seconds
   phase_map_runs.csv    every run: its mesh, theta_c and theta_bifurcation with their brackets, its cost
   phase_map_orders.csv  the observed orders of convergence where three meshes exist
-and into --figures (default docs/img) phase_map_theta_c.png (the map and the cuts at fixed T0 with
-their error bars) and phase_map_cost.png; it prints the cost by T0 and by phase of the run.
+into --figures (default docs/img) phase_map_theta_c.png (the map and the cuts at fixed T0 with
+their error bars), and the tables, orders and cost into the map:begin / map:end section of --report
+(default docs/phase_map.md), and the study's claims, each marked reproduced or not, into the
+claims:begin / claims:end section of --claims (default docs/study.md); it prints the cost by T0,
+by mesh and by phase of the run.
 
 The error bars (docs/phase_map.md, The error bars). On a self-similar family the value on cells h
 is v(h) = v + C h^p + ..., with p at least the lowest order p_min the family shows. Between the two
@@ -69,8 +72,10 @@ def read_run(path):
         wall = r.steps(gr.step.wall_seconds)
         low = float(r.attr(at.theta_c_low, NAN))
         stable = float(np.sum(wall[theta <= low])) if math.isfinite(low) else NAN
+        wall_total = times.get(gr.timing.total, NAN)
+        core = float(r.attr(at.cpu_seconds, NAN)) * int(r.attr(at.ranks, 1))
+        share = core / wall_total  # the phases are timed in wall seconds: each gets its share of the CPU time
         bif = times.get(gr.timing.bifurcation, 0.0)
-        ranks = int(r.attr(at.ranks, 1))
         cells = int(r.file[gr.dataset.mesh_cells].shape[0])
         nodes = int(r.file[gr.dataset.mesh_nodes].shape[0])
         return dict(cells=cells, unknowns=2 * nodes, theta_c=r.theta_c, theta_c_low=low,
@@ -78,10 +83,9 @@ def read_run(path):
                     theta_bifurcation_low=float(r.attr(at.theta_bifurcation_low, NAN)),
                     theta_bifurcation_high=float(r.attr(at.theta_bifurcation_high, NAN)),
                     steps=int(r.attr(at.accepted_steps, 0)), newton=int(np.sum(r.steps(gr.step.newton_iterations))),
-                    core_seconds=float(r.attr(at.cpu_seconds, NAN)) * ranks,
-                    stable_branch_seconds=stable * ranks,
-                    onset_seconds=(times.get(gr.timing.total, NAN) - bif - stable) * ranks,
-                    bifurcation_seconds=bif * ranks, status=r.status)
+                    core_seconds=core, stable_branch_seconds=stable * share,
+                    onset_seconds=(wall_total - bif - stable) * share, bifurcation_seconds=bif * share,
+                    status=r.status)
 
 
 def sweep_runs(folder):
@@ -223,17 +227,121 @@ def write_csv(path, columns, rows):
     os.replace(tmp, path)
 
 
-def print_cost(runs):
+def cost_lines(runs):
+    """Where the core-hours went: in all, by T0, by mesh and by phase of the run."""
     total = sum(r["core_seconds"] for r in runs)
-    print(f"{len(runs)} runs, {total / 3600:.2f} core-hours")
-    by_T0 = {}
-    for r in runs:
-        by_T0[r["T0"]] = by_T0.get(r["T0"], 0.0) + r["core_seconds"]
-    for T0 in sorted(by_T0):
-        print(f"  T0 = {T0:.2f}: {by_T0[T0] / 3600:.2f} core-hours")
-    for phase in ("stable_branch_seconds", "onset_seconds", "bifurcation_seconds"):
+    lines = [f"{len(runs)} runs, {total / 3600:.2f} core-hours (CPU time of one rank per run)."]
+    for label, key in (("T0", "T0"), ("k", "k")):
+        parts = {}
+        for r in runs:
+            parts[r[key]] = parts.get(r[key], 0.0) + r["core_seconds"]
+        lines.append(f"By {label}: " + ", ".join(f"{v:g}: {parts[v] / 3600:.2f} h" for v in sorted(parts)) + ".")
+    shares = []
+    for phase, text in (("stable_branch_seconds", "the stable branch before the onset"),
+                        ("onset_seconds", "the onset (the snap, theta_c's bracket, the step after)"),
+                        ("bifurcation_seconds", "theta_bifurcation's search")):
         s = sum(r[phase] for r in runs if math.isfinite(r[phase]))
-        print(f"  {phase.replace('_seconds', '')}: {s / 3600:.2f} core-hours ({100 * s / total:.0f} %)")
+        shares.append(f"{text} {s / 3600:.2f} h ({100 * s / total:.0f} %)")
+    lines.append("By phase: " + "; ".join(shares) + ".")
+    return lines
+
+
+def print_cost(runs):
+    print("\n".join(cost_lines(runs)))
+
+
+def value_table(rows, name):
+    T0s = sorted({r["T0"] for r in rows})
+    As = sorted({r["A_over_T0"] for r in rows})
+    cell = {point_key(r["T0"], r["A_over_T0"]): r for r in rows}
+    lines = ["| T0 \\ A/T0 | " + " | ".join(f"{a:g}" for a in As) + " |", "|---" * (len(As) + 1) + "|"]
+    for T0 in T0s:
+        values = []
+        for a in As:
+            r = cell.get(point_key(T0, a))
+            values.append(f"{r[name]:.4f} +- {r[name + '_error']:.1g}" if r else "")
+        lines.append(f"| {T0:.2f} | " + " | ".join(values) + " |")
+    return lines
+
+
+BEGIN, END = "<!-- map:begin -->", "<!-- map:end -->"
+
+
+def write_report(path, runs, order_rows, p_min, rows):
+    """The map's tables, orders and cost between BEGIN and END of the markdown file `path`."""
+    import time
+    lines = [BEGIN, "", f"Generated by `tools/study/phase_map.py` on {time.strftime('%Y-%m-%d')} from "
+             f"{len(runs)} runs ({len(rows)} of the 90 points with two meshes or more).", "",
+             "**theta_c** (the study's definition; +- its error bar, docs/phase_map.md, The error bars):", ""]
+    lines += value_table(rows, "theta_c")
+    lines += ["", "**theta_bifurcation** (+- its error bar):", ""] + value_table(rows, "theta_bifurcation")
+    lines += ["", f"Orders observed on k = 2, 3, 4 (p_min used: theta_c {p_min['theta_c']:.2f}, "
+              f"theta_bifurcation {p_min['theta_bifurcation']:.2f}):", "",
+              "| T0 | A/T0 | order of theta_c | order of theta_bifurcation |", "|---|---|---|---|"]
+    lines += [f"| {T0:.2f} | {a:g} | {oc:.2f} | {ob:.2f} |" for T0, a, oc, ob in order_rows]
+    spread = max(r["theta_c_spread"] for r in rows)
+    lines += ["", f"Largest theta_c error {max(r['theta_c_error'] for r in rows):.4f}, largest theta_bifurcation error "
+              f"{max(r['theta_bifurcation_error'] for r in rows):.4f}, largest spread over the seeds {spread:.2e}.", ""]
+    lines += cost_lines(runs) + ["", END]
+    replace_section(path, BEGIN, END, lines)
+
+
+CLAIMS_BEGIN, CLAIMS_END = "<!-- claims:begin -->", "<!-- claims:end -->"
+
+
+def fall_with_A(rows):
+    """Per T0: (drop theta_c(A = 0) - theta_c(largest A), its bar, the significant rises between
+    neighbouring A: (A, A', rise, bar)), over the points computed."""
+    out = {}
+    for T0 in sorted({r["T0"] for r in rows}):
+        cut = sorted((r for r in rows if r["T0"] == T0), key=lambda r: r["A_over_T0"])
+        if len(cut) < 2 or cut[0]["A_over_T0"] != 0.0:
+            continue
+        rises = [(a["A_over_T0"], b["A_over_T0"], b["theta_c"] - a["theta_c"], a["theta_c_error"] + b["theta_c_error"])
+                 for a, b in zip(cut, cut[1:]) if b["theta_c"] - a["theta_c"] > a["theta_c_error"] + b["theta_c_error"]]
+        out[T0] = (cut[0]["theta_c"] - cut[-1]["theta_c"], cut[0]["theta_c_error"] + cut[-1]["theta_c_error"],
+                   cut[-1]["A_over_T0"], rises)
+    return out
+
+
+def claim_lines(rows):
+    """docs/study.md's claims of the phase map, each marked reproduced or not, with its numbers."""
+    lines = [CLAIMS_BEGIN, "", f"Written by `tools/study/phase_map.py` from the {len(rows)} points computed "
+             "(docs/phase_map.md has the map):", "", "| the study says | here | |", "|---|---|---|"]
+    falls = fall_with_A(rows)
+    for T0, (drop, bar, a_max, rises) in falls.items():
+        ok = drop > bar and not rises
+        rise_text = "; rises beyond the bars: " + ", ".join(f"A/T0 {a:g} to {b:g} by {d:.4f} (bar {e:.4f})"
+                                                           for a, b, d, e in rises) if rises else ""
+        lines.append(f"| theta_c falls as A grows (T0 = {T0:.2f}) | theta_c(0) - theta_c({a_max:g} T0) = {drop:.4f} "
+                     f"+- {bar:.4f}{rise_text} | {'reproduced' if ok else 'not reproduced'} |")
+    homogeneous = sorted((r for r in rows if r["A_over_T0"] == 0.0), key=lambda r: r["T0"])
+    if len(homogeneous) >= 2:
+        lo, hi = homogeneous[0], homogeneous[-1]
+        lines.append(f"| thin and thick cortices differ (A = 0) | theta_c {lo['theta_c']:.4f} +- {lo['theta_c_error']:.4f} "
+                     f"at T0 = {lo['T0']:.2f}, {hi['theta_c']:.4f} +- {hi['theta_c_error']:.4f} at T0 = {hi['T0']:.2f} "
+                     f"(the threshold is an absolute curvature) | "
+                     f"{'reproduced' if abs(hi['theta_c'] - lo['theta_c']) > lo['theta_c_error'] + hi['theta_c_error'] else 'not reproduced'} |")
+    if len(falls) >= 2:
+        thin, thick = min(falls), max(falls)
+        (d1, e1, a1, _), (d2, e2, a2, _) = falls[thin], falls[thick]
+        lines.append(f"| thin and thick cortices differ (the fall with A) | {d1:.4f} +- {e1:.4f} at T0 = {thin:.2f} "
+                     f"(to A/T0 = {a1:g}), {d2:.4f} +- {e2:.4f} at T0 = {thick:.2f} (to {a2:g}) | "
+                     f"{'reproduced' if abs(d1 - d2) > e1 + e2 else 'not reproduced'} |")
+    return lines + ["", CLAIMS_END]
+
+
+def replace_section(path, begin, end, lines):
+    """Rewrites the text between the markers begin and end of a markdown file (appended if absent)."""
+    import re
+    text = open(path).read()
+    if begin not in text:
+        text += f"\n{begin}\n{end}\n"
+    text = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: "\n".join(lines), text, flags=re.S)
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 def draw(rows, figures):
@@ -267,6 +375,10 @@ def main(argv=None):
     ap.add_argument("--runs", default=".")
     ap.add_argument("--data", default=os.path.join(checkout(), "docs", "data"))
     ap.add_argument("--figures", default=os.path.join(checkout(), "docs", "img"))
+    ap.add_argument("--report", default=os.path.join(checkout(), "docs", "phase_map.md"),
+                    help="the markdown file whose map:begin / map:end section is rewritten")
+    ap.add_argument("--claims", default=os.path.join(checkout(), "docs", "study.md"),
+                    help="the markdown file whose claims:begin / claims:end section is rewritten")
     args = ap.parse_args(argv)
     runs, order_rows, p_min, rows = collect(args.runs)
     if not rows:
@@ -280,6 +392,8 @@ def main(argv=None):
           f"{max(r['theta_bifurcation_error'] for r in rows):.4f}")
     print_cost(runs)
     draw(rows, args.figures)
+    write_report(args.report, runs, order_rows, p_min, rows)
+    replace_section(args.claims, CLAIMS_BEGIN, CLAIMS_END, claim_lines(rows))
     return 0
 
 

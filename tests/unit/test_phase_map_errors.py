@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""The phase map's error model (tools/study/phase_map.py, docs/phase_map.md, The error bars)
+against values whose converged limit is known, and the committed map against its runs.
+
+  test_phase_map_errors.py
+"""
+import csv
+import math
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, ROOT)
+from tools.study import phase_map as pm  # noqa: E402
+
+FAILURES = []
+
+
+def check(condition, what):
+    if not condition:
+        FAILURES.append(what)
+        print(f"FAILED: {what}")
+
+
+def run(k, theta_c, theta_b, seed=1, w_c=0.0, w_b=0.0, T0=0.3, a=0.6):
+    return dict(T0=T0, A_over_T0=a, seed=seed, k=k, theta_c=theta_c, theta_c_low=theta_c - w_c,
+                theta_c_high=theta_c + w_c, theta_bifurcation=theta_b, theta_bifurcation_low=theta_b - w_b,
+                theta_bifurcation_high=theta_b + w_b, cells=100 * k * k, core_seconds=1.0)
+
+
+def family(limit, C, p, ks):
+    return {k: limit + C * k ** -p for k in ks}
+
+
+def test_interval_holds_the_limit():
+    # v(k) = v + C k^-p with p at or above p_min: the limit lies in the interval, for either sign of C.
+    for p in (2.0, 2.5, 4.0, 8.0):
+        for C in (0.05, -0.05):
+            v = family(1.25, C, p, (2, 3))
+            lo, hi = pm.converged_interval(run(2, v[2], 0), run(3, v[3], 0), "theta_c", 2.0)
+            check(lo <= 1.25 <= hi, f"p = {p}, C = {C}: 1.25 in [{lo}, {hi}]")
+    # At p = p_min exactly the limit is the interval's far end.
+    v = family(1.25, 0.05, 2.0, (2, 3))
+    lo, hi = pm.converged_interval(run(2, v[2], 0), run(3, v[3], 0), "theta_c", 2.0)
+    check(abs(lo - 1.25) < 1e-12 and abs(hi - v[3]) < 1e-12, f"p = p_min: [{lo}, {hi}] = [1.25, {v[3]}]")
+    # Brackets widen it: each value known only to +- w.
+    lo_w, hi_w = pm.converged_interval(run(2, v[2], 0, w_c=1e-3), run(3, v[3], 0, w_c=1e-3), "theta_c", 2.0)
+    g = 1.5 ** 2 - 1.0
+    # v_f within +- w_f, c within +- (w_c + w_f) / g; c < 0 here, so c's uncertainty widens one side only.
+    check(abs((hi_w - lo_w) - (hi - lo) - (2e-3 + 2e-3 / g)) < 1e-12, "brackets widen by 2 w_f and (w_c + w_f) / g")
+
+
+def test_observed_order():
+    for p in (1.0, 2.3, 4.0):
+        v = family(1.3, 0.1, p, (2, 3, 4))
+        runs = [run(k, v[k], v[k]) for k in (2, 3, 4)]
+        check(abs(pm.observed_order(runs, "theta_c") - p) < 1e-6, f"order {p} recovered")
+    runs = [run(2, 1.30, 0), run(3, 1.31, 0), run(4, 1.305, 0)]
+    check(math.isnan(pm.observed_order(runs, "theta_c")), "not monotone: NaN")
+
+
+def test_estimate_bounds_every_seed():
+    # Seed s converges to 1.25 + s * 1e-4; every mesh adds 0.04 k^-3; brackets 1e-4.
+    ks = (2, 3)
+    runs = [run(k, 1.25 + 1e-4 + 0.04 * k ** -3, 1.24 + 0.01 * k ** -4, w_c=1e-4, w_b=1e-5) for k in ks]
+    runs += [run(2, 1.25 + s * 1e-4 + 0.04 / 8, math.nan, seed=s, w_c=1e-4) for s in (2, 3)]
+    row = pm.estimate(runs, {"theta_c": 2.0, "theta_bifurcation": 4.0})
+    for s in (1, 2, 3):
+        limit = 1.25 + s * 1e-4
+        check(abs(row["theta_c"] - limit) <= row["theta_c_error"], f"seed {s}'s limit {limit} inside {row}")
+    check(abs(row["theta_c_spread"] - 2e-4) < 1e-12, f"spread {row['theta_c_spread']} = 2e-4")
+    check(abs(row["theta_bifurcation"] - 1.24) <= row["theta_bifurcation_error"], f"theta_bifurcation 1.24 in {row}")
+    check(row["theta_bifurcation_error"] < 2e-4, "theta_bifurcation's bar is its own, not the seeds'")
+
+
+def test_committed_map_is_its_runs():
+    data = os.path.join(ROOT, "docs", "data")
+    path = os.path.join(data, "phase_map_runs.csv")
+    if not os.path.exists(path):
+        check(False, f"{path} missing")
+        return
+    with open(path) as f:
+        runs = []
+        for r in csv.DictReader(f):
+            row = {k: (float(v) if k != "status" else v) for k, v in r.items()}
+            row["seed"], row["k"] = int(row["seed"]), int(row["k"])
+            runs.append(row)
+    p_min = pm.map_orders(os.path.join(data, "phase_map_orders.csv"))
+    points = pm.group_points(runs)
+    stored = pm.stored_map(os.path.join(data, "phase_map.csv"))
+    check(len(stored) > 0, "docs/data/phase_map.csv has rows")
+    for key, ref in stored.items():
+        row = pm.estimate(points.get(key, []), p_min)
+        check(row is not None, f"{key}: its runs are in phase_map_runs.csv")
+        if row is None:
+            continue
+        for name in pm.MAP_COLUMNS:
+            tol = 1e-5 * max(1.0, abs(ref[name]))
+            ok = (math.isnan(ref[name]) and math.isnan(row[name])) or abs(ref[name] - row[name]) <= tol
+            check(ok, f"{key} {name}: phase_map.csv {ref[name]} against its runs {row[name]}")
+
+
+if __name__ == "__main__":
+    test_interval_holds_the_limit()
+    test_observed_order()
+    test_estimate_bounds_every_seed()
+    test_committed_map_is_its_runs()
+    print(f"{len(FAILURES)} failures")
+    sys.exit(1 if FAILURES else 0)
