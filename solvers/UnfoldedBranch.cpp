@@ -170,10 +170,10 @@ class BranchSearch {
     failed_at_ = r.last_theta + 2.0 * r.next_increment;  // the last trial (its increment was halved once more)
     return r.converged;
   }
-  // The branch ended between probes (advance failed from theta_lo_ on): where it was last
-  // followed is the bracket's lower end if K is positive definite there (the loss of stability is
-  // then the branch's limit point, K singular, between it and the growth it failed at); false if not.
-  bool ended_between_probes();
+  // The last advance from theta_lo_ failed past where it reached: that state is the bracket's new
+  // lower end if K is positive definite there, and the growth it failed at the upper end (the loss
+  // of stability is then the branch's limit point, K singular, between them); false if not.
+  bool ended_where_advance_failed();
 
   Scene branch_;
   Assembler assembler_;
@@ -186,17 +186,15 @@ class BranchSearch {
   std::size_t hi_probe_ = 0;
   std::string lost_;                        // where the bisection lost the branch ("" if it did not)
   double reached_ = 0.0, failed_at_ = 0.0;  // the last advance: its last converged growth, the growth it failed at
-  bool ended_ = false;                      // the branch ended between probes (ended_between_probes)
+  bool ended_ = false;                      // the branch ends inside the bracket (ended_where_advance_failed)
 };
 
-bool BranchSearch::ended_between_probes() {
+bool BranchSearch::ended_where_advance_failed() {
   if (!(reached_ > theta_lo_) || indefinite_(*u_, reached_)) return false;
   theta_lo_ = reached_;
   u_lo_.update(1.0, *u_, 0.0);
-  theta_hi_ = failed_at_;
-  u_hi_.update(1.0, *u_, 0.0);
-  hi_probe_ = est_.thetas.size() - 1;
-  ended_ = true;
+  theta_hi_ = std::min(theta_hi_, failed_at_);
+  ended_ = true;  // no indefinite state below theta_hi_ is known: no critical mode
   return true;
 }
 
@@ -212,7 +210,7 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
   for (;;) {
     theta_hi_ = std::min(theta_hi_, search.theta_max);
     if (!advance(theta_lo_, theta_hi_)) {
-      if (ended_between_probes()) return true;
+      if (ended_where_advance_failed()) return true;
       est_.reason = "the unfolded branch did not converge beyond theta = " + growth(theta_lo_);
       return false;
     }
@@ -238,7 +236,8 @@ void BranchSearch::bisect(const BifurcationSearch& search, double width) {
   while (theta_hi_ - theta_lo_ > width) {
     const double theta_m = 0.5 * (theta_lo_ + theta_hi_);
     u_->update(1.0, u_lo_, 0.0);
-    if (!advance(theta_lo_, theta_m)) {  // the bracket reached stands
+    if (!advance(theta_lo_, theta_m)) {  // narrowed to where the branch ends, else the bracket reached stands
+      if (ended_where_advance_failed()) continue;
       lost_ = " (bisection stopped: the unfolded branch did not converge at theta = " + growth(theta_m) + ")";
       return;
     }
