@@ -1,8 +1,8 @@
 # Quickstart: an inhomogeneous two-layer slab (T0 = 0.25 cm, A = 0.08 cm = 0.32 T0) grown
 # through the whole schedule to theta = 2.5: about seven folds, deepest where the cortex is
 # thinnest. Small enough for a laptop: about 2^9 biquadratic cells (the default mesh.order 2,
-# the node lattice of 2^11 bilinear ones); 151 steps, no cut, 387 Newton iterations, 7.6 s
-# (docs/install.md, run 19; the bilinear mesh before: 155 steps, 3 cuts, 9.3 s on one core
+# the node lattice of 2^11 bilinear ones); 151 steps, no cut, 386 Newton iterations, 7.6 to
+# 12.3 s (docs/install.md, runs 19 and 20; the bilinear mesh before: 155 steps, 3 cuts, 9.3 s on one core
 # of a shared 2-core machine (docs/install.md, run 18)). The study's growth-history case
 # (T0 = 0.45, A = 0.315) is configs/paper/growth_history.yaml (at level 11: docs/stability.md).
 # Every key not written here takes its default; see configs/README.md.
