@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """What a sweep costs, point by point, from runs like its own (docs/study.md, The phase map).
 
-  tools/study/map_cost.py SWEEP.yaml --measured RESULT.h5 [RESULT.h5 ...] [--exponent B] [--gyrify PATH]
+  tools/study/map_cost.py SWEEP.yaml --measured RESULT.h5 [RESULT.h5 ...] [--exponent B] [--time cpu] [--gyrify PATH]
 
 Fits wall = a cells^b (one rank) to the measured result files (each: its mesh's cell count and
 its total wall time; they should be runs like the sweep's: the same stop and observables; with
@@ -30,14 +30,17 @@ from .._require import add_gyrify_option, require  # noqa: E402
 np, yaml, _ = require("numpy", "yaml", "h5py")
 
 
-def measured(paths):
+def measured(paths, kind="wall"):
+    """(cells, seconds) of the converged runs: the wall time, or with kind "cpu" the CPU time of
+    all ranks (the core-seconds, which a shared machine disturbs less)."""
     cells, wall = [], []
     for p in paths:
         with gr.Result(p) as r:
             if gr.run_status(r.status) != gr.status.converged:
                 continue
             cells.append(int(r.file[gr.dataset.mesh_cells].shape[0]))
-            wall.append(r.timings()["total"])
+            cpu = float(r.attr(gr.attribute.cpu_seconds, "nan")) * int(r.attr(gr.attribute.ranks, 1))
+            wall.append(cpu if kind == "cpu" else r.timings()["total"])
     return np.array(cells, float), np.array(wall, float)
 
 
@@ -79,9 +82,11 @@ def main():
     ap.add_argument("sweep")
     ap.add_argument("--measured", nargs="+", required=True)
     ap.add_argument("--exponent", type=float, help="b of wall = a cells^b, given instead of fitted")
+    ap.add_argument("--time", choices=("wall", "cpu"), default="wall",
+                    help="fit the runs' wall time (default) or their CPU time of all ranks")
     add_gyrify_option(ap)
     args = ap.parse_args()
-    cells, wall = measured(args.measured)
+    cells, wall = measured(args.measured, args.time)
     if len(cells) < 2:
         sys.exit("tools/study/map_cost.py: need at least two converged measured runs")
     if args.exponent is None:
@@ -89,7 +94,7 @@ def main():
     else:
         b, log_a = args.exponent, float(np.mean(np.log(wall) - args.exponent * np.log(cells)))
     print(f"fit over {len(cells)} runs ({int(cells.min())} to {int(cells.max())} cells): "
-          f"wall = {math.exp(log_a):.3g} s x cells^{b:.3f} on one rank")
+          f"{args.time} = {math.exp(log_a):.3g} s x cells^{b:.3f} on one rank")
     spec, rows = points(args)
     sizes = {}
     total, largest = 0.0, (0.0, None, 0, 0.0)
@@ -101,6 +106,7 @@ def main():
         n, peak = sizes[key]
         seconds = math.exp(log_a) * n ** b
         beyond += n > cells.max()
+        print(f"  {params}: {n} cells, {seconds:.0f} s{' (extrapolated)' if n > cells.max() else ''}")
         total += seconds
         if seconds > largest[0]:
             largest = (seconds, params, n, peak)
