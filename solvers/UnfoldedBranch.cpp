@@ -170,9 +170,10 @@ class BranchSearch {
     failed_at_ = r.last_theta + 2.0 * r.next_increment;  // the last trial (its increment was halved once more)
     return r.converged;
   }
-  // The last advance from theta_lo_ failed past where it reached: that state is the bracket's new
-  // lower end if K is positive definite there, and the growth it failed at the upper end (the loss
-  // of stability is then the branch's limit point, K singular, between them); false if not.
+  // The last advance from theta_lo_ failed past where it reached (theta_lo_ < reached_): that state
+  // is the bracket's new lower end if K is positive definite there, and the growth it failed at the
+  // upper end (the loss of stability is then the branch's limit point, K singular, between them);
+  // if K is indefinite there, it is the bracket's upper end. False if the advance reached nothing.
   bool ended_where_advance_failed();
 
   Scene branch_;
@@ -190,7 +191,13 @@ class BranchSearch {
 };
 
 bool BranchSearch::ended_where_advance_failed() {
-  if (!(reached_ > theta_lo_) || indefinite_(*u_, reached_)) return false;
+  if (!(reached_ > theta_lo_)) return false;
+  if (indefinite_(*u_, reached_)) {  // the branch turned indefinite before it was lost: an ordinary bracket
+    theta_hi_ = reached_;
+    u_hi_.update(1.0, *u_, 0.0);
+    hi_probe_ = est_.thetas.size() - 1;
+    return true;
+  }
   theta_lo_ = reached_;
   u_lo_.update(1.0, *u_, 0.0);
   theta_hi_ = std::min(theta_hi_, failed_at_);
