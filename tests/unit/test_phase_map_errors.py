@@ -57,6 +57,10 @@ def test_observed_order():
         check(abs(pm.observed_order(runs, "theta_c") - p) < 1e-6, f"order {p} recovered")
     runs = [run(2, 1.30, 0), run(3, 1.31, 0), run(4, 1.305, 0)]
     check(math.isnan(pm.observed_order(runs, "theta_c")), "not monotone: NaN")
+    # Differences within the brackets say nothing of the mesh.
+    v = family(1.3, 0.001, 2.0, (2, 3, 4))
+    runs = [run(k, v[k], 0, w_c=1e-4) for k in (2, 3, 4)]
+    check(math.isnan(pm.observed_order(runs, "theta_c")), "differences of the brackets' size: NaN")
 
 
 def test_estimate_bounds_every_seed():

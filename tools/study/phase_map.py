@@ -122,10 +122,19 @@ def converged_interval(coarse, fine, name, order):
     return fine[name] - w_f + min(0.0, c - d), fine[name] + w_f + max(0.0, c + d)
 
 
+# An order is read only from differences this many times the brackets they could come from.
+BRACKETS_APART = 3.0
+
+
 def observed_order(runs, name):
-    """The order p of v(k) = v + C k^-p through three runs of k = 2, 3, 4 (NaN if not monotone)."""
+    """The order p of v(k) = v + C k^-p through three runs of k = 2, 3, 4; NaN if they are not
+    monotone, or if a difference is within BRACKETS_APART times the two values' brackets (the
+    brackets, not the mesh, would set the order)."""
     (h1, v1), (h2, v2), (h3, v3) = [(1.0 / r["k"], r[name]) for r in runs]
+    w = [half_width(r, name) for r in runs]
     if not ((v1 - v2) * (v2 - v3) > 0.0):
+        return NAN
+    if min(abs(v1 - v2) / (w[0] + w[1] + 1e-300), abs(v2 - v3) / (w[1] + w[2] + 1e-300)) < BRACKETS_APART:
         return NAN
     target = (v1 - v2) / (v2 - v3)
     ratio = lambda p: (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)  # noqa: E731 (grows with p)
@@ -280,8 +289,10 @@ def write_report(path, runs, order_rows, p_min, rows):
               "| T0 | A/T0 | order of theta_c | order of theta_bifurcation |", "|---|---|---|---|"]
     lines += [f"| {T0:.2f} | {a:g} | {oc:.2f} | {ob:.2f} |" for T0, a, oc, ob in order_rows]
     spread = max(r["theta_c_spread"] for r in rows)
+    seeded = sum(1 for r in rows if r["seeds"] >= 3)
     lines += ["", f"Largest theta_c error {max(r['theta_c_error'] for r in rows):.4f}, largest theta_bifurcation error "
-              f"{max(r['theta_bifurcation_error'] for r in rows):.4f}, largest spread over the seeds {spread:.2e}.", ""]
+              f"{max(r['theta_bifurcation_error'] for r in rows):.4f}; {seeded} of the {len(rows)} points have all "
+              f"three seeds (their largest spread {spread:.2e}; the others' bars do not yet hold the seeds' spread).", ""]
     lines += cost_lines(runs) + ["", END]
     replace_section(path, BEGIN, END, lines)
 
@@ -322,9 +333,10 @@ def claim_lines(rows):
                      f"at T0 = {lo['T0']:.2f}, {hi['theta_c']:.4f} +- {hi['theta_c_error']:.4f} at T0 = {hi['T0']:.2f} "
                      f"(the threshold is an absolute curvature) | "
                      f"{'reproduced' if abs(hi['theta_c'] - lo['theta_c']) > lo['theta_c_error'] + hi['theta_c_error'] else 'not reproduced'} |")
-    if len(falls) >= 2:
-        thin, thick = min(falls), max(falls)
-        (d1, e1, a1, _), (d2, e2, a2, _) = falls[thin], falls[thick]
+    complete = {T0: f for T0, f in falls.items() if f[2] == 0.9}  # the falls compared over the same range of A
+    if len(complete) >= 2:
+        thin, thick = min(complete), max(complete)
+        (d1, e1, a1, _), (d2, e2, a2, _) = complete[thin], complete[thick]
         lines.append(f"| thin and thick cortices differ (the fall with A) | {d1:.4f} +- {e1:.4f} at T0 = {thin:.2f} "
                      f"(to A/T0 = {a1:g}), {d2:.4f} +- {e2:.4f} at T0 = {thick:.2f} (to {a2:g}) | "
                      f"{'reproduced' if abs(d1 - d2) > e1 + e2 else 'not reproduced'} |")
