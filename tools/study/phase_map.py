@@ -43,6 +43,7 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
     __package__ = os.path.basename(_folder) + ".study"
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import checkout, pyplot, require  # noqa: E402
+from . import element_order  # noqa: E402
 
 np, yaml, _ = require("numpy", "yaml", "h5py")
 
@@ -130,21 +131,11 @@ def observed_order(runs, name):
     """The order p of v(k) = v + C k^-p through three runs of k = 2, 3, 4; NaN if they are not
     monotone, or if a difference is within BRACKETS_APART times the two values' brackets (the
     brackets, not the mesh, would set the order)."""
-    (h1, v1), (h2, v2), (h3, v3) = [(1.0 / r["k"], r[name]) for r in runs]
+    v = [r[name] for r in runs]
     w = [half_width(r, name) for r in runs]
-    if not ((v1 - v2) * (v2 - v3) > 0.0):
+    if min(abs(v[0] - v[1]) / (w[0] + w[1] + 1e-300), abs(v[1] - v[2]) / (w[1] + w[2] + 1e-300)) < BRACKETS_APART:
         return NAN
-    if min(abs(v1 - v2) / (w[0] + w[1] + 1e-300), abs(v2 - v3) / (w[1] + w[2] + 1e-300)) < BRACKETS_APART:
-        return NAN
-    target = (v1 - v2) / (v2 - v3)
-    ratio = lambda p: (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)  # noqa: E731 (grows with p)
-    lo, hi = 0.25, 12.0
-    if not (ratio(lo) <= target <= ratio(hi)):
-        return NAN
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if ratio(mid) < target else (lo, mid)
-    return 0.5 * (lo + hi)
+    return element_order.richardson(runs, name)[2]  # NaN unless monotone with an order in [0.25, 8]
 
 
 def group_points(runs):
