@@ -152,6 +152,10 @@ set_tests_properties(phase_map_pipeline PROPERTIES LABELS integration PROCESSORS
 add_test(NAME phase_map_errors COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_phase_map_errors.py)
 set_tests_properties(phase_map_errors PROPERTIES LABELS unit TIMEOUT 60)
 
+# The map's continuation: the runs its ledger lacks, and the narrowed sweep that runs exactly those.
+add_test(NAME map_continue COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_map_continue.py $<TARGET_FILE:gyrify>)
+set_tests_properties(map_continue PROPERTIES LABELS unit TIMEOUT 60)
+
 # The result as ParaView's default XDMF reader draws it (python3-paraview, tools/install-deps.sh).
 find_program(GYRIFY_PVPYTHON pvpython)
 if(GYRIFY_PVPYTHON)

@@ -190,14 +190,6 @@ def only_point(text):
     return point
 
 
-def axis_values(axis):
-    if "values" in axis:
-        return [float(v) for v in axis["values"]]
-    r = axis["range"]
-    n = int(round((r["to"] - r["from"]) / r["step"])) + 1
-    return [r["from"] + i * r["step"] for i in range(n)]
-
-
 def map_sweeps(args):
     """The map's sweep files; with --only, copies in args.out of those that hold the point,
     narrowed to it (the same scene, settings, seeds and meshes)."""
@@ -213,7 +205,7 @@ def map_sweeps(args):
         for axis in spec["axes"]:
             if axis["key"] in args.only:
                 want = args.only[axis["key"]]
-                if not any(abs(v - want) < 1e-9 for v in axis_values(axis)):
+                if not any(abs(v - want) < 1e-9 for v in phase_map.axis_values(axis)):
                     break
                 axis.pop("range", None)
                 axis["values"] = [want]

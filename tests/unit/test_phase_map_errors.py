@@ -83,12 +83,7 @@ def test_committed_map_is_its_runs():
     if not os.path.exists(path):
         check(False, f"{path} missing")
         return
-    with open(path) as f:
-        runs = []
-        for r in csv.DictReader(f):
-            row = {k: (float(v) if k != "status" else v) for k, v in r.items()}
-            row["seed"], row["k"] = int(row["seed"]), int(row["k"])
-            runs.append(row)
+    runs = pm.read_ledger(path)
     p_min = pm.map_orders(os.path.join(data, "phase_map_orders.csv"))
     points = pm.group_points(runs)
     stored = pm.stored_map(os.path.join(data, "phase_map.csv"))

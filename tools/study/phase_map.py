@@ -3,14 +3,20 @@
 
   tools/study/phase_map.py [--runs DIR] [--data DIR] [--figures DIR]
 
-DIR of --runs (default: the working folder) holds the folders that `gyrify sweep run` fills for
-configs/sweeps/phase_map_paper.yaml (seed 1 on k = 2 and 3 square cells across the thinnest cortex,
-with theta_bifurcation), phase_map_paper_seeds.yaml (seeds 2 and 3 on k = 2) and
-phase_map_paper_order.yaml (seed 1 on k = 4 at twelve points). Points not yet run are left out, so
-the tool can follow a map that is still being computed. Writes into --data (default docs/data):
+DIR of --runs (default: the working folder) holds, in DIR/sweeps, the folders that `gyrify sweep
+run` fills for configs/sweeps/phase_map_paper.yaml (seed 1 on k = 2 and 3 square cells across the
+thinnest cortex, with theta_bifurcation), phase_map_paper_seeds.yaml (seeds 2 and 3 on k = 2) and
+phase_map_paper_order.yaml (seed 1 on k = 4 at twelve points), or for copies of them narrowed to
+some of their points (every folder there with a manifest.yaml is read). The map is computed over
+several sittings, on machines that need not keep their files: the runs of earlier sittings are
+the ledger --data/phase_map_runs.csv, which is read first and to which the runs found are added
+(a run found replaces the ledger's of the same point, seed and mesh). Points not yet run are left
+out, so the tool can follow a map that is still being computed. Writes into --data (default
+docs/data):
   phase_map.csv         one row per (T0, A/T0): theta_c, theta_c_error, theta_c_spread,
                         theta_bifurcation, theta_bifurcation_error, cells, core_seconds
-  phase_map_runs.csv    every run: its mesh, theta_c and theta_bifurcation with their brackets, its cost
+  phase_map_runs.csv    the ledger: every run, its mesh, theta_c and theta_bifurcation with their
+                        brackets (9 digits), its cost
   phase_map_orders.csv  the observed orders of convergence where three meshes exist
 into --figures (default docs/img) phase_map_theta_c.png (the map and the cuts at fixed T0 with
 their error bars), and the tables, orders and cost into the map:begin / map:end section of --report
@@ -33,6 +39,7 @@ theta_c_error = discretisation error + spread / 2 + the largest k = 2 bracket of
 """
 import argparse
 import csv
+import glob
 import math
 import os
 import sys
@@ -87,6 +94,36 @@ def read_run(path):
                     core_seconds=core, stable_branch_seconds=stable * share,
                     onset_seconds=(wall_total - bif - stable) * share, bifurcation_seconds=bif * share,
                     status=r.status)
+
+
+def axis_values(axis):
+    """The values of a sweep axis ({key, values} or {key, range: {from, to, step}})."""
+    if "values" in axis:
+        return [float(v) for v in axis["values"]]
+    r = axis["range"]
+    n = int(round((r["to"] - r["from"]) / r["step"])) + 1
+    return [round(r["from"] + i * r["step"], 9) for i in range(n)]
+
+
+def read_ledger(path):
+    """[run dict] of a phase_map_runs.csv (the runs of earlier sittings); [] without the file."""
+    if not os.path.exists(path):
+        return []
+    whole = ("seed", "k", "cells", "unknowns", "steps", "newton")
+    with open(path) as f:
+        return [{k: (v if k == "status" else int(v) if k in whole else float(v)) for k, v in r.items()}
+                for r in csv.DictReader(f)]
+
+
+def run_key(run):
+    return point_key(run["T0"], run["A_over_T0"]) + (run["seed"], run["k"])
+
+
+def merged(found, ledger):
+    """The runs found, and those of the ledger that were not run again (sorted by point, seed, mesh)."""
+    runs = {run_key(r): r for r in ledger}
+    runs.update({run_key(r): r for r in found})
+    return [runs[key] for key in sorted(runs)]
 
 
 def sweep_runs(folder):
@@ -203,12 +240,14 @@ def stored_map(path):
     return {point_key(r["T0"], r["A_over_T0"]): r for r in rows}
 
 
-def collect(folder, p_min=None):
-    """(runs, order rows, p_min, map rows) of the sweeps in folder/sweeps; p_min, if not given, from
-    the points there that have three meshes."""
-    runs = []
-    for name in SWEEPS:
-        runs += sweep_runs(os.path.join(folder, "sweeps", name))
+def collect(folder, p_min=None, ledger=()):
+    """(runs, order rows, p_min, map rows) of the sweeps in folder/sweeps (every folder there with a
+    manifest) and of the ledger's runs not found there; p_min, if not given, from the points that
+    have three meshes."""
+    found = []
+    for manifest in sorted(glob.glob(os.path.join(folder, "sweeps", "*", "manifest.yaml"))):
+        found += sweep_runs(os.path.dirname(manifest))
+    runs = merged(found, ledger)
     points = group_points(runs)
     order_rows = orders(points)
     p_min = p_min or lowest_orders(order_rows)
@@ -216,14 +255,14 @@ def collect(folder, p_min=None):
     return runs, order_rows, p_min, rows
 
 
-def write_csv(path, columns, rows):
+def write_csv(path, columns, rows, digits=6):
     tmp = path + ".partial"
     with open(tmp, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(columns)
         for row in rows:
             values = [row[c] for c in columns] if isinstance(row, dict) else list(row)
-            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in values])
+            w.writerow([f"{v:.{digits}g}" if isinstance(v, float) else v for v in values])
     os.replace(tmp, path)
 
 
@@ -383,11 +422,12 @@ def main(argv=None):
     ap.add_argument("--claims", default=os.path.join(checkout(), "docs", "study.md"),
                     help="the markdown file whose claims:begin / claims:end section is rewritten")
     args = ap.parse_args(argv)
-    runs, order_rows, p_min, rows = collect(args.runs)
+    ledger_path = os.path.join(args.data, "phase_map_runs.csv")
+    runs, order_rows, p_min, rows = collect(args.runs, ledger=read_ledger(ledger_path))
     if not rows:
         sys.exit(f"tools/study/phase_map.py: no point of {args.runs}/sweeps has two meshes yet")
     write_csv(os.path.join(args.data, "phase_map.csv"), MAP_COLUMNS, rows)
-    write_csv(os.path.join(args.data, "phase_map_runs.csv"), RUN_COLUMNS, runs)
+    write_csv(ledger_path, RUN_COLUMNS, runs, digits=9)
     write_csv(os.path.join(args.data, "phase_map_orders.csv"), ORDER_COLUMNS, order_rows)
     print(f"{len(rows)} points; p_min: theta_c {p_min['theta_c']:.2f}, theta_bifurcation "
           f"{p_min['theta_bifurcation']:.2f}; largest errors: theta_c "

@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""tools/study/map_continue.py: the map's points, those its ledger lacks, and the narrowed copy of a
+sweep that runs exactly those (read back by `gyrify sweep expand --dry-run`).
+
+  test_map_continue.py GYRIFY
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, ROOT)
+from tools.study import map_continue as mc  # noqa: E402
+from tools.study import phase_map as pm  # noqa: E402
+
+FAILURES = []
+
+
+def check(condition, what):
+    if not condition:
+        FAILURES.append(what)
+        print("FAIL:", what)
+
+
+def test_the_map_has_its_runs():
+    counts = {name: len(mc.points(mc.sweep_file(name))) for name in pm.SWEEPS}
+    # 9 T0 x 10 A/T0 x (seed 1: k = 2, 3 | seeds 2, 3: k = 2) and 3 T0 x 4 A/T0 at k = 4
+    check(counts == {"phase_map_paper": 180, "phase_map_paper_seeds": 180, "phase_map_paper_order": 12},
+          f"runs per sweep {counts}")
+
+
+def test_missing_points(gyrify):
+    spec = mc.sweep_file("phase_map_paper")
+    row = [p for p in mc.points(spec) if abs(p["geometry.thickness.base"] - 0.25) < 1e-9]
+    check(len(row) == 20, f"row T0 = 0.25 has {len(row)} runs, 20 expected")
+    done = {mc.ledger_key(p) for p in row[3:]}  # a ledger holding all of the row but its first three runs
+    left = mc.missing(spec, 0.25, done)
+    check(left == row[:3], f"missing {left}, expected {row[:3]}")
+    with tempfile.TemporaryDirectory() as folder:
+        path = mc.narrowed("phase_map_paper", spec, left, 0.25, folder)
+        out = subprocess.run([gyrify, "sweep", "expand", path, "--dry-run"], cwd=folder, capture_output=True,
+                             text=True)
+        check(out.returncode == 0, f"gyrify sweep expand: {out.returncode} {out.stderr}")
+        listed = re.findall(r"^\s+\d+\s+[0-9a-f]{16}\s+(.*)$", out.stdout, re.M)
+        expected = [", ".join(f"{k}={v:g}" for k, v in p.items()) for p in left]
+        got = [", ".join(f"{k}={float(v):g}" for k, v in (kv.split("=") for kv in line.split(", "))) for line in listed]
+        check(sorted(got) == sorted(expected), f"the narrowed sweep runs {got}, expected {expected}")
+
+
+if __name__ == "__main__":
+    test_the_map_has_its_runs()
+    test_missing_points(os.path.abspath(sys.argv[1]))
+    print(f"{len(FAILURES)} failures")
+    sys.exit(1 if FAILURES else 0)

@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Continue the study's phase map: run the points its ledger lacks, row by row (docs/phase_map.md).
+
+  tools/study/map_continue.py [--output DIR] [--T0 V ...] [-j N] [--dry-run] [--gyrify PATH]
+
+The map (configs/sweeps/phase_map_paper*.yaml, 90 points, a few hundred runs) takes more core-hours
+than one sitting, and a machine need not keep its files from one sitting to the next. What has been
+run is the ledger docs/data/phase_map_runs.csv (tools/study/phase_map.py). For each row of the map
+(T0 from the thickest, the cheapest, down; with --T0 only those rows) and each of the three sweep
+files, this writes a copy narrowed to the points the ledger lacks (`combine: zip` over those points:
+the same scene, settings, seeds and meshes) into DIR/narrowed (default build/phase_map), runs it
+there with `gyrify sweep run -j N` (which resumes a copy interrupted in the same DIR), and after
+each row reduces DIR's runs and the ledger with tools/study/phase_map.py, so the ledger, the map and
+its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
+would make and runs nothing. Exit status: 0; 1 when gyrify or the reduction fails.
+"""
+import argparse
+import itertools
+import os
+import subprocess
+import sys
+
+if not __package__:  # run as a file: import tools/ as the package it is (tools/README.md)
+    _folder = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    sys.path.insert(0, os.path.dirname(_folder))
+    __package__ = os.path.basename(_folder) + ".study"
+from .. import gyrify_result as gr  # noqa: E402
+from .._require import add_gyrify_option, checkout, require  # noqa: E402
+from . import phase_map  # noqa: E402
+
+yaml = require("yaml")
+
+SWEEPS = os.path.join(checkout(), "configs", "sweeps")
+LEDGER = os.path.join(checkout(), "docs", "data", "phase_map_runs.csv")
+KEYS = {"geometry.thickness.base": "T0", "A_over_T0": "A_over_T0", "effects.noise.seed": "seed",
+        "mesh.cells_across": "k"}
+WHOLE = ("effects.noise.seed", "mesh.cells_across")
+
+
+def sweep_file(name):
+    """The sweep's spec, its scene made absolute (the narrowed copies live elsewhere)."""
+    with open(os.path.join(SWEEPS, name + ".yaml")) as f:
+        spec = yaml.safe_load(f)
+    spec["scene"] = os.path.normpath(os.path.join(SWEEPS, spec["scene"]))
+    return spec
+
+
+def points(spec):
+    """[{axis key: value}] of a product sweep over the map's four axes."""
+    axes = [(a["key"], [int(v) if a["key"] in WHOLE else v for v in phase_map.axis_values(a)]) for a in spec["axes"]]
+    if spec.get("combine", "product") != "product" or sorted(k for k, _ in axes) != sorted(KEYS):
+        sys.exit("tools/study/map_continue.py: the map's sweeps are products over " + ", ".join(KEYS))
+    return [dict(zip((k for k, _ in axes), values)) for values in itertools.product(*(v for _, v in axes))]
+
+
+def ledger_key(point):
+    return phase_map.run_key({KEYS[k]: v for k, v in point.items()})
+
+
+def narrowed(name, spec, missing, T0, folder):
+    """Writes the copy of sweep `name` holding the missing points of row T0; its path."""
+    copy = dict(spec, combine="zip", output=f"sweeps/{name}_T0_{T0:.2f}")
+    copy["axes"] = [{"key": key, "values": [p[key] for p in missing]} for key in KEYS]
+    os.makedirs(os.path.join(folder, "narrowed"), exist_ok=True)
+    path = os.path.join(folder, "narrowed", f"{name}_T0_{T0:.2f}.yaml")
+    with open(path + ".partial", "w") as f:
+        yaml.safe_dump(copy, f, sort_keys=False)
+    os.replace(path + ".partial", path)
+    return path
+
+
+def missing(spec, T0, done):
+    """The points of row T0 of a sweep whose run keys (phase_map.run_key) are not in `done`."""
+    return [p for p in points(spec) if abs(p["geometry.thickness.base"] - T0) < 1e-9 and ledger_key(p) not in done]
+
+
+def run_row(T0, specs, done, args):
+    """Runs row T0's missing points of every sweep; the number of runs it asked for."""
+    asked = 0
+    for name, spec in specs.items():
+        missing_points = missing(spec, T0, done)
+        if not missing_points:
+            continue
+        asked += len(missing_points)
+        print(f"T0 = {T0:g}: {name}: {len(missing_points)} runs", flush=True)
+        if args.dry_run:
+            continue
+        cmd = [args.gyrify, "sweep", "run", narrowed(name, spec, missing_points, T0, args.output), "-j", str(args.j),
+               "--quiet"]
+        code = subprocess.call(cmd, cwd=args.output)
+        if code not in (0, gr.exit_code.failed):
+            sys.exit(f"tools/study/map_continue.py: {' '.join(cmd)} exited with {code}")
+    return asked
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--output", default=os.path.join(checkout(), "build", "phase_map"), metavar="DIR")
+    ap.add_argument("--T0", type=float, action="append", help="only this row (repeatable)")
+    ap.add_argument("-j", type=int, default=2, help="runs at once (one rank each; default 2)")
+    ap.add_argument("--dry-run", action="store_true")
+    add_gyrify_option(ap)
+    args = ap.parse_args(argv)
+    os.makedirs(args.output, exist_ok=True)
+    specs = {name: sweep_file(name) for name in phase_map.SWEEPS}
+    rows = next(phase_map.axis_values(a) for a in specs[phase_map.SWEEPS[0]]["axes"]
+                if a["key"] == "geometry.thickness.base")
+    for T0 in rows if not args.T0 else [v for v in rows if any(abs(v - t) < 1e-9 for t in args.T0)]:
+        done = {phase_map.run_key(r) for r in phase_map.read_ledger(LEDGER)}
+        if run_row(T0, specs, done, args) and not args.dry_run:
+            reduce = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "phase_map.py"),
+                      "--runs", args.output]
+            if subprocess.call(reduce) != 0:
+                sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
