@@ -9,13 +9,16 @@ run is the ledger docs/data/phase_map_runs.csv (tools/study/phase_map.py). For e
 (T0 from the thickest, the cheapest, down; with --T0 only those rows) and each of the three sweep
 files, this writes a copy narrowed to the points the ledger lacks (`combine: zip` over those points:
 the same scene, settings, seeds and meshes) into DIR/narrowed (default build/phase_map), runs it
-there with `gyrify sweep run -j N` (which resumes a copy interrupted in the same DIR), and after
+there with `gyrify sweep run -j N` (first printing the row's predicted core-hours: core-seconds =
+a cells^b fitted to the ledger's runs of the same kind, with and without theta_bifurcation's
+search, each point's mesh from `gyrify check`) (which resumes a copy interrupted in the same DIR), and after
 each row reduces DIR's runs and the ledger with tools/study/phase_map.py, so the ledger, the map and
 its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
-would make and runs nothing. Exit status: 0; 1 when gyrify or the reduction fails.
+would make, each with its mesh and predicted core-seconds, and runs nothing. Exit status: 0; 1 when gyrify or the reduction fails.
 """
 import argparse
 import itertools
+import math
 import os
 import subprocess
 import sys
@@ -26,7 +29,7 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
     __package__ = os.path.basename(_folder) + ".study"
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, checkout, require  # noqa: E402
-from . import phase_map  # noqa: E402
+from . import map_cost, phase_map  # noqa: E402
 
 yaml = require("yaml")
 
@@ -74,7 +77,33 @@ def missing(spec, T0, done):
     return [p for p in points(spec) if abs(p["geometry.thickness.base"] - T0) < 1e-9 and ledger_key(p) not in done]
 
 
-def run_row(T0, specs, done, args):
+def with_search(spec):
+    return "bifurcation" in spec["set"].get("observables.compute", [])
+
+
+def cost_model(ledger):
+    """{with theta_bifurcation's search?: (a, b)} of core-seconds = a cells^b over the ledger's
+    converged runs of each kind (those with a search cost about twice as much)."""
+    model = {}
+    for search in (True, False):
+        runs = [r for r in ledger if (r["bifurcation_seconds"] > 0) == search and r["status"] == "converged"]
+        if len(runs) >= 2:
+            model[search] = map_cost.fit([r["cells"] for r in runs], [r["core_seconds"] for r in runs])
+    return model
+
+
+def predicted(spec, missing_points, model, args):
+    """[(point, cells, predicted core-seconds or NaN)] from each point's mesh (gyrify check)."""
+    a, b = model.get(with_search(spec), (math.nan, 1.0))
+    out = []
+    for p in missing_points:
+        sets = [f"{k}={v}" for k, v in spec["set"].items()] + [f"{k}={v}" for k, v in p.items()]
+        cells, _ = map_cost.mesh_of(args.gyrify, spec["scene"], sets)
+        out.append((p, cells, a * cells ** b))
+    return out
+
+
+def run_row(T0, specs, done, model, args):
     """Runs row T0's missing points of every sweep; the number of runs it asked for."""
     asked = 0
     for name, spec in specs.items():
@@ -82,7 +111,14 @@ def run_row(T0, specs, done, args):
         if not missing_points:
             continue
         asked += len(missing_points)
-        print(f"T0 = {T0:g}: {name}: {len(missing_points)} runs", flush=True)
+        costs = predicted(spec, missing_points, model, args)
+        total = sum(c for _, _, c in costs) / 3600
+        print(f"T0 = {T0:g}: {name}: {len(missing_points)} runs, "
+              + (f"predicted {total:.2f} core-hours" if math.isfinite(total) else
+                 "not predicted (the ledger has no run of this kind yet)"), flush=True)
+        for p, cells, seconds in costs if args.dry_run else []:
+            print(f"  A/T0 = {p['A_over_T0']:g}, seed {p['effects.noise.seed']}, k = {p['mesh.cells_across']}: "
+                  f"{cells} cells, {seconds:.0f} core-seconds")
         if args.dry_run:
             continue
         cmd = [args.gyrify, "sweep", "run", narrowed(name, spec, missing_points, T0, args.output), "-j", str(args.j),
@@ -106,8 +142,9 @@ def main(argv=None):
     rows = next(phase_map.axis_values(a) for a in specs[phase_map.SWEEPS[0]]["axes"]
                 if a["key"] == "geometry.thickness.base")
     for T0 in rows if not args.T0 else [v for v in rows if any(abs(v - t) < 1e-9 for t in args.T0)]:
-        done = {phase_map.run_key(r) for r in phase_map.read_ledger(LEDGER)}
-        if run_row(T0, specs, done, args) and not args.dry_run:
+        ledger = phase_map.read_ledger(LEDGER)
+        done = {phase_map.run_key(r) for r in ledger}
+        if run_row(T0, specs, done, cost_model(ledger), args) and not args.dry_run:
             reduce = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "phase_map.py"),
                       "--runs", args.output]
             if subprocess.call(reduce) != 0:

@@ -60,11 +60,10 @@ def points(args):
     return spec, rows
 
 
-def mesh_of(args, spec, sets):
-    """(cells, estimated peak bytes) of a point's mesh from gyrify check."""
-    scene = os.path.join(os.path.dirname(os.path.abspath(args.sweep)), spec["scene"])
+def mesh_of(gyrify, scene, sets):
+    """(cells, estimated peak bytes) of a point's mesh (scene with the --set list `sets`) from gyrify check."""
     t0 = next(float(s.split("=")[1]) for s in sets if s.startswith("geometry.thickness.base="))
-    cmd = [args.gyrify, "check", scene]
+    cmd = [gyrify, "check", scene]
     for s in sets:
         if s.startswith("A_over_T0="):  # the sweep's derived axis: the amplitude in cm
             s = f"geometry.thickness.amplitude={float(s.split('=')[1]) * t0:.10g}"
@@ -75,6 +74,16 @@ def mesh_of(args, spec, sets):
     peak = re.search(r"estimated peak: ([0-9.]+) (\w+)", out)
     scale = {"KiB": 2 ** 10, "MiB": 2 ** 20, "GiB": 2 ** 30, "TiB": 2 ** 40}
     return cells, float(peak.group(1)) * scale.get(peak.group(2), 1)
+
+
+def fit(cells, seconds, exponent=None):
+    """(a, b) of seconds = a cells^b, least squares in the logarithms (b given: a alone)."""
+    cells, seconds = np.asarray(cells, float), np.asarray(seconds, float)
+    if exponent is None:
+        b, log_a = np.polyfit(np.log(cells), np.log(seconds), 1)
+    else:
+        b, log_a = exponent, float(np.mean(np.log(seconds) - exponent * np.log(cells)))
+    return math.exp(log_a), b
 
 
 def main():
@@ -89,22 +98,20 @@ def main():
     cells, wall = measured(args.measured, args.time)
     if len(cells) < 2:
         sys.exit("tools/study/map_cost.py: need at least two converged measured runs")
-    if args.exponent is None:
-        b, log_a = np.polyfit(np.log(cells), np.log(wall), 1)
-    else:
-        b, log_a = args.exponent, float(np.mean(np.log(wall) - args.exponent * np.log(cells)))
+    a, b = fit(cells, wall, args.exponent)
     print(f"fit over {len(cells)} runs ({int(cells.min())} to {int(cells.max())} cells): "
-          f"{args.time} = {math.exp(log_a):.3g} s x cells^{b:.3f} on one rank")
+          f"{args.time} = {a:.3g} s x cells^{b:.3f} on one rank")
     spec, rows = points(args)
+    scene = os.path.join(os.path.dirname(os.path.abspath(args.sweep)), spec["scene"])
     sizes = {}
     total, largest = 0.0, (0.0, None, 0, 0.0)
     beyond = 0
     for params, sets in rows:
         key = tuple(s for s in sets if not s.startswith("effects.noise.seed="))
         if key not in sizes:
-            sizes[key] = mesh_of(args, spec, sets)
+            sizes[key] = mesh_of(args.gyrify, scene, sets)
         n, peak = sizes[key]
-        seconds = math.exp(log_a) * n ** b
+        seconds = a * n ** b
         beyond += n > cells.max()
         print(f"  {params}: {n} cells, {seconds:.0f} s{' (extrapolated)' if n > cells.max() else ''}")
         total += seconds
