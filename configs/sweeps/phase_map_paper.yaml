@@ -24,6 +24,7 @@ set:
   observables.onset_bracket: 2.5e-4
   output.fields_every: 0
   output.checkpoint_every: 5
+  solver.linear.method: direct  # the factorisation (and its inertia) also above auto's 500 000 unknowns: T0 = 0.1, A = 0.9 T0, k = 3 has 972 792
 axes:
   - {key: geometry.thickness.base, values: [0.50, 0.45, 0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10]}  # the thinnest (dearest) last
   - {key: A_over_T0, range: {from: 0.0, to: 0.9, step: 0.1}}

@@ -13,6 +13,7 @@ set:
   observables.onset_bracket: 2.5e-4
   output.fields_every: 0
   output.checkpoint_every: 5
+  solver.linear.method: direct  # the factorisation (and its inertia) also above auto's 500 000 unknowns: T0 = 0.1, A = 0.9 T0, k = 3 has 972 792
 axes:
   - {key: geometry.thickness.base, values: [0.5, 0.4, 0.3]}
   - {key: A_over_T0, values: [0.0, 0.3, 0.6, 0.9]}
