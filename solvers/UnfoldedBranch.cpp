@@ -134,6 +134,16 @@ class BranchSearch {
   // Probes every search.probe from search.first_probe until K has a negative eigenvalue; false
   // (the reason set) if the branch is lost or stays positive definite up to search.theta_max.
   bool bracket(const BifurcationSearch& search);
+  // The same from the bracket's lower end on, the first probe at theta_lo + search.probe (after a
+  // bracket that was not confirmed).
+  bool bracket_beyond(const BifurcationSearch& search) { return probe_from(search, theta_lo_ + search.probe); }
+  // Whether the bracket's upper end lies on the branch followed. A trial across a wide interval
+  // (a probe, an early bisection) can converge to an equilibrium of another branch, a saddle whose
+  // negative eigenvalue is not small; so the narrowed bracket is crossed once more from u_lo in one
+  // step: K indefinite there (that state replaces u_hi), or the advance fails (the branch ends
+  // inside the bracket), confirms it; K positive definite means the upper end was on another
+  // branch, and theta_hi becomes the lower end of a search beyond (false).
+  bool confirmed();
   // Halves the bracket down to `width`, each trial solved again from u_lo; stops where the
   // branch is lost (the bracket reached stands, lost_ says where).
   void bisect(const BifurcationSearch& search, double width);
@@ -143,7 +153,7 @@ class BranchSearch {
     est_.high = theta_hi_;
     est_.reason = (ended_ ? "the unfolded branch ends at a limit point (K singular) between theta = "
                           : "the tangent stiffness of the unfolded branch turns indefinite between theta = ") +
-                  growth(theta_lo_) + " and " + growth(theta_hi_) + lost_;
+                  growth(theta_lo_) + " and " + growth(theta_hi_) + lost_ + detours_;
     if (ended_)
       est_.reason += "; no critical mode: no state beyond the limit point";
     else
@@ -170,6 +180,7 @@ class BranchSearch {
     failed_at_ = r.last_theta + 2.0 * r.next_increment;  // the last trial (its increment was halved once more)
     return r.converged;
   }
+  bool probe_from(const BifurcationSearch& search, double first);
   // The last advance from theta_lo_ failed past where it reached (theta_lo_ < reached_): that state
   // is the bracket's new lower end if K is positive definite there, and the growth it failed at the
   // upper end (the loss of stability is then the branch's limit point, K singular, between them);
@@ -186,6 +197,7 @@ class BranchSearch {
   double theta_lo_ = 0.0, theta_hi_ = 0.0;
   std::size_t hi_probe_ = 0;
   std::string lost_;                        // where the bisection lost the branch ("" if it did not)
+  std::string detours_;                     // the upper ends found on other branches (confirmed)
   double reached_ = 0.0, failed_at_ = 0.0;  // the last advance: its last converged growth, the growth it failed at
   bool ended_ = false;                      // the branch ends inside the bracket (ended_where_advance_failed)
 };
@@ -213,7 +225,11 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
   }
   theta_lo_ = start;
   u_lo_.update(1.0, *u_, 0.0);
-  theta_hi_ = search.first_probe > start ? search.first_probe : start + search.probe;
+  return probe_from(search, search.first_probe > start ? search.first_probe : start + search.probe);
+}
+
+bool BranchSearch::probe_from(const BifurcationSearch& search, double first) {
+  theta_hi_ = first;
   for (;;) {
     theta_hi_ = std::min(theta_hi_, search.theta_max);
     if (!advance(theta_lo_, theta_hi_)) {
@@ -232,11 +248,33 @@ bool BranchSearch::bracket(const BifurcationSearch& search) {
     u_lo_.update(1.0, *u_, 0.0);
     if (theta_lo_ >= search.theta_max - 1e-12) {
       est_.reason =
-          "the tangent stiffness stays positive definite on the unfolded branch up to theta = " + growth(theta_lo_);
+          "the tangent stiffness stays positive definite on the unfolded branch up to theta = " + growth(theta_lo_) +
+          detours_;
       return false;
     }
     theta_hi_ = theta_lo_ + search.probe;
   }
+}
+
+bool BranchSearch::confirmed() {
+  if (ended_) return true;
+  const double upper = theta_hi_;
+  u_->update(1.0, u_lo_, 0.0);
+  if (!advance(theta_lo_, upper)) {
+    if (!ended_where_advance_failed()) ended_ = true;  // lost within the bracket: it ends there
+    return true;
+  }
+  if (indefinite_(*u_, upper)) {
+    u_hi_.update(1.0, *u_, 0.0);
+    hi_probe_ = est_.thetas.size() - 1;
+    return true;
+  }
+  detours_ += " (K indefinite at theta = " + growth(upper) +
+              " only on another branch, reached by a wide trial; the branch followed is positive definite there)";
+  theta_lo_ = upper;
+  u_lo_.update(1.0, *u_, 0.0);
+  lost_.clear();
+  return false;
 }
 
 void BranchSearch::bisect(const BifurcationSearch& search, double width) {
@@ -267,10 +305,13 @@ BifurcationEstimate find_bifurcation(const DofMap& dofs, const Scene& scene, con
   BifurcationEstimate est;
   est.theta = std::numeric_limits<double>::quiet_NaN();
   BranchSearch branch(dofs, scene, est);
-  if (branch.bracket(search)) {
+  if (!branch.bracket(search)) return est;
+  for (;;) {
     branch.bisect(search, scene.observables.bifurcation_tolerance);
-    branch.finish(dofs);
+    if (branch.confirmed()) break;
+    if (!branch.bracket_beyond(search)) return est;
   }
+  branch.finish(dofs);
   return est;
 }
 

@@ -13,7 +13,11 @@
 // branch is lost inside the bracket (Newton fails where the tangent is nearly singular, two fold
 // modes of an uneven cortex crossing zero together), the bracket reached stands, wider than the
 // tolerance, and the reason says so: its ends are still states of the branch, positive definite
-// and indefinite. At the
+// and indefinite. The narrowed bracket is then crossed once more from its lower end in one step:
+// a trial across a wide interval can converge to an equilibrium of another branch (a saddle,
+// whose negative eigenvalue is not small), and if the branch followed is positive definite at the
+// upper end, the search goes on beyond it (the reason names each such upper end; an uneven cortex
+// whose fold grows smoothly, without losing stability, has no theta_bifurcation). At the
 // bracket's upper end (the first state known indefinite) the critical mode is computed
 // (solvers/CriticalMode.hpp): the eigenvector whose eigenvalue just crossed zero, normalised
 // (engine/observables/ModeShape.hpp), with the wavelength of its dominant Fourier mode.

@@ -247,3 +247,29 @@ TEST(Onset, TheUnevenCortexSnapsWhereItsUnfoldedBranchEnds) {
   const auto counts = f.array("/bifurcation/negative_eigenvalue_count");
   for (double c : counts) EXPECT_EQ(c, 0.0) << "every state followed is positive definite";
 }
+
+// A wide trial of the search can converge to an equilibrium of another branch. T0 = 0.4,
+// A = 0.2 T0, k = 2: the unfolded branch (noise and contact off, Newton alone, followed in steps of
+// 5e-5 and 5e-4) stays positive definite through the steep growth of its fold near theta = 1.307 up
+// to 1.312, but the bisection's trial from 1.30875 to 1.309375 lands on a saddle (K indefinite, its
+// eigenvalue nearest zero the slab's softest positive mode, 0.00914); bisected against it, the
+// search gave theta_bifurcation = 1.309372 with no critical mode, 5e-3 below theta_c. Crossed once
+// more from the bracket's lower end, the branch is positive definite there, and the search goes on
+// to the branch's real end, the limit point where the perturbed body snaps (theta_c).
+TEST(Onset, ABracketEndOnAnotherBranchIsNotTheBifurcation) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
+  const ProcessResult r =
+      run("run " + scene +
+          " -o detour.h5 --quiet --set geometry.thickness.base=0.4 --set geometry.thickness.amplitude=0.08"
+          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=2"
+          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
+          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "detour.h5").string());
+  const double theta_b = f.numeric_attribute("theta_bifurcation"), theta_c = f.numeric_attribute("theta_c");
+  const std::string reason = f.string_attribute("theta_bifurcation_reason");
+  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", theta_b, theta_c, reason.c_str());
+  EXPECT_NE(reason.find("only on another branch"), std::string::npos) << reason;
+  EXPECT_GT(f.numeric_attribute("theta_bifurcation_low"), 1.312) << "past the growth the branch was followed to";
+  EXPECT_NEAR(theta_c, theta_b, 2e-4);
+}

@@ -49,8 +49,27 @@ def test_missing_points(gyrify):
         check(sorted(got) == sorted(expected), f"the narrowed sweep runs {got}, expected {expected}")
 
 
+def test_seeds_where_they_can_move_theta_c():
+    # Row T0 = 0.25 of seed 1 on k = 2, 3: theta_c's bracket meets theta_bifurcation's from
+    # A/T0 = 0.4 on (the body snaps at the end of its unfolded branch), not below.
+    ledger = []
+    for i in range(10):
+        for k in (2, 3):
+            c = 1.3 - 0.02 * i
+            b = c - (0.0 if i >= 4 else 0.01)
+            ledger.append(dict(T0=0.25, A_over_T0=i / 10, seed=1, k=k, theta_c=c, theta_c_low=c - 1e-4,
+                               theta_c_high=c + 1e-4, theta_bifurcation=b, theta_bifurcation_low=b - 1e-5,
+                               theta_bifurcation_high=b + 1e-5))
+    todo = mc.wanted(mc.sweep_file("phase_map_paper_seeds"), 0.25, ledger)
+    got = sorted((p["A_over_T0"], p["effects.noise.seed"]) for p in todo)
+    expected = [(i / 10, s) for i in range(5) for s in (2, 3)]
+    check(got == expected, f"seeds at {got}, expected {expected}")
+    check(mc.wanted(mc.sweep_file("phase_map_paper"), 0.25, ledger) == [], "the row's seed-1 runs are done")
+
+
 if __name__ == "__main__":
     test_the_map_has_its_runs()
     test_missing_points(os.path.abspath(sys.argv[1]))
+    test_seeds_where_they_can_move_theta_c()
     print(f"{len(FAILURES)} failures")
     sys.exit(1 if FAILURES else 0)

@@ -77,6 +77,26 @@ def test_estimate_bounds_every_seed():
     check(row["theta_bifurcation_error"] < 2e-4, "theta_bifurcation's bar is its own, not the seeds'")
 
 
+def test_unseeded_points():
+    # A point where seed 1 snaps at its limit point (theta_c = theta_bifurcation within the brackets)
+    # and one where the folds grow past a pitchfork first (theta_c well above theta_bifurcation).
+    p_min = {"theta_c": 2.0, "theta_bifurcation": 4.0}
+    snap = [run(k, 1.2 + 0.01 * k ** -3, 1.2 + 0.01 * k ** -3 + 5e-5, w_c=1e-4, w_b=1e-4, a=0.6) for k in (2, 3)]
+    fork = [run(k, 1.37 + 0.04 * k ** -3, 1.33 + 0.01 * k ** -4, w_c=1e-4, w_b=1e-5, a=0.0) for k in (2, 3)]
+    seeded = [run(2, snap[0]["theta_c"] + d, math.nan, seed=s, w_c=1e-4, a=0.3) for s, d in ((2, 3e-6), (3, -4e-6))]
+    points = {"snap": snap, "fork": fork, "seeded": [dict(r, A_over_T0=0.3) for r in snap] + seeded,
+              "fork seeded": fork + [run(2, fork[0]["theta_c"] + 6e-4, math.nan, seed=2, w_c=1e-4, a=0.0)]}
+    bound = pm.limit_point_spread(points)
+    check(abs(bound - 7e-6) < 1e-12, f"the limit-point spread {bound} is the seeded snap's 7e-6, not the fork's")
+    row = pm.estimate(snap, p_min, bound)
+    check(row["theta_c_spread"] == bound, f"an unseeded snap takes the measured bound: {row}")
+    alone = pm.estimate(snap, p_min, 0.0)
+    check(abs(row["theta_c_error"] - alone["theta_c_error"] - 0.5 * bound) < 1e-12, "its bar holds half the bound")
+    row = pm.estimate(fork, p_min, bound)
+    check(math.isnan(row["theta_c_spread"]) and math.isnan(row["theta_c_error"]),
+          f"an unseeded fork has no bar until its seeds are run: {row}")
+
+
 def test_committed_map_is_its_runs():
     data = os.path.join(ROOT, "docs", "data")
     path = os.path.join(data, "phase_map_runs.csv")
@@ -88,8 +108,9 @@ def test_committed_map_is_its_runs():
     points = pm.group_points(runs)
     stored = pm.stored_map(os.path.join(data, "phase_map.csv"))
     check(len(stored) > 0, "docs/data/phase_map.csv has rows")
+    rows = {pm.point_key(r["T0"], r["A_over_T0"]): r for r in pm.estimates(points, p_min)}
     for key, ref in stored.items():
-        row = pm.estimate(points.get(key, []), p_min)
+        row = rows.get(key)
         check(row is not None, f"{key}: its runs are in phase_map_runs.csv")
         if row is None:
             continue
@@ -103,6 +124,7 @@ if __name__ == "__main__":
     test_interval_holds_the_limit()
     test_observed_order()
     test_estimate_bounds_every_seed()
+    test_unseeded_points()
     test_committed_map_is_its_runs()
     print(f"{len(FAILURES)} failures")
     sys.exit(1 if FAILURES else 0)

@@ -14,7 +14,13 @@ a cells^b fitted to the ledger's runs of the same kind, with and without theta_b
 search, each point's mesh from `gyrify check`) (which resumes a copy interrupted in the same DIR), and after
 each row reduces DIR's runs and the ledger with tools/study/phase_map.py, so the ledger, the map and
 its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
-would make, each with its mesh and predicted core-seconds, and runs nothing. Exit status: 0; 1 when gyrify or the reduction fails.
+would make, each with its mesh and predicted core-seconds, and runs nothing.
+
+Seeds 2 and 3 (phase_map_paper_seeds.yaml) are run only where they can move theta_c, decided from
+the row's seed-1 runs once they are in the ledger (so a dry run of a row not yet begun lists none):
+where seed 1 does not snap at the end of its unfolded branch (the folds grow past a bifurcation,
+A/T0 <= 0.1 to 0.5 on the rows measured), and at the first A/T0 of the row where it does, to check
+the bound the other snapping points take (phase_map.seeds_wanted, docs/phase_map.md, The seeds). Exit status: 0; 1 when gyrify or the reduction fails.
 """
 import argparse
 import itertools
@@ -103,30 +109,43 @@ def predicted(spec, missing_points, model, args):
     return out
 
 
-def run_row(T0, specs, done, model, args):
-    """Runs row T0's missing points of every sweep; the number of runs it asked for."""
-    asked = 0
-    for name, spec in specs.items():
-        missing_points = missing(spec, T0, done)
-        if not missing_points:
-            continue
-        asked += len(missing_points)
-        costs = predicted(spec, missing_points, model, args)
-        total = sum(c for _, _, c in costs) / 3600
-        print(f"T0 = {T0:g}: {name}: {len(missing_points)} runs, "
-              + (f"predicted {total:.2f} core-hours" if math.isfinite(total) else
-                 "not predicted (the ledger has no run of this kind yet)"), flush=True)
-        for p, cells, seconds in costs if args.dry_run else []:
-            print(f"  A/T0 = {p['A_over_T0']:g}, seed {p['effects.noise.seed']}, k = {p['mesh.cells_across']}: "
-                  f"{cells} cells, {seconds:.0f} core-seconds")
-        if args.dry_run:
-            continue
-        cmd = [args.gyrify, "sweep", "run", narrowed(name, spec, missing_points, T0, args.output), "-j", str(args.j),
-               "--quiet"]
-        code = subprocess.call(cmd, cwd=args.output)
-        if code not in (0, gr.exit_code.failed):
-            sys.exit(f"tools/study/map_continue.py: {' '.join(cmd)} exited with {code}")
-    return asked
+def wanted(spec, T0, ledger):
+    """The runs of row T0 of a sweep that the map still needs: those the ledger lacks, and of the
+    seeds' sweep (no seed 1) only at the A/T0 where phase_map.seeds_wanted asks for seeds."""
+    todo = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
+    if all(p["effects.noise.seed"] != 1 for p in todo):
+        want = phase_map.seeds_wanted(phase_map.group_points(ledger), T0)
+        todo = [p for p in todo if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
+    return todo
+
+
+def announce(name, T0, costs, dry_run):
+    total = sum(c for _, _, c in costs) / 3600
+    print(f"T0 = {T0:g}: {name}: {len(costs)} runs, "
+          + (f"predicted {total:.2f} core-hours" if math.isfinite(total) else
+             "not predicted (the ledger has no run of this kind yet)"), flush=True)
+    for p, cells, seconds in costs if dry_run else []:
+        print(f"  A/T0 = {p['A_over_T0']:g}, seed {p['effects.noise.seed']}, k = {p['mesh.cells_across']}: "
+              f"{cells} cells, {seconds:.0f} core-seconds")
+
+
+def run_sweep(name, spec, T0, args):
+    """Runs what row T0 of one sweep still needs, then adds it to the ledger (phase_map.py)."""
+    ledger = phase_map.read_ledger(LEDGER)
+    points = wanted(spec, T0, ledger)
+    if not points:
+        return
+    announce(name, T0, predicted(spec, points, cost_model(ledger), args), args.dry_run)
+    if args.dry_run:
+        return
+    cmd = [args.gyrify, "sweep", "run", narrowed(name, spec, points, T0, args.output), "-j", str(args.j), "--quiet"]
+    code = subprocess.call(cmd, cwd=args.output)
+    if code not in (0, gr.exit_code.failed):
+        sys.exit(f"tools/study/map_continue.py: {' '.join(cmd)} exited with {code}")
+    reduce = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "phase_map.py"),
+              "--runs", args.output]
+    if subprocess.call(reduce, stdout=subprocess.DEVNULL) != 0:
+        sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
 
 
 def main(argv=None):
@@ -142,13 +161,8 @@ def main(argv=None):
     rows = next(phase_map.axis_values(a) for a in specs[phase_map.SWEEPS[0]]["axes"]
                 if a["key"] == "geometry.thickness.base")
     for T0 in rows if not args.T0 else [v for v in rows if any(abs(v - t) < 1e-9 for t in args.T0)]:
-        ledger = phase_map.read_ledger(LEDGER)
-        done = {phase_map.run_key(r) for r in ledger}
-        if run_row(T0, specs, done, cost_model(ledger), args) and not args.dry_run:
-            reduce = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "phase_map.py"),
-                      "--runs", args.output]
-            if subprocess.call(reduce) != 0:
-                sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
+        for name, spec in specs.items():
+            run_sweep(name, spec, T0, args)
     return 0
 
 

@@ -16,7 +16,7 @@ docs/data):
   phase_map.csv         one row per (T0, A/T0): theta_c, theta_c_error, theta_c_spread,
                         theta_bifurcation, theta_bifurcation_error, cells, core_seconds
   phase_map_runs.csv    the ledger: every run, its mesh, theta_c and theta_bifurcation with their
-                        brackets (9 digits), its cost
+                        brackets (9 digits), its cost, the engine (git hash) that ran it
   phase_map_orders.csv  the observed orders of convergence where three meshes exist
 into --figures (default docs/img) phase_map_theta_c.png (the map and the cuts at fixed T0 with
 their error bars), and the tables, orders and cost into the map:begin / map:end section of --report
@@ -62,7 +62,7 @@ MAP_COLUMNS = ("T0", "A_over_T0", "theta_c", "theta_c_error", "theta_c_spread", 
                "theta_bifurcation_error", "cells", "core_seconds")
 RUN_COLUMNS = ("T0", "A_over_T0", "seed", "k", "cells", "unknowns", "theta_c", "theta_c_low", "theta_c_high",
                "theta_bifurcation", "theta_bifurcation_low", "theta_bifurcation_high", "steps", "newton",
-               "core_seconds", "stable_branch_seconds", "onset_seconds", "bifurcation_seconds", "status")
+               "core_seconds", "stable_branch_seconds", "onset_seconds", "bifurcation_seconds", "status", "engine")
 ORDER_COLUMNS = ("T0", "A_over_T0", "order_theta_c", "order_theta_bifurcation")
 NAN = math.nan
 
@@ -93,7 +93,7 @@ def read_run(path):
                     steps=int(r.attr(at.accepted_steps, 0)), newton=int(np.sum(r.steps(gr.step.newton_iterations))),
                     core_seconds=core, stable_branch_seconds=stable * share,
                     onset_seconds=(wall_total - bif - stable) * share, bifurcation_seconds=bif * share,
-                    status=r.status)
+                    status=r.status, engine=str(r.attr(at.git_hash, "")))
 
 
 def axis_values(axis):
@@ -111,7 +111,7 @@ def read_ledger(path):
         return []
     whole = ("seed", "k", "cells", "unknowns", "steps", "newton")
     with open(path) as f:
-        return [{k: (v if k == "status" else int(v) if k in whole else float(v)) for k, v in r.items()}
+        return [{k: (v if k in ("status", "engine") else int(v) if k in whole else float(v)) for k, v in r.items()}
                 for r in csv.DictReader(f)]
 
 
@@ -201,18 +201,62 @@ def lowest_orders(order_rows):
     return found
 
 
-def estimate(runs, p_min):
-    """The map's row of one point from its runs (None until seed 1 has two meshes)."""
+def snaps_at_limit_point(run):
+    """Whether the run's theta_c lies at the end of its unfolded branch: the brackets of theta_c and
+    theta_bifurcation overlap (an uneven cortex snaps there; docs/phase_map.md, The seeds)."""
+    touch = 1e-9
+    return (run["theta_c_low"] <= run["theta_bifurcation_high"] + touch
+            and run["theta_bifurcation_low"] <= run["theta_c_high"] + touch)
+
+
+def snaps(runs):
+    """Whether every seed-1 run of a point (each mesh) snaps at its limit point (False without any)."""
+    family = [r for r in runs if r["seed"] == 1]
+    return bool(family) and all(snaps_at_limit_point(r) for r in family)
+
+
+def seeds_wanted(points, T0):
+    """The A/T0 of row T0 whose points need seeds 2 and 3: those where seed 1 does not snap at its
+    limit point (the folds grow past a bifurcation, and where they start depends on the seed), and
+    the first of the row where it does (the check of the bound, limit_point_spread)."""
+    row = sorted((a, runs) for (t, a), runs in points.items() if abs(t - T0) < 1e-9)
+    wanted = [a for a, runs in row if not snaps(runs)]
+    first = next((a for a, runs in row if snaps(runs)), None)
+    return sorted(wanted + ([first] if first is not None else []))
+
+
+def seeded(runs):
+    """The runs of a point on seed 1's coarsest mesh, of every seed."""
+    k = min(r["k"] for r in runs if r["seed"] == 1)
+    return [r for r in runs if r["k"] == k]
+
+
+def limit_point_spread(points):
+    """The largest theta_c spread over the seeds at the points that have them and snap at their
+    limit point; what bounds the spread where seeds 2 and 3 are not run (NaN if none is measured)."""
+    spreads = []
+    for runs in points.values():
+        seeds = seeded(runs) if snaps(runs) else []
+        if len(seeds) > 1:
+            spreads.append(max(r["theta_c"] for r in seeds) - min(r["theta_c"] for r in seeds))
+    return max(spreads) if spreads else NAN
+
+
+def estimate(runs, p_min, unseeded_spread=NAN):
+    """The map's row of one point from its runs (None until seed 1 has two meshes). Without seeds 2
+    and 3 the spread is unseeded_spread where seed 1 snaps at its limit point, else unknown (NaN)."""
     family = sorted((r for r in runs if r["seed"] == 1), key=lambda r: r["k"])
     if len(family) < 2:
         return None
     coarse, fine = family[-2], family[-1]
     c_lo, c_hi = converged_interval(coarse, fine, "theta_c", p_min["theta_c"])
     correction = 0.5 * (c_lo + c_hi) - family[0]["theta_c"]
-    seeds = [r for r in runs if r["k"] == family[0]["k"]]
+    seeds = seeded(runs)
     moved = [r["theta_c"] + correction for r in seeds]
     spread = max(moved) - min(moved)
     others = max([half_width(r, "theta_c") for r in seeds if r["seed"] != 1] or [0.0])
+    if len(seeds) == 1:
+        spread, others = (unseeded_spread, half_width(family[0], "theta_c")) if snaps(runs) else (NAN, NAN)
     b_lo, b_hi = converged_interval(coarse, fine, "theta_bifurcation", p_min["theta_bifurcation"])
     return dict(T0=fine["T0"], A_over_T0=fine["A_over_T0"], theta_c=0.5 * (max(moved) + min(moved)),
                 theta_c_error=0.5 * (c_hi - c_lo) + 0.5 * spread + others, theta_c_spread=spread,
@@ -251,8 +295,13 @@ def collect(folder, p_min=None, ledger=()):
     points = group_points(runs)
     order_rows = orders(points)
     p_min = p_min or lowest_orders(order_rows)
-    rows = [row for row in (estimate(points[key], p_min) for key in sorted(points)) if row]
-    return runs, order_rows, p_min, rows
+    return runs, order_rows, p_min, estimates(points, p_min)
+
+
+def estimates(points, p_min):
+    """The map's rows of the points that have two meshes of seed 1 (sorted by T0, A/T0)."""
+    bound = limit_point_spread(points)
+    return [row for row in (estimate(points[key], p_min, bound) for key in sorted(points)) if row]
 
 
 def write_csv(path, columns, rows, digits=6):
