@@ -1,7 +1,8 @@
 # The study's phase map, seeds 2 and 3 (configs/sweeps/phase_map_paper.yaml has seed 1 and the
 # rest): theta_c at every point on the coarser mesh of its family (k = 2), for the spread of theta_c
 # over the perturbation's seed (docs/phase_map.md, The error bars); theta_bifurcation does not
-# depend on the seed and is not searched again. 180 runs.
+# depend on the seed and is not searched again. 180 runs in all; tools/study/map_continue.py runs
+# only those where the seed can move theta_c (docs/phase_map.md, The seeds).
 scene: ../paper/inhomogeneous.yaml
 set:
   mesh.columns: follow_thickness

@@ -352,6 +352,32 @@ def value_table(rows, name):
     return lines
 
 
+def largest(rows, name):
+    values = [r[name] for r in rows if math.isfinite(r[name])]
+    return max(values) if values else NAN
+
+
+def largest_errors(rows):
+    waiting = sum(1 for r in rows if not math.isfinite(r["theta_bifurcation"]))
+    return (f"Largest theta_c error {largest(rows, 'theta_c_error'):.4f}, largest theta_bifurcation error "
+            f"{largest(rows, 'theta_bifurcation_error'):.4f}" +
+            (f" ({waiting} points without theta_bifurcation)." if waiting else "."))
+
+
+def seeds_line(rows):
+    """How the seeds' spread enters the bars (docs/phase_map.md, The seeds)."""
+    measured = [r for r in rows if r["seeds"] >= 3]
+    bounded = [r for r in rows if r["seeds"] == 1 and math.isfinite(r["theta_c_spread"])]
+    waiting = len(rows) - len(measured) - len(bounded)
+    text = (f"{len(measured)} of the {len(rows)} points have all three seeds (largest spread "
+            f"{largest(measured, 'theta_c_spread'):.2e})")
+    if bounded:
+        text += f"; {len(bounded)} snap at their limit point and take the bound {bounded[0]['theta_c_spread']:.2e}"
+    if waiting:
+        text += f"; {waiting} wait for their seeds (no bar yet)"
+    return text + "."
+
+
 BEGIN, END = "<!-- map:begin -->", "<!-- map:end -->"
 
 
@@ -367,11 +393,7 @@ def write_report(path, runs, order_rows, p_min, rows):
               f"theta_bifurcation {p_min['theta_bifurcation']:.2f}):", "",
               "| T0 | A/T0 | order of theta_c | order of theta_bifurcation |", "|---|---|---|---|"]
     lines += [f"| {T0:.2f} | {a:g} | {oc:.2f} | {ob:.2f} |" for T0, a, oc, ob in order_rows]
-    spread = max(r["theta_c_spread"] for r in rows)
-    seeded = sum(1 for r in rows if r["seeds"] >= 3)
-    lines += ["", f"Largest theta_c error {max(r['theta_c_error'] for r in rows):.4f}, largest theta_bifurcation error "
-              f"{max(r['theta_bifurcation_error'] for r in rows):.4f}; {seeded} of the {len(rows)} points have all "
-              f"three seeds (their largest spread {spread:.2e}; the others' bars do not yet hold the seeds' spread).", ""]
+    lines += ["", largest_errors(rows) + " " + seeds_line(rows), ""]
     lines += cost_lines(runs) + ["", END]
     replace_section(path, BEGIN, END, lines)
 
@@ -479,9 +501,7 @@ def main(argv=None):
     write_csv(ledger_path, RUN_COLUMNS, runs, digits=9)
     write_csv(os.path.join(args.data, "phase_map_orders.csv"), ORDER_COLUMNS, order_rows)
     print(f"{len(rows)} points; p_min: theta_c {p_min['theta_c']:.2f}, theta_bifurcation "
-          f"{p_min['theta_bifurcation']:.2f}; largest errors: theta_c "
-          f"{max(r['theta_c_error'] for r in rows):.4f}, theta_bifurcation "
-          f"{max(r['theta_bifurcation_error'] for r in rows):.4f}")
+          f"{p_min['theta_bifurcation']:.2f}; {largest_errors(rows)} {seeds_line(rows)}")
     print_cost(runs)
     draw(rows, args.figures)
     write_report(args.report, runs, order_rows, p_min, rows)
