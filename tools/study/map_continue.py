@@ -9,11 +9,11 @@ run is the ledger docs/data/phase_map_runs.csv (tools/study/phase_map.py). For e
 (T0 from the thickest, the cheapest, down; with --T0 only those rows) and each of the three sweep
 files, this writes a copy narrowed to the points the ledger lacks (`combine: zip` over those points:
 the same scene, settings, seeds and meshes) into DIR/narrowed (default build/phase_map), runs it
-there with `gyrify sweep run -j N` (first printing the row's predicted core-hours: core-seconds =
-a cells^b fitted to the ledger's runs of the same kind, with and without theta_bifurcation's
-search, each point's mesh from `gyrify check`) (which resumes a copy interrupted in the same DIR), and after
-each row reduces DIR's runs and the ledger with tools/study/phase_map.py, so the ledger, the map and
-its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
+there with `gyrify sweep run -j N` (which resumes a copy interrupted in the same DIR), first
+printing its predicted core-hours (core-seconds = a cells^b fitted to the ledger's runs of the
+same kind, with and without theta_bifurcation's search, each point's mesh from `gyrify check`),
+and after each such sweep reduces DIR's runs and the ledger with tools/study/phase_map.py, so the
+ledger, the map and its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
 would make, each with its mesh and predicted core-seconds, and runs nothing.
 
 Seeds 2 and 3 (phase_map_paper_seeds.yaml) are run only where they can move theta_c, decided from
