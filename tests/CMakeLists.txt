@@ -156,6 +156,10 @@ set_tests_properties(phase_map_errors PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME map_continue COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_map_continue.py $<TARGET_FILE:gyrify>)
 set_tests_properties(map_continue PROPERTIES LABELS unit TIMEOUT 60)
 
+# The conjecture decided on the map: the groupings by ratio and by gradient tell the variables apart.
+add_test(NAME conjecture_map COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_conjecture_map.py)
+set_tests_properties(conjecture_map PROPERTIES LABELS unit TIMEOUT 60)
+
 # The result as ParaView's default XDMF reader draws it (python3-paraview, tools/install-deps.sh).
 find_program(GYRIFY_PVPYTHON pvpython)
 if(GYRIFY_PVPYTHON)

@@ -5,6 +5,8 @@ onset? (docs/study.md, The study's conjecture)
   tools/study/thickness_gradient.py [-o DIR] [--T0 0.3] [--width 20] [--periods 2.5,5,10,20]
         [--ratio-fraction 0.6] [--gradient 0.0848] [--cells 2,3,4] [--seeds 1,2] [-j N]
         [--draw-only] [--gyrify PATH]
+  tools/study/thickness_gradient.py --map [docs/data/phase_map.csv] [--docs docs/study.md]
+        [--figures docs/img]
 
 Two families of uneven cortices T(x) = T0 + A sin(2 pi x / L_t), from
 configs/paper/inhomogeneous.yaml on a slab of width L_b holding a whole number of periods (on a
@@ -33,8 +35,20 @@ against the ratio and against the gradient; the relative onsets against each oth
 fits of theta_c = c0 + c1 ln(ratio) + c2 gradient and of each variable alone, weighted by the
 error bars, with chi^2 per degree of freedom: a model whose chi^2 is near 1 explains the onset
 within the error bars.
+
+--map decides the question again on the phase map's converged points (docs/phase_map.md) instead:
+there L_t = L_b, so at a fixed A / T0 (one ratio) the gradient grows with T0, and at a fixed A (one
+gradient) the ratio changes with T0. If the ratio alone set the onset, the points of one A / T0
+would agree within their bars; if the gradient alone did, the points of one A would. For
+theta_bifurcation and theta_c it groups the points both ways and writes each grouping's chi^2 per
+degree of freedom about the groups' weighted means (the bars are bounds, docs/phase_map.md, so a
+variable that explains the onset gives chi^2 below 1), the largest deviation, and the homogeneous
+cortex's own spread over T0 (A = 0: the same group for both, the slab's effect on the onset, which
+neither variable can explain); into the conjecture:begin / conjecture:end section of --docs, with
+the figure study_conjecture_map.png in --figures.
 """
 import argparse
+import csv
 import math
 import os
 import subprocess
@@ -47,8 +61,9 @@ if not __package__:  # run as a file: import tools/ as the package it is (tools/
 from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
-h5py, np, _, _ = require("h5py", "numpy", "yaml", "matplotlib")
+h5py, np, yaml, _ = require("h5py", "numpy", "yaml", "matplotlib")
 from ..accuracy import sweep_text  # noqa: E402
+from .phase_map import replace_section  # noqa: E402
 from .wavelength_study import FILM_SUBSTRATE_SLOPE  # noqa: E402
 
 ROOT = checkout()
@@ -192,6 +207,105 @@ def draw(args, rows):
     fig.savefig(os.path.join(args.output, "thickness_gradient.png"), dpi=120)
 
 
+MAP_BEGIN, MAP_END = "<!-- conjecture:begin -->", "<!-- conjecture:end -->"
+MAP_ERRORS = {"theta_bifurcation": "theta_bifurcation_error", "theta_c": "theta_c_error"}
+HOMOGENEOUS_SPREAD = {"theta_bifurcation": "the fit of the admitted modes L_b / n to the slab",
+                      "theta_c": "that fit and the curvature threshold, an absolute curvature"}
+GROUPINGS = {"the ratio (one A / T0)": lambda p: p["A_over_T0"],
+             "the gradient (one A)": lambda p: round(p["A_over_T0"] * p["T0"], 9)}
+
+
+def map_points(path, period):
+    """The map's points with a finite value, each with its ratio, gradient and, per value, its rise
+    over the homogeneous cortex of the same T0 (`<value>_rise`, bars added)."""
+    with open(path) as f:
+        points = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    homogeneous = {p["T0"]: p for p in points if p["A_over_T0"] == 0.0}
+    for p in points:
+        a = p["A_over_T0"]
+        p.update(ratio=(1 + a) / (1 - a), gradient=2 * math.pi * a * p["T0"] / period)
+        for value, error in MAP_ERRORS.items():
+            h = homogeneous.get(p["T0"], {value: math.nan, error: math.nan})
+            p[value + "_rise"], p[error + "_rise"] = p[value] - h[value], p[error] + h[error]
+    return points
+
+
+def grouped(points, value, error, key):
+    """The uneven points grouped by key: chi^2 per degree of freedom about the groups' weighted means,
+    the largest deviation and its point, the numbers of groups and points of two or more."""
+    groups = {}
+    for p in points:
+        if p["A_over_T0"] > 0 and math.isfinite(p[value]) and math.isfinite(p[error]):
+            groups.setdefault(key(p), []).append(p)
+    chi2, dof, worst, used = 0.0, 0, (0.0, None), [g for g in groups.values() if len(g) > 1]
+    for g in used:
+        w = np.array([1.0 / max(p[error], 1e-6) ** 2 for p in g])
+        y = np.array([p[value] for p in g])
+        mean = float(np.sum(w * y) / np.sum(w))
+        chi2 += float(np.sum(w * (y - mean) ** 2))
+        dof += len(g) - 1
+        worst = max([worst] + [(abs(v - mean), p) for v, p in zip(y, g)], key=lambda t: t[0])
+    return {"chi2": chi2 / dof if dof else math.nan, "worst": worst, "groups": len(used),
+            "points": sum(len(g) for g in used)}
+
+
+def grouping_cell(r):
+    d, p = r["worst"]
+    where = f" (T0 = {p['T0']:.2f}, A/T0 = {p['A_over_T0']:g})" if p else ""
+    return f"{r['chi2']:.3g} | {d:.4f}{where}"
+
+
+def map_verdict(points):
+    """The conjecture section's lines: the homogeneous cortex's spread, both groupings of both values."""
+    lines = [MAP_BEGIN, "", f"Written by `tools/study/thickness_gradient.py --map` from the {len(points)} points of "
+             "docs/data/phase_map.csv (L_t = L_b = 10 cm; the bars are the map's, bounds):", ""]
+    homogeneous = [p for p in points if p["A_over_T0"] == 0.0]
+    for value, error in MAP_ERRORS.items():
+        v = [p[value] for p in homogeneous]
+        lines.append(f"- the homogeneous cortex's {value} over T0 = {min(p['T0'] for p in homogeneous):.2f} to "
+                     f"{max(p['T0'] for p in homogeneous):.2f}: {min(v):.4f} to {max(v):.4f} (largest bar "
+                     f"{max(p[error] for p in homogeneous):.1e}): {HOMOGENEOUS_SPREAD[value]}, which neither variable "
+                     "can explain")
+    lines += ["", "| value | the points of one ... | groups (points) | chi^2 / dof | largest deviation from its group's "
+              "mean | the rise over A = 0 at the same T0: chi^2 / dof | its largest deviation |", "|---|---|---|---|---|---|---|"]
+    for value, error in MAP_ERRORS.items():
+        for name, key in GROUPINGS.items():
+            raw, rise = grouped(points, value, error, key), grouped(points, value + "_rise", error + "_rise", key)
+            lines.append(f"| {value} | {name} | {raw['groups']} ({raw['points']}) | {grouping_cell(raw)} | "
+                         f"{grouping_cell(rise)} |")
+    return lines + ["", MAP_END]
+
+
+def draw_map(points, figures):
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    for T0 in sorted({p["T0"] for p in points}):
+        cut = sorted((p for p in points if p["T0"] == T0 and p["A_over_T0"] > 0), key=lambda p: p["A_over_T0"])
+        for ax, x in zip(axes, ("ratio", "gradient")):
+            ax.errorbar([p[x] for p in cut], [p["theta_bifurcation"] for p in cut],
+                        yerr=[p["theta_bifurcation_error"] for p in cut], marker="o", ms=3, capsize=2,
+                        label=f"T0 = {T0:.2f}")
+    axes[0].set(xscale="log", xlabel="T_max / T_min (one per A / T0)", ylabel="theta_bifurcation")
+    axes[1].set(xlabel="largest thickness gradient 2 pi A / L_t")
+    axes[0].legend(fontsize=7, ncol=2)
+    fig.suptitle("the phase map's uneven points: one curve in the left panel if the ratio alone set the onset, "
+                 "in the right if the gradient did", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "study_conjecture_map.png"), dpi=120)
+    plt.close(fig)
+
+
+def decide_on_map(args):
+    with open(SCENE) as f:
+        period = float(yaml.safe_load(f)["geometry"]["thickness"]["period"])
+    points = map_points(args.map, period)
+    lines = map_verdict(points)
+    print("\n".join(lines[1:-1]))
+    replace_section(args.docs, MAP_BEGIN, MAP_END, lines)
+    draw_map(points, args.figures)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-o", "--output", default="thickness_gradient")
@@ -204,8 +318,15 @@ def main():
     ap.add_argument("--seeds", type=numbers, default=[1, 2])
     ap.add_argument("-j", "--jobs", default="1")
     ap.add_argument("--draw-only", action="store_true")
+    ap.add_argument("--map", nargs="?", const=os.path.join(ROOT, "docs", "data", "phase_map.csv"),
+                    help="decide on the phase map's points (default docs/data/phase_map.csv) instead of the families")
+    ap.add_argument("--docs", default=os.path.join(ROOT, "docs", "study.md"),
+                    help="with --map: the markdown file whose conjecture:begin / conjecture:end section is rewritten")
+    ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "img"))
     add_gyrify_option(ap)
     args = ap.parse_args()
+    if args.map:
+        return decide_on_map(args)
     args.output = os.path.abspath(args.output)
     if len(args.cells) < 2:
         ap.error("--cells: at least two meshes (an extrapolation needs two)")
