@@ -288,15 +288,15 @@ def draw(name, fig, results, args):
             figure.savefig(png, dpi=120)
             plot_run.plot_observables(f, argparse.Namespace(result=path), png.replace(".png", "_observables.png"))
     elif fig["draw"] == "wavelength":
-        draw_wavelength(args, png)
+        draw_wavelength(args, png, os.path.join(SWEEPS, fig["sweep"]))
     print(png)
 
 
-def draw_wavelength(args, png):
+def draw_wavelength(args, png, sweep):
     """<lambda> / T against the cell size per seed, extrapolated with its error bar, beside the
     box's admitted wavelengths, the study's 6.04 T and its estimate 5.96 T (tools/study/wavelength_study.py)."""
     from .study import wavelength_study
-    d = wavelength_study.collect(args.out, args.gyrify)
+    d = wavelength_study.collect(args.out, args.gyrify, sweep)
     wavelength_study.plot(d, png)
     f = wavelength_study.fold_spacing(d)
     if f:

@@ -26,8 +26,9 @@ def check(condition, what):
 
 def test_the_map_has_its_runs():
     counts = {name: len(mc.points(mc.sweep_file(name))) for name in pm.SWEEPS}
-    # 9 T0 x 10 A/T0 x (seed 1: k = 2, 3 | seeds 2, 3: k = 2) and 3 T0 x 4 A/T0 at k = 4
-    check(counts == {"phase_map_paper": 180, "phase_map_paper_seeds": 180, "phase_map_paper_order": 12},
+    # 9 T0 x 10 A/T0 x (seed 1: k = 2, 3 | seeds 2, 3: k = 2 | seed 1: k = 4) and 3 T0 x 4 A/T0 at k = 4
+    check(counts == {"phase_map_paper": 180, "phase_map_paper_seeds": 180, "phase_map_paper_order": 12,
+                     "phase_map_paper_refine": 90},
           f"runs per sweep {counts}")
 
 
@@ -60,16 +61,37 @@ def test_seeds_where_they_can_move_theta_c():
             ledger.append(dict(T0=0.25, A_over_T0=i / 10, seed=1, k=k, theta_c=c, theta_c_low=c - 1e-4,
                                theta_c_high=c + 1e-4, theta_bifurcation=b, theta_bifurcation_low=b - 1e-5,
                                theta_bifurcation_high=b + 1e-5))
-    todo = mc.wanted(mc.sweep_file("phase_map_paper_seeds"), 0.25, ledger)
+    todo = mc.wanted("phase_map_paper_seeds", mc.sweep_file("phase_map_paper_seeds"), 0.25, ledger)
     got = sorted((p["A_over_T0"], p["effects.noise.seed"]) for p in todo)
     expected = [(i / 10, s) for i in range(5) for s in (2, 3)]
     check(got == expected, f"seeds at {got}, expected {expected}")
-    check(mc.wanted(mc.sweep_file("phase_map_paper"), 0.25, ledger) == [], "the row's seed-1 runs are done")
+    check(mc.wanted("phase_map_paper", mc.sweep_file("phase_map_paper"), 0.25, ledger) == [],
+          "the row's seed-1 runs are done")
+
+
+def test_refinement_where_a_bar_exceeds_its_target():
+    # Row T0 = 0.25, every point snapping at its limit point (no seeds needed), seed 1 on k = 2, 3:
+    # theta_bifurcation moves by 0.02 between the meshes at A/T0 = 0.1 (its bar, about 0.006 at
+    # p_min 4, exceeds 0.002) and by 2e-4 elsewhere (bars near 1e-4).
+    ledger = []
+    for i in range(10):
+        for k in (2, 3):
+            c = 1.3 - 0.02 * i + (0.02 if i == 1 and k == 2 else 2e-4 * (k == 2))
+            ledger.append(dict(T0=0.25, A_over_T0=i / 10, seed=1, k=k, theta_c=c, theta_c_low=c - 1e-5,
+                               theta_c_high=c + 1e-5, theta_bifurcation=c, theta_bifurcation_low=c - 1e-5,
+                               theta_bifurcation_high=c + 1e-5, cells=100 * k * k, core_seconds=1.0))
+    spec = mc.sweep_file("phase_map_paper_refine")
+    todo = mc.wanted("phase_map_paper_refine", spec, 0.25, ledger)
+    got = [(p["A_over_T0"], p["mesh.cells_across"]) for p in todo]
+    check(got == [(0.1, 4)], f"k = 4 at {got}, expected [(0.1, 4)]")
+    ledger += [dict(ledger[2], k=4)]  # once k = 4 is in, the point is not asked for again
+    check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger) == [], "a point with k = 4 is not refined again")
 
 
 if __name__ == "__main__":
     test_the_map_has_its_runs()
     test_missing_points(os.path.abspath(sys.argv[1]))
     test_seeds_where_they_can_move_theta_c()
+    test_refinement_where_a_bar_exceeds_its_target()
     print(f"{len(FAILURES)} failures")
     sys.exit(1 if FAILURES else 0)

@@ -6,7 +6,7 @@
 The map (configs/sweeps/phase_map_paper*.yaml, 90 points, a few hundred runs) takes more core-hours
 than one sitting, and a machine need not keep its files from one sitting to the next. What has been
 run is the ledger docs/data/phase_map_runs.csv (tools/study/phase_map.py). For each row of the map
-(T0 from the thickest, the cheapest, down; with --T0 only those rows) and each of the three sweep
+(T0 from the thickest, the cheapest, down; with --T0 only those rows) and each of its sweep
 files, this writes a copy narrowed to the points the ledger lacks (`combine: zip` over those points:
 the same scene, settings, seeds and meshes) into DIR/narrowed (default build/phase_map), runs it
 there with `gyrify sweep run -j N` (which resumes a copy interrupted in the same DIR), first
@@ -20,7 +20,10 @@ Seeds 2 and 3 (phase_map_paper_seeds.yaml) are run only where they can move thet
 the row's seed-1 runs once they are in the ledger (so a dry run of a row not yet begun lists none):
 where seed 1 does not snap at the end of its unfolded branch (the folds grow past a bifurcation,
 A/T0 <= 0.1 to 0.5 on the rows measured), and at the first A/T0 of the row where it does, to check
-the bound the other snapping points take (phase_map.seeds_wanted, docs/phase_map.md, The seeds). Exit status: 0; 1 when gyrify or the reduction fails.
+the bound the other snapping points take (phase_map.seeds_wanted, docs/phase_map.md, The seeds).
+Seed 1 on k = 4 (phase_map_paper_refine.yaml) is run only where a point's bar from k = 2 and 3
+exceeds its target once the seeds are in (phase_map.refinement_wanted, docs/phase_map.md, The
+refinement where a bar needs it). Exit status: 0; 1 when gyrify or the reduction fails.
 """
 import argparse
 import itertools
@@ -109,12 +112,18 @@ def predicted(spec, missing_points, model, args):
     return out
 
 
-def wanted(spec, T0, ledger):
-    """The runs of row T0 of a sweep that the map still needs: those the ledger lacks, and of the
-    seeds' sweep (no seed 1) only at the A/T0 where phase_map.seeds_wanted asks for seeds."""
+# The sweeps run only at the A/T0 a rule of phase_map asks for, from the row's runs in the ledger.
+ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0: phase_map.seeds_wanted(points, T0),
+              "phase_map_paper_refine": lambda points, T0: phase_map.refinement_wanted(
+                  points, phase_map.lowest_orders(phase_map.orders(points)), T0)}
+
+
+def wanted(name, spec, T0, ledger):
+    """The runs of row T0 of the sweep `name` that the map still needs: those the ledger lacks, and
+    of the seeds' and the refinement's sweeps only at the A/T0 their rule asks for (ONLY_WHERE)."""
     todo = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
-    if all(p["effects.noise.seed"] != 1 for p in todo):
-        want = phase_map.seeds_wanted(phase_map.group_points(ledger), T0)
+    if name in ONLY_WHERE:
+        want = ONLY_WHERE[name](phase_map.group_points(ledger), T0)
         todo = [p for p in todo if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
     return todo
 
@@ -132,7 +141,7 @@ def announce(name, T0, costs, dry_run):
 def run_sweep(name, spec, T0, args):
     """Runs what row T0 of one sweep still needs, then adds it to the ledger (phase_map.py)."""
     ledger = phase_map.read_ledger(LEDGER)
-    points = wanted(spec, T0, ledger)
+    points = wanted(name, spec, T0, ledger)
     if not points:
         return
     announce(name, T0, predicted(spec, points, cost_model(ledger), args), args.dry_run)

@@ -54,7 +54,10 @@ from . import element_order  # noqa: E402
 
 np, yaml, _ = require("numpy", "yaml", "h5py")
 
-SWEEPS = ("phase_map_paper", "phase_map_paper_seeds", "phase_map_paper_order")
+SWEEPS = ("phase_map_paper", "phase_map_paper_seeds", "phase_map_paper_order", "phase_map_paper_refine")
+# The map's targets for the error bars (docs/phase_map.md, The error bars); a point above either on
+# k = 2, 3 takes k = 4 (refinement_wanted).
+TARGET_ERRORS = {"theta_c": 0.005, "theta_bifurcation": 0.002}
 # The orders assumed where no point has three meshes: theta_c 2 (docs/accuracy.md measured 2.3 to
 # 2.7 on biquadratic cells), theta_bifurcation 4 (the energy's h^(2p), measured 4.00).
 ORDER_IF_UNMEASURED = {"theta_c": 2.0, "theta_bifurcation": 4.0}
@@ -183,11 +186,14 @@ def group_points(runs):
 
 
 def orders(points):
-    """[(T0, A/T0, order of theta_c, of theta_bifurcation)] where seed 1 has k = 2, 3 and 4."""
+    """[(T0, A/T0, order of theta_c, of theta_bifurcation)] where seed 1 has k = 2, 3 and 4 and the
+    three agree on whether the body snaps at its limit point: where they do not, the coarse mesh
+    is on another branch's side (theta_bifurcation a limit point there, a bifurcation below it on the
+    finer meshes), and no order of one value joins them."""
     rows = []
     for (T0, a), runs in sorted(points.items()):
         family = sorted((r for r in runs if r["seed"] == 1), key=lambda r: r["k"])
-        if [r["k"] for r in family] == [2, 3, 4]:
+        if [r["k"] for r in family] == [2, 3, 4] and len({snaps_at_limit_point(r) for r in family}) == 1:
             rows.append((T0, a, observed_order(family, "theta_c"), observed_order(family, "theta_bifurcation")))
     return rows
 
@@ -223,6 +229,17 @@ def seeds_wanted(points, T0):
     wanted = [a for a, runs in row if not snaps(runs)]
     first = next((a for a, runs in row if snaps(runs)), None)
     return sorted(wanted + ([first] if first is not None else []))
+
+
+def refinement_wanted(points, p_min, T0):
+    """The A/T0 of row T0 whose bar exceeds its target (TARGET_ERRORS) while seed 1's finest mesh is
+    k = 3: such a point takes k = 4, the next mesh of its family (phase_map_paper_refine.yaml)."""
+    out = []
+    for r in estimates(points, p_min):
+        finest = max(x["k"] for x in points[point_key(r["T0"], r["A_over_T0"])] if x["seed"] == 1)
+        if abs(r["T0"] - T0) < 1e-9 and finest == 3 and any(r[n + "_error"] > t for n, t in TARGET_ERRORS.items()):
+            out.append(r["A_over_T0"])
+    return out
 
 
 def seeded(runs):

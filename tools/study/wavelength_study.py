@@ -13,11 +13,15 @@ is therefore <lambda> / T of one box, and the study measures it there:
     T = 0.1 and 0.5 in their own 100 T boxes (the scaling: the same <lambda> / T at equal theta);
   * the box's admitted modes and their linear onsets from gyrify stability --bilayer.
 Results go to OUT/ (a rerun skips what is done); the report (tables and figure) replaces the text
-between the markers of docs/wavelength.md.
+between the sweep's markers of docs/wavelength.md.
 
   tools/study/wavelength_study.py run [-j 2]   # the runs that are missing
   tools/study/wavelength_study.py report       # tables and figure from the runs present
   tools/study/wavelength_study.py all [-j 2]   # both
+  ... --sweep configs/sweeps/wavelength_at_stop.yaml   # the same measurement at theta = 2.5 (order 2,
+                                                      # k = 2, 3, 4), its own section and figure
+Each sweep's report goes between the markers study:<the sweep file's stem>:begin / :end of --report,
+its figure to img/<stem>.png beside it, its runs to --out (default build/studies/<stem>).
 """
 import argparse
 import functools
@@ -36,21 +40,39 @@ from .. import gyrify_result as gr  # noqa: E402
 from .._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 
 h5py, np, yaml = require("h5py", "numpy", "yaml")
+from .phase_map import replace_section  # noqa: E402
 
 ROOT = checkout()
 SWEEP = os.path.join(ROOT, "configs", "sweeps", "wavelength_refinement.yaml")
-BEGIN, END = "<!-- study:begin -->", "<!-- study:end -->"
 FILM_SUBSTRATE_SLOPE = math.pi * (2 * 3.0 / ((1 - 0.35 ** 2) * 1.0)) ** (1.0 / 3.0)  # 5.96, the study's estimate
 STUDY_SLOPE = 6.04  # the study's fit <lambda> = 6.04 T (docs/physics.md)
-CHECK_K, CHECK_SEED = 4, 1  # the mesh and seed of the amplitude and scaling checks (the coarsest resolved one)
+CHECK_SEED = 1  # the seed of the amplitude and scaling checks
+
+
+def markers(sweep):
+    """The markers of the sweep's section in the report: study:<sweep file's stem>:begin / end."""
+    stem = os.path.splitext(os.path.basename(sweep))[0]
+    return f"<!-- study:{stem}:begin -->", f"<!-- study:{stem}:end -->"
+
+
+def check_k(sweep):
+    """The mesh of the checks: the coarsest of the three finest (the coarsest resolved one)."""
+    ks = [v for a in sweep_spec(sweep)[0]["axes"] if a["key"] == "mesh.cells_across" for v in a["values"]]
+    return ks[-3] if len(ks) >= 3 else ks[0]
+
+
+def read_at(spec):
+    """Where the sweep's runs are read: N steps past theta_c, or at the schedule's end."""
+    n = int(spec["set"].get("growth.stop_after_onset", 0))
+    return f"{n} steps past theta_c" if n else "at the schedule's end"
 
 
 @functools.lru_cache(maxsize=None)
-def sweep_spec():
+def sweep_spec(sweep=SWEEP):
     """(the sweep file, its scene's path, the perturbation's amplitude, T), read once."""
-    with open(SWEEP) as f:
+    with open(sweep) as f:
         spec = yaml.safe_load(f)
-    scene = os.path.normpath(os.path.join(os.path.dirname(SWEEP), spec["scene"]))
+    scene = os.path.normpath(os.path.join(os.path.dirname(sweep), spec["scene"]))
     with open(scene) as f:
         base = yaml.safe_load(f)
     amplitude = float(spec["set"].get("effects.noise.amplitude", base["effects"]["noise"]["amplitude"]))
@@ -58,12 +80,12 @@ def sweep_spec():
     return spec, scene, amplitude, T
 
 
-def check_runs():
-    """(name, --set overrides) of the runs beside the sweep, at CHECK_K cells and CHECK_SEED."""
-    spec, _, amplitude, T = sweep_spec()
+def check_runs(sweep):
+    """(name, --set overrides) of the runs beside the sweep, at check_k cells and CHECK_SEED."""
+    spec, _, amplitude, T = sweep_spec(sweep)
     box, depth = spec["set"]["geometry.width"] / T, spec["set"]["geometry.height"] / T
     def sets(values):
-        values = dict(spec["set"], **values, **{"mesh.cells_across": CHECK_K, "effects.noise.seed": CHECK_SEED})
+        values = dict(spec["set"], **values, **{"mesh.cells_across": check_k(sweep), "effects.noise.seed": CHECK_SEED})
         return [f"{k}={'[' + ','.join(v) + ']' if isinstance(v, list) else v}" for k, v in values.items()]
 
     runs = [(f"a{factor:g}", sets({"effects.noise.amplitude": f"{factor * amplitude:g}"})) for factor in (0.5, 2.0)]
@@ -75,14 +97,14 @@ def check_runs():
 
 def do_runs(args):
     os.makedirs(args.out, exist_ok=True)
-    for cmd in ([args.gyrify, "sweep", "run", SWEEP, "-j", str(args.jobs), "--quiet"],
-                [args.gyrify, "sweep", "reduce", SWEEP]):
+    for cmd in ([args.gyrify, "sweep", "run", args.sweep, "-j", str(args.jobs), "--quiet"],
+                [args.gyrify, "sweep", "reduce", args.sweep]):
         print(" ".join(cmd), flush=True)
         code = subprocess.call(cmd, cwd=args.out)
         if code not in (0, gr.exit_code.failed):
             sys.exit(f"tools/study/wavelength_study.py: {' '.join(cmd)} exited with {code}")
-    _, scene, _, _ = sweep_spec()
-    for name, sets in check_runs():
+    _, scene, _, _ = sweep_spec(args.sweep)
+    for name, sets in check_runs(args.sweep):
         out = os.path.join(args.out, name + ".h5")
         if os.path.exists(out):
             continue
@@ -106,9 +128,9 @@ def measure(path, T):
                     status=r.status)
 
 
-def bilayer_modes(gyrify):
+def bilayer_modes(gyrify, sweep):
     """The box's admitted modes: [(n, wavelength / T, theta_b)], the continuous critical wavelength / T."""
-    spec, scene, _, T = sweep_spec()
+    spec, scene, _, T = sweep_spec(sweep)
     cmd = [gyrify, "stability", "--bilayer", scene, "--modes", "5"]
     for k in ("geometry.width", "geometry.height", "mesh.cells_x"):
         cmd += ["--set", f"{k}={spec['set'][k]}"]
@@ -119,9 +141,9 @@ def bilayer_modes(gyrify):
     return modes, critical
 
 
-def point_paths(out):
+def point_paths(out, sweep):
     """{(seed, k): result path} of the sweep's points in the folder `out` whose result is written."""
-    spec, _, _, _ = sweep_spec()
+    spec, _, _, _ = sweep_spec(sweep)
     folder = os.path.join(out, spec["output"])
     with open(os.path.join(folder, "manifest.yaml")) as f:
         manifest = yaml.safe_load(f)
@@ -153,9 +175,9 @@ def per_run_table(runs, seeds, ks):
     return lines
 
 
-def extrapolation(out, T):
+def extrapolation(out, T, sweep):
     """The sweep's reduced map: {quantity: (value, error, order, method name)}, lengths / T."""
-    spec, _, _, _ = sweep_spec()
+    spec, _, _, _ = sweep_spec(sweep)
     path = os.path.join(out, spec["output"], "phase_map.h5")
     if not os.path.exists(path):
         return {}
@@ -169,43 +191,42 @@ def extrapolation(out, T):
     return out
 
 
-def collect(out, gyrify):
-    """Everything the report and the figure show, from the runs in the folder `out`."""
-    spec, _, amplitude, T = sweep_spec()
-    d = dict(spec=spec, amplitude=amplitude, T=T,
+def collect(out, gyrify, sweep=SWEEP):
+    """Everything the report and the figure show, from the runs of `sweep` in the folder `out`."""
+    spec, _, amplitude, T = sweep_spec(sweep)
+    d = dict(spec=spec, amplitude=amplitude, T=T, sweep=sweep, check_k=check_k(sweep),
              seeds=[v for a in spec["axes"] if a["key"] == "effects.noise.seed" for v in a["values"]],
              ks=[v for a in spec["axes"] if a["key"] == "mesh.cells_across" for v in a["values"]],
-             runs={key: measure(path, T) for key, path in point_paths(out).items()},
+             runs={key: measure(path, T) for key, path in point_paths(out, sweep).items()},
              checks={name: measure(os.path.join(out, name + ".h5"), T if name[0] != "T" else float(name[1:]))
-                     for name, _ in check_runs() if os.path.exists(os.path.join(out, name + ".h5"))},
-             ext=extrapolation(out, T))
-    d["modes"], d["critical"] = bilayer_modes(gyrify)
+                     for name, _ in check_runs(sweep) if os.path.exists(os.path.join(out, name + ".h5"))},
+             ext=extrapolation(out, T, sweep))
+    d["modes"], d["critical"] = bilayer_modes(gyrify, sweep)
     return d
 
 
 def report(args):
-    d = collect(args.out, args.gyrify)
+    d = collect(args.out, args.gyrify, args.sweep)
     spec, T, runs, modes, critical = d["spec"], d["T"], d["runs"], d["modes"], d["critical"]
-    lines = [BEGIN, "", f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} from the "
+    begin, end = markers(args.sweep)
+    stem = os.path.splitext(os.path.basename(args.sweep))[0]
+    lines = [begin, "", f"Generated by `tools/study/wavelength_study.py report` on {time.strftime('%Y-%m-%d')} from the "
              f"runs in its `--out` folder (one rank per run; wall times on a shared 2-core machine, rough).", "",
              f"**The box** (`gyrify stability --bilayer`, L_b = {spec['set']['geometry.width'] / T:g} T, "
              f"H = {spec['set']['geometry.height'] / T:g} T): the continuous critical wavelength is {critical:.3f} T; "
              "the box admits L_b / n only, with the linear onsets",
              "", "| n | wavelength / T | theta_b |", "|---|---|---|"]
     lines += [f"| {n} | {w:.3f} | {t:.6f} |" for n, w, t in sorted(modes)]
-    lines += ["", "### Every run of the sweep (each read three steps past theta_c)", ""] + per_run_table(runs, d["seeds"], d["ks"])
+    lines += ["", f"### Every run of the sweep (each read {read_at(spec)})", ""] + per_run_table(runs, d["seeds"], d["ks"])
     lines += slope_lines(d)
     if runs:
-        plot(d, os.path.join(os.path.dirname(args.report), "img", "wavelength.png"))
-        lines += ["", "![<lambda> / T against the cell size](img/wavelength.png)"]
-    lines += ["", END]
-    text = open(args.report).read() if os.path.exists(args.report) else f"# Wavelength study\n\n{BEGIN}\n{END}\n"
-    if BEGIN not in text:
-        text += f"\n{BEGIN}\n{END}\n"
-    text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: "\n".join(lines), text, flags=re.S)
-    with open(args.report + ".partial", "w") as f:
-        f.write(text)
-    os.replace(args.report + ".partial", args.report)
+        plot(d, os.path.join(os.path.dirname(args.report), "img", stem + ".png"))
+        lines += ["", f"![<lambda> / T against the cell size](img/{stem}.png)"]
+    lines += ["", end]
+    if not os.path.exists(args.report):
+        with open(args.report, "w") as f:
+            f.write("# Wavelength study\n")
+    replace_section(args.report, begin, end, lines)
     print("\n".join(lines))
 
 
@@ -213,7 +234,7 @@ def slope(d):
     """(c, its bar, the bar's parts: extrapolation, half the seeds' range, amplitude) or None."""
     ext, runs, ks = d["ext"], d["runs"], d["ks"]
     finest = [runs[(s, ks[-1])]["lam_end"] for s in d["seeds"] if (s, ks[-1]) in runs]
-    ref = runs.get((CHECK_SEED, CHECK_K))
+    ref = runs.get((CHECK_SEED, d["check_k"]))
     if not ext or len(finest) < 2 or not np.isfinite(ext["wavelength"][1]):
         return None
     v, e, _, _ = ext["wavelength"]
@@ -254,9 +275,9 @@ def slope_lines(d):
         for q, label in (("wavelength", "<lambda> / T"), ("folds", "folds"), ("theta_c", "theta_c")):
             v, e, p, how = ext[q]
             lines.append(f"| {label} | {fmt(v)} | {fmt(e)} | {fmt(p, 2)} | {how} |")
-    ref = runs.get((CHECK_SEED, CHECK_K))
+    ref = runs.get((CHECK_SEED, d["check_k"]))
     if ref and checks:
-        lines += ["", f"### Checks at k = {CHECK_K}, seed {CHECK_SEED}", "",
+        lines += ["", f"### Checks at k = {d['check_k']}, seed {CHECK_SEED}", "",
                   "| run | theta_c | read at theta | <lambda> / T | folds | largest difference of <lambda> / T from the "
                   "sweep's point at equal theta |", "|---|---|---|---|---|---|",
                   f"| the sweep's point (a = {amplitude:g}, T = {d['T']:g}) | {fmt(ref['theta_c'], 4)} | "
@@ -269,7 +290,7 @@ def slope_lines(d):
     if c:
         v, bar, e, spread, amp = c
         lines += ["", f"The study's <lambda> / T extrapolated: {v:.2f} +- {bar:.2f} (the extrapolation's error {e:.3f}, half the "
-                  f"seeds' range at k = {ks[-1]} {spread:.3f}, the amplitude's effect at k = {CHECK_K} {amp:.3f}); "
+                  f"seeds' range at k = {ks[-1]} {spread:.3f}, the amplitude's effect at k = {d['check_k']} {amp:.3f}); "
                   f"the study {STUDY_SLOPE}, its estimate {FILM_SUBSTRATE_SLOPE:.2f}; not a wavelength where the "
                   "pattern is modulated, docs/wavelength.md)."]
     f = fold_spacing(d)
@@ -316,11 +337,15 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["run", "report", "all"])
     add_gyrify_option(p)
-    p.add_argument("--out", default=os.path.join(ROOT, "build", "studies", "wavelength"))
+    p.add_argument("--sweep", default=SWEEP, help="the sweep of the measurement (default the refinement three steps "
+                   "past theta_c; configs/sweeps/wavelength_at_stop.yaml: at theta = 2.5)")
+    p.add_argument("--out", default=None, help="the runs' folder (default build/studies/<the sweep's stem>)")
     p.add_argument("--report", default=os.path.join(ROOT, "docs", "wavelength.md"))
     p.add_argument("-j", "--jobs", type=int, default=1, help="runs at a time")
     args = p.parse_args()
-    args.out = os.path.abspath(args.out)
+    args.sweep = os.path.abspath(args.sweep)
+    stem = os.path.splitext(os.path.basename(args.sweep))[0]
+    args.out = os.path.abspath(args.out or os.path.join(ROOT, "build", "studies", stem))
     if args.what in ("run", "all"):
         do_runs(args)
     if args.what in ("report", "all"):
