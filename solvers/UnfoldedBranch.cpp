@@ -114,6 +114,10 @@ void add_critical_mode(const DofMap& dofs, StepSolver& solver, const Scene& bran
 
 namespace {
 
+// The steps in which confirmed() crosses a narrowed bracket: on T0 = 0.35, A = 0.1 T0, three cells
+// across, the knee is 2e-4 of growth wide and the bracket the bisection reached 3.9e-4.
+constexpr int kConfirmationSteps = 16;
+
 // The unfolded branch of a scene (no perturbation, no contact, line-search Newton only) and the
 // bracket of its loss of positive definiteness: (theta_lo, u_lo) the last state found (or taken)
 // positive definite, (theta_hi, u_hi) the first found indefinite, probe `hi_probe` of the estimate.
@@ -139,10 +143,12 @@ class BranchSearch {
   bool bracket_beyond(const BifurcationSearch& search) { return probe_from(search, theta_lo_ + search.probe); }
   // Whether the bracket's upper end lies on the branch followed. A trial across a wide interval
   // (a probe, an early bisection) can converge to an equilibrium of another branch, a saddle whose
-  // negative eigenvalue is not small; so the narrowed bracket is crossed once more from u_lo in one
-  // step: K indefinite there (that state replaces u_hi), or the advance fails (the branch ends
-  // inside the bracket), confirms it; K positive definite means the upper end was on another
-  // branch, and theta_hi becomes the lower end of a search beyond (false).
+  // negative eigenvalue is not small; so the narrowed bracket is crossed once more from u_lo, in
+  // kConfirmationSteps equal steps (one step can jump the steep knee of an imperfect pitchfork,
+  // where the fold grows a thousandfold within 2e-4 of growth, onto the saddle beside it): K
+  // indefinite there (that state replaces u_hi), or the advance fails (the branch ends inside the
+  // bracket), confirms it; K positive definite means the upper end was on another branch, and
+  // theta_hi becomes the lower end of a search beyond (false).
   bool confirmed();
   // Halves the bracket down to `width`, each trial solved again from u_lo; stops where the
   // branch is lost (the bracket reached stands, lost_ says where).
@@ -167,12 +173,18 @@ class BranchSearch {
     branch.solver.newton.descent = false;
     return branch;
   }
-  // Moves u from its converged state at `from` to `to` along the branch (the scene's steps, coarse
-  // ones where growth.max_step allows: solvers/GrowthContinuation.hpp).
-  bool advance(double from, double to) {
+  // Moves u from its converged state at `from` to `to` along the branch: in the scene's steps,
+  // coarse ones where growth.max_step allows (solvers/GrowthContinuation.hpp), or in fixed steps of
+  // `step` if given.
+  bool advance(double from, double to, double step = 0.0) {
     GrowthSpec g = branch_.growth;
     g.start = from;
     g.stop = to;
+    if (step > 0.0) {
+      g.step = step;
+      g.min_step = std::min(g.min_step, step / 16.0);
+      g.max_step = 0.0;
+    }
     GrowthContinuation continuation(solver_, g);
     const ContinuationResult r = continuation.run(*u_, {}, {});
     if (schema::run_status(r.status) == schema::RunStatus::interrupted) throw StopRequested();
@@ -260,7 +272,7 @@ bool BranchSearch::confirmed() {
   if (ended_) return true;
   const double upper = theta_hi_;
   u_->update(1.0, u_lo_, 0.0);
-  if (!advance(theta_lo_, upper)) {
+  if (!advance(theta_lo_, upper, (upper - theta_lo_) / kConfirmationSteps)) {
     if (!ended_where_advance_failed()) ended_ = true;  // lost within the bracket: it ends there
     return true;
   }

@@ -148,14 +148,17 @@ TEST(Onset, ThetaCIsLocatedInsideItsCrossingStep) {
   EXPECT_EQ(fine.numeric_attribute("theta_c"), fine.numeric_attribute("theta_c_between_steps"));
 }
 
-// An uneven cortex (the quickstart, A = 0.32 T0, biquadratic cells at its shipped level): two
-// fold modes of the thin part cross zero together on the unfolded branch and, inside the bracket,
-// Newton on that branch fails where the tangent is nearly singular. The bracket reached stands
-// (solvers/UnfoldedBranch.hpp): theta_bifurcation is its midpoint, its ends are recorded, the
-// reason says where the bisection stopped, and the stored probes (their inertia) agree with it:
-// none at or below the lower end found a negative eigenvalue, every one at or above the upper
-// end did. Before, the search gave NaN there.
-TEST(Onset, TheBracketStandsWhereTheUnfoldedBranchIsLost) {
+// An uneven cortex (the quickstart, A = 0.32 T0, biquadratic cells at its shipped level): trials
+// that cross a wide interval in one step land near theta = 1.2951 to 1.2955 on states with two
+// negative eigenvalues, saddles of another branch, and inside that bracket Newton on one step
+// fails where the tangent is nearly singular (the bracket used to stand there, [1.294922,
+// 1.295117], "bisection stopped"). Crossed from the bracket's lower end in 16 steps, the branch
+// followed is positive definite there each time, and the search goes on beyond to where the
+// branch itself turns indefinite, a simple crossing (one negative eigenvalue) near 1.3003,
+// bisected to the tolerance. The stored probes (their inertia) agree: the last one, the
+// confirming state at the upper end, has one negative eigenvalue; the lower end was probed
+// positive definite.
+TEST(Onset, TheBranchIsFollowedPastTheSaddlesOfAnotherBranch) {
   const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/scenes/quickstart.yaml";
   const ProcessResult r = run("run " + scene +
                               " -o lost.h5 --quiet --set growth.stop_after_onset=2 --set output.fields_every=0"
@@ -166,25 +169,20 @@ TEST(Onset, TheBracketStandsWhereTheUnfoldedBranchIsLost) {
                high = f.numeric_attribute("theta_bifurcation_high");
   const std::string reason = f.string_attribute("theta_bifurcation_reason");
   std::printf("theta_bifurcation = %.6f in [%.6f, %.6f]: %s\n", theta_b, low, high, reason.c_str());
-  EXPECT_NE(reason.find("bisection stopped"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("turns indefinite"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("only on another branch"), std::string::npos) << reason;
   EXPECT_DOUBLE_EQ(theta_b, 0.5 * (low + high));
-  EXPECT_GT(high - low, 1e-5) << "wider than observables.bifurcation_tolerance";
-  EXPECT_LT(high - low, 1e-3);
+  EXPECT_LE(high - low, 1e-5 + 1e-12) << "bisected to observables.bifurcation_tolerance";
+  EXPECT_GT(low, 1.2956) << "past the other branch's saddles";
   const auto thetas = f.array("/bifurcation/theta"), counts = f.array("/bifurcation/negative_eigenvalue_count");
   ASSERT_EQ(thetas.size(), counts.size());
-  int below = 0, above = 0;
-  for (std::size_t i = 0; i < thetas.size(); ++i) {
-    if (thetas[i] <= low) {
-      EXPECT_EQ(counts[i], 0.0) << "probe at " << thetas[i];
-      ++below;
-    }
-    if (thetas[i] >= high) {
-      EXPECT_GT(counts[i], 0.0) << "probe at " << thetas[i];
-      ++above;
-    }
-  }
-  EXPECT_GE(below, 2);
-  EXPECT_GE(above, 2);
+  ASSERT_GE(thetas.size(), 2u);
+  EXPECT_DOUBLE_EQ(thetas.back(), high);
+  EXPECT_EQ(counts.back(), 1.0) << "a simple crossing on the branch followed";
+  bool lower_end_positive = false;
+  for (std::size_t i = 0; i < thetas.size(); ++i)
+    if (std::abs(thetas[i] - low) < 1e-12 && counts[i] == 0.0) lower_end_positive = true;
+  EXPECT_TRUE(lower_end_positive) << "the lower end was probed positive definite";
   EXPECT_LT(theta_b, f.numeric_attribute("theta_c")) << "the branch loses stability before the folds are deep";
 }
 
@@ -272,4 +270,30 @@ TEST(Onset, ABracketEndOnAnotherBranchIsNotTheBifurcation) {
   EXPECT_NE(reason.find("only on another branch"), std::string::npos) << reason;
   EXPECT_GT(f.numeric_attribute("theta_bifurcation_low"), 1.312) << "past the growth the branch was followed to";
   EXPECT_NEAR(theta_c, theta_b, 2e-4);
+}
+
+// T0 = 0.35, A = 0.1 T0, three biquadratic cells across: followed in steps of 5e-5 with Newton
+// alone, the unfolded branch stays positive definite through a steep knee near theta = 1.3236,
+// where its fold grows a thousandfold within 2e-4 of growth and then as theta - 1.32355 (an
+// imperfect pitchfork), up to its limit point, where the perturbed body snaps. The bisection
+// narrowed a bracket onto the knee, and one step across it, from the bracket's lower end, landed
+// on the saddle of the other branch beside the knee (K indefinite): theta_bifurcation was
+// 1.323633, 0.0094 below theta_c. Crossed in 16 steps, the branch is followed through the knee,
+// and the search goes on to the limit point (1.333144).
+TEST(Onset, AKneeOfTheUnfoldedBranchIsNotItsLossOfStability) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
+  const ProcessResult r =
+      run("run " + scene +
+          " -o knee.h5 --quiet --set geometry.thickness.base=0.35 --set geometry.thickness.amplitude=0.035"
+          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=3"
+          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
+          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ResultReader f((work_dir() / "knee.h5").string());
+  const double theta_b = f.numeric_attribute("theta_bifurcation"), theta_c = f.numeric_attribute("theta_c");
+  const std::string reason = f.string_attribute("theta_bifurcation_reason");
+  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", theta_b, theta_c, reason.c_str());
+  EXPECT_NE(reason.find("ends at a limit point"), std::string::npos) << reason;
+  EXPECT_GT(f.numeric_attribute("theta_bifurcation_low"), 1.33) << "past the knee near 1.3236";
+  EXPECT_NEAR(theta_c, theta_b, 5e-4);
 }

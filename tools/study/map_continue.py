@@ -12,7 +12,8 @@ the same scene, settings, seeds and meshes) into DIR/narrowed (default build/pha
 there with `gyrify sweep run -j N` (which resumes a copy interrupted in the same DIR), first
 printing its predicted core-hours (core-seconds = a cells^b fitted to the ledger's runs of the
 same kind, with and without theta_bifurcation's search, each point's mesh from `gyrify check`),
-and after each such sweep reduces DIR's runs and the ledger with tools/study/phase_map.py, so the
+and after each such sweep reduces DIR's runs and the ledger with tools/study/phase_map.py (and
+decides the conjecture again on the map, tools/study/thickness_gradient.py --map), so the
 ledger, the map and its figures in docs/ grow row by row; committing docs/ keeps them. --dry-run prints the runs a row
 would make, each with its mesh and predicted core-seconds, and runs nothing.
 
@@ -151,10 +152,11 @@ def run_sweep(name, spec, T0, args):
     code = subprocess.call(cmd, cwd=args.output)
     if code not in (0, gr.exit_code.failed):
         sys.exit(f"tools/study/map_continue.py: {' '.join(cmd)} exited with {code}")
-    reduce = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "phase_map.py"),
-              "--runs", args.output]
-    if subprocess.call(reduce, stdout=subprocess.DEVNULL) != 0:
-        sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
+    here = os.path.dirname(os.path.realpath(__file__))
+    for reduce in ([sys.executable, os.path.join(here, "phase_map.py"), "--runs", args.output],
+                   [sys.executable, os.path.join(here, "thickness_gradient.py"), "--map"]):
+        if subprocess.call(reduce, stdout=subprocess.DEVNULL) != 0:
+            sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
 
 
 def main(argv=None):
