@@ -300,7 +300,7 @@ def draw_wavelength(args, png, sweep):
     wavelength_study.plot(d, png)
     f = wavelength_study.fold_spacing(d)
     if f:
-        print(f"fold spacing L_b / folds = ({f[1]:.2f} +- {f[2]:.2f}) T ({', '.join(map(str, f[0]))} folds)")
+        print(f"fold spacing L_b / folds = ({f[1]:.2f} +- {f[2]:.2f}) T ({', '.join(map(str, f[0]))} folds, {f[3]} runs)")
     c = wavelength_study.slope(d)
     if c:
         print(f"the study's <lambda> extrapolated: ({c[0]:.2f} +- {c[1]:.2f}) T (docs/wavelength.md: not a wavelength "

@@ -490,7 +490,8 @@ def draw(rows, figures):
     for T0 in T0s:
         cut = sorted((r for r in rows if r["T0"] == T0), key=lambda r: r["A_over_T0"])
         cuts.errorbar([r["A_over_T0"] for r in cut], [r["theta_c"] for r in cut],
-                      yerr=[r["theta_c_error"] for r in cut], capsize=2, marker="o", ms=3, label=f"T0 = {T0:.2f}")
+                      yerr=[r["theta_c_error"] if math.isfinite(r["theta_c_error"]) else 0.0 for r in cut],
+                      capsize=2, marker="o", ms=3, label=f"T0 = {T0:.2f}")  # no bar until the seeds are in
     cuts.set_xlabel("A / T0")
     cuts.set_ylabel("theta_c")
     cuts.legend(fontsize=7, ncol=2)

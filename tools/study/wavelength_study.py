@@ -247,7 +247,8 @@ def slope(d):
 def fold_spacing(d):
     """The fold counts n of the runs on the three finest meshes (every seed) and of the checks; the
     slope c = L_b / (n T) they admit: (counts, the centre and half-width of the interval between
-    the midpoints to the neighbouring admitted modes, L_b / (n_max + 1/2) to L_b / (n_min - 1/2))."""
+    the midpoints to the neighbouring admitted modes, L_b / (n_max + 1/2) to L_b / (n_min - 1/2)), and
+    the number of runs they come from."""
     runs, fine = d["runs"], d["ks"][-3:]
     ms = [runs[(s, k)] for s in d["seeds"] for k in fine if (s, k) in runs] + list(d["checks"].values())
     if not ms:
@@ -255,7 +256,7 @@ def fold_spacing(d):
     counts = sorted({m["folds_end"] for m in ms})
     box = ms[0]["box"]
     lo, hi = box / (counts[-1] + 0.5), box / (counts[0] - 0.5)
-    return counts, (lo + hi) / 2, (hi - lo) / 2
+    return counts, (lo + hi) / 2, (hi - lo) / 2, len(ms)
 
 
 def difference_at_equal_theta(m, ref):
@@ -295,9 +296,10 @@ def slope_lines(d):
                   "pattern is modulated, docs/wavelength.md)."]
     f = fold_spacing(d)
     if f:
-        counts, centre, half = f
-        lines += ["", f"**Fold spacing: n = {', '.join(map(str, counts))} folds on every run at k = "
-                  f"{', '.join(map(str, ks[-3:]))} (all seeds) and on the checks, so c = L_b / (n T) = "
+        counts, centre, half, n = f
+        every = len(d["seeds"]) * len(ks[-3:]) + len(check_runs(d["sweep"]))
+        lines += ["", f"**Fold spacing: n = {', '.join(map(str, counts))} folds on the {n} of the {every} runs at k = "
+                  f"{', '.join(map(str, ks[-3:]))} (every seed) and the checks that are done, so c = L_b / (n T) = "
                   f"{centre:.2f} +- {half:.2f}** (between the midpoints to the neighbouring admitted modes)."]
     return lines
 
