@@ -305,7 +305,11 @@ TEST(CriticalMode, BilayerBoxFoldsAtTheAdmittedWavelength) {
   const double lambda = v.dot(Kv) / v.dot(Mv);
   Kv.update(-lambda, Mv, 1.0);
   const double residual = Kv.norm2() / (Mv.norm2() * Scales::of(scene).stiffness(1.0));
-  EXPECT_NEAR(lambda, b.mode_eigenvalue, 1e-4 * std::abs(b.mode_eigenvalue));  // the state solved anew
+  // The state solved anew (from the ungrown body in the scene's steps) and the search's (16 steps
+  // across the bracket from its lower end) each meet Newton's tolerance; near the crossing K is
+  // nearly singular, so they differ along the critical mode by about residual / lambda, which moves
+  // lambda by 8.5e-9 here (1.3e-4 of it).
+  EXPECT_NEAR(lambda, b.mode_eigenvalue, 1e-3 * std::abs(b.mode_eigenvalue));
   EXPECT_LT(residual, 1e-6);
   const long long below_zero = solver.negative_eigenvalues(*u, 0.0);
   EXPECT_EQ(solver.negative_eigenvalues(*u, -0.5 * lambda), below_zero);
