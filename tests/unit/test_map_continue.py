@@ -86,6 +86,15 @@ def test_refinement_where_a_bar_exceeds_its_target():
     check(got == [(0.1, 4)], f"k = 4 at {got}, expected [(0.1, 4)]")
     ledger += [dict(ledger[2], k=4)]  # once k = 4 is in, the point is not asked for again
     check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger) == [], "a point with k = 4 is not refined again")
+    # A point whose k = 2 snaps at its limit point and whose k = 3 does not (theta_bifurcation 0.001
+    # below theta_c there, a bar of about 2e-4) takes k = 4 though its bar is within the target.
+    for x in ledger:
+        if x["A_over_T0"] == 0.5 and x["k"] == 3:
+            x.update(theta_bifurcation=x["theta_c"] - 1e-3, theta_bifurcation_low=x["theta_c"] - 1e-3 - 1e-5,
+                     theta_bifurcation_high=x["theta_c"] - 1e-3 + 1e-5)
+            x.update(theta_c=x["theta_c"] - 1e-5)
+    got = [p["A_over_T0"] for p in mc.wanted("phase_map_paper_refine", spec, 0.25, ledger)]
+    check(0.5 in got, f"k = 4 where the meshes disagree on the snap: {got}")
 
 
 if __name__ == "__main__":

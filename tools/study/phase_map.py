@@ -232,12 +232,16 @@ def seeds_wanted(points, T0):
 
 
 def refinement_wanted(points, p_min, T0):
-    """The A/T0 of row T0 whose bar exceeds its target (TARGET_ERRORS) while seed 1's finest mesh is
-    k = 3: such a point takes k = 4, the next mesh of its family (phase_map_paper_refine.yaml)."""
+    """The A/T0 of row T0 whose bar exceeds its target (TARGET_ERRORS), or whose two meshes disagree
+    on whether the body snaps at its limit point (their values are then of two different points of
+    the branch, and the bar between them means nothing), while seed 1's finest mesh is k = 3: such a
+    point takes k = 4, the next mesh of its family (phase_map_paper_refine.yaml)."""
     out = []
     for r in estimates(points, p_min):
-        finest = max(x["k"] for x in points[point_key(r["T0"], r["A_over_T0"])] if x["seed"] == 1)
-        if abs(r["T0"] - T0) < 1e-9 and finest == 3 and any(r[n + "_error"] > t for n, t in TARGET_ERRORS.items()):
+        family = [x for x in points[point_key(r["T0"], r["A_over_T0"])] if x["seed"] == 1]
+        over = any(r[n + "_error"] > t for n, t in TARGET_ERRORS.items())
+        disagree = len({snaps_at_limit_point(x) for x in family}) > 1
+        if abs(r["T0"] - T0) < 1e-9 and max(x["k"] for x in family) == 3 and (over or disagree):
             out.append(r["A_over_T0"])
     return out
 
