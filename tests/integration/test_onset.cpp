@@ -246,6 +246,40 @@ TEST(Onset, TheUnevenCortexSnapsWhereItsUnfoldedBranchEnds) {
   for (double c : counts) EXPECT_EQ(c, 0.0) << "every state followed is positive definite";
 }
 
+namespace {
+
+// A point of the study's map (configs/sweeps/phase_map_paper.yaml's settings) run to one step past
+// theta_c with theta_bifurcation's search; its onset and the search's result.
+struct MapPointOnset {
+  int exit_code = -1;
+  std::string output, reason;
+  double theta_b = 0.0, theta_c = 0.0, theta_b_low = 0.0;
+};
+
+MapPointOnset run_map_point(const std::string& name, const std::string& T0, const std::string& A, int cells_across) {
+  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
+  const ProcessResult r =
+      run("run " + scene + " -o " + name + ".h5 --quiet --set geometry.thickness.base=" + T0 +
+          " --set geometry.thickness.amplitude=" + A +
+          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=" +
+          std::to_string(cells_across) +
+          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
+          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
+  MapPointOnset p;
+  p.exit_code = r.exit_code;
+  p.output = r.output;
+  if (r.exit_code != 0) return p;
+  const ResultReader f((work_dir() / (name + ".h5")).string());
+  p.theta_b = f.numeric_attribute("theta_bifurcation");
+  p.theta_c = f.numeric_attribute("theta_c");
+  p.theta_b_low = f.numeric_attribute("theta_bifurcation_low");
+  p.reason = f.string_attribute("theta_bifurcation_reason");
+  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", p.theta_b, p.theta_c, p.reason.c_str());
+  return p;
+}
+
+}  // namespace
+
 // A wide trial of the search can converge to an equilibrium of another branch. T0 = 0.4,
 // A = 0.2 T0, k = 2: the unfolded branch (noise and contact off, Newton alone, followed in steps of
 // 5e-5 and 5e-4) stays positive definite through the steep growth of its fold near theta = 1.307 up
@@ -255,21 +289,11 @@ TEST(Onset, TheUnevenCortexSnapsWhereItsUnfoldedBranchEnds) {
 // more from the bracket's lower end, the branch is positive definite there, and the search goes on
 // to the branch's real end, the limit point where the perturbed body snaps (theta_c).
 TEST(Onset, ABracketEndOnAnotherBranchIsNotTheBifurcation) {
-  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
-  const ProcessResult r =
-      run("run " + scene +
-          " -o detour.h5 --quiet --set geometry.thickness.base=0.4 --set geometry.thickness.amplitude=0.08"
-          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=2"
-          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
-          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const ResultReader f((work_dir() / "detour.h5").string());
-  const double theta_b = f.numeric_attribute("theta_bifurcation"), theta_c = f.numeric_attribute("theta_c");
-  const std::string reason = f.string_attribute("theta_bifurcation_reason");
-  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", theta_b, theta_c, reason.c_str());
-  EXPECT_NE(reason.find("only on another branch"), std::string::npos) << reason;
-  EXPECT_GT(f.numeric_attribute("theta_bifurcation_low"), 1.312) << "past the growth the branch was followed to";
-  EXPECT_NEAR(theta_c, theta_b, 2e-4);
+  const MapPointOnset p = run_map_point("detour", "0.4", "0.08", 2);
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.reason.find("only on another branch"), std::string::npos) << p.reason;
+  EXPECT_GT(p.theta_b_low, 1.312) << "past the growth the branch was followed to";
+  EXPECT_NEAR(p.theta_c, p.theta_b, 2e-4);
 }
 
 // T0 = 0.35, A = 0.1 T0, three biquadratic cells across: followed in steps of 5e-5 with Newton
@@ -281,19 +305,9 @@ TEST(Onset, ABracketEndOnAnotherBranchIsNotTheBifurcation) {
 // 1.323633, 0.0094 below theta_c. Crossed in 16 steps, the branch is followed through the knee,
 // and the search goes on to the limit point (1.333144).
 TEST(Onset, AKneeOfTheUnfoldedBranchIsNotItsLossOfStability) {
-  const std::string scene = std::string(GYRIFY_SOURCE_DIR) + "/configs/paper/inhomogeneous.yaml";
-  const ProcessResult r =
-      run("run " + scene +
-          " -o knee.h5 --quiet --set geometry.thickness.base=0.35 --set geometry.thickness.amplitude=0.035"
-          " --set mesh.columns=follow_thickness --set mesh.cells_x=0 --set mesh.cells_across=3"
-          " --set growth.max_step=0.08 --set growth.stop_after_onset=1 --set output.fields_every=0"
-          " --set observables.onset_bracket=2.5e-4 --set observables.compute=[curvature,bifurcation]");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const ResultReader f((work_dir() / "knee.h5").string());
-  const double theta_b = f.numeric_attribute("theta_bifurcation"), theta_c = f.numeric_attribute("theta_c");
-  const std::string reason = f.string_attribute("theta_bifurcation_reason");
-  std::printf("theta_bifurcation = %.6f, theta_c = %.6f: %s\n", theta_b, theta_c, reason.c_str());
-  EXPECT_NE(reason.find("ends at a limit point"), std::string::npos) << reason;
-  EXPECT_GT(f.numeric_attribute("theta_bifurcation_low"), 1.33) << "past the knee near 1.3236";
-  EXPECT_NEAR(theta_c, theta_b, 5e-4);
+  const MapPointOnset p = run_map_point("knee", "0.35", "0.035", 3);
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.reason.find("ends at a limit point"), std::string::npos) << p.reason;
+  EXPECT_GT(p.theta_b_low, 1.33) << "past the knee near 1.3236";
+  EXPECT_NEAR(p.theta_c, p.theta_b, 5e-4);
 }

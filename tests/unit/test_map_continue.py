@@ -61,8 +61,8 @@ def test_seeds_where_they_can_move_theta_c():
             ledger.append(dict(T0=0.25, A_over_T0=i / 10, seed=1, k=k, theta_c=c, theta_c_low=c - 1e-4,
                                theta_c_high=c + 1e-4, theta_bifurcation=b, theta_bifurcation_low=b - 1e-5,
                                theta_bifurcation_high=b + 1e-5))
-    todo = mc.wanted("phase_map_paper_seeds", mc.sweep_file("phase_map_paper_seeds"), 0.25, ledger)
-    got = sorted((p["A_over_T0"], p["effects.noise.seed"]) for p in todo)
+    needed = mc.wanted("phase_map_paper_seeds", mc.sweep_file("phase_map_paper_seeds"), 0.25, ledger)
+    got = sorted((p["A_over_T0"], p["effects.noise.seed"]) for p in needed)
     expected = [(i / 10, s) for i in range(5) for s in (2, 3)]
     check(got == expected, f"seeds at {got}, expected {expected}")
     check(mc.wanted("phase_map_paper", mc.sweep_file("phase_map_paper"), 0.25, ledger) == [],
@@ -81,8 +81,8 @@ def test_refinement_where_a_bar_exceeds_its_target():
                                theta_c_high=c + 1e-5, theta_bifurcation=c, theta_bifurcation_low=c - 1e-5,
                                theta_bifurcation_high=c + 1e-5, cells=100 * k * k, core_seconds=1.0))
     spec = mc.sweep_file("phase_map_paper_refine")
-    todo = mc.wanted("phase_map_paper_refine", spec, 0.25, ledger)
-    got = [(p["A_over_T0"], p["mesh.cells_across"]) for p in todo]
+    needed = mc.wanted("phase_map_paper_refine", spec, 0.25, ledger)
+    got = [(p["A_over_T0"], p["mesh.cells_across"]) for p in needed]
     check(got == [(0.1, 4)], f"k = 4 at {got}, expected [(0.1, 4)]")
     ledger += [dict(ledger[2], k=4)]  # once k = 4 is in, the point is not asked for again
     check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger) == [], "a point with k = 4 is not refined again")

@@ -122,11 +122,11 @@ ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0: phase_map.seeds_wanted
 def wanted(name, spec, T0, ledger):
     """The runs of row T0 of the sweep `name` that the map still needs: those the ledger lacks, and
     of the seeds' and the refinement's sweeps only at the A/T0 their rule asks for (ONLY_WHERE)."""
-    todo = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
+    needed = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
     if name in ONLY_WHERE:
         want = ONLY_WHERE[name](phase_map.group_points(ledger), T0)
-        todo = [p for p in todo if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
-    return todo
+        needed = [p for p in needed if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
+    return needed
 
 
 def announce(name, T0, costs, dry_run):
