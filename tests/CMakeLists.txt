@@ -148,6 +148,11 @@ add_test(NAME phase_map_pipeline COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/
                                          $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/phase_map_pipeline)
 set_tests_properties(phase_map_pipeline PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 600)
 
+# One point of the phase map recomputed from scratch by tools/reproduce.py, against the map's runs and bars.
+add_test(NAME reproduce_point COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/integration/test_reproduce_point.py
+                                      $<TARGET_FILE:gyrify> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_point)
+set_tests_properties(reproduce_point PROPERTIES LABELS integration TIMEOUT 900)
+
 # The phase map's error model against known limits, and docs/data/phase_map.csv against its runs.
 add_test(NAME phase_map_errors COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/unit/test_phase_map_errors.py)
 set_tests_properties(phase_map_errors PROPERTIES LABELS unit TIMEOUT 60)

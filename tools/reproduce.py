@@ -13,10 +13,12 @@ Each figure is one of four kinds, and prints its expected run time before it sta
   sweep  a sweep file of configs/sweeps/, run in DIR (gyrify sweep run -j RANKS, which skips
          the points that are done) and reduced; the figure is drawn from its phase map;
   plate  the plate model (gyrify stability through tools/plot_stability.py), seconds;
-  map    the study's phase map: its three sweeps (configs/sweeps/phase_map_paper*.yaml) run in DIR,
+  map    the study's phase map: its four sweeps (configs/sweeps/phase_map_paper*.yaml) run in DIR,
          each point's theta_c and theta_bifurcation printed with its error bar beside
          docs/data/phase_map.csv's (tools/study/phase_map.py, docs/phase_map.md); with --only, one
-         point of the map recomputed from scratch (its copies of the sweeps narrowed to it).
+         point of the map recomputed from scratch: the runs the map's rules ask for there
+         (tools/study/map_continue.py: seed 1 on k = 2 and 3, seeds 2 and 3, k = 4 where the map
+         has its order run or the bar asks for it), each sweep's core-hours predicted first.
 A finished figure is redrawn from the stored results without recomputing (and --draw-only
 never computes). Exit status: 0; 3 when a run of the figure did not converge (the figure is
 still drawn, as far as the run went); 1 when there is nothing to draw.
@@ -46,7 +48,7 @@ from ._require import add_gyrify_option, checkout, pyplot, require  # noqa: E402
 h5py, np, yaml = require("h5py", "numpy", "yaml")
 plt = pyplot()
 from . import plot_run  # noqa: E402
-from .study import phase_map  # noqa: E402
+from .study import map_continue, phase_map  # noqa: E402
 
 ROOT = checkout()
 PAPER = os.path.join(ROOT, "configs", "paper")
@@ -190,46 +192,37 @@ def only_point(text):
     return point
 
 
-def map_sweeps(args):
-    """The map's sweep files; with --only, copies in args.out of those that hold the point,
-    narrowed to it (the same scene, settings, seeds and meshes)."""
-    paths = []
-    for name in phase_map.SWEEPS:
-        source = os.path.join(SWEEPS, name + ".yaml")
-        if not args.only:
-            paths.append(source)
-            continue
-        with open(source) as f:
-            spec = yaml.safe_load(f)
-        spec["scene"] = os.path.normpath(os.path.join(SWEEPS, spec["scene"]))
-        for axis in spec["axes"]:
-            if axis["key"] in args.only:
-                want = args.only[axis["key"]]
-                if not any(abs(v - want) < 1e-9 for v in phase_map.axis_values(axis)):
-                    break
-                axis.pop("range", None)
-                axis["values"] = [want]
-        else:
-            path = os.path.join(args.out, name + ".yaml")
-            with open(path, "w") as f:
-                yaml.safe_dump(spec, f, sort_keys=False)
-            paths.append(path)
-    if not paths:
-        sys.exit(f"tools/reproduce.py: the map has no point {args.only}")
-    return paths
+def run_map_point(args, p_min):
+    """--only: the point's runs from scratch in args.out, by the map's own rules (tools/study/
+    map_continue.py, with the point's runs in args.out as its ledger and the map's p_min): seed 1
+    on k = 2 and 3; seeds 2 and 3 (one point is always the first of its row where the body snaps,
+    or does not snap); k = 4 where the map has its order run or the bar asks for it."""
+    T0, a = args.only["geometry.thickness.base"], args.only["A_over_T0"]
+    specs = {name: map_continue.sweep_file(name) for name in phase_map.SWEEPS}
+    if not any(abs(p["geometry.thickness.base"] - T0) < 1e-9 and abs(p["A_over_T0"] - a) < 1e-9
+               for p in map_continue.points(specs[phase_map.SWEEPS[0]])):
+        sys.exit(f"tools/reproduce.py: the map has no point T0 = {T0:g}, A_over_T0 = {a:g}")
+    model = map_continue.cost_model(phase_map.read_ledger(map_continue.LEDGER))
+    for name, spec in specs.items():
+        needed = map_continue.wanted(name, spec, T0, phase_map.collect(args.out, p_min)[0], p_min, a)
+        if needed and not args.draw_only:
+            map_continue.announce(name, T0, map_continue.predicted(spec, needed, model, args), False)
+            map_continue.run_narrowed(name, spec, needed, T0, args.out, args.ranks, args.gyrify)
 
 
 def run_phase_map(args):
-    """Runs (unless --draw-only) the map's sweeps in args.out; prints each point's values with
-    their error bars, beside the map's (docs/data/phase_map.csv); [rows]."""
-    if not args.draw_only:
-        for sweep in map_sweeps(args):
-            cmd = [args.gyrify, "sweep", "run", sweep, "-j", str(args.ranks), "--quiet"]
+    """Runs (unless --draw-only) the map's sweeps in args.out (with --only, one point's runs); prints
+    each point's values with their error bars, beside the map's (docs/data/phase_map.csv); [rows]."""
+    p_min = phase_map.map_orders(os.path.join(ROOT, "docs", "data", "phase_map_orders.csv"))
+    if args.only:
+        run_map_point(args, p_min)
+    elif not args.draw_only:
+        for name in phase_map.SWEEPS:
+            cmd = [args.gyrify, "sweep", "run", os.path.join(SWEEPS, name + ".yaml"), "-j", str(args.ranks), "--quiet"]
             print(" ".join(cmd), flush=True)
             code = subprocess.call(cmd, cwd=args.out)
             if code not in (0, gr.exit_code.failed):
                 sys.exit(f"tools/reproduce.py: {' '.join(cmd)} exited with {code}")
-    p_min = phase_map.map_orders(os.path.join(ROOT, "docs", "data", "phase_map_orders.csv"))
     _, _, _, rows = phase_map.collect(args.out, p_min)
     stored = phase_map.stored_map(os.path.join(ROOT, "docs", "data", "phase_map.csv"))
     for row in rows:
@@ -336,7 +329,7 @@ def main():
     fig = FIGURES[args.figure]
     seconds, how, _ = expected_time(args.figure, fig, args)
     expected = (f"{how} {duration(seconds)} on 1 rank" if not args.only else
-                "one point of the map, 10 s (T0 = 0.5, A = 0) to about an hour (T0 = 0.1, A = 0.9 T0) on 1 rank")
+                "one point of the map, each of its sweeps' runs predicted below from the map's ledger")
     print(f"{args.figure}: {fig['text']}\nexpected run time: {expected}", flush=True)
     args.out = figure_dir(args.figure, args)
     os.makedirs(args.out, exist_ok=True)

@@ -113,20 +113,34 @@ def predicted(spec, missing_points, model, args):
     return out
 
 
-# The sweeps run only at the A/T0 a rule of phase_map asks for, from the row's runs in the ledger.
-ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0: phase_map.seeds_wanted(points, T0),
-              "phase_map_paper_refine": lambda points, T0: phase_map.refinement_wanted(
-                  points, phase_map.lowest_orders(phase_map.orders(points)), T0)}
+# The sweeps run only at the A/T0 a rule of phase_map asks for, from the row's runs in the ledger
+# (p_min: the lowest orders of convergence the refinement's bars assume).
+ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0, p_min: phase_map.seeds_wanted(points, T0),
+              "phase_map_paper_refine": lambda points, T0, p_min: phase_map.refinement_wanted(points, p_min, T0)}
 
 
-def wanted(name, spec, T0, ledger):
-    """The runs of row T0 of the sweep `name` that the map still needs: those the ledger lacks, and
-    of the seeds' and the refinement's sweeps only at the A/T0 their rule asks for (ONLY_WHERE)."""
+def wanted(name, spec, T0, ledger, p_min=None, A_over_T0=None):
+    """The runs of row T0 of the sweep `name` (with A_over_T0, of that point alone) that the map
+    still needs: those the ledger lacks, and of the seeds' and the refinement's sweeps only at the
+    A/T0 their rule asks for (ONLY_WHERE; p_min by default the ledger's lowest orders)."""
     needed = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
+    if A_over_T0 is not None:
+        needed = [p for p in needed if abs(p["A_over_T0"] - A_over_T0) < 1e-9]
     if name in ONLY_WHERE:
-        want = ONLY_WHERE[name](phase_map.group_points(ledger), T0)
+        points = phase_map.group_points(ledger)
+        p_min = p_min or phase_map.lowest_orders(phase_map.orders(points))
+        want = ONLY_WHERE[name](points, T0, p_min)
         needed = [p for p in needed if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
     return needed
+
+
+def run_narrowed(name, spec, points, T0, folder, jobs, gyrify):
+    """Runs the copy of sweep `name` narrowed to `points` in folder (gyrify sweep run, which resumes
+    one interrupted there); exits when gyrify fails."""
+    cmd = [gyrify, "sweep", "run", narrowed(name, spec, points, T0, folder), "-j", str(jobs), "--quiet"]
+    code = subprocess.call(cmd, cwd=folder)
+    if code not in (0, gr.exit_code.failed):
+        sys.exit(f"{os.path.relpath(sys.argv[0])}: {' '.join(cmd)} exited with {code}")
 
 
 def announce(name, T0, costs, dry_run):
@@ -148,10 +162,7 @@ def run_sweep(name, spec, T0, args):
     announce(name, T0, predicted(spec, points, cost_model(ledger), args), args.dry_run)
     if args.dry_run:
         return
-    cmd = [args.gyrify, "sweep", "run", narrowed(name, spec, points, T0, args.output), "-j", str(args.j), "--quiet"]
-    code = subprocess.call(cmd, cwd=args.output)
-    if code not in (0, gr.exit_code.failed):
-        sys.exit(f"tools/study/map_continue.py: {' '.join(cmd)} exited with {code}")
+    run_narrowed(name, spec, points, T0, args.output, args.j, args.gyrify)
     here = os.path.dirname(os.path.realpath(__file__))
     for reduce in ([sys.executable, os.path.join(here, "phase_map.py"), "--runs", args.output],
                    [sys.executable, os.path.join(here, "thickness_gradient.py"), "--map"]):
