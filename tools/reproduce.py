@@ -18,7 +18,8 @@ Each figure is one of four kinds, and prints its expected run time before it sta
          docs/data/phase_map.csv's (tools/study/phase_map.py, docs/phase_map.md); with --only, one
          point of the map recomputed from scratch: the runs the map's rules ask for there
          (tools/study/map_continue.py: seed 1 on k = 2 and 3, seeds 2 and 3, k = 4 where the map
-         has its order run or the bar asks for it), each sweep's core-hours predicted first.
+         has its order run or the bar asks for it, and 5, 6 while it does), each sweep's
+         core-hours predicted first.
 A finished figure is redrawn from the stored results without recomputing (and --draw-only
 never computes). Exit status: 0; 3 when a run of the figure did not converge (the figure is
 still drawn, as far as the run went); 1 when there is nothing to draw.
@@ -196,7 +197,8 @@ def run_map_point(args, p_min):
     """--only: the point's runs from scratch in args.out, by the map's own rules (tools/study/
     map_continue.py, with the point's runs in args.out as its ledger and the map's p_min): seed 1
     on k = 2 and 3; seeds 2 and 3 (one point is always the first of its row where the body snaps,
-    or does not snap); k = 4 where the map has its order run or the bar asks for it."""
+    or does not snap); k = 4 where the map has its order run or the bar asks for it, and 5, 6
+    while it does (each sweep again until its rule asks for nothing more)."""
     T0, a = args.only["geometry.thickness.base"], args.only["A_over_T0"]
     specs = {name: map_continue.sweep_file(name) for name in phase_map.SWEEPS}
     if not any(abs(p["geometry.thickness.base"] - T0) < 1e-9 and abs(p["A_over_T0"] - a) < 1e-9
@@ -204,8 +206,13 @@ def run_map_point(args, p_min):
         sys.exit(f"tools/reproduce.py: the map has no point T0 = {T0:g}, A_over_T0 = {a:g}")
     model = map_continue.cost_model(phase_map.read_ledger(map_continue.LEDGER))
     for name, spec in specs.items():
-        needed = map_continue.wanted(name, spec, T0, phase_map.collect(args.out, p_min)[0], p_min, a)
-        if needed and not args.draw_only:
+        ran = set()
+        while not args.draw_only:  # again, for the meshes its runs ask for next; a run that left no result ends it
+            needed = map_continue.wanted(name, spec, T0, phase_map.collect(args.out, p_min)[0], p_min, a)
+            keys = {map_continue.ledger_key(p) for p in needed}
+            if not needed or keys & ran:
+                break
+            ran |= keys
             map_continue.announce(name, T0, map_continue.predicted(spec, needed, model, args), False)
             map_continue.run_narrowed(name, spec, needed, T0, args.out, args.ranks, args.gyrify)
 

@@ -1,9 +1,11 @@
 # The study's phase map, the next mesh where a point's bar needs it (configs/sweeps/phase_map_paper.yaml
-# has the map): seed 1 on k = 4 square cells across the thinnest cortex, run by
+# has the map): seed 1 on k = 4, 5 or 6 square cells across the thinnest cortex, run by
 # tools/study/map_continue.py only at the points whose error bar from k = 2 and 3 exceeds its
 # target (theta_c 0.005, theta_bifurcation 0.002: phase_map.TARGET_ERRORS, refinement_wanted) once
-# the row's seeds are in; with k = 4 the point's bar comes from k = 3 and 4, and its three meshes
-# add to the observed orders (docs/phase_map.md, The error bars). Up to 90 runs, a few in practice.
+# the row's seeds are in, or whose two meshes disagree on the snap (k = 4), and where the bar from
+# the two finest still exceeds it (the next k, up to 6); the point's bar comes from its two finest
+# meshes, and k = 2, 3, 4 add to the observed orders (docs/phase_map.md, The error bars). Up to 270
+# runs, a few in practice.
 scene: ../paper/inhomogeneous.yaml
 set:
   mesh.columns: follow_thickness
@@ -19,7 +21,7 @@ axes:
   - {key: geometry.thickness.base, values: [0.50, 0.45, 0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10]}
   - {key: A_over_T0, range: {from: 0.0, to: 0.9, step: 0.1}}
   - {key: effects.noise.seed, values: [1]}
-  - {key: mesh.cells_across, values: [4]}
+  - {key: mesh.cells_across, values: [4, 5, 6]}
 combine: product
 output: sweeps/phase_map_paper_refine
 resources: {ranks: 1, time: "02:00:00", throttle: 64, mpi: pmix, signal_lead: 300}

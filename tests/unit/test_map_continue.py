@@ -26,9 +26,9 @@ def check(condition, what):
 
 def test_the_map_has_its_runs():
     counts = {name: len(mc.points(mc.sweep_file(name))) for name in pm.SWEEPS}
-    # 9 T0 x 10 A/T0 x (seed 1: k = 2, 3 | seeds 2, 3: k = 2 | seed 1: k = 4) and 3 T0 x 4 A/T0 at k = 4
+    # 9 T0 x 10 A/T0 x (seed 1: k = 2, 3 | seeds 2, 3: k = 2 | seed 1: k = 4, 5, 6) and 3 T0 x 4 A/T0 at k = 4
     check(counts == {"phase_map_paper": 180, "phase_map_paper_seeds": 180, "phase_map_paper_order": 12,
-                     "phase_map_paper_refine": 90},
+                     "phase_map_paper_refine": 270},
           f"runs per sweep {counts}")
 
 
@@ -84,8 +84,22 @@ def test_refinement_where_a_bar_exceeds_its_target():
     needed = mc.wanted("phase_map_paper_refine", spec, 0.25, ledger)
     got = [(p["A_over_T0"], p["mesh.cells_across"]) for p in needed]
     check(got == [(0.1, 4)], f"k = 4 at {got}, expected [(0.1, 4)]")
-    ledger += [dict(ledger[2], k=4)]  # once k = 4 is in, the point is not asked for again
-    check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger) == [], "a point with k = 4 is not refined again")
+    # Once k = 4 is in and the bar from k = 3 and 4 meets the target, the point is not asked for again.
+    k3 = ledger[3]["theta_c"]
+    fine = dict(ledger[3], k=4, theta_c=k3 - 2e-4, theta_c_low=k3 - 2e-4 - 1e-5, theta_c_high=k3 - 2e-4 + 1e-5,
+                theta_bifurcation=k3 - 2e-4, theta_bifurcation_low=k3 - 2e-4 - 1e-5,
+                theta_bifurcation_high=k3 - 2e-4 + 1e-5)
+    check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger + [fine]) == [],
+          "a point whose bar from k = 3 and 4 meets the target is not refined again")
+    # A k = 4 that leaves the bar above the target (0.02 from k = 3 again) asks for k = 5, then 6,
+    # and no more than the sweep holds.
+    far = dict(ledger[2], k=4)
+    got = [(p["A_over_T0"], p["mesh.cells_across"]) for p in mc.wanted("phase_map_paper_refine", spec, 0.25,
+                                                                          ledger + [far])]
+    check(got == [(0.1, 5)], f"k = 5 where the bar from k = 3 and 4 exceeds the target: {got}, expected [(0.1, 5)]")
+    finest = [far, dict(ledger[3], k=5), dict(ledger[2], k=6)]
+    check(mc.wanted("phase_map_paper_refine", spec, 0.25, ledger + finest) == [],
+          "no mesh beyond the sweep's finest, k = 6")
     # A point whose k = 2 snaps at its limit point and whose k = 3 does not (theta_bifurcation 0.001
     # below theta_c there, a bar of about 2e-4) takes k = 4 though its bar is within the target.
     for x in ledger:

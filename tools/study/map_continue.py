@@ -23,8 +23,9 @@ where seed 1 does not snap at the end of its unfolded branch (the folds grow pas
 A/T0 <= 0.1 to 0.5 on the rows measured), and at the first A/T0 of the row where it does, to check
 the bound the other snapping points take (phase_map.seeds_wanted, docs/phase_map.md, The seeds).
 Seed 1 on k = 4 (phase_map_paper_refine.yaml) is run only where a point's bar from k = 2 and 3
-exceeds its target once the seeds are in (phase_map.refinement_wanted, docs/phase_map.md, The
-refinement where a bar needs it). Exit status: 0; 1 when gyrify or the reduction fails.
+exceeds its target once the seeds are in, or its two meshes disagree on the snap, and k = 5, then
+6, where the bar from the two finest still exceeds it (phase_map.refinement_wanted,
+docs/phase_map.md, The refinement where a bar needs it). Exit status: 0; 1 when gyrify or the reduction fails.
 """
 import argparse
 import itertools
@@ -113,16 +114,17 @@ def predicted(spec, missing_points, model, args):
     return out
 
 
-# The sweeps run only at the A/T0 a rule of phase_map asks for, from the row's runs in the ledger
-# (p_min: the lowest orders of convergence the refinement's bars assume).
-ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0, p_min: phase_map.seeds_wanted(points, T0),
+# The sweeps run only at the points a rule of phase_map asks for, from the row's runs in the ledger
+# (p_min: the lowest orders of convergence the refinement's bars assume): {A/T0: the one k to run
+# there, or None for every k of the sweep}.
+ONLY_WHERE = {"phase_map_paper_seeds": lambda points, T0, p_min: dict.fromkeys(phase_map.seeds_wanted(points, T0)),
               "phase_map_paper_refine": lambda points, T0, p_min: phase_map.refinement_wanted(points, p_min, T0)}
 
 
 def wanted(name, spec, T0, ledger, p_min=None, A_over_T0=None):
     """The runs of row T0 of the sweep `name` (with A_over_T0, of that point alone) that the map
     still needs: those the ledger lacks, and of the seeds' and the refinement's sweeps only at the
-    A/T0 their rule asks for (ONLY_WHERE; p_min by default the ledger's lowest orders)."""
+    points their rule asks for (ONLY_WHERE; p_min by default the ledger's lowest orders)."""
     needed = missing(spec, T0, {phase_map.run_key(r) for r in ledger})
     if A_over_T0 is not None:
         needed = [p for p in needed if abs(p["A_over_T0"] - A_over_T0) < 1e-9]
@@ -130,7 +132,8 @@ def wanted(name, spec, T0, ledger, p_min=None, A_over_T0=None):
         points = phase_map.group_points(ledger)
         p_min = p_min or phase_map.lowest_orders(phase_map.orders(points))
         want = ONLY_WHERE[name](points, T0, p_min)
-        needed = [p for p in needed if any(abs(p["A_over_T0"] - a) < 1e-9 for a in want)]
+        needed = [p for p in needed for a, k in want.items()
+                  if abs(p["A_over_T0"] - a) < 1e-9 and k in (None, p["mesh.cells_across"])]
     return needed
 
 
@@ -154,20 +157,22 @@ def announce(name, T0, costs, dry_run):
 
 
 def run_sweep(name, spec, T0, args):
-    """Runs what row T0 of one sweep still needs, then adds it to the ledger (phase_map.py)."""
+    """Runs what row T0 of one sweep still needs, then adds it to the ledger (phase_map.py); the run
+    keys it ran (a refined point may then ask for the next mesh), empty when none."""
     ledger = phase_map.read_ledger(LEDGER)
     points = wanted(name, spec, T0, ledger)
     if not points:
-        return
+        return set()
     announce(name, T0, predicted(spec, points, cost_model(ledger), args), args.dry_run)
     if args.dry_run:
-        return
+        return set()
     run_narrowed(name, spec, points, T0, args.output, args.j, args.gyrify)
     here = os.path.dirname(os.path.realpath(__file__))
     for reduce in ([sys.executable, os.path.join(here, "phase_map.py"), "--runs", args.output],
                    [sys.executable, os.path.join(here, "thickness_gradient.py"), "--map"]):
         if subprocess.call(reduce, stdout=subprocess.DEVNULL) != 0:
             sys.exit("tools/study/map_continue.py: the reduction failed: " + " ".join(reduce))
+    return {ledger_key(p) for p in points}
 
 
 def main(argv=None):
@@ -184,7 +189,12 @@ def main(argv=None):
                 if a["key"] == "geometry.thickness.base")
     for T0 in rows if not args.T0 else [v for v in rows if any(abs(v - t) < 1e-9 for t in args.T0)]:
         for name, spec in specs.items():
-            run_sweep(name, spec, T0, args)
+            ran = set()
+            while True:  # again, for the meshes its runs ask for next; a run that left no result ends it
+                new = run_sweep(name, spec, T0, args)
+                if not new or new & ran:
+                    break
+                ran |= new
     return 0
 
 

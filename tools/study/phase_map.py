@@ -55,8 +55,8 @@ from . import element_order  # noqa: E402
 np, yaml, _ = require("numpy", "yaml", "h5py")
 
 SWEEPS = ("phase_map_paper", "phase_map_paper_seeds", "phase_map_paper_order", "phase_map_paper_refine")
-# The map's targets for the error bars (docs/phase_map.md, The error bars); a point above either on
-# k = 2, 3 takes k = 4 (refinement_wanted).
+# The map's targets for the error bars (docs/phase_map.md, The error bars); a point above either
+# takes seed 1 on the next mesh of its family, up to the refinement sweep's finest (refinement_wanted).
 TARGET_ERRORS = {"theta_c": 0.005, "theta_bifurcation": 0.002}
 # The orders assumed where no point has three meshes: theta_c 2 (docs/accuracy.md measured 2.3 to
 # 2.7 on biquadratic cells), theta_bifurcation 4 (the energy's h^(2p), measured 4.00).
@@ -186,13 +186,14 @@ def group_points(runs):
 
 
 def orders(points):
-    """[(T0, A/T0, order of theta_c, of theta_bifurcation)] where seed 1 has k = 2, 3 and 4 and the
+    """[(T0, A/T0, order of theta_c, of theta_bifurcation)] where seed 1 has k = 2, 3 and 4 (finer
+    meshes of a refined point aside) and the
     three agree on whether the body snaps at its limit point: where they do not, the coarse mesh
     is on another branch's side (theta_bifurcation a limit point there, a bifurcation below it on the
     finer meshes), and no order of one value joins them."""
     rows = []
     for (T0, a), runs in sorted(points.items()):
-        family = sorted((r for r in runs if r["seed"] == 1), key=lambda r: r["k"])
+        family = sorted((r for r in runs if r["seed"] == 1 and r["k"] <= 4), key=lambda r: r["k"])
         if [r["k"] for r in family] == [2, 3, 4] and len({snaps_at_limit_point(r) for r in family}) == 1:
             rows.append((T0, a, observed_order(family, "theta_c"), observed_order(family, "theta_bifurcation")))
     return rows
@@ -232,17 +233,22 @@ def seeds_wanted(points, T0):
 
 
 def refinement_wanted(points, p_min, T0):
-    """The A/T0 of row T0 whose bar exceeds its target (TARGET_ERRORS), or whose two meshes disagree
-    on whether the body snaps at its limit point (their values are then of two different points of
-    the branch, and the bar between them means nothing), while seed 1's finest mesh is k = 3: such a
-    point takes k = 4, the next mesh of its family (phase_map_paper_refine.yaml)."""
-    out = []
+    """{A/T0: the next k} of row T0's points that need seed 1 on a finer mesh of their family
+    (phase_map_paper_refine.yaml, which bounds k): where seed 1's finest mesh is k = 3 and the bar
+    exceeds its target (TARGET_ERRORS) or the two meshes disagree on whether the body snaps at its
+    limit point (their values are then of two different points of the branch, and the bar between
+    them means nothing), k = 4; where it is k = 4 or finer and the bar from the two finest still
+    exceeds its target, the next k."""
+    out = {}
     for r in estimates(points, p_min):
+        if abs(r["T0"] - T0) > 1e-9:
+            continue
         family = [x for x in points[point_key(r["T0"], r["A_over_T0"])] if x["seed"] == 1]
+        finest = max(x["k"] for x in family)
         over = any(r[n + "_error"] > t for n, t in TARGET_ERRORS.items())
         disagree = len({snaps_at_limit_point(x) for x in family}) > 1
-        if abs(r["T0"] - T0) < 1e-9 and max(x["k"] for x in family) == 3 and (over or disagree):
-            out.append(r["A_over_T0"])
+        if over or (finest == 3 and disagree):
+            out[r["A_over_T0"]] = finest + 1
     return out
 
 
