@@ -205,16 +205,16 @@ def run_map_point(args, p_min):
                for p in map_continue.points(specs[phase_map.SWEEPS[0]])):
         sys.exit(f"tools/reproduce.py: the map has no point T0 = {T0:g}, A_over_T0 = {a:g}")
     model = map_continue.cost_model(phase_map.read_ledger(map_continue.LEDGER))
-    for name, spec in specs.items():
-        ran = set()
-        while not args.draw_only:  # again, for the meshes its runs ask for next; a run that left no result ends it
-            needed = map_continue.wanted(name, spec, T0, phase_map.collect(args.out, p_min)[0], p_min, a)
-            keys = {map_continue.ledger_key(p) for p in needed}
-            if not needed or keys & ran:
-                break
-            ran |= keys
+
+    def run_once(name, spec):
+        needed = map_continue.wanted(name, spec, T0, phase_map.collect(args.out, p_min)[0], p_min, a)
+        if needed:
             map_continue.announce(name, T0, map_continue.predicted(spec, needed, model, args), False)
             map_continue.run_narrowed(name, spec, needed, T0, args.out, args.ranks, args.gyrify)
+        return {map_continue.ledger_key(p) for p in needed}
+
+    for name, spec in specs.items() if not args.draw_only else ():
+        map_continue.repeat(lambda: run_once(name, spec))
 
 
 def run_phase_map(args):

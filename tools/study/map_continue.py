@@ -156,6 +156,17 @@ def announce(name, T0, costs, dry_run):
               f"{cells} cells, {seconds:.0f} core-seconds")
 
 
+def repeat(run_once):
+    """Calls run_once() (the run keys it ran) again while it runs new ones: a refined point may ask
+    for the next mesh of its family; asking for a run again (one that left no result) ends it."""
+    ran = set()
+    while True:
+        new = run_once()
+        if not new or new & ran:
+            return
+        ran |= new
+
+
 def run_sweep(name, spec, T0, args):
     """Runs what row T0 of one sweep still needs, then adds it to the ledger (phase_map.py); the run
     keys it ran (a refined point may then ask for the next mesh), empty when none."""
@@ -189,12 +200,7 @@ def main(argv=None):
                 if a["key"] == "geometry.thickness.base")
     for T0 in rows if not args.T0 else [v for v in rows if any(abs(v - t) < 1e-9 for t in args.T0)]:
         for name, spec in specs.items():
-            ran = set()
-            while True:  # again, for the meshes its runs ask for next; a run that left no result ends it
-                new = run_sweep(name, spec, T0, args)
-                if not new or new & ran:
-                    break
-                ran |= new
+            repeat(lambda: run_sweep(name, spec, T0, args))
     return 0
 
 
