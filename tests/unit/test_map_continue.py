@@ -48,6 +48,13 @@ def test_missing_points(gyrify):
         expected = [", ".join(f"{k}={v:g}" for k, v in p.items()) for p in left]
         got = [", ".join(f"{k}={float(v):g}" for k, v in (kv.split("=") for kv in line.split(", "))) for line in listed]
         check(sorted(got) == sorted(expected), f"the narrowed sweep runs {got}, expected {expected}")
+        # The same runs asked for again resume in the same folder; other runs of the row get their own.
+        check(mc.narrowed("phase_map_paper", spec, list(reversed(left)), 0.25, folder) == path,
+              "the same runs are narrowed into the same file")
+        other = mc.narrowed("phase_map_paper", spec, left[:2], 0.25, folder)
+        with open(path) as f, open(other) as g:
+            outputs = {mc.yaml.safe_load(f)["output"], mc.yaml.safe_load(g)["output"]}
+        check(other != path and len(outputs) == 2, f"other runs of the row get their own folder: {outputs}")
 
 
 def test_seeds_where_they_can_move_theta_c():

@@ -28,6 +28,7 @@ exceeds its target once the seeds are in, or its two meshes disagree on the snap
 docs/phase_map.md, The refinement where a bar needs it). Exit status: 0; 1 when gyrify or the reduction fails.
 """
 import argparse
+import hashlib
 import itertools
 import math
 import os
@@ -72,11 +73,16 @@ def ledger_key(point):
 
 
 def narrowed(name, spec, missing, T0, folder):
-    """Writes the copy of sweep `name` holding the missing points of row T0; its path."""
-    copy = dict(spec, combine="zip", output=f"sweeps/{name}_T0_{T0:.2f}")
+    """Writes the copy of sweep `name` holding the missing points of row T0; its path. Its name and
+    output folder carry a digest of those points: the same runs asked for again (an interrupted
+    sitting) resume in the same folder, other runs of the row get their own, so no run's result
+    takes the place of another's."""
+    digest = hashlib.sha1(repr(sorted(ledger_key(p) for p in missing)).encode()).hexdigest()[:8]
+    stem = f"{name}_T0_{T0:.2f}_{digest}"
+    copy = dict(spec, combine="zip", output=f"sweeps/{stem}")
     copy["axes"] = [{"key": key, "values": [p[key] for p in missing]} for key in KEYS]
     os.makedirs(os.path.join(folder, "narrowed"), exist_ok=True)
-    path = os.path.join(folder, "narrowed", f"{name}_T0_{T0:.2f}.yaml")
+    path = os.path.join(folder, "narrowed", stem + ".yaml")
     with open(path + ".partial", "w") as f:
         yaml.safe_dump(copy, f, sort_keys=False)
     os.replace(path + ".partial", path)
