@@ -444,9 +444,11 @@ def fall_with_A(rows):
 
 
 def claim_lines(rows):
-    """docs/study.md's claims of the phase map, each marked reproduced or not, with its numbers."""
-    lines = [CLAIMS_BEGIN, "", f"Written by `tools/study/phase_map.py` from the {len(rows)} points computed "
-             "(docs/phase_map.md has the map):", "", "| the study says | here | |", "|---|---|---|"]
+    """docs/study.md's claims of the phase map, each marked reproduced or not, with its numbers: from
+    the points whose theta_c has its bar (a point waiting for its seeds decides nothing yet)."""
+    rows = [r for r in rows if math.isfinite(r["theta_c_error"])]
+    lines = [CLAIMS_BEGIN, "", f"Written by `tools/study/phase_map.py` from the {len(rows)} points computed with "
+             "their bars (docs/phase_map.md has the map):", "", "| the study says | here | |", "|---|---|---|"]
     falls = fall_with_A(rows)
     for T0, (drop, bar, a_max, rises) in falls.items():
         ok = drop > bar and not rises
