@@ -259,6 +259,18 @@ def fold_spacing(d):
     return counts, (lo + hi) / 2, (hi - lo) / 2, len(ms)
 
 
+def finest_pair(d):
+    """The seeds' means of <lambda> / T on the two finest meshes, their difference and half the seeds'
+    range on the finest: the bar with no order of convergence assumed (the fold count at the end is
+    a discrete state the mesh and the seed pick, docs/wavelength.md)."""
+    runs, ks = d["runs"], d["ks"]
+    lam = [[runs[(s, k)]["lam_end"] for s in d["seeds"] if (s, k) in runs] for k in ks[-2:]]
+    if len(lam) < 2 or min(len(v) for v in lam) < 2:
+        return None
+    coarse, fine = (float(np.mean(v)) for v in lam)
+    return coarse, fine, abs(fine - coarse), (max(lam[1]) - min(lam[1])) / 2
+
+
 def difference_at_equal_theta(m, ref):
     """max |<lambda> / T| difference over the growth steps two runs share (from theta = 1.1 on,
     where the surface has a relief to measure)."""
@@ -294,6 +306,12 @@ def slope_lines(d):
                   f"seeds' range at k = {ks[-1]} {spread:.3f}, the amplitude's effect at k = {d['check_k']} {amp:.3f}); "
                   f"the study {STUDY_SLOPE}, its estimate {FILM_SUBSTRATE_SLOPE:.2f}; not a wavelength where the "
                   "pattern is modulated, docs/wavelength.md)."]
+    pair = finest_pair(d)
+    if pair:
+        coarse, fine, diff, spread = pair
+        lines += ["", f"On the two finest meshes the seeds' means of <lambda> / T are {coarse:.3f} (k = {ks[-2]}) and "
+                  f"{fine:.3f} (k = {ks[-1]}): **{fine:.2f} +- {diff + spread:.2f}** (their difference {diff:.3f} plus "
+                  f"half the seeds' range at k = {ks[-1]} {spread:.3f}, no order of convergence assumed)."]
     f = fold_spacing(d)
     if f:
         counts, centre, half, n = f
