@@ -18,6 +18,7 @@ scene: ../paper/inhomogeneous.yaml
 set:
   mesh.columns: follow_thickness
   mesh.cells_x: 0
+  mesh.max_aspect: 16  # white cells deep in the substrate up to 16 times taller than wide: 36 % fewer cells at T0 = 0.1, A = 0.9 T0, the same brackets as 8 (rows 0.5 to 0.15 ran with 8; docs/phase_map.md, The cost)
   growth.max_step: 0.08
   growth.stop_after_onset: 1
   observables.compute: [curvature, bifurcation]
