@@ -63,6 +63,25 @@ def test_groupings_tell_the_variables_apart():
         rise = tg.grouped(shifted, "theta_bifurcation_rise", "theta_bifurcation_error_rise", tg.GROUPINGS[ratio])
         check(chi2(shifted, ratio) > 1 and rise["chi2"] < 1e-12,
               f"a shift with T0 alone: raw chi^2 {chi2(shifted, ratio)}, the rise's {rise['chi2']}")
+        # An onset set by the period against the fold wavelength alone (T0 alone on the map's slab).
+        by_period = synthetic_map(lambda T0, a: 1.34 - 0.02 * PERIOD / (tg.ONSET_WAVELENGTH_OVER_T * T0), folder)
+        period = "the period against the fold wavelength (one T0)"
+        check(chi2(by_period, period) < 1e-12 and chi2(by_period, ratio) > 100,
+              f"period alone: chi^2 of one T0 {chi2(by_period, period)}, of one A / T0 {chi2(by_period, ratio)}")
+        # A separable rise F(A / T0) G(T0): at one ratio the share of the thickest row's rise is G(T0) / G(0.5),
+        # here sqrt(T0 / 0.5), falling as the period grows against the fold wavelength (as T0 falls).
+        separable = synthetic_map(lambda T0, a: 1.34 - 0.2 * a * math.sqrt(T0), folder)
+        shares = tg.fixed_ratio_shares(separable)
+        check(len(shares) == 9, f"nine ratios ({sorted(shares)})")
+        for a, cut in shares.items():
+            check([round(T0, 9) for T0, _, _ in cut] == [round(0.05 * i, 9) for i in range(10, 1, -1)],
+                  f"A / T0 = {a:g}: the rows from the thickest ({[T0 for T0, _, _ in cut]})")
+            worst = max(abs(s - math.sqrt(T0 / 0.5)) for T0, _, s in cut)
+            check(worst < 1e-9, f"A / T0 = {a:g}: the share is G(T0) / G(0.5) (off by {worst})")
+            check(all(abs(n - PERIOD / (tg.ONSET_WAVELENGTH_OVER_T * T0)) < 1e-12 for T0, n, _ in cut),
+                  f"A / T0 = {a:g}: L_t / lambda")
+        check(all(line.endswith("| yes |") for line in tg.fixed_ratio_lines(separable)[4:]),
+              "the separable rise falls at every ratio as the period grows against the wavelength")
         # A deviation is reported at the point that makes it.
         worst = tg.grouped(by_ratio, "theta_bifurcation", "theta_bifurcation_error", tg.GROUPINGS[gradient])["worst"]
         check(worst[0] > 0 and worst[1] is not None, "the largest deviation names its point")

@@ -97,6 +97,47 @@ def test_unseeded_points():
           f"an unseeded fork has no bar until its seeds are run: {row}")
 
 
+def synthetic_result(path, resumed_at):
+    """A result file with what read_run reads: six steps of 4 wall seconds at theta = 1.01 to 1.06,
+    the last process 30 wall seconds (of which 5 bifurcation) at 1.5 CPU seconds each, two ranks."""
+    import h5py
+    from tools import gyrify_result as gr
+    with h5py.File(path, "w") as f:
+        f[gr.step_path(gr.step.theta)] = [1.01, 1.02, 1.03, 1.04, 1.05, 1.06]
+        f[gr.step_path(gr.step.wall_seconds)] = [4.0] * 6
+        f[gr.step_path(gr.step.newton_iterations)] = [3] * 6
+        f[gr.dataset.timings + "/" + gr.timing.total] = 30.0
+        f[gr.dataset.timings + "/" + gr.timing.bifurcation] = 5.0
+        f[gr.dataset.mesh_cells] = [[0, 1, 2, 3]] * 4
+        f[gr.dataset.mesh_nodes] = [[0.0, 0.0]] * 9
+        f[gr.dataset.status] = "converged"
+        for name, value in ((gr.attribute.cpu_seconds, 22.5), (gr.attribute.ranks, "2"),
+                            (gr.attribute.theta_c_low, 1.035), (gr.attribute.theta_c_high, 1.036)):
+            f.attrs[name] = value
+        if resumed_at:
+            f.attrs[gr.attribute.resumed_at] = resumed_at
+
+
+def test_resumed_run_cost():
+    # One never interrupted: 30 wall seconds at 1.5 core-seconds each, the stable branch (theta <= theta_c_low)
+    # three steps; one resumed last at theta = 1.04 (its first four steps, 16 s, by earlier processes):
+    # 30 + 16 wall seconds.
+    import tempfile
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "run.h5")
+        for resumed_at, core, stable, onset in (
+                ("", 45.0, 18.0, 19.5),
+                ("theta = 1.02 (2026-01-01T00:00:00Z, 2 ranks); theta = 1.04 (2026-01-02T00:00:00Z, 2 ranks)",
+                 69.0, 18.0, 43.5)):
+            synthetic_result(path, resumed_at)
+            r = pm.read_run(path)
+            check(abs(r["core_seconds"] - core) < 1e-9, f"resumed '{resumed_at}': {r['core_seconds']} core-seconds, not {core}")
+            check(abs(r["stable_branch_seconds"] - stable) < 1e-9 and abs(r["onset_seconds"] - onset) < 1e-9
+                  and abs(r["bifurcation_seconds"] - 7.5) < 1e-9,
+                  f"resumed '{resumed_at}': phases {r['stable_branch_seconds']}, {r['onset_seconds']}, "
+                  f"{r['bifurcation_seconds']}")
+
+
 def test_committed_map_is_its_runs():
     data = os.path.join(ROOT, "docs", "data")
     path = os.path.join(data, "phase_map_runs.csv")
@@ -125,6 +166,7 @@ if __name__ == "__main__":
     test_observed_order()
     test_estimate_bounds_every_seed()
     test_unseeded_points()
+    test_resumed_run_cost()
     test_committed_map_is_its_runs()
     print(f"{len(FAILURES)} failures")
     sys.exit(1 if FAILURES else 0)

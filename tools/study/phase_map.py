@@ -74,8 +74,20 @@ def point_key(T0, a):
     return (round(float(T0), 6), round(float(a), 6))
 
 
+def resumed_theta(result):
+    """The growth at the run's last resumption from a checkpoint (its `resumed_at` entries read
+    "theta = V (date, N ranks)", separated by "; "), or None for a run that was never interrupted."""
+    entries = str(result.attr(gr.attribute.resumed_at, "")).strip()
+    if not entries:
+        return None
+    return float(entries.split(";")[-1].split("theta =")[1].split("(")[0])
+
+
 def read_run(path):
-    """What the map needs of one finished run's result file."""
+    """What the map needs of one finished run's result file. A resumed run's timings and CPU time are
+    its last process's (docs/sweeps.md); the steps it had taken before the resumption keep their
+    wall seconds, which are added at that process's share of the CPU (what an earlier process spent
+    beyond its steps, a theta_c bracket before the checkpoint, is not recorded and not counted)."""
     with gr.Result(path) as r:
         at = gr.attribute
         times = r.timings()
@@ -83,9 +95,12 @@ def read_run(path):
         wall = r.steps(gr.step.wall_seconds)
         low = float(r.attr(at.theta_c_low, NAN))
         stable = float(np.sum(wall[theta <= low])) if math.isfinite(low) else NAN
-        wall_total = times.get(gr.timing.total, NAN)
-        core = float(r.attr(at.cpu_seconds, NAN)) * int(r.attr(at.ranks, 1))
-        share = core / wall_total  # the phases are timed in wall seconds: each gets its share of the CPU time
+        resumed = resumed_theta(r)
+        before = float(np.sum(wall[theta <= resumed + 1e-9])) if resumed is not None else 0.0
+        wall_last = times.get(gr.timing.total, NAN)
+        share = float(r.attr(at.cpu_seconds, NAN)) * int(r.attr(at.ranks, 1)) / wall_last  # CPU per wall second
+        wall_total = wall_last + before
+        core = wall_total * share  # the phases are timed in wall seconds: each gets its share of the CPU time
         bif = times.get(gr.timing.bifurcation, 0.0)
         cells = int(r.file[gr.dataset.mesh_cells].shape[0])
         nodes = int(r.file[gr.dataset.mesh_nodes].shape[0])

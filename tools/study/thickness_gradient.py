@@ -37,15 +37,20 @@ error bars, with chi^2 per degree of freedom: a model whose chi^2 is near 1 expl
 within the error bars.
 
 --map decides the question again on the phase map's converged points (docs/phase_map.md) instead:
-there L_t = L_b, so at a fixed A / T0 (one ratio) the gradient grows with T0, and at a fixed A (one
-gradient) the ratio changes with T0. If the ratio alone set the onset, the points of one A / T0
-would agree within their bars; if the gradient alone did, the points of one A would. For
-theta_bifurcation and theta_c it groups the points both ways and writes each grouping's chi^2 per
-degree of freedom about the groups' weighted means (the bars are bounds, docs/phase_map.md, so a
-variable that explains the onset gives chi^2 below 1), the largest deviation, and the homogeneous
-cortex's own spread over T0 (A = 0: the same group for both, the slab's effect on the onset, which
-neither variable can explain); into the conjecture:begin / conjecture:end section of --docs, with
-the figure study_conjecture_map.png in --figures.
+there L_t = L_b, so at a fixed A / T0 (one ratio) the gradient grows with T0, at a fixed A (one
+gradient) the ratio changes with T0, and at a fixed T0 the period against the fold wavelength
+L_t / lambda (lambda = 6.26 T0, the onset's) is one. If the ratio alone set the onset, the points
+of one A / T0 would agree within their bars; if the gradient alone did, the points of one A; if
+the period against the wavelength did, the points of one T0. For theta_bifurcation and theta_c it
+groups the points the three ways and writes each grouping's chi^2 per degree of freedom about the
+groups' weighted means (the bars are bounds, docs/phase_map.md, so a variable that explains the
+onset gives chi^2 below 1), the largest deviation, and the homogeneous cortex's own spread over T0
+(A = 0: the slab's effect on the onset). The three are tied (gradient = 2 pi (A / T0) / (6.26
+L_t / lambda)), so two of them say what the third does; which pair is the law is a question of the
+shape: at one ratio it writes the rise of theta_bifurcation over the homogeneous cortex as a share
+of the thickest row's against L_t / lambda (a rise F(ratio) G(L_t / lambda) gives the same shares
+at every ratio). Into the conjecture:begin / conjecture:end section of --docs, with the figure
+study_conjecture_map.png in --figures.
 """
 import argparse
 import csv
@@ -212,7 +217,10 @@ MAP_ERRORS = {"theta_bifurcation": "theta_bifurcation_error", "theta_c": "theta_
 HOMOGENEOUS_SPREAD = {"theta_bifurcation": "the fit of the admitted modes L_b / n to the slab",
                       "theta_c": "that fit and the curvature threshold, an absolute curvature"}
 GROUPINGS = {"the ratio (one A / T0)": lambda p: p["A_over_T0"],
-             "the gradient (one A)": lambda p: round(p["A_over_T0"] * p["T0"], 9)}
+             "the gradient (one A)": lambda p: round(p["A_over_T0"] * p["T0"], 9),
+             "the period against the fold wavelength (one T0)": lambda p: p["T0"]}
+# The homogeneous cortex's fold wavelength at the onset over its thickness (docs/wavelength.md).
+ONSET_WAVELENGTH_OVER_T = 6.26
 
 
 def map_points(path, period):
@@ -223,7 +231,8 @@ def map_points(path, period):
     homogeneous = {p["T0"]: p for p in points if p["A_over_T0"] == 0.0}
     for p in points:
         a = p["A_over_T0"]
-        p.update(ratio=(1 + a) / (1 - a), gradient=2 * math.pi * a * p["T0"] / period)
+        p.update(ratio=(1 + a) / (1 - a), gradient=2 * math.pi * a * p["T0"] / period,
+                 periods=period / (ONSET_WAVELENGTH_OVER_T * p["T0"]))
         for value, error in MAP_ERRORS.items():
             h = homogeneous.get(p["T0"], {value: math.nan, error: math.nan})
             p[value + "_rise"], p[error + "_rise"] = p[value] - h[value], p[error] + h[error]
@@ -256,7 +265,8 @@ def grouping_cell(r):
 
 
 def map_verdict(points):
-    """The conjecture section's lines: the homogeneous cortex's spread, both groupings of both values."""
+    """The conjecture section's lines: the homogeneous cortex's spread, the three groupings of both values, the
+    fixed-ratio shares."""
     lines = [MAP_BEGIN, "", f"Written by `tools/study/thickness_gradient.py --map` from the {len(points)} points of "
              "docs/data/phase_map.csv (L_t = L_b = 10 cm; the bars are the map's, bounds):", ""]
     homogeneous = [p for p in points if p["A_over_T0"] == 0.0]
@@ -264,8 +274,8 @@ def map_verdict(points):
         v = [p[value] for p in homogeneous]
         lines.append(f"- the homogeneous cortex's {value} over T0 = {min(p['T0'] for p in homogeneous):.2f} to "
                      f"{max(p['T0'] for p in homogeneous):.2f}: {min(v):.4f} to {max(v):.4f} (largest bar "
-                     f"{max(p[error] for p in homogeneous):.1e}): {HOMOGENEOUS_SPREAD[value]}, which neither variable "
-                     "can explain")
+                     f"{max(p[error] for p in homogeneous):.1e}): {HOMOGENEOUS_SPREAD[value]}, which neither the ratio "
+                     "nor the gradient can explain")
     lines += ["", "| value | the points of one ... | groups (points) | chi^2 / dof | largest deviation from its group's "
               "mean | the rise over A = 0 at the same T0: chi^2 / dof | its largest deviation |", "|---|---|---|---|---|---|---|"]
     for value, error in MAP_ERRORS.items():
@@ -273,23 +283,60 @@ def map_verdict(points):
             raw, rise = grouped(points, value, error, key), grouped(points, value + "_rise", error + "_rise", key)
             lines.append(f"| {value} | {name} | {raw['groups']} ({raw['points']}) | {grouping_cell(raw)} | "
                          f"{grouping_cell(rise)} |")
-    return lines + ["", MAP_END]
+    return lines + [""] + fixed_ratio_lines(points) + ["", MAP_END]
+
+
+def fixed_ratio_shares(points, value="theta_bifurcation"):
+    """{A / T0: [(T0, L_t / lambda, the rise over A = 0 as a share of the thickest row's), ...] from the
+    thickest row to the thinnest}: at one ratio, how the period against the fold wavelength moves the onset."""
+    rise = {(p["T0"], p["A_over_T0"]): p for p in points if math.isfinite(p[value + "_rise"])}
+    thickest = max(T0 for T0, _ in rise)
+    shares = {}
+    for (T0, a), p in sorted(rise.items(), key=lambda kv: (kv[0][1], -kv[0][0])):
+        if a > 0 and (thickest, a) in rise:
+            shares.setdefault(a, []).append((T0, p["periods"], p[value + "_rise"] / rise[(thickest, a)][value + "_rise"]))
+    return shares
+
+
+def fixed_ratio_lines(points):
+    """The table of fixed_ratio_shares: one row per ratio, one column per T0, and whether the share
+    falls monotonically as the period grows against the fold wavelength."""
+    shares = fixed_ratio_shares(points)
+    rows = sorted({T0 for cut in shares.values() for T0, _, _ in cut}, reverse=True)
+    periods = {T0: n for cut in shares.values() for T0, n, _ in cut}
+    lines = [f"At one ratio (one A / T0) the rise of theta_bifurcation over the homogeneous cortex of the same T0, as a share "
+             f"of the thickest row's (T0 = {rows[0]:.2f}); L_t / lambda the period against the onset's fold wavelength "
+             f"{ONSET_WAVELENGTH_OVER_T} T0:", "",
+             "| A / T0 | T_max / T_min | " + " | ".join(f"T0 = {T0:.2f} (L_t / lambda = {periods[T0]:.1f})" for T0 in rows)
+             + " | falls as L_t / lambda grows |", "|---" * (len(rows) + 3) + "|"]
+    for a, cut in sorted(shares.items()):
+        share = {T0: s for T0, _, s in cut}
+        falls = all(share[u] > share[v] for u, v in zip(rows, rows[1:]) if u in share and v in share)
+        lines.append(f"| {a:g} | {(1 + a) / (1 - a):.2f} | " + " | ".join(f"{share[T0]:.3f}" if T0 in share else "-"
+                                                                          for T0 in rows) + f" | {'yes' if falls else 'no'} |")
+    return lines
 
 
 def draw_map(points, figures):
     plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.5))
     for T0 in sorted({p["T0"] for p in points}):
         cut = sorted((p for p in points if p["T0"] == T0 and p["A_over_T0"] > 0), key=lambda p: p["A_over_T0"])
         for ax, x in zip(axes, ("ratio", "gradient")):
             ax.errorbar([p[x] for p in cut], [p["theta_bifurcation"] for p in cut],
                         yerr=[p["theta_bifurcation_error"] for p in cut], marker="o", ms=3, capsize=2,
                         label=f"T0 = {T0:.2f}")
+    for a, cut in sorted(fixed_ratio_shares(points).items()):
+        axes[2].plot([n for _, n, _ in cut], [s for _, _, s in cut], marker="o", ms=3, label=f"A / T0 = {a:g}")
     axes[0].set(xscale="log", xlabel="T_max / T_min (one per A / T0)", ylabel="theta_bifurcation")
-    axes[1].set(xlabel="largest thickness gradient 2 pi A / L_t")
+    axes[1].set(xlabel="largest thickness gradient 2 pi A / L_t", ylabel="theta_bifurcation")
+    axes[2].set(xscale="log", xlabel=f"L_t / lambda (lambda = {ONSET_WAVELENGTH_OVER_T} T0)", ylim=(0, 1.6),
+                ylabel="rise over A = 0, share of the thickest row's")
     axes[0].legend(fontsize=7, ncol=2)
+    axes[2].legend(fontsize=7, ncol=2)
     fig.suptitle("the phase map's uneven points: one curve in the left panel if the ratio alone set the onset, "
-                 "in the right if the gradient did", fontsize=9)
+                 "in the middle if the gradient did; right: at one ratio, against the period over the fold "
+                 "wavelength", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "study_conjecture_map.png"), dpi=120)
     plt.close(fig)
