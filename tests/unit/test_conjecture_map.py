@@ -80,8 +80,13 @@ def test_groupings_tell_the_variables_apart():
             check(worst < 1e-9, f"A / T0 = {a:g}: the share is G(T0) / G(0.5) (off by {worst})")
             check(all(abs(n - PERIOD / (tg.ONSET_WAVELENGTH_OVER_T * T0)) < 1e-12 for T0, n, _ in cut),
                   f"A / T0 = {a:g}: L_t / lambda")
-        check(all(line.endswith("| yes |") for line in tg.fixed_ratio_lines(separable)[4:]),
-              "the separable rise falls at every ratio as the period grows against the wavelength")
+        table = [line for line in tg.fixed_ratio_lines(separable) if line.startswith("| 0.")]
+        check(len(table) == 9 and all("| yes | 0.50 |" in line for line in table),
+              f"the separable rise falls at every ratio as (L_t / lambda)^-0.5 ({table})")
+        # A rise linear in the gradient: q = 1 at every ratio.
+        linear = synthetic_map(lambda T0, a: 1.34 - 0.5 * 2 * math.pi * a * T0 / PERIOD, folder)
+        check(all(abs(tg.share_exponent(cut) - 1) < 1e-9 for cut in tg.fixed_ratio_shares(linear).values()),
+              "a rise linear in the gradient: q = 1")
         # A deviation is reported at the point that makes it.
         worst = tg.grouped(by_ratio, "theta_bifurcation", "theta_bifurcation_error", tg.GROUPINGS[gradient])["worst"]
         check(worst[0] > 0 and worst[1] is not None, "the largest deviation names its point")

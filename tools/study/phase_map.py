@@ -357,14 +357,20 @@ def write_csv(path, columns, rows, digits=6):
     os.replace(tmp, path)
 
 
+def run_element_order(run):
+    """The run's element order from its nodes per cell: about 1 on bilinear meshes, 4 on biquadratic."""
+    return 2 if run["unknowns"] / 2 > 2.5 * run["cells"] else 1
+
+
 def cost_lines(runs):
-    """Where the core-hours went: in all, by T0, by mesh and by phase of the run."""
+    """Where the core-hours went: in all, by T0, by element order, by mesh, by seed and by phase of the run."""
     total = sum(r["core_seconds"] for r in runs)
     lines = [f"{len(runs)} runs, {total / 3600:.2f} core-hours (CPU time of one rank per run)."]
-    for label, key in (("T0", "T0"), ("k", "k")):
+    for label, key in (("T0", lambda r: r["T0"]), ("element order", run_element_order), ("k", lambda r: r["k"]),
+                       ("seed", lambda r: r["seed"])):
         parts = {}
         for r in runs:
-            parts[r[key]] = parts.get(r[key], 0.0) + r["core_seconds"]
+            parts[key(r)] = parts.get(key(r), 0.0) + r["core_seconds"]
         lines.append(f"By {label}: " + ", ".join(f"{v:g}: {parts[v] / 3600:.2f} h" for v in sorted(parts)) + ".")
     shares = []
     for phase, text in (("stable_branch_seconds", "the stable branch before the onset"),

@@ -308,13 +308,24 @@ def fixed_ratio_lines(points):
              f"of the thickest row's (T0 = {rows[0]:.2f}); L_t / lambda the period against the onset's fold wavelength "
              f"{ONSET_WAVELENGTH_OVER_T} T0:", "",
              "| A / T0 | T_max / T_min | " + " | ".join(f"T0 = {T0:.2f} (L_t / lambda = {periods[T0]:.1f})" for T0 in rows)
-             + " | falls as L_t / lambda grows |", "|---" * (len(rows) + 3) + "|"]
+             + " | falls as L_t / lambda grows | q |", "|---" * (len(rows) + 4) + "|"]
     for a, cut in sorted(shares.items()):
         share = {T0: s for T0, _, s in cut}
         falls = all(share[u] > share[v] for u, v in zip(rows, rows[1:]) if u in share and v in share)
         lines.append(f"| {a:g} | {(1 + a) / (1 - a):.2f} | " + " | ".join(f"{share[T0]:.3f}" if T0 in share else "-"
-                                                                          for T0 in rows) + f" | {'yes' if falls else 'no'} |")
-    return lines
+                                                                          for T0 in rows)
+                     + f" | {'yes' if falls else 'no'} | {share_exponent(cut):.2f} |")
+    return lines + ["", "q: the least-squares exponent of share = (L_t / lambda)^-q over the row's T0 (scaled to the "
+                    "thickest row): 0 if the ratio alone set the rise, 1 if the gradient alone did and the rise were "
+                    "linear in it (the gradient at one ratio goes as 1 / (L_t / lambda))."]
+
+
+def share_exponent(cut):
+    """q of share = c (L_t / lambda)^-q, fitted in logarithms to one ratio's shares (NaN if one is not positive)."""
+    if any(s <= 0 for _, _, s in cut) or len(cut) < 2:
+        return math.nan
+    x, y = np.log([n for _, n, _ in cut]), np.log([s for _, _, s in cut])
+    return float(-np.polyfit(x, y, 1)[0])
 
 
 def draw_map(points, figures):
